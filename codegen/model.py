@@ -1,0 +1,151 @@
+"""The symbolic statement of iceplan's NLP pieces (FORMULATION.md), one kernel each.
+
+Every kernel is a segment-local (or node-local) function with a documented local
+variable tuple `z`, a parameter tuple `p` and `rows` outputs. generate.py derives the
+Jacobian and the multiplier-weighted Hessian (lower triangle) from these statements;
+nothing here is differentiated by hand.
+"""
+
+from dataclasses import dataclass
+from typing import List
+
+import sympy as sp
+
+GRAVITY_MPS2 = sp.Float(9.81)
+
+
+@dataclass
+class Kernel:
+    name: str
+    doc: str
+    variables: List[sp.Symbol]  # the local tuple z, in order
+    parameters: List[sp.Symbol]  # the parameter tuple p, in order
+    outputs: List[sp.Expr]  # one per row
+
+
+def _symbols(names):
+    return list(sp.symbols(names, real=True, seq=True))
+
+
+def uav_rates(north, east, speed, heading, accel, bank, wind_north, wind_east):
+    """f(x, u) of the UAV, FORMULATION.md 'Dynamics'."""
+    del north, east  # the kinematics do not depend on position
+    return [
+        speed * sp.cos(heading) + wind_north,
+        speed * sp.sin(heading) + wind_east,
+        accel,
+        GRAVITY_MPS2 * sp.tan(bank) / speed,
+    ]
+
+
+def smoothed_distance(north, east, target_north, target_east, eps):
+    return sp.sqrt((target_north - north) ** 2 + (target_east - east) ** 2 + eps**2)
+
+
+def uncertainty_rate(u, north, east, target_north, target_east, alpha, b, k, gamma, eps):
+    beta = b * sp.exp(-k * smoothed_distance(north, east, target_north, target_east, eps))
+    return u * (alpha - beta) + gamma
+
+
+def _collocation_state(x0, x1, f0, f1, T):
+    """x_c = (x0 + x1)/2 + (T/8)(f0 - f1), componentwise."""
+    return [(a + b) / 2 + T / 8 * (fa - fb) for a, b, fa, fb in zip(x0, x1, f0, f1)]
+
+
+def _collocation_slope(x0, x1, f0, f1, T):
+    """xdot_c = (3/(2T))(x1 - x0) - (f0 + f1)/4 for one component."""
+    return sp.Rational(3, 2) / T * (x1 - x0) - (f0 + f1) / 4
+
+
+def uav_defect() -> Kernel:
+    N0, E0, V0, psi0, a0, phi0, N1, E1, V1, psi1, a1, phi1 = _symbols(
+        "N0 E0 V0 psi0 a0 phi0 N1 E1 V1 psi1 a1 phi1")
+    T, wN, wE = _symbols("T wind_N wind_E")
+    x0, x1 = [N0, E0, V0, psi0], [N1, E1, V1, psi1]
+    ac, phic = (a0 + a1) / 2, (phi0 + phi1) / 2
+    f0 = uav_rates(*x0, a0, phi0, wN, wE)
+    f1 = uav_rates(*x1, a1, phi1, wN, wE)
+    xc = _collocation_state(x0, x1, f0, f1, T)
+    fc = uav_rates(*xc, ac, phic, wN, wE)
+    defect = [fc[i] - _collocation_slope(x0[i], x1[i], f0[i], f1[i], T) for i in range(4)]
+    return Kernel(
+        name="UavDefect",
+        doc="Hermite-Simpson defect of the UAV kinematics over one segment (rows: N, E, V, psi).",
+        variables=[N0, E0, V0, psi0, a0, phi0, N1, E1, V1, psi1, a1, phi1],
+        parameters=[T, wN, wE],
+        outputs=defect,
+    )
+
+
+def uncertainty_defect() -> Kernel:
+    N0, E0, V0, psi0, a0, phi0, N1, E1, V1, psi1, a1, phi1, U0, U1 = _symbols(
+        "N0 E0 V0 psi0 a0 phi0 N1 E1 V1 psi1 a1 phi1 U0 U1")
+    T, wN, wE = _symbols("T wind_N wind_E")
+    tn0, te0, tnc, tec, tn1, te1 = _symbols("TN0 TE0 TNc TEc TN1 TE1")
+    alpha, b, k, gamma, eps = _symbols("alpha b k gamma eps")
+    uav0, uav1 = [N0, E0, V0, psi0], [N1, E1, V1, psi1]
+    f0 = uav_rates(*uav0, a0, phi0, wN, wE) + [
+        uncertainty_rate(U0, N0, E0, tn0, te0, alpha, b, k, gamma, eps)]
+    f1 = uav_rates(*uav1, a1, phi1, wN, wE) + [
+        uncertainty_rate(U1, N1, E1, tn1, te1, alpha, b, k, gamma, eps)]
+
+    # Only the U row is this kernel's output (the UAV rows are UavDefect's), but N_c and E_c
+    # are the UAV's own collocation point, so they come from the full state's HS midpoint.
+    xc = _collocation_state(uav0 + [U0], uav1 + [U1], f0, f1, T)
+    fu_c = uncertainty_rate(xc[4], xc[0], xc[1], tnc, tec, alpha, b, k, gamma, eps)
+    udot_c = _collocation_slope(U0, U1, f0[4], f1[4], T)
+    return Kernel(
+        name="UncertaintyDefect",
+        doc=("Hermite-Simpson defect of one target's information uncertainty over one segment. "
+             "Target position at node 0, the collocation point and node 1 are parameters, so a "
+             "drifting target needs no new derivation."),
+        variables=[N0, E0, V0, psi0, a0, phi0, N1, E1, V1, psi1, a1, phi1, U0, U1],
+        parameters=[T, wN, wE, tn0, te0, tnc, tec, tn1, te1, alpha, b, k, gamma, eps],
+        outputs=[fu_c - udot_c],
+    )
+
+
+def quadratic_distance() -> Kernel:
+    N, E = _symbols("N E")
+    tn, te, w = _symbols("TN TE weight")
+    return Kernel("QuadraticDistance", "Objective term w ((N - TN)^2 + (E - TE)^2) at one node.",
+                  [N, E], [tn, te, w], [w * ((N - tn) ** 2 + (E - te) ** 2)])
+
+
+def norm_distance() -> Kernel:
+    N, E = _symbols("N E")
+    tn, te, eps, w = _symbols("TN TE eps weight")
+    return Kernel("NormDistance", "Objective term w rho at one node, rho smoothed by eps.",
+                  [N, E], [tn, te, eps, w], [w * smoothed_distance(N, E, tn, te, eps)])
+
+
+def exponential_distance() -> Kernel:
+    N, E = _symbols("N E")
+    tn, te, eps, k, w = _symbols("TN TE eps k weight")
+    return Kernel("ExponentialDistance", "Objective term -w exp(-k rho) at one node.",
+                  [N, E], [tn, te, eps, k, w],
+                  [-w * sp.exp(-k * smoothed_distance(N, E, tn, te, eps))])
+
+
+def uncertainty_level() -> Kernel:
+    (U,) = _symbols("U")
+    (w,) = _symbols("weight")
+    return Kernel("UncertaintyLevel", "Objective term w U of one target at one node.", [U], [w],
+                  [w * U])
+
+
+def input_effort() -> Kernel:
+    a, phi = _symbols("a phi")
+    wa, wr = _symbols("weight_accel weight_bank")
+    return Kernel("InputEffort", "Objective term W_a a^2 + W_r phi^2 at one node.", [a, phi],
+                  [wa, wr], [wa * a**2 + wr * phi**2])
+
+
+def all_kernels():
+    """(header file stem, kernels in that header)."""
+    return [
+        ("uav_defect", [uav_defect()]),
+        ("uncertainty_defect", [uncertainty_defect()]),
+        ("objective_terms", [quadratic_distance(), norm_distance(), exponential_distance(),
+                             uncertainty_level(), input_effort()]),
+    ]

@@ -1,0 +1,18 @@
+// Initial points of the NLP (thesis 3.9).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "iceplan/layout.hpp"
+#include "iceplan/scenario.hpp"
+
+namespace iceplan {
+
+// Straight flight: f integrated from the start state with zero inputs by classical RK4,
+// 10 substeps per segment, uncertainty states included; all inputs 0. Returns z.
+Eigen::VectorXd straight_flight_guess(const Scenario& scenario, const Layout& layout);
+
+// The guess scenario.initial_guess names.
+Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout);
+
+}  // namespace iceplan

@@ -1,0 +1,159 @@
+// A planning scenario: plain data, SI units, radians. Loaded and validated from YAML by
+// load_scenario(); nothing downstream re-validates, so every invariant listed here holds
+// for any Scenario that load_scenario() returns.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace iceplan {
+
+enum class ObjectiveKind { kQuadratic, kNorm, kExponential, kUncertainty };
+enum class HessianMode { kExact, kLimitedMemory };
+enum class InitialGuessKind { kStraight, kCollocation };
+
+// "quadratic", "norm", "exponential", "uncertainty": the spelling of the scenario file.
+const char* to_string(ObjectiveKind kind);
+const char* to_string(HessianMode mode);
+const char* to_string(InitialGuessKind kind);
+
+// dU/dt = U (alpha - b exp(-k rho)) + gamma, U(0) = initial.
+struct UncertaintyModel {
+  double alpha = 0.0;
+  double b = 5.0;
+  double k = 0.05;
+  double gamma = 100.0;
+  double initial = 100.0;
+};
+
+struct Target {
+  std::string name;
+  double north_m = 0.0;
+  double east_m = 0.0;
+  // Truth of the simulated world; the planner uses them only when PlannerModel says so.
+  double drift_north_mps = 0.0;
+  double drift_east_mps = 0.0;
+  UncertaintyModel uncertainty;  // the scenario's `uncertainty:` with per-target overrides
+  double exponential_k = 0.007;  // the scenario's `objective.exponential_k` unless overridden
+};
+
+struct UavState {
+  double north_m = 0.0;
+  double east_m = 0.0;
+  double speed_mps = 11.2;
+  double heading_rad = 0.0;
+};
+
+// Thesis Table 3.1. Invariant: every min < max.
+struct UavBounds {
+  double speed_min_mps = 11.2;
+  double speed_max_mps = 26.8;
+  double accel_min_mps2 = -3.0;
+  double accel_max_mps2 = 3.0;
+  double bank_min_rad = -0.52359877559829882;  // -30 deg
+  double bank_max_rad = 0.52359877559829882;
+};
+
+struct Horizon {
+  int segments = 30;              // S > 0
+  double segment_length_s = 1.0;  // T > 0
+};
+
+struct Weights {
+  double target = 1.0;  // W_T
+  double accel = 1.0;   // W_a
+  double bank = 1.0;    // W_r
+};
+
+struct Objective {
+  ObjectiveKind kind = ObjectiveKind::kUncertainty;
+  Weights weights;
+};
+
+// One Ipopt option passed verbatim: Ipopt has string, integer and numeric options.
+struct IpoptOption {
+  std::string name;
+  std::variant<std::string, int, double> value;
+};
+
+struct SolverSettings {
+  HessianMode hessian = HessianMode::kExact;
+  double tol = 1e-8;
+  int max_iter = 3000;
+  std::vector<IpoptOption> ipopt;  // in file order; applied after the settings above
+};
+
+// Air velocity over ground, added to the position rates.
+struct Wind {
+  double north_mps = 0.0;
+  double east_mps = 0.0;
+};
+
+// What the planner's own model assumes (the thesis planned with stationary / none).
+struct PlannerModel {
+  bool targets_constant_velocity = false;  // `targets: constant_velocity`
+  bool wind_known = false;                 // `wind: known`
+};
+
+// Local north/east frame origin in WGS84 and the constant flight altitude.
+struct GeoReference {
+  double origin_lat_deg = 0.0;
+  double origin_lon_deg = 0.0;
+  double origin_alt_m = 0.0;
+  double altitude_m = 100.0;  // above the origin
+};
+
+struct MpcSettings {
+  double duration_s = 30.0;
+  double replan_every_s = 2.0;  // a positive multiple of segment_length_s, <= the horizon
+  double target_update_every_s = 1.0;
+  bool warm_start = true;
+  double max_cpu_time_s = 1.0;
+  std::vector<int> inject_failures_at_steps;  // fault injection for tests: these solves fail
+};
+
+struct Scenario {
+  std::string name;
+  std::string source_path;  // the file it was loaded from ("" when built in code)
+  Horizon horizon;
+  UavState start;
+  UavBounds bounds;
+  std::vector<Target> targets;   // unique names
+  UncertaintyModel uncertainty;  // scenario-wide defaults (already applied to each target)
+  Objective objective;
+  double exponential_k = 0.007;  // scenario-wide default (already applied to each target)
+  SolverSettings solver;
+  InitialGuessKind initial_guess = InitialGuessKind::kStraight;
+  std::string output_dir;  // default "out/<name>"
+  Wind wind;
+  PlannerModel planner;
+  std::optional<GeoReference> geo;
+  std::optional<MpcSettings> mpc;
+
+  // The number of uncertainty states K in the NLP: one per target for the uncertainty
+  // objective, none otherwise.
+  int num_modelled_targets() const {
+    return objective.kind == ObjectiveKind::kUncertainty ? static_cast<int>(targets.size()) : 0;
+  }
+};
+
+// "--set key.path=value" as given on the command line.
+struct Override {
+  std::string key_path;  // e.g. "horizon.segments", "solver.ipopt.print_level"
+  std::string value;     // parsed as a YAML scalar or flow collection
+};
+
+// Parses "key.path=value"; throws ScenarioError naming the malformed text.
+Override parse_override(const std::string& text);
+
+// Loads, applies the overrides (each as if it had been written in the file at that key
+// path) and validates. Throws ScenarioError on the first problem found.
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
+
+// The same from YAML text; `origin` names the source in error messages.
+Scenario load_scenario_text(const std::string& yaml_text, const std::string& origin,
+                            const std::vector<Override>& overrides = {});
+
+}  // namespace iceplan

@@ -1,0 +1,43 @@
+// What a solve returns: the plan at the nodes, Ipopt's multipliers (for warm starts) and a
+// Summary that says how the solve went. A failed solve is a Solution too, never an exception.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+namespace iceplan {
+
+struct SolveSummary {
+  std::string status = "Not_Run";  // Ipopt's ApplicationReturnStatus name, e.g. Solve_Succeeded
+  std::string status_message;      // Ipopt's words, e.g. "Optimal Solution Found"
+  bool solved = false;             // optimal or acceptable
+  int iterations = 0;
+  double objective_value = 0.0;
+  double max_constraint_violation = 0.0;        // max |g| at the returned point
+  double wall_time_s = 0.0;                     // OptimizeTNLP, measured around the call
+  double ipopt_cpu_time_s = 0.0;                // Ipopt's CPU time without function evaluations
+  double function_evaluation_cpu_time_s = 0.0;  // as Ipopt reports it
+  double evaluation_wall_time_s = 0.0;          // wall time inside our callbacks (own timer)
+  int num_variables = 0;
+  int num_constraints = 0;
+  int jacobian_nonzeros = 0;
+  int hessian_nonzeros = 0;
+};
+
+struct Solution {
+  int num_segments = 0;
+  double segment_length_s = 0.0;
+  Eigen::MatrixXd states;  // (S + 1) x n: N, E, V, psi, U_0 .. U_{K-1}
+  Eigen::MatrixXd inputs;  // (S + 1) x 2: a, phi
+  // The full primal-dual point, for warm starts.
+  Eigen::VectorXd z;
+  Eigen::VectorXd constraint_multipliers;
+  Eigen::VectorXd lower_bound_multipliers;
+  Eigen::VectorXd upper_bound_multipliers;
+  SolveSummary summary;
+
+  int num_nodes() const { return num_segments + 1; }
+  double time_s(int node) const { return node * segment_length_s; }
+};
+
+}  // namespace iceplan

@@ -1,0 +1,39 @@
+# Thesis chapter 4 reproduction: b03-quadratic-1-target-T2.
+# Used by:
+#   - Fig. 4.3b (optimal and RK4-simulated path, T = 2.0 s), section 4.5
+#   - Table 4.2 row S = 30, T = 2.0 (266 iterations, 0.857 CPU s), section 4.5.2
+# Parameters: row B3 of FORMULATION.md ("Reference scenarios"), exactly.
+# In words: minimise the summed squared distance to the targets (thesis eq. 3.11 / 4.1-4.2) for
+#   one target, berg-a at (north, east) = (100, 100) m (FORMULATION target set T1); 30 segments
+#   of 2.0 s (60 s horizon, 31 nodes); weights W_T = 10 (targets), W_a = 120 (acceleration),
+#   W_r = 5 (bank). Start at the origin at the stall speed 11.2 m/s, heading 1.0 rad (roughly
+#   north-east, thesis 4.4); thesis Table 3.1 bounds (speed 11.2..26.8 m/s, acceleration -3..3
+#   m/s^2, bank -30..30 deg); exact Hessian, Ipopt defaults (tol 1e-8), max_iter 3000; straight-
+#   flight RK4 initial point with zero inputs (thesis 3.9).
+# No uncertainty states are modelled (K = 0): the objective uses the distances only.
+# Weights: thesis Table 4.1 (W_T = 10, W_a = 120, W_r = 5).
+# Thesis result: a more complicated path that has time to circle over the target; RK4 deviation
+#   grows to about 20 m.
+# Run:  iceplan solve scenarios/thesis/b03_quadratic_1target_t2.yaml   (writes out/thesis/b03_quadratic_1target_t2)
+name: b03-quadratic-1-target-T2
+horizon:
+  segments: 30
+  segment_length_s: 2.0
+uav:
+  start: {north_m: 0.0, east_m: 0.0, speed_mps: 11.2, heading_rad: 1.0}
+  bounds:                          # thesis Table 3.1
+    speed_mps: [11.2, 26.8]
+    accel_mps2: [-3.0, 3.0]
+    bank_deg: [-30.0, 30.0]
+targets:
+  - {name: berg-a, north_m: 100.0, east_m: 100.0}
+objective:
+  kind: quadratic
+  weights: {target: 10.0, accel: 120.0, bank: 5.0}
+solver:
+  hessian: exact
+  tol: 1.0e-8
+  max_iter: 3000
+  ipopt: {}
+initial_guess: straight
+output: out/thesis/b03_quadratic_1target_t2

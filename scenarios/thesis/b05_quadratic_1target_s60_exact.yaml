@@ -1,0 +1,39 @@
+# Thesis chapter 4 reproduction: b05-quadratic-1-target-S60-exact.
+# Used by:
+#   - Table 4.3 row S = 60, 1 target, exact Hessian (307 iterations, 1.567 CPU s, optimal),
+#     section 4.6
+#   - Table 4.6 IPOPT row S = 60 (1.567 CPU s), section 4.12
+# Parameters: row B5 of FORMULATION.md ("Reference scenarios"), exactly.
+# In words: minimise the summed squared distance to the targets (thesis eq. 3.11 / 4.1-4.2) for
+#   one target, berg-a at (north, east) = (100, 100) m (FORMULATION target set T1); 60 segments
+#   of 1.0 s (60 s horizon, 61 nodes); weights W_T = 10 (targets), W_a = 120 (acceleration),
+#   W_r = 5 (bank). Start at the origin at the stall speed 11.2 m/s, heading 1.0 rad (roughly
+#   north-east, thesis 4.4); thesis Table 3.1 bounds (speed 11.2..26.8 m/s, acceleration -3..3
+#   m/s^2, bank -30..30 deg); exact Hessian, Ipopt defaults (tol 1e-8), max_iter 3000; straight-
+#   flight RK4 initial point with zero inputs (thesis 3.9).
+# No uncertainty states are modelled (K = 0): the objective uses the distances only.
+# Weights: thesis Table 4.1 (W_T = 10, W_a = 120, W_r = 5).
+# Thesis result: optimal solution (no figure).
+# Run:  iceplan solve scenarios/thesis/b05_quadratic_1target_s60_exact.yaml   (writes out/thesis/b05_quadratic_1target_s60_exact)
+name: b05-quadratic-1-target-S60-exact
+horizon:
+  segments: 60
+  segment_length_s: 1.0
+uav:
+  start: {north_m: 0.0, east_m: 0.0, speed_mps: 11.2, heading_rad: 1.0}
+  bounds:                          # thesis Table 3.1
+    speed_mps: [11.2, 26.8]
+    accel_mps2: [-3.0, 3.0]
+    bank_deg: [-30.0, 30.0]
+targets:
+  - {name: berg-a, north_m: 100.0, east_m: 100.0}
+objective:
+  kind: quadratic
+  weights: {target: 10.0, accel: 120.0, bank: 5.0}
+solver:
+  hessian: exact
+  tol: 1.0e-8
+  max_iter: 3000
+  ipopt: {}
+initial_guess: straight
+output: out/thesis/b05_quadratic_1target_s60_exact

@@ -1,0 +1,45 @@
+# Thesis chapter 4 reproduction: b06q-quadratic-4-targets-bfgs.
+# Used by:
+#   - Table 4.3 row S = 60, 4 targets, BFGS (644 iterations, 4.103 CPU s, acceptable solution),
+#     section 4.6
+# Parameters: row B6q of FORMULATION.md ("Reference scenarios"), exactly.
+# In words: minimise the summed squared distance to the targets (thesis eq. 3.11 / 4.1-4.2) for
+#   four targets on the 2x2 grid {100, 150} x {100, 150} m (target set T4), named t<i><j> with i
+#   the north index and j the east index, listed north-major: t00 (100,100), t01 (100,150), t10
+#   (150,100), t11 (150,150); 60 segments of 1.0 s (60 s horizon, 61 nodes); weights W_T = 10
+#   (targets), W_a = 120 (acceleration), W_r = 5 (bank). Start at the origin at the stall speed
+#   11.2 m/s, heading 1.0 rad (roughly north-east, thesis 4.4); thesis Table 3.1 bounds (speed
+#   11.2..26.8 m/s, acceleration -3..3 m/s^2, bank -30..30 deg); limited-memory BFGS Hessian
+#   approximation (Ipopt hessian_approximation = limited-memory), Ipopt defaults (tol 1e-8),
+#   max_iter 3000; straight-flight RK4 initial point with zero inputs (thesis 3.9).
+# No uncertainty states are modelled (K = 0): the objective uses the distances only.
+# Weights: Tables 4.3 / 4.4 list none; as in FORMULATION.md, the "typical" weights of section
+#   4.8.3 for this objective.
+# Thesis result: acceptable solution; acceptable paths tended to go a bit to the side of the
+#   targets.
+# Run:  iceplan solve scenarios/thesis/b06q_quadratic_4targets_bfgs.yaml   (writes out/thesis/b06q_quadratic_4targets_bfgs)
+name: b06q-quadratic-4-targets-bfgs
+horizon:
+  segments: 60
+  segment_length_s: 1.0
+uav:
+  start: {north_m: 0.0, east_m: 0.0, speed_mps: 11.2, heading_rad: 1.0}
+  bounds:                          # thesis Table 3.1
+    speed_mps: [11.2, 26.8]
+    accel_mps2: [-3.0, 3.0]
+    bank_deg: [-30.0, 30.0]
+targets:
+  - {name: t00, north_m: 100.0, east_m: 100.0}
+  - {name: t01, north_m: 100.0, east_m: 150.0}
+  - {name: t10, north_m: 150.0, east_m: 100.0}
+  - {name: t11, north_m: 150.0, east_m: 150.0}
+objective:
+  kind: quadratic
+  weights: {target: 10.0, accel: 120.0, bank: 5.0}
+solver:
+  hessian: bfgs
+  tol: 1.0e-8
+  max_iter: 3000
+  ipopt: {}
+initial_guess: straight
+output: out/thesis/b06q_quadratic_4targets_bfgs

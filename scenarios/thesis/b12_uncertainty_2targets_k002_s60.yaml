@@ -1,0 +1,45 @@
+# Thesis chapter 4 reproduction: b12-uncertainty-2-targets-k0.02-S60.
+# Used by:
+#   - Table 4.5 row 4 (60 segments, 2 targets, k = 0.02: 266 iterations, 1.799 CPU s), section
+#     4.9.6 (no figure)
+# Parameters: row B12 of FORMULATION.md ("Reference scenarios"), exactly.
+# In words: minimise the summed information uncertainty U of the targets (thesis eq. 4.5) for
+#   two targets, berg-a at (100, 100) m and berg-b at (100, 150) m (target set T2, thesis
+#   4.9.2); 60 segments of 1.0 s (60 s horizon, 61 nodes); weights W_T = 100 (targets), W_a = 10
+#   (acceleration), W_r = 1 (bank); uncertainty model dU/dt = U (alpha - b exp(-k rho)) + gamma
+#   with alpha = 0, b = 5, k = 0.02, gamma = 100, U(0) = 100 for every target. Start at the
+#   origin at the stall speed 11.2 m/s, heading 1.0 rad (roughly north-east, thesis 4.4); thesis
+#   Table 3.1 bounds (speed 11.2..26.8 m/s, acceleration -3..3 m/s^2, bank -30..30 deg); exact
+#   Hessian, Ipopt defaults (tol 1e-8), max_iter 3000; straight-flight RK4 initial point with
+#   zero inputs (thesis 3.9).
+# Thesis result: no figure.
+# Run:  iceplan solve scenarios/thesis/b12_uncertainty_2targets_k002_s60.yaml   (writes out/thesis/b12_uncertainty_2targets_k002_s60)
+name: b12-uncertainty-2-targets-k0.02-S60
+horizon:
+  segments: 60
+  segment_length_s: 1.0
+uav:
+  start: {north_m: 0.0, east_m: 0.0, speed_mps: 11.2, heading_rad: 1.0}
+  bounds:                          # thesis Table 3.1
+    speed_mps: [11.2, 26.8]
+    accel_mps2: [-3.0, 3.0]
+    bank_deg: [-30.0, 30.0]
+targets:
+  - {name: berg-a, north_m: 100.0, east_m: 100.0}
+  - {name: berg-b, north_m: 100.0, east_m: 150.0}
+uncertainty:                       # dU/dt = U (alpha - b exp(-k dist)) + gamma
+  alpha: 0.0
+  b: 5.0
+  k: 0.02
+  gamma: 100.0
+  initial: 100.0
+objective:
+  kind: uncertainty
+  weights: {target: 100.0, accel: 10.0, bank: 1.0}
+solver:
+  hessian: exact
+  tol: 1.0e-8
+  max_iter: 3000
+  ipopt: {}
+initial_guess: straight
+output: out/thesis/b12_uncertainty_2targets_k002_s60

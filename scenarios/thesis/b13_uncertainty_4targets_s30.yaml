@@ -1,0 +1,48 @@
+# Thesis chapter 4 reproduction: b13-uncertainty-4-targets-S30.
+# Used by:
+#   - Table 4.5 row 5 (30 segments, 2x2 grid: 90 iterations, 0.495 CPU s), section 4.9.6 (no
+#     figure)
+# Parameters: row B13 of FORMULATION.md ("Reference scenarios"), exactly.
+# In words: minimise the summed information uncertainty U of the targets (thesis eq. 4.5) for
+#   four targets on the 2x2 grid {100, 150} x {100, 150} m (target set T4), named t<i><j> with i
+#   the north index and j the east index, listed north-major: t00 (100,100), t01 (100,150), t10
+#   (150,100), t11 (150,150); 30 segments of 1.0 s (30 s horizon, 31 nodes); weights W_T = 10
+#   (targets), W_a = 1 (acceleration), W_r = 0.1 (bank); uncertainty model dU/dt = U (alpha - b
+#   exp(-k rho)) + gamma with alpha = 0, b = 5, k = 0.02, gamma = 100, U(0) = 100 for every
+#   target. Start at the origin at the stall speed 11.2 m/s, heading 1.0 rad (roughly north-
+#   east, thesis 4.4); thesis Table 3.1 bounds (speed 11.2..26.8 m/s, acceleration -3..3 m/s^2,
+#   bank -30..30 deg); exact Hessian, Ipopt defaults (tol 1e-8), max_iter 3000; straight-flight
+#   RK4 initial point with zero inputs (thesis 3.9).
+# Thesis result: no figure.
+# Run:  iceplan solve scenarios/thesis/b13_uncertainty_4targets_s30.yaml   (writes out/thesis/b13_uncertainty_4targets_s30)
+name: b13-uncertainty-4-targets-S30
+horizon:
+  segments: 30
+  segment_length_s: 1.0
+uav:
+  start: {north_m: 0.0, east_m: 0.0, speed_mps: 11.2, heading_rad: 1.0}
+  bounds:                          # thesis Table 3.1
+    speed_mps: [11.2, 26.8]
+    accel_mps2: [-3.0, 3.0]
+    bank_deg: [-30.0, 30.0]
+targets:
+  - {name: t00, north_m: 100.0, east_m: 100.0}
+  - {name: t01, north_m: 100.0, east_m: 150.0}
+  - {name: t10, north_m: 150.0, east_m: 100.0}
+  - {name: t11, north_m: 150.0, east_m: 150.0}
+uncertainty:                       # dU/dt = U (alpha - b exp(-k dist)) + gamma
+  alpha: 0.0
+  b: 5.0
+  k: 0.02
+  gamma: 100.0
+  initial: 100.0
+objective:
+  kind: uncertainty
+  weights: {target: 10.0, accel: 1.0, bank: 0.1}
+solver:
+  hessian: exact
+  tol: 1.0e-8
+  max_iter: 3000
+  ipopt: {}
+initial_guess: straight
+output: out/thesis/b13_uncertainty_4targets_s30

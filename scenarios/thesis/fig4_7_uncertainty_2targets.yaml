@@ -1,0 +1,51 @@
+# Thesis chapter 4 reproduction: fig4-7-uncertainty-2-targets.
+# Used by:
+#   - Fig. 4.7a (path) and 4.7b (uncertainties), section 4.9.2 (no table row; the nearest is
+#     Table 4.5 row 2 = B10, which has k = 0.03)
+# Parameters: not a FORMULATION.md B row (a figure without a table row); common values as in the
+#   B rows.
+# In words: minimise the summed information uncertainty U of the targets (thesis eq. 4.5) for
+#   two targets, berg-a at (100, 100) m and berg-b at (100, 150) m (target set T2, thesis
+#   4.9.2); 30 segments of 1.0 s (30 s horizon, 31 nodes); weights W_T = 100 (targets), W_a = 10
+#   (acceleration), W_r = 1 (bank); uncertainty model dU/dt = U (alpha - b exp(-k rho)) + gamma
+#   with alpha = 0, b = 5, k = 0.05, gamma = 100, U(0) = 100 for every target. Start at the
+#   origin at the stall speed 11.2 m/s, heading 1.0 rad (roughly north-east, thesis 4.4); thesis
+#   Table 3.1 bounds (speed 11.2..26.8 m/s, acceleration -3..3 m/s^2, bank -30..30 deg); exact
+#   Hessian, Ipopt defaults (tol 1e-8), max_iter 3000; straight-flight RK4 initial point with
+#   zero inputs (thesis 3.9).
+# Thesis result: passes (almost) directly above both targets: first target, second target, back
+#   to the first; the last node is a few metres from a target.
+# Section 4.9.2 says both uncertainty models have "the same parameters as in the previous
+#   example" (Fig. 4.6 / B9: k = 0.05, gamma = 100) and the same weights, so this file uses
+#   k = 0.05, not any Table 4.5 row. The horizon is not stated; 30 segments of 1.0 s as in the
+#   previous example.
+# Run:  iceplan solve scenarios/thesis/fig4_7_uncertainty_2targets.yaml   (writes out/thesis/fig4_7_uncertainty_2targets)
+name: fig4-7-uncertainty-2-targets
+horizon:
+  segments: 30
+  segment_length_s: 1.0
+uav:
+  start: {north_m: 0.0, east_m: 0.0, speed_mps: 11.2, heading_rad: 1.0}
+  bounds:                          # thesis Table 3.1
+    speed_mps: [11.2, 26.8]
+    accel_mps2: [-3.0, 3.0]
+    bank_deg: [-30.0, 30.0]
+targets:
+  - {name: berg-a, north_m: 100.0, east_m: 100.0}
+  - {name: berg-b, north_m: 100.0, east_m: 150.0}
+uncertainty:                       # dU/dt = U (alpha - b exp(-k dist)) + gamma
+  alpha: 0.0
+  b: 5.0
+  k: 0.05
+  gamma: 100.0
+  initial: 100.0
+objective:
+  kind: uncertainty
+  weights: {target: 100.0, accel: 10.0, bank: 1.0}
+solver:
+  hessian: exact
+  tol: 1.0e-8
+  max_iter: 3000
+  ipopt: {}
+initial_guess: straight
+output: out/thesis/fig4_7_uncertainty_2targets

@@ -1,0 +1,605 @@
+# Machine-readable index of the thesis chapter 4 reproduction (offline planning, sections 4.4-4.9
+# and the IPOPT rows of Table 4.6). One entry per figure panel and per table row.
+#
+# Read by scripts/figures.py (renders every entry with `kinds` whose output directory exists) and
+# by scripts/thesis_table.py (generates scenarios/thesis/README.md; that README is never edited
+# by hand: change the text here and regenerate).
+#
+# Fields of an entry:
+#   id                      figure panel or table row; the figure file is <id>.<format>
+#                           (an entry with several kinds gets <id>_<kind>.<format>)
+#   source                  where in the thesis
+#   caption                 the thesis's caption (figures) or row description (tables)
+#   scenario                the scenario file, relative to the repository root; its `output:`
+#                           names the iceplan output directory the entry is drawn from
+#   b_row                   FORMULATION.md reference row, or null (figure without a table row)
+#   kinds                   plots: path | path_vs_sim | inputs | states | uncertainty | distance;
+#                           [] for a table row whose run is already drawn by a figure entry
+#   thesis_says             the thesis's own words about the result (quoted or closely
+#                           paraphrased; [sic] spelling corrected)
+#   thesis_iterations, thesis_cpu_s
+#                           Ipopt iterations / CPU seconds the thesis reports for this run
+#                           (FORMULATION.md's table, per B row), null where it reports none
+#   thesis_solution         optimal | acceptable, where the thesis says
+#   thesis_overflown        {target name: true|false}: whether the thesis's path passes directly
+#                           above that target (true) or explicitly not (false); a target not
+#                           listed is unknown. Only on figure entries (the thesis describes
+#                           paths in its figures, not its tables).
+#   thesis_overflown_count  how many targets the thesis's path passes above, where it says so but
+#                           not which ones
+#   thesis_rk4_deviation_m  the thesis's (approximate) largest planned-vs-RK4 position deviation
+# "Overflown" on iceplan's side: a planned node within overflight_radius_m of the target.
+
+overflight_radius_m: 5.0
+
+assumptions:
+  - >-
+    Fig. 4.4a-c (2 targets, distance minimizing) is not a FORMULATION.md row and the thesis
+    gives neither horizon nor weights for it. Chosen: targets T2 ((100,100) and (100,150), as in
+    section 4.9.2), 60 segments of 1.0 s (as the 4-target runs of the same section, Fig. 4.5 /
+    Table 4.4, so the two figures differ only in the target set), and the "typical" weights of
+    section 4.8.3: quadratic W_T = 10, W_a = 120, W_r = 5; norm W_T = 10, W_a = 100, W_r = 1;
+    exponential W_T = 100, W_a = 1, W_r = 1 with k = 0.007 for both targets. The same weights
+    as the 4-target files (B6, B7, B8).
+  - >-
+    Fig. 4.7 (uncertainty, 2 targets) is not a Table 4.5 row: section 4.9.2 says both uncertainty
+    models have "the same parameters as in the previous example" (Fig. 4.6 / B9: k = 0.05,
+    gamma = 100, b = 5, U(0) = 100, W_T = 100, W_a = 10, W_r = 1), so its own file uses k = 0.05;
+    the horizon is not stated: 30 segments of 1.0 s, as in the previous example. The nearest
+    table row, B10, has k = 0.03.
+  - >-
+    Fig. 4.8a (2x2 grid) is mapped to B14 (60 segments), not B13 (30 segments): the figure's S is
+    not stated, but "all targets are closely flown by at least twice" and one "three times" does
+    not fit in 30 s at these speeds. Fig. 4.8b (3x3 grid) is B15, the only 9-target row.
+  - >-
+    Fig. 4.1 and 4.2 are B2 (the thesis gives 0.733 CPU s for them, the T = 1.0 row of Table 4.2);
+    Fig. 4.3a is B1 (T = 0.5) and Fig. 4.3b is B3 (T = 2.0).
+  - >-
+    Grid targets are named `t<i><j>`, i the north index and j the east index, in FORMULATION's
+    north-major order: t00 (100,100), t01 (100,150), t10 (150,100), t11 (150,150) for the 2x2
+    grid. The thesis plots east on x and north on y, so "lower left" is t00, "south-eastern" of
+    the 2x2 grid is t01 (100,150), "lower right" of the 3x3 grid is t02 (100,200), "top right"
+    t22 and "middle" t11.
+  - >-
+    Panels of Fig. 4.6 and 4.7: a = path, b = uncertainty (the thesis text calls both panels of
+    Fig. 4.6 "4.6b"; its Fig. 4.7b is the uncertainties). Fig. 4.2a = inputs, 4.2b = speed and
+    heading (their captions).
+  - >-
+    "Overflown" is judged at the planned nodes only (minimum node distance <= 5 m): between two
+    nodes the path can pass closer, as the thesis itself notes in section 4.10.3.
+
+discussion: >-
+  Placeholder: the comparison of iceplan's results with the thesis will be written here after
+  the scenarios have been solved (edit this field in scenarios/thesis/manifest.yaml and
+  regenerate the README with scripts/thesis_table.py).
+
+entries:
+  # ---- 4.4 single target, quadratic distance ------------------------------------------------
+  - id: fig4_1a
+    source: Figure 4.1a, section 4.4
+    caption: 30 sec. optimal path with quadratic distance minimizing to a single target
+    scenario: scenarios/thesis/b02_quadratic_1target_t1.yaml
+    b_row: B2
+    kinds: [path]
+    thesis_says: >-
+      "The optimal path resembles a "figure 8" shape, and passes over the target twice. It is seen
+      that is more optimal for the flight to end directly on top of the target, than flying
+      directly to it in the beginning. The path actually loops around the target at first, before
+      it passes above it after about 17,5 seconds, and then again after 30 seconds."
+    thesis_iterations: 193
+    thesis_cpu_s: 0.733
+    thesis_solution: optimal
+    thesis_overflown: {berg-a: true}
+
+  - id: fig4_1b
+    source: Figure 4.1b, section 4.4.1
+    caption: Optimal path and path simulated with RK4 using inputs from optimal path
+    scenario: scenarios/thesis/b02_quadratic_1target_t1.yaml
+    b_row: B2
+    kinds: [path_vs_sim]
+    thesis_says: >-
+      "The two paths are quite similar. Some difference is expected as the collocation method is
+      implicit, while the RK4 method is explicit, and they are of different order." RK4 step T/10.
+    thesis_iterations: 193
+    thesis_cpu_s: 0.733
+    thesis_solution: optimal
+
+  - id: fig4_2a
+    source: Figure 4.2a, section 4.4.1
+    caption: Optimal UAV inputs for 30 sec flight with quadratic distance minimizing to a single target
+    scenario: scenarios/thesis/b02_quadratic_1target_t1.yaml
+    b_row: B2
+    kinds: [inputs]
+    thesis_says: >-
+      "The UAV is accelerating the first 5 seconds, and in the same time the speed is increasing.
+      Both graphs for commanded bank angle and the UAV heading corresponds well to what is seen in
+      the plotted path. First turning one way, then the other is seen in the "figure 8" shape of
+      the path." All inputs within their bounds.
+    thesis_iterations: 193
+    thesis_cpu_s: 0.733
+    thesis_solution: optimal
+
+  - id: fig4_2b
+    source: Figure 4.2b, section 4.4.1
+    caption: UAV speed and heading during 30 sec flight with quadratic distance minimizing to a single target
+    scenario: scenarios/thesis/b02_quadratic_1target_t1.yaml
+    b_row: B2
+    kinds: [states]
+    thesis_says: >-
+      "The UAV at first speeds up to fast minimize the distance to the target in the beginning of
+      the flight. Then the UAV slows down in order to perform turns as tight as possible, in order
+      to stay close to the target. For most of the flight the speed is 11.2 m/s which is the
+      lowest allowed speed."
+    thesis_iterations: 193
+    thesis_cpu_s: 0.733
+    thesis_solution: optimal
+
+  # ---- 4.5 step length ------------------------------------------------------------------------
+  - id: fig4_3a
+    source: Figure 4.3a, section 4.5
+    caption: Optimal and simulated UAV path with shorter step length; T = 0.5
+    scenario: scenarios/thesis/b01_quadratic_1target_t05.yaml
+    b_row: B1
+    kinds: [path_vs_sim]
+    thesis_says: >-
+      30 segments of T = 0.5 s, RK4 step h = 0.05 s: "the simulated path runs closer to the
+      calculated optimal path. With T = 0.5 the deviation is approximately 1-2 meters at the
+      final node."
+    thesis_iterations: 145
+    thesis_cpu_s: 0.421
+    thesis_solution: optimal
+    thesis_rk4_deviation_m: 2.0
+
+  - id: fig4_3b
+    source: Figure 4.3b, section 4.5
+    caption: Optimal and simulated UAV path with longer step length; T = 2.0
+    scenario: scenarios/thesis/b03_quadratic_1target_t2.yaml
+    b_row: B3
+    kinds: [path_vs_sim]
+    thesis_says: >-
+      "For T = 2 the difference between the optimal path and the simulated path is bigger. The
+      difference does also grow bigger during the flight. The shape of the optimal path with the
+      longer step length is more complicated, as the UAV has time to circle over the target ...
+      the biggest deviation is approximately 20 meters."
+    thesis_iterations: 266
+    thesis_cpu_s: 0.857
+    thesis_solution: optimal
+    thesis_rk4_deviation_m: 20.0
+
+  - id: table4_2_T0.5
+    source: Table 4.2 row 1, section 4.5.2
+    caption: 30 segments, T = 0.5 s
+    scenario: scenarios/thesis/b01_quadratic_1target_t05.yaml
+    b_row: B1
+    kinds: []
+    thesis_says: >-
+      "Table 4.2 shows a clear trend that longer step lengths gives longer computational times."
+    thesis_iterations: 145
+    thesis_cpu_s: 0.421
+    thesis_solution: optimal
+
+  - id: table4_2_T1
+    source: Table 4.2 row 2, section 4.5.2
+    caption: 30 segments, T = 1.0 s
+    scenario: scenarios/thesis/b02_quadratic_1target_t1.yaml
+    b_row: B2
+    kinds: []
+    thesis_says: >-
+      The run of Fig. 4.1 / 4.2; longer step lengths give longer computational times.
+    thesis_iterations: 193
+    thesis_cpu_s: 0.733
+    thesis_solution: optimal
+
+  - id: table4_2_T2
+    source: Table 4.2 row 3, section 4.5.2
+    caption: 30 segments, T = 2.0 s
+    scenario: scenarios/thesis/b03_quadratic_1target_t2.yaml
+    b_row: B3
+    kinds: []
+    thesis_says: >-
+      The run of Fig. 4.3b; longer step lengths give longer computational times.
+    thesis_iterations: 266
+    thesis_cpu_s: 0.857
+    thesis_solution: optimal
+
+  - id: table4_2_T5
+    source: Table 4.2 row 4, section 4.5.2
+    caption: 30 segments, T = 5.0 s
+    scenario: scenarios/thesis/b04_quadratic_1target_t5.yaml
+    b_row: B4
+    kinds: [path_vs_sim]
+    thesis_says: >-
+      The slowest row (no figure). "Because of the RK4 method used to generate the start point of
+      the algorithm, longer steps will give more infeasible start point ... With longer step
+      lengths, there will be time for the UAV to perform more and longer turns."
+    thesis_iterations: 370
+    thesis_cpu_s: 1.325
+    thesis_solution: optimal
+
+  # ---- 4.6 exact vs approximated Hessian --------------------------------------------------------
+  - id: table4_3_1target_bfgs
+    source: Table 4.3 row 1, section 4.6
+    caption: 60 segments, T = 1.0 s, 1 target, BFGS, acceptable solution
+    scenario: scenarios/thesis/b05q_quadratic_1target_s60_bfgs.yaml
+    b_row: B5q
+    kinds: [path]
+    thesis_says: >-
+      "For the simplest optimization; distance minimizing to a single target, using the BFGS
+      approximation gave a little shorter CPU time. It was however often unable to find the
+      optimal solution, and terminated at only acceptable points instead."
+    thesis_iterations: 145
+    thesis_cpu_s: 0.847
+    thesis_solution: acceptable
+
+  - id: table4_3_1target_exact
+    source: Table 4.3 row 2, section 4.6
+    caption: 60 segments, T = 1.0 s, 1 target, exact Hessian, optimal solution
+    scenario: scenarios/thesis/b05_quadratic_1target_s60_exact.yaml
+    b_row: B5
+    kinds: [path]
+    thesis_says: >-
+      Exact Hessian, optimal solution; slightly slower than BFGS for a single target.
+    thesis_iterations: 307
+    thesis_cpu_s: 1.567
+    thesis_solution: optimal
+
+  - id: table4_3_4targets_bfgs
+    source: Table 4.3 row 3, section 4.6
+    caption: 60 segments, T = 1.0 s, 4 targets, BFGS, acceptable solution
+    scenario: scenarios/thesis/b06q_quadratic_4targets_bfgs.yaml
+    b_row: B6q
+    kinds: [path]
+    thesis_says: >-
+      "For more complex optimization problem, such as multiple targets ... an exact Hessian was
+      necessary to find the optimal point, and it was also able to find the optimal point with
+      much fewer iterations than the BFGS. ... In the acceptable solutions, the paths tended to go
+      a bit to the side of the targets, instead of directly across them."
+    thesis_iterations: 644
+    thesis_cpu_s: 4.103
+    thesis_solution: acceptable
+
+  - id: table4_3_4targets_exact
+    source: Table 4.3 row 4, section 4.6
+    caption: 60 segments, T = 1.0 s, 4 targets, exact Hessian, optimal solution
+    scenario: scenarios/thesis/b06_quadratic_4targets_exact.yaml
+    b_row: B6
+    kinds: []
+    thesis_says: >-
+      Exact Hessian, optimal solution in about half the iterations of BFGS (the run of Fig. 4.5a).
+    thesis_iterations: 306
+    thesis_cpu_s: 1.530
+    thesis_solution: optimal
+
+  # ---- 4.8 multiple targets, distance minimizing ------------------------------------------------
+  - id: fig4_4a
+    source: Figure 4.4a, section 4.8.1
+    caption: Minimizing quadratic distance to 2 targets
+    scenario: scenarios/thesis/fig4_4a_quadratic_2targets.yaml
+    b_row: null
+    kinds: [path]
+    thesis_says: >-
+      Neither objective made it beneficial to fly above a target in the beginning of the flight.
+      "The quadratic distance minimization in fig. 4.4a and the norm distance minimizer, fig. 4.4b
+      both finds a "figure 8" shape optimal, but flown in opposite directions. In both cases the
+      UAV circles around the targets, instead of passing directly above it."
+    thesis_iterations: null
+    thesis_cpu_s: null
+    thesis_overflown: {berg-a: false, berg-b: false}
+    thesis_overflown_count: 0
+
+  - id: fig4_4b
+    source: Figure 4.4b, section 4.8.1
+    caption: Minimizing Distance Norm to 2 targets
+    scenario: scenarios/thesis/fig4_4b_norm_2targets.yaml
+    b_row: null
+    kinds: [path]
+    thesis_says: >-
+      A "figure 8" shape, flown in the opposite direction to Fig. 4.4a; "the UAV circles around
+      the targets, instead of passing directly above it."
+    thesis_iterations: null
+    thesis_cpu_s: null
+    thesis_overflown: {berg-a: false, berg-b: false}
+    thesis_overflown_count: 0
+
+  - id: fig4_4c
+    source: Figure 4.4c, section 4.8.1
+    caption: Minimizing Exponential Distance Norm to 2 targets
+    scenario: scenarios/thesis/fig4_4c_exponential_2targets.yaml
+    b_row: null
+    kinds: [path]
+    thesis_says: >-
+      "Significantly different. It is seen that it has found it optimal to first fly towards the
+      second target, and then fly directly above the southernmost target twice. ... it was found
+      more beneficial to pass the same target twice, than fly above both targets." "Only with the
+      exponential functions were a single target flown above."
+    thesis_iterations: null
+    thesis_cpu_s: null
+    thesis_overflown_count: 1
+
+  - id: fig4_5a
+    source: Figure 4.5a, section 4.8.2
+    caption: Minimizing quadratic distance to 4 targets
+    scenario: scenarios/thesis/b06_quadratic_4targets_exact.yaml
+    b_row: B6
+    kinds: [path]
+    thesis_says: >-
+      "The most obvious is that all paths are much closer to visiting all targets when there's 4
+      than 2 of them." "Considering that it is wanted that a optimal path passes directly above
+      all targets, none of these were perfect results."
+    thesis_iterations: 306
+    thesis_cpu_s: 1.530
+    thesis_solution: optimal
+
+  - id: fig4_5b
+    source: Figure 4.5b, section 4.8.2
+    caption: Minimizing Distance Norm to 4 targets
+    scenario: scenarios/thesis/b07_norm_4targets.yaml
+    b_row: B7
+    kinds: [path]
+    thesis_says: >-
+      Much closer to visiting all targets than with 2 targets, but "none of these were perfect
+      results".
+    thesis_iterations: 258
+    thesis_cpu_s: 1.139
+    thesis_solution: optimal
+
+  - id: fig4_5c
+    source: Figure 4.5c, section 4.8.2
+    caption: Minimizing Exponential Distance Norm to 4 targets
+    scenario: scenarios/thesis/b08_exponential_4targets.yaml
+    b_row: B8
+    kinds: [path]
+    thesis_says: >-
+      Much closer to visiting all targets than with 2 targets, but "none of these were perfect
+      results".
+    thesis_iterations: 176
+    thesis_cpu_s: 0.820
+    thesis_solution: optimal
+
+  - id: table4_4_exponential
+    source: Table 4.4 row 1, section 4.8.4
+    caption: 60 segments, T = 1 s, 4 targets, exact Hessian, exponential
+    scenario: scenarios/thesis/b08_exponential_4targets.yaml
+    b_row: B8
+    kinds: []
+    thesis_says: >-
+      The fastest of the three distance minimizers (the run of Fig. 4.5c).
+    thesis_iterations: 176
+    thesis_cpu_s: 0.820
+    thesis_solution: optimal
+
+  - id: table4_4_norm
+    source: Table 4.4 row 2, section 4.8.4
+    caption: 60 segments, T = 1 s, 4 targets, exact Hessian, norm
+    scenario: scenarios/thesis/b07_norm_4targets.yaml
+    b_row: B7
+    kinds: []
+    thesis_says: >-
+      The run of Fig. 4.5b.
+    thesis_iterations: 258
+    thesis_cpu_s: 1.139
+    thesis_solution: optimal
+
+  - id: table4_4_quadratic
+    source: Table 4.4 row 3, section 4.8.4
+    caption: 60 segments, T = 1 s, 4 targets, exact Hessian, quadratic
+    scenario: scenarios/thesis/b06_quadratic_4targets_exact.yaml
+    b_row: B6
+    kinds: []
+    thesis_says: >-
+      "It is noted that optimizing the simplest objective function took the longest time to
+      calculate." (the run of Fig. 4.5a)
+    thesis_iterations: 306
+    thesis_cpu_s: 1.530
+    thesis_solution: optimal
+
+  # ---- 4.9 minimizing information uncertainty ---------------------------------------------------
+  - id: fig4_6a
+    source: Figure 4.6a, section 4.9.1
+    caption: Surveillance of a target, minimizing uncertainty (path)
+    scenario: scenarios/thesis/b09_uncertainty_1target.yaml
+    b_row: B9
+    kinds: [path]
+    thesis_says: >-
+      "The UAV path leads almost directly to the target and circles back to it, as opposed to the
+      distance minimizations in figs 4.1a and 4.3a where the path "looped around" the target at
+      first." The UAV accelerates at maximum at first, then decelerates to minimum speed before
+      reaching the target; it passes above the target after 10 s and, as the uncertainty rises
+      again, visits it once again.
+    thesis_iterations: 102
+    thesis_cpu_s: 0.366
+    thesis_solution: optimal
+    thesis_overflown: {berg-a: true}
+
+  - id: fig4_6b
+    source: Figure 4.6b, section 4.9.1
+    caption: Surveillance of a target, minimizing uncertainty (uncertainty)
+    scenario: scenarios/thesis/b09_uncertainty_1target.yaml
+    b_row: B9
+    kinds: [uncertainty]
+    thesis_says: >-
+      "Because of the gamma part the uncertainty rises in the beginning. ... the uncertainty rises
+      slower as the UAV comes closer to the target, until the uncertainty flattens, and starts to
+      decrease after 6 seconds. At that point the UAV is approximately in position (80,70). After
+      10 seconds, the UAV passes above the target, and the uncertainty starts to rise."
+    thesis_iterations: 102
+    thesis_cpu_s: 0.366
+    thesis_solution: optimal
+
+  - id: fig4_7a
+    source: Figure 4.7a, section 4.9.2
+    caption: Surveillance of two targets, minimizing uncertainty (path)
+    scenario: scenarios/thesis/fig4_7_uncertainty_2targets.yaml
+    b_row: null
+    kinds: [path]
+    thesis_says: >-
+      "Also with two targets the optimal path passes (almost) directly above the two targets. The
+      last node of the path is only a few meters away from the target." "The UAV first flies close
+      to the first target, reducing the uncertainty there, before flying to the second target, and
+      then back again to the first."
+    thesis_iterations: null
+    thesis_cpu_s: null
+    thesis_overflown: {berg-a: true, berg-b: true}
+
+  - id: fig4_7b
+    source: Figure 4.7b, section 4.9.2
+    caption: Surveillance of two targets, minimizing uncertainty (uncertainties)
+    scenario: scenarios/thesis/fig4_7_uncertainty_2targets.yaml
+    b_row: null
+    kinds: [uncertainty]
+    thesis_says: >-
+      The uncertainties increase when the UAV is far from a target or heading away from it, and
+      are reduced as it closes in; "the two uncertainty graphs oscillate as the UAV is close or
+      distant, and they are a bit "phase shifted"", since the UAV alternates between the targets.
+    thesis_iterations: null
+    thesis_cpu_s: null
+
+  - id: fig4_8a
+    source: Figure 4.8a, section 4.9.3
+    caption: Surveillance of grids, minimizing uncertainty (2x2 grid)
+    scenario: scenarios/thesis/b14_uncertainty_4targets_s60.yaml
+    b_row: B14
+    kinds: [path]
+    thesis_says: >-
+      "The optimal path ... takes on a "sideways figure 8" shape, where all targets are closely
+      flown by at least twice. The flight ends in the south-eastern node, which is visited three
+      times. Again it is seen that the optimal goes almost straight towards the target closest to
+      the UAV start point, before entering a circling pattern where all targets are visited in
+      turns."
+    thesis_iterations: 243
+    thesis_cpu_s: 2.239
+    thesis_solution: optimal
+    thesis_overflown: {t00: true, t01: true, t10: true, t11: true}
+
+  - id: fig4_8b
+    source: Figure 4.8b, section 4.9.3
+    caption: Surveillance of grids, minimizing uncertainty (3x3 grid)
+    scenario: scenarios/thesis/b15_uncertainty_9targets.yaml
+    b_row: B15
+    kinds: [path]
+    thesis_says: >-
+      "The path starts out with something similar to a "letter s" shape along the rows of targets
+      without passing above them. After reaching the point closest to the top right node, it
+      circles around the middle target. The path only comes close to the lower left and middle
+      target, and the lower right target is not closed in on at all." The lower-left target,
+      closest to the start, "was in most cases flown above when the path entered the grid area."
+    thesis_iterations: 332
+    thesis_cpu_s: 6.642
+    thesis_solution: optimal
+    thesis_overflown: {t00: true, t01: false, t02: false, t10: false, t12: false,
+                       t20: false, t21: false, t22: false}
+
+  - id: table4_5_1target_k0.05
+    source: Table 4.5 row 1, section 4.9.6
+    caption: 30 segments, 1 target, W_u = 100, W_a = 10, W_r = 1, k = 0.05, gamma = 100
+    scenario: scenarios/thesis/b09_uncertainty_1target.yaml
+    b_row: B9
+    kinds: []
+    thesis_says: >-
+      The run of Fig. 4.6.
+    thesis_iterations: 102
+    thesis_cpu_s: 0.366
+    thesis_solution: optimal
+
+  - id: table4_5_2targets_k0.03
+    source: Table 4.5 row 2, section 4.9.6
+    caption: 30 segments, 2 targets, W_u = 100, W_a = 10, W_r = 1, k = 0.03, gamma = 100
+    scenario: scenarios/thesis/b10_uncertainty_2targets_k003.yaml
+    b_row: B10
+    kinds: [path]
+    thesis_says: >-
+      No figure. "See entries 2 and 3 in the table, how changing only k from 0.03 to 0.02
+      increases CPU time with 0.4 seconds."
+    thesis_iterations: 134
+    thesis_cpu_s: 0.645
+    thesis_solution: optimal
+
+  - id: table4_5_2targets_k0.02
+    source: Table 4.5 row 3, section 4.9.6
+    caption: 30 segments, 2 targets, W_u = 100, W_a = 10, W_r = 1, k = 0.02, gamma = 100
+    scenario: scenarios/thesis/b11_uncertainty_2targets_k002.yaml
+    b_row: B11
+    kinds: [path]
+    thesis_says: >-
+      No figure; slower than row 2 by 0.4 CPU s from changing k alone. With lower gamma and k the
+      paths for one or two targets "tended to circle around the targets, much as in figures 4.4a
+      and 4.4b, instead of flying directly above them" (section 4.9.4).
+    thesis_iterations: 247
+    thesis_cpu_s: 1.047
+    thesis_solution: optimal
+
+  - id: table4_5_2targets_k0.02_S60
+    source: Table 4.5 row 4, section 4.9.6
+    caption: 60 segments, 2 targets, W_u = 100, W_a = 10, W_r = 1, k = 0.02, gamma = 100
+    scenario: scenarios/thesis/b12_uncertainty_2targets_k002_s60.yaml
+    b_row: B12
+    kinds: [path]
+    thesis_says: >-
+      No figure.
+    thesis_iterations: 266
+    thesis_cpu_s: 1.799
+    thesis_solution: optimal
+
+  - id: table4_5_4targets_S30
+    source: Table 4.5 row 5, section 4.9.6
+    caption: 30 segments, 2x2 grid, W_u = 10, W_a = 1, W_r = 0.1, k = 0.02, gamma = 100
+    scenario: scenarios/thesis/b13_uncertainty_4targets_s30.yaml
+    b_row: B13
+    kinds: [path]
+    thesis_says: >-
+      No figure. The uncertainty model makes the problem larger ((4+2+4) x 61 = 610 variables for
+      60 segments against 366 for distance minimizing) and generally slower.
+    thesis_iterations: 90
+    thesis_cpu_s: 0.495
+    thesis_solution: optimal
+
+  - id: table4_5_4targets_S60
+    source: Table 4.5 row 6, section 4.9.6
+    caption: 60 segments, 2x2 grid, W_u = 10, W_a = 1, W_r = 0.1, k = 0.02, gamma = 100
+    scenario: scenarios/thesis/b14_uncertainty_4targets_s60.yaml
+    b_row: B14
+    kinds: []
+    thesis_says: >-
+      The run of Fig. 4.8a; 2.239 s against 0.820 s for distance minimizing with 4 targets.
+    thesis_iterations: 243
+    thesis_cpu_s: 2.239
+    thesis_solution: optimal
+
+  - id: table4_5_9targets
+    source: Table 4.5 row 7, section 4.9.6
+    caption: 60 segments, 3x3 grid, W_u = 10, W_a = 1, W_r = 0.1, k = 0.03, gamma = 150
+    scenario: scenarios/thesis/b15_uncertainty_9targets.yaml
+    b_row: B15
+    kinds: []
+    thesis_says: >-
+      The run of Fig. 4.8b; the slowest offline run of the thesis.
+    thesis_iterations: 332
+    thesis_cpu_s: 6.642
+    thesis_solution: optimal
+
+  # ---- 4.12 comparison with fmincon (the IPOPT rows only) ----------------------------------------
+  - id: table4_6_ipopt_S30
+    source: Table 4.6 row 2, section 4.12
+    caption: IPOPT, 30 segments, T = 1, 1 target (fmincon took 13.980 s)
+    scenario: scenarios/thesis/b02_quadratic_1target_t1.yaml
+    b_row: B2
+    kinds: []
+    thesis_says: >-
+      "IPOPT is significantly faster; about 20 times faster with 30 segments." "The UAV is
+      accelerating towards the target, before it slows down and enters a "figure 8" circling
+      pattern at the minimum speed."
+    thesis_iterations: 193
+    thesis_cpu_s: 0.733
+    thesis_solution: optimal
+
+  - id: table4_6_ipopt_S60
+    source: Table 4.6 row 4, section 4.12
+    caption: IPOPT, 60 segments, T = 1, 1 target (fmincon took 250.000 s)
+    scenario: scenarios/thesis/b05_quadratic_1target_s60_exact.yaml
+    b_row: B5
+    kinds: []
+    thesis_says: >-
+      "About 160 times faster with 60 segments"; IPOPT's time only doubles from 30 to 60 segments.
+    thesis_iterations: 307
+    thesis_cpu_s: 1.567
+    thesis_solution: optimal

@@ -1,0 +1,299 @@
+#include "collocation_nlp.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "blocks.hpp"
+#include "iceplan/dynamics.hpp"
+
+namespace iceplan {
+namespace {
+
+constexpr double kInfinity = 2e19;  // Ipopt's default nlp_upper_bound_inf is 1e19
+
+bool all_finite(const double* values, int count) {
+  for (int i = 0; i < count; ++i) {
+    if (!std::isfinite(values[i])) return false;
+  }
+  return true;
+}
+
+// Adds the wall time of its scope to a counter: the callbacks' own share of a solve.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& total_s) : total_s_(total_s), start_(Clock::now()) {}
+  ~ScopedTimer() { total_s_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  double& total_s_;
+  Clock::time_point start_;
+};
+
+struct ObjectiveValue {
+  const double* z;
+  double value = 0.0;
+  template <Kernel K>
+  void constraint(const Locals<K>&, const double*, int) {}
+  template <Kernel K>
+  void objective(const Locals<K>& locals, const double* p) {
+    const auto local = gather<K>(locals, z);
+    double out[1];
+    K::eval(local.data(), p, out);
+    value += out[0];
+  }
+};
+
+struct ObjectiveGradient {
+  const double* z;
+  double* gradient;
+  template <Kernel K>
+  void constraint(const Locals<K>&, const double*, int) {}
+  template <Kernel K>
+  void objective(const Locals<K>& locals, const double* p) {
+    const auto local = gather<K>(locals, z);
+    std::array<double, K::kJacNnz> jac;
+    K::eval_jac(local.data(), p, jac.data());
+    for (int k = 0; k < K::kJacNnz; ++k) gradient[locals[K::kJacCol[k]]] += jac[k];
+  }
+};
+
+struct ConstraintValues {
+  const double* z;
+  double* g;
+  template <Kernel K>
+  void constraint(const Locals<K>& locals, const double* p, int first_row) {
+    const auto local = gather<K>(locals, z);
+    K::eval(local.data(), p, g + first_row);
+  }
+  template <Kernel K>
+  void objective(const Locals<K>&, const double*) {}
+};
+
+struct JacobianValues {
+  const double* z;
+  double* values;  // advanced block by block, in traversal order
+  template <Kernel K>
+  void constraint(const Locals<K>& locals, const double* p, int) {
+    const auto local = gather<K>(locals, z);
+    K::eval_jac(local.data(), p, values);
+    values += K::kJacNnz;
+  }
+  template <Kernel K>
+  void objective(const Locals<K>&, const double*) {}
+};
+
+struct HessianValues {
+  const double* z;
+  double objective_factor;
+  const double* lambda;
+  double* values;
+  const int* destination;  // advanced entry by entry, in traversal order
+  double* scratch;
+
+  template <Kernel K>
+  void constraint(const Locals<K>& locals, const double* p, int first_row) {
+    add<K>(locals, p, lambda + first_row);
+  }
+  template <Kernel K>
+  void objective(const Locals<K>& locals, const double* p) {
+    add<K>(locals, p, &objective_factor);
+  }
+  template <Kernel K>
+  void add(const Locals<K>& locals, const double* p, const double* multipliers) {
+    if constexpr (K::kHessNnz > 0) {
+      const auto local = gather<K>(locals, z);
+      K::eval_hess(local.data(), p, multipliers, scratch);
+      for (int k = 0; k < K::kHessNnz; ++k) values[destination[k]] += scratch[k];
+      destination += K::kHessNnz;
+    }
+  }
+};
+
+}  // namespace
+
+CollocationNlp::CollocationNlp(const Scenario& scenario)
+    : layout_(scenario.horizon.segments, scenario.num_modelled_targets()),
+      params_(scenario, layout_),
+      sparsity_(build_sparsity(layout_, params_)),
+      z_lower_(layout_.num_variables()),
+      z_upper_(layout_.num_variables()),
+      hessian_scratch_(static_cast<std::size_t>(
+          std::max({generated::UavDefect::kHessNnz, generated::UncertaintyDefect::kHessNnz,
+                    generated::QuadraticDistance::kHessNnz, generated::NormDistance::kHessNnz,
+                    generated::ExponentialDistance::kHessNnz, generated::UncertaintyLevel::kHessNnz,
+                    generated::InputEffort::kHessNnz}))) {
+  set_bounds(scenario);
+}
+
+void CollocationNlp::update(const Scenario& scenario) {
+  params_.assign(scenario);
+  set_bounds(scenario);
+}
+
+void CollocationNlp::set_bounds(const Scenario& scenario) {
+  const UavBounds& b = scenario.bounds;
+  z_lower_.setConstant(-kInfinity);
+  z_upper_.setConstant(kInfinity);
+  for (int j = 0; j < layout_.num_nodes(); ++j) {
+    z_lower_[layout_.state(j, Layout::kSpeed)] = b.speed_min_mps;
+    z_upper_[layout_.state(j, Layout::kSpeed)] = b.speed_max_mps;
+    z_lower_[layout_.input(j, Layout::kAccel)] = b.accel_min_mps2;
+    z_upper_[layout_.input(j, Layout::kAccel)] = b.accel_max_mps2;
+    z_lower_[layout_.input(j, Layout::kBank)] = b.bank_min_rad;
+    z_upper_[layout_.input(j, Layout::kBank)] = b.bank_max_rad;
+  }
+  const Eigen::VectorXd x0 = start_state(scenario, layout_.num_modelled_targets());
+  for (int i = 0; i < layout_.num_states(); ++i) {
+    z_lower_[layout_.state(0, i)] = x0[i];
+    z_upper_[layout_.state(0, i)] = x0[i];
+  }
+}
+
+void CollocationNlp::set_starting_point(const Eigen::VectorXd& z,
+                                        const Eigen::VectorXd& constraint_mult,
+                                        const Eigen::VectorXd& lower_mult,
+                                        const Eigen::VectorXd& upper_mult) {
+  start_z_ = z;
+  start_constraint_mult_ = constraint_mult;
+  start_lower_mult_ = lower_mult;
+  start_upper_mult_ = upper_mult;
+}
+
+bool CollocationNlp::objective(const double* z, double& value) const {
+  ObjectiveValue visitor{z};
+  for_each_objective_term(layout_, params_, visitor);
+  value = visitor.value;
+  return std::isfinite(value);
+}
+
+bool CollocationNlp::objective_gradient(const double* z, double* gradient) const {
+  std::fill(gradient, gradient + layout_.num_variables(), 0.0);
+  ObjectiveGradient visitor{z, gradient};
+  for_each_objective_term(layout_, params_, visitor);
+  return all_finite(gradient, layout_.num_variables());
+}
+
+bool CollocationNlp::constraints(const double* z, double* g) const {
+  ConstraintValues visitor{z, g};
+  for_each_constraint_block(layout_, params_, visitor);
+  return all_finite(g, layout_.num_constraints());
+}
+
+bool CollocationNlp::jacobian_values(const double* z, double* values) const {
+  JacobianValues visitor{z, values};
+  for_each_constraint_block(layout_, params_, visitor);
+  return all_finite(values, static_cast<int>(sparsity_.jacobian_rows.size()));
+}
+
+bool CollocationNlp::hessian_values(const double* z, double objective_factor, const double* lambda,
+                                    double* values) const {
+  const int nnz = static_cast<int>(sparsity_.hessian_rows.size());
+  std::fill(values, values + nnz, 0.0);
+  HessianValues visitor{z,
+                        objective_factor,
+                        lambda,
+                        values,
+                        sparsity_.hessian_destination.data(),
+                        hessian_scratch_.data()};
+  for_each_block(layout_, params_, visitor);
+  return all_finite(values, nnz);
+}
+
+bool CollocationNlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                                  Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
+  n = layout_.num_variables();
+  m = layout_.num_constraints();
+  nnz_jac_g = static_cast<Ipopt::Index>(sparsity_.jacobian_rows.size());
+  nnz_h_lag = static_cast<Ipopt::Index>(sparsity_.hessian_rows.size());
+  index_style = C_STYLE;
+  return true;
+}
+
+bool CollocationNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u,
+                                     Ipopt::Index m, Ipopt::Number* g_l, Ipopt::Number* g_u) {
+  std::copy(z_lower_.data(), z_lower_.data() + n, x_l);
+  std::copy(z_upper_.data(), z_upper_.data() + n, x_u);
+  std::fill(g_l, g_l + m, 0.0);
+  std::fill(g_u, g_u + m, 0.0);
+  return true;
+}
+
+bool CollocationNlp::get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                                        Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m,
+                                        bool init_lambda, Ipopt::Number* lambda) {
+  if (init_x) {
+    if (start_z_.size() != n) return false;
+    std::copy(start_z_.data(), start_z_.data() + n, x);
+  }
+  if (init_z) {
+    if (start_lower_mult_.size() != n || start_upper_mult_.size() != n) return false;
+    std::copy(start_lower_mult_.data(), start_lower_mult_.data() + n, z_L);
+    std::copy(start_upper_mult_.data(), start_upper_mult_.data() + n, z_U);
+  }
+  if (init_lambda) {
+    if (start_constraint_mult_.size() != m) return false;
+    std::copy(start_constraint_mult_.data(), start_constraint_mult_.data() + m, lambda);
+  }
+  return true;
+}
+
+bool CollocationNlp::eval_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number& obj_value) {
+  ScopedTimer timer(evaluation_wall_time_s_);
+  return objective(x, obj_value);
+}
+
+bool CollocationNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool,
+                                 Ipopt::Number* grad_f) {
+  ScopedTimer timer(evaluation_wall_time_s_);
+  return objective_gradient(x, grad_f);
+}
+
+bool CollocationNlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
+                            Ipopt::Number* g) {
+  ScopedTimer timer(evaluation_wall_time_s_);
+  return constraints(x, g);
+}
+
+bool CollocationNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index,
+                                Ipopt::Index, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                                Ipopt::Number* values) {
+  ScopedTimer timer(evaluation_wall_time_s_);
+  if (values == nullptr) {
+    std::copy(sparsity_.jacobian_rows.begin(), sparsity_.jacobian_rows.end(), iRow);
+    std::copy(sparsity_.jacobian_cols.begin(), sparsity_.jacobian_cols.end(), jCol);
+    return true;
+  }
+  return jacobian_values(x, values);
+}
+
+bool CollocationNlp::eval_h(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Number obj_factor,
+                            Ipopt::Index, const Ipopt::Number* lambda, bool, Ipopt::Index,
+                            Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
+  ScopedTimer timer(evaluation_wall_time_s_);
+  if (values == nullptr) {
+    std::copy(sparsity_.hessian_rows.begin(), sparsity_.hessian_rows.end(), iRow);
+    std::copy(sparsity_.hessian_cols.begin(), sparsity_.hessian_cols.end(), jCol);
+    return true;
+  }
+  return hessian_values(x, obj_factor, lambda, values);
+}
+
+void CollocationNlp::finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n,
+                                       const Ipopt::Number* x, const Ipopt::Number* z_L,
+                                       const Ipopt::Number* z_U, Ipopt::Index m,
+                                       const Ipopt::Number* g, const Ipopt::Number* lambda,
+                                       Ipopt::Number obj_value, const Ipopt::IpoptData*,
+                                       Ipopt::IpoptCalculatedQuantities*) {
+  result_.status = status;
+  result_.z = Eigen::Map<const Eigen::VectorXd>(x, n);
+  result_.lower_bound_multipliers = Eigen::Map<const Eigen::VectorXd>(z_L, n);
+  result_.upper_bound_multipliers = Eigen::Map<const Eigen::VectorXd>(z_U, n);
+  result_.g = Eigen::Map<const Eigen::VectorXd>(g, m);
+  result_.constraint_multipliers = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+  result_.objective_value = obj_value;
+}
+
+}  // namespace iceplan

@@ -1,0 +1,91 @@
+// The collocation NLP as an Ipopt::TNLP. Structure (layout, sparsity, parameters) is built
+// once; each callback delegates to one value pass over for_each_block in a few lines.
+#pragma once
+
+#include <Eigen/Core>
+#include <IpTNLP.hpp>
+#include <vector>
+
+#include "iceplan/layout.hpp"
+#include "iceplan/scenario.hpp"
+#include "kernel_params.hpp"
+#include "sparsity.hpp"
+
+namespace iceplan {
+
+class CollocationNlp : public Ipopt::TNLP {
+ public:
+  explicit CollocationNlp(const Scenario& scenario);
+
+  // New start state, target positions, weights, bounds: same shape as at construction.
+  void update(const Scenario& scenario);
+  // The point Ipopt starts from; multipliers are used only with warm_start_init_point.
+  void set_starting_point(const Eigen::VectorXd& z, const Eigen::VectorXd& constraint_mult = {},
+                          const Eigen::VectorXd& lower_mult = {},
+                          const Eigen::VectorXd& upper_mult = {});
+
+  const Layout& layout() const { return layout_; }
+  const Sparsity& sparsity() const { return sparsity_; }
+  const Eigen::VectorXd& lower_bounds() const { return z_lower_; }
+  const Eigen::VectorXd& upper_bounds() const { return z_upper_; }
+
+  // The NLP's functions, usable without Ipopt (tests, verification). Each returns false
+  // when a value is not finite.
+  bool objective(const double* z, double& value) const;
+  bool objective_gradient(const double* z, double* gradient) const;
+  bool constraints(const double* z, double* g) const;
+  bool jacobian_values(const double* z, double* values) const;
+  bool hessian_values(const double* z, double objective_factor, const double* lambda,
+                      double* values) const;
+
+  // What finalize_solution received.
+  struct Result {
+    Ipopt::SolverReturn status = Ipopt::UNASSIGNED;
+    Eigen::VectorXd z, constraint_multipliers, lower_bound_multipliers, upper_bound_multipliers;
+    Eigen::VectorXd g;
+    double objective_value = 0.0;
+  };
+  const Result& result() const { return result_; }
+  double evaluation_wall_time_s() const { return evaluation_wall_time_s_; }
+  void reset_evaluation_timer() { evaluation_wall_time_s_ = 0.0; }
+
+  // Ipopt::TNLP
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
+                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
+                       Ipopt::Number* g_l, Ipopt::Number* g_u) override;
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
+                          Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda,
+                          Ipopt::Number* lambda) override;
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
+              Ipopt::Number& obj_value) override;
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
+                   Ipopt::Number* grad_f) override;
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m,
+              Ipopt::Number* g) override;
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m,
+                  Ipopt::Index nele_jac, Ipopt::Index* iRow, Ipopt::Index* jCol,
+                  Ipopt::Number* values) override;
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Number obj_factor,
+              Ipopt::Index m, const Ipopt::Number* lambda, bool new_lambda, Ipopt::Index nele_hess,
+              Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) override;
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* x,
+                         const Ipopt::Number* z_L, const Ipopt::Number* z_U, Ipopt::Index m,
+                         const Ipopt::Number* g, const Ipopt::Number* lambda,
+                         Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
+                         Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+
+ private:
+  void set_bounds(const Scenario& scenario);
+
+  Layout layout_;
+  KernelParameters params_;
+  Sparsity sparsity_;
+  Eigen::VectorXd z_lower_, z_upper_;
+  Eigen::VectorXd start_z_, start_constraint_mult_, start_lower_mult_, start_upper_mult_;
+  mutable std::vector<double> hessian_scratch_;
+  double evaluation_wall_time_s_ = 0.0;
+  Result result_;
+};
+
+}  // namespace iceplan

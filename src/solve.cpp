@@ -1,0 +1,212 @@
+#include "iceplan/solve.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpOrigIpoptNLP.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include <chrono>
+#include <sstream>
+
+#include "collocation_nlp.hpp"
+#include "iceplan/errors.hpp"
+#include "iceplan/initial_guess.hpp"
+
+namespace iceplan {
+namespace {
+
+struct StatusText {
+  const char* name;
+  const char* message;
+};
+
+// Ipopt's own names (IpReturnCodes_inc.h) and the words of its "EXIT:" line.
+StatusText describe(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded:
+      return {"Solve_Succeeded", "Optimal Solution Found"};
+    case Ipopt::Solved_To_Acceptable_Level:
+      return {"Solved_To_Acceptable_Level", "Solved To Acceptable Level"};
+    case Ipopt::Infeasible_Problem_Detected:
+      return {"Infeasible_Problem_Detected",
+              "Converged to a point of local infeasibility. Problem may be infeasible"};
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return {"Search_Direction_Becomes_Too_Small", "Search Direction is becoming Too Small"};
+    case Ipopt::Diverging_Iterates:
+      return {"Diverging_Iterates", "Iterates diverging; problem might be unbounded"};
+    case Ipopt::User_Requested_Stop:
+      return {"User_Requested_Stop", "Stopping optimization at current point as requested by user"};
+    case Ipopt::Feasible_Point_Found:
+      return {"Feasible_Point_Found", "Feasible point for square problem found"};
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return {"Maximum_Iterations_Exceeded", "Maximum Number of Iterations Exceeded"};
+    case Ipopt::Restoration_Failed:
+      return {"Restoration_Failed", "Restoration Failed"};
+    case Ipopt::Error_In_Step_Computation:
+      return {"Error_In_Step_Computation",
+              "Error in step computation (regularization becomes too large?)"};
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return {"Maximum_CpuTime_Exceeded", "Maximum CPU time exceeded"};
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return {"Not_Enough_Degrees_Of_Freedom", "Problem has too few degrees of freedom"};
+    case Ipopt::Invalid_Problem_Definition:
+      return {"Invalid_Problem_Definition",
+              "Problem has inconsistent variable bounds or constraint sides"};
+    case Ipopt::Invalid_Option:
+      return {"Invalid_Option", "Invalid option encountered"};
+    case Ipopt::Invalid_Number_Detected:
+      return {"Invalid_Number_Detected", "Invalid number in NLP function or derivative detected"};
+    case Ipopt::Unrecoverable_Exception:
+      return {"Unrecoverable_Exception", "Some uncaught Ipopt exception encountered"};
+    case Ipopt::NonIpopt_Exception_Thrown:
+      return {"NonIpopt_Exception_Thrown", "Unknown Exception caught in Ipopt"};
+    case Ipopt::Insufficient_Memory:
+      return {"Insufficient_Memory", "Not enough memory"};
+    case Ipopt::Internal_Error:
+      return {"Internal_Error",
+              "INTERNAL ERROR: Unknown SolverReturn value - Notify IPOPT Authors"};
+  }
+  return {"Unknown", "Unknown Ipopt return status"};
+}
+
+void set_option(Ipopt::OptionsList& options, const IpoptOption& option, const std::string& origin) {
+  bool accepted = std::visit(
+      [&](const auto& value) {
+        using V = std::decay_t<decltype(value)>;
+        if constexpr (std::is_same_v<V, std::string>) {
+          return options.SetStringValue(option.name, value);
+        } else if constexpr (std::is_same_v<V, int>) {
+          return options.SetIntegerValue(option.name, value);
+        } else {
+          return options.SetNumericValue(option.name, value);
+        }
+      },
+      option.value);
+  if (!accepted) {
+    throw ScenarioError(origin, 0, 0, "solver.ipopt." + option.name,
+                        "expected an Ipopt option name with a value of its type (Ipopt rejected "
+                        "it; see Ipopt's option list)");
+  }
+}
+
+}  // namespace
+
+struct Planner::Impl {
+  SolveOptions options;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<CollocationNlp> nlp;
+};
+
+Planner::Planner(const Scenario& scenario, SolveOptions options) : impl_(new Impl) {
+  impl_->options = std::move(options);
+  impl_->nlp = new CollocationNlp(scenario);
+  impl_->app = IpoptApplicationFactory();
+  std::istringstream no_options_file;  // never read a stray ipopt.opt from the working directory
+  if (impl_->app->Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
+    throw SolveError("Ipopt could not be initialised");
+  }
+  Ipopt::OptionsList& o = *impl_->app->Options();
+  o.SetStringValue("linear_solver", "mumps");
+  o.SetNumericValue("tol", scenario.solver.tol);
+  o.SetIntegerValue("max_iter", scenario.solver.max_iter);
+  o.SetStringValue("hessian_approximation",
+                   scenario.solver.hessian == HessianMode::kExact ? "exact" : "limited-memory");
+  if (!impl_->options.print_log) {
+    o.SetIntegerValue("print_level", 0);
+    o.SetStringValue("sb", "yes");
+  }
+  const std::string origin = scenario.source_path.empty() ? "<scenario>" : scenario.source_path;
+  for (const IpoptOption& option : scenario.solver.ipopt) set_option(o, option, origin);
+  for (const IpoptOption& option : impl_->options.extra_ipopt_options) {
+    set_option(o, option, "<solve options>");
+  }
+  // Ipopt opens output_file only in Initialize(), before these options existed.
+  std::string output_file;
+  if (o.GetStringValue("output_file", output_file, "") && !output_file.empty()) {
+    Ipopt::Index level = 5;
+    o.GetIntegerValue("file_print_level", level, "");
+    if (!impl_->app->OpenOutputFile(output_file, static_cast<Ipopt::EJournalLevel>(level))) {
+      throw ScenarioError(origin, 0, 0, "solver.ipopt.output_file",
+                          "expected a writable file path, got '" + output_file + "'");
+    }
+  }
+}
+
+Planner::~Planner() = default;
+
+Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
+                        const std::vector<IpoptOption>& per_solve_options) {
+  CollocationNlp& nlp = *impl_->nlp;
+  nlp.update(scenario);
+  const Layout& layout = nlp.layout();
+  Ipopt::OptionsList& o = *impl_->app->Options();
+  if (warm != nullptr && warm->constraint_multipliers.size() > 0) {
+    nlp.set_starting_point(warm->z, warm->constraint_multipliers, warm->lower_bound_multipliers,
+                           warm->upper_bound_multipliers);
+    o.SetStringValue("warm_start_init_point", "yes");
+  } else {
+    nlp.set_starting_point(warm != nullptr ? warm->z : initial_guess(scenario, layout));
+    o.SetStringValue("warm_start_init_point", "no");
+  }
+  for (const IpoptOption& option : per_solve_options) set_option(o, option, "<solve options>");
+
+  nlp.reset_evaluation_timer();
+  const auto start = std::chrono::steady_clock::now();
+  const Ipopt::ApplicationReturnStatus status = impl_->app->OptimizeTNLP(impl_->nlp);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  Solution solution;
+  solution.num_segments = layout.num_segments();
+  solution.segment_length_s = scenario.horizon.segment_length_s;
+  SolveSummary& summary = solution.summary;
+  const StatusText text = describe(status);
+  summary.status = text.name;
+  summary.status_message = text.message;
+  summary.solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  summary.wall_time_s = wall_s;
+  summary.evaluation_wall_time_s = nlp.evaluation_wall_time_s();
+  summary.num_variables = layout.num_variables();
+  summary.num_constraints = layout.num_constraints();
+  summary.jacobian_nonzeros = static_cast<int>(nlp.sparsity().jacobian_rows.size());
+  summary.hessian_nonzeros = static_cast<int>(nlp.sparsity().hessian_rows.size());
+  Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = impl_->app->Statistics();
+  if (Ipopt::IsValid(stats)) {
+    summary.iterations = stats->IterationCount();
+    double fn_cpu_s = 0.0;
+    if (auto* orig =
+            dynamic_cast<Ipopt::OrigIpoptNLP*>(Ipopt::GetRawPtr(impl_->app->IpoptNLPObject()))) {
+      fn_cpu_s = orig->TotalFunctionEvaluationCpuTime();
+    }
+    summary.function_evaluation_cpu_time_s = fn_cpu_s;
+    summary.ipopt_cpu_time_s = stats->TotalCpuTime() - fn_cpu_s;
+  }
+
+  const CollocationNlp::Result& result = nlp.result();
+  if (result.z.size() == layout.num_variables()) {
+    solution.z = result.z;
+    solution.constraint_multipliers = result.constraint_multipliers;
+    solution.lower_bound_multipliers = result.lower_bound_multipliers;
+    solution.upper_bound_multipliers = result.upper_bound_multipliers;
+    summary.objective_value = result.objective_value;
+    summary.max_constraint_violation = result.g.size() > 0 ? result.g.cwiseAbs().maxCoeff() : 0.0;
+  } else {
+    // Ipopt stopped before it had a point (invalid option, setup failure): report the start.
+    solution.z = warm != nullptr ? warm->z : initial_guess(scenario, layout);
+  }
+  solution.states.resize(layout.num_nodes(), layout.num_states());
+  solution.inputs.resize(layout.num_nodes(), Layout::kNumInputs);
+  for (int j = 0; j < layout.num_nodes(); ++j) {
+    for (int i = 0; i < layout.num_states(); ++i)
+      solution.states(j, i) = solution.z[layout.state(j, i)];
+    for (int i = 0; i < Layout::kNumInputs; ++i)
+      solution.inputs(j, i) = solution.z[layout.input(j, i)];
+  }
+  return solution;
+}
+
+Solution solve(const Scenario& scenario, const SolveOptions& options) {
+  Planner planner(scenario, options);
+  return planner.solve(scenario);
+}
+
+}  // namespace iceplan

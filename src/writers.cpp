@@ -1,0 +1,193 @@
+#include "iceplan/writers.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <system_error>
+
+#include "iceplan/errors.hpp"
+
+namespace iceplan {
+namespace fs = std::filesystem;
+
+std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+OutputDirectory::OutputDirectory(std::string path) : path_(std::move(path)) {
+  std::error_code ec;
+  const fs::path dir(path_);
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) {
+      throw InputError("output directory '" + path_ + "' exists and is not a directory");
+    }
+    const bool owned = fs::exists(dir / kMarker, ec);
+    const bool empty = fs::is_empty(dir, ec);
+    if (!owned && !empty) {
+      throw InputError("output directory '" + path_ +
+                       "' is not empty and was not written by iceplan; choose another with "
+                       "--out or remove it");
+    }
+  } else {
+    fs::create_directories(dir, ec);
+    if (ec) {
+      throw InputError("cannot create output directory '" + path_ + "': " + ec.message());
+    }
+  }
+  std::ofstream marker(dir / kMarker);
+  marker << "This directory was written by iceplan; its files may be overwritten by iceplan.\n";
+  if (!marker) throw InputError("cannot write into output directory '" + path_ + "'");
+}
+
+void OutputDirectory::write_files(
+    const std::vector<std::pair<std::string, std::string>>& name_and_content) const {
+  const fs::path dir(path_);
+  std::vector<std::pair<fs::path, fs::path>> staged;
+  auto discard = [&] {
+    std::error_code ignored;
+    for (const auto& [tmp, final_path] : staged) fs::remove(tmp, ignored);
+  };
+  for (const auto& [name, content] : name_and_content) {
+    const fs::path final_path = dir / name;
+    const fs::path tmp = dir / ("." + name + ".tmp");
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.close();
+    if (!out) {
+      discard();
+      throw InputError("cannot write '" + final_path.string() + "'");
+    }
+    staged.emplace_back(tmp, final_path);
+  }
+  for (const auto& [tmp, final_path] : staged) {
+    std::error_code ec;
+    fs::rename(tmp, final_path, ec);
+    if (ec) {
+      discard();
+      throw InputError("cannot rename into '" + final_path.string() + "': " + ec.message());
+    }
+  }
+}
+
+namespace {
+
+std::string csv_row(std::initializer_list<double> values, int node = -1) {
+  std::string row;
+  if (node >= 0) row = std::to_string(node);
+  for (double v : values) {
+    if (!row.empty()) row += ',';
+    row += format_number(v);
+  }
+  row += '\n';
+  return row;
+}
+
+nlohmann::json summary_json(const Scenario& scenario, const Solution& solution,
+                            const PlanReport& report) {
+  const SolveSummary& s = solution.summary;
+  nlohmann::json j;
+  j["iceplan_version"] = ICEPLAN_VERSION;
+  j["scenario"] = scenario.name;
+  j["scenario_file"] = scenario.source_path;
+  j["objective"] = to_string(scenario.objective.kind);
+  j["weights"] = {{"target", scenario.objective.weights.target},
+                  {"accel", scenario.objective.weights.accel},
+                  {"bank", scenario.objective.weights.bank}};
+  j["hessian"] = to_string(scenario.solver.hessian);
+  j["initial_guess"] = to_string(scenario.initial_guess);
+  j["horizon"] = {{"segments", scenario.horizon.segments},
+                  {"segment_length_s", scenario.horizon.segment_length_s}};
+  j["start"] = {{"north_m", scenario.start.north_m},
+                {"east_m", scenario.start.east_m},
+                {"speed_mps", scenario.start.speed_mps},
+                {"heading_rad", scenario.start.heading_rad}};
+  j["status"] = s.status;
+  j["status_message"] = s.status_message;
+  j["solved"] = s.solved;
+  j["iterations"] = s.iterations;
+  j["objective_value"] = s.objective_value;
+  j["max_constraint_violation"] = s.max_constraint_violation;
+  j["wall_time_s"] = s.wall_time_s;
+  j["ipopt_cpu_time_s"] = s.ipopt_cpu_time_s;
+  j["function_evaluation_cpu_time_s"] = s.function_evaluation_cpu_time_s;
+  j["evaluation_wall_time_s"] = s.evaluation_wall_time_s;
+  j["num_variables"] = s.num_variables;
+  j["num_constraints"] = s.num_constraints;
+  j["jacobian_nonzeros"] = s.jacobian_nonzeros;
+  j["hessian_nonzeros"] = s.hessian_nonzeros;
+  j["rk4_max_position_deviation_m"] = report.rk4_max_position_deviation_m;
+  nlohmann::json targets = nlohmann::json::array();
+  for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
+    const Target& target = scenario.targets[t];
+    targets.push_back({{"name", target.name},
+                       {"north_m", target.north_m},
+                       {"east_m", target.east_m},
+                       {"drift_north_mps", target.drift_north_mps},
+                       {"drift_east_mps", target.drift_east_mps},
+                       {"min_distance_m", report.targets[t].min_distance_m},
+                       {"min_distance_t_s", report.targets[t].min_distance_t_s}});
+  }
+  j["targets"] = targets;
+  j["wind"] = {{"north_mps", scenario.wind.north_mps}, {"east_mps", scenario.wind.east_mps}};
+  j["planner"] = {
+      {"targets", scenario.planner.targets_constant_velocity ? "constant_velocity" : "stationary"},
+      {"wind", scenario.planner.wind_known ? "known" : "none"}};
+  if (scenario.geo) {
+    j["geo"] = {{"origin_lat_deg", scenario.geo->origin_lat_deg},
+                {"origin_lon_deg", scenario.geo->origin_lon_deg},
+                {"origin_alt_m", scenario.geo->origin_alt_m},
+                {"altitude_m", scenario.geo->altitude_m}};
+  }
+  return j;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> solve_output_files(const Scenario& scenario,
+                                                                    const Solution& solution,
+                                                                    const PlanReport& report) {
+  std::vector<std::pair<std::string, std::string>> files;
+  std::string waypoints = "node,t_s,north_m,east_m,speed_mps,heading_rad\n";
+  std::string inputs = "node,t_s,accel_mps2,bank_rad\n";
+  for (int j = 0; j < solution.num_nodes(); ++j) {
+    const auto x = solution.states.row(j);
+    waypoints += csv_row({solution.time_s(j), x[0], x[1], x[2], x[3]}, j);
+    inputs += csv_row({solution.time_s(j), solution.inputs(j, 0), solution.inputs(j, 1)}, j);
+  }
+  files.emplace_back("waypoints.csv", std::move(waypoints));
+  files.emplace_back("inputs.csv", std::move(inputs));
+  const int num_modelled = static_cast<int>(solution.states.cols()) - 4;
+  if (num_modelled > 0) {
+    std::string u = "node,t_s";
+    for (int t = 0; t < num_modelled; ++t) u += ",U_" + scenario.targets[t].name;
+    u += '\n';
+    for (int j = 0; j < solution.num_nodes(); ++j) {
+      u += std::to_string(j) + ',' + format_number(solution.time_s(j));
+      for (int t = 0; t < num_modelled; ++t) u += ',' + format_number(solution.states(j, 4 + t));
+      u += '\n';
+    }
+    files.emplace_back("uncertainty.csv", std::move(u));
+  }
+  std::string sim = "t_s,north_m,east_m,speed_mps,heading_rad\n";
+  const Trajectory& trajectory = report.simulation;
+  for (std::size_t k = 0; k < trajectory.t_s.size(); ++k) {
+    const auto x = trajectory.states.row(static_cast<Eigen::Index>(k));
+    sim += csv_row({trajectory.t_s[k], x[0], x[1], x[2], x[3]});
+  }
+  files.emplace_back("simulation.csv", std::move(sim));
+  files.emplace_back("summary.json", summary_json(scenario, solution, report).dump(2) + "\n");
+  return files;
+}
+
+void write_solve_outputs(const std::string& directory, const Scenario& scenario,
+                         const Solution& solution, const PlanReport& report) {
+  OutputDirectory(directory).write_files(solve_output_files(scenario, solution, report));
+}
+
+}  // namespace iceplan

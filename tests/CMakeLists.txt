@@ -1,0 +1,44 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per module test file; every TEST becomes its own ctest entry.
+function(iceplan_add_gtest name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_options(${name} PRIVATE ${ICEPLAN_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    ICEPLAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    ICEPLAN_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
+    ICEPLAN_CLI_PATH="$<TARGET_FILE:iceplan>")
+  # Imported targets' headers are system headers: Ipopt's warnings stay out of our build.
+  target_link_libraries(${name} PRIVATE iceplan_core PkgConfig::IPOPT GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+iceplan_add_gtest(scenario_test scenario_test.cpp)
+iceplan_add_gtest(kernel_test kernel_test.cpp)
+iceplan_add_gtest(nlp_test nlp_test.cpp)
+iceplan_add_gtest(oracle_test oracle_test.cpp)
+iceplan_add_gtest(derivative_checker_test derivative_checker_test.cpp)
+iceplan_add_gtest(solve_test solve_test.cpp)
+iceplan_add_gtest(cli_test cli_test.cpp)
+target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(cli_test iceplan)
+
+# The committed kernels are what codegen/model.py generates today.
+add_test(NAME codegen_up_to_date
+         COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/codegen/generate.py --check
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+add_test(NAME scenarios_pass_check
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/check_scenarios.sh $<TARGET_FILE:iceplan> ${CMAKE_SOURCE_DIR})
+
+# The figure script on a really solved scenario (fixture) and on broken directories.
+add_test(NAME solve_b09_for_figures
+         COMMAND $<TARGET_FILE:iceplan> solve ${CMAKE_SOURCE_DIR}/scenarios/thesis/b09_uncertainty_1target.yaml
+                 --quiet --out ${CMAKE_BINARY_DIR}/test-out/b09)
+set_tests_properties(solve_b09_for_figures PROPERTIES FIXTURES_SETUP solved_b09)
+add_test(NAME figures_from_solved_output
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/figures/test_figures.sh ${CMAKE_BINARY_DIR}/test-out/b09)
+set_tests_properties(figures_from_solved_output PROPERTIES FIXTURES_REQUIRED solved_b09
+                     ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")

@@ -1,0 +1,9 @@
+name: bad-missing-key
+horizon: {segments: 30, segment_length_s: 1.0}
+uav:
+  start: {north_m: 0.0, east_m: 0.0, speed_mps: 11.2}
+targets:
+  - {name: berg-a, north_m: 100.0, east_m: 100.0}
+objective:
+  kind: uncertainty
+  weights: {target: 100.0, accel: 10.0, bank: 1.0}

@@ -1,0 +1,8 @@
+name: bad-scalar-for-map
+horizon: {segments: 30, segment_length_s: 1.0}
+uav: fast
+targets:
+  - {name: berg-a, north_m: 100.0, east_m: 100.0}
+objective:
+  kind: uncertainty
+  weights: {target: 100.0, accel: 10.0, bank: 1.0}

@@ -1,0 +1,76 @@
+// Ipopt's own derivative checker (derivative_test = second-order) on small instances of
+// every objective kind, at a perturbed point where every term is active. It checks the
+// assembly as Ipopt sees it: triplets, index style, multiplier signs, obj_factor.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "iceplan/initial_guess.hpp"
+#include "iceplan/layout.hpp"
+#include "iceplan/solve.hpp"
+#include "test_scenarios.hpp"
+
+namespace iceplan {
+namespace {
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+class DerivativeCheckerTest : public ::testing::TestWithParam<ObjectiveKind> {};
+
+TEST_P(DerivativeCheckerTest, ReportsNoErrors) {
+  // Ipopt's checker differences the whole objective: keep it O(1e2) (targets near the
+  // straight path, unit target weight) so that rounding in f does not swamp the check.
+  Scenario s = testing::small_scenario(GetParam(), 4, 2);
+  s.targets[0].north_m = 20.0, s.targets[0].east_m = 40.0;
+  s.targets[1].north_m = 35.0, s.targets[1].east_m = 20.0;
+  s.objective.weights = {1.0, 1.0, 1.0};
+  s.wind = {-5.0, 0.0};
+  s.planner.wind_known = true;
+  const std::filesystem::path log =
+      std::filesystem::temp_directory_path() /
+      ("iceplan_derivative_checker_" + std::string(to_string(GetParam())) + ".txt");
+  SolveOptions options;
+  options.print_log = false;
+  options.extra_ipopt_options = {{"derivative_test", std::string("second-order")},
+                                 {"derivative_test_perturbation", 1e-7},
+                                 {"max_iter", 0},
+                                 {"output_file", log.string()},
+                                 {"file_print_level", 5}};
+  Planner planner(s, options);
+  const Layout layout(s.horizon.segments, s.num_modelled_targets());
+  WarmStart start;
+  start.z = straight_flight_guess(s, layout);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int j = 1; j < layout.num_nodes(); ++j) {
+    start.z[layout.state(j, Layout::kNorth)] += 3 * unit(rng);
+    start.z[layout.state(j, Layout::kHeading)] += 0.2 * unit(rng);
+    start.z[layout.input(j, Layout::kAccel)] = unit(rng);
+    start.z[layout.input(j, Layout::kBank)] = 0.3 * unit(rng);
+  }
+  planner.solve(s, &start);
+  const std::string text = read_file(log);
+  std::filesystem::remove(log);
+  ASSERT_NE(text.find("Starting derivative checker"), std::string::npos) << text.substr(0, 2000);
+  EXPECT_NE(text.find("No errors detected by derivative checker."), std::string::npos)
+      << text.substr(0, 4000);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryObjective, DerivativeCheckerTest,
+                         ::testing::Values(ObjectiveKind::kQuadratic, ObjectiveKind::kNorm,
+                                           ObjectiveKind::kExponential,
+                                           ObjectiveKind::kUncertainty),
+                         [](const ::testing::TestParamInfo<ObjectiveKind>& param_info) {
+                           return std::string(to_string(param_info.param));
+                         });
+
+}  // namespace
+}  // namespace iceplan

@@ -1,0 +1,181 @@
+// The assembled NLP: constraint Jacobian and Lagrangian Hessian against finite differences
+// of the assembled g and of the Lagrangian's gradient, for K = 0, 1 and 4 uncertainty
+// states, plus the structure Ipopt is given (lower triangle, no duplicates, block layout).
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+#include <utility>
+
+#include "collocation_nlp.hpp"
+#include "finite_difference.hpp"
+#include "iceplan/initial_guess.hpp"
+#include "test_scenarios.hpp"
+
+namespace iceplan {
+namespace {
+
+using testing::central_jacobian;
+using testing::close;
+
+constexpr double kTolerance = 1e-6;  // as the kernel tests: central differences, relative
+
+struct Instance {
+  ObjectiveKind kind;
+  int num_targets;
+};
+
+class AssembledNlpTest : public ::testing::TestWithParam<Instance> {
+ protected:
+  // A point near the straight-flight guess, with non-zero inputs so every term is active.
+  static Eigen::VectorXd perturbed_point(const Scenario& s, const CollocationNlp& nlp) {
+    Eigen::VectorXd z = straight_flight_guess(s, nlp.layout());
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const Layout& l = nlp.layout();
+    for (int j = 0; j < l.num_nodes(); ++j) {
+      z[l.state(j, Layout::kNorth)] += 5 * unit(rng);
+      z[l.state(j, Layout::kEast)] += 5 * unit(rng);
+      z[l.state(j, Layout::kSpeed)] += 2 * unit(rng);
+      z[l.state(j, Layout::kHeading)] += 0.3 * unit(rng);
+      z[l.input(j, Layout::kAccel)] = 2 * unit(rng);
+      z[l.input(j, Layout::kBank)] = 0.4 * unit(rng);
+      for (int t = 0; t < l.num_modelled_targets(); ++t) z[l.uncertainty(j, t)] += 10 * unit(rng);
+    }
+    return z;
+  }
+};
+
+TEST_P(AssembledNlpTest, JacobianMatchesFiniteDifferencesOfG) {
+  Scenario s = testing::small_scenario(GetParam().kind, 3, GetParam().num_targets);
+  s.wind = {-3.0, 1.0};
+  s.planner.wind_known = true;
+  const CollocationNlp nlp(s);
+  const Layout& l = nlp.layout();
+  const Eigen::VectorXd z = perturbed_point(s, nlp);
+  std::vector<double> z_vec(z.data(), z.data() + z.size());
+  const auto fd = central_jacobian([&](const double* x, double* g) { nlp.constraints(x, g); },
+                                   z_vec, l.num_constraints());
+  std::vector<double> values(nlp.sparsity().jacobian_rows.size());
+  ASSERT_TRUE(nlp.jacobian_values(z.data(), values.data()));
+  std::vector<std::vector<double>> dense(l.num_constraints(),
+                                         std::vector<double>(l.num_variables(), 0.0));
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    dense[nlp.sparsity().jacobian_rows[k]][nlp.sparsity().jacobian_cols[k]] += values[k];
+  }
+  for (int r = 0; r < l.num_constraints(); ++r) {
+    for (int c = 0; c < l.num_variables(); ++c) {
+      EXPECT_TRUE(close(dense[r][c], fd[r][c], kTolerance))
+          << "dg[" << r << "]/dz[" << c << "]: assembled " << dense[r][c] << ", FD " << fd[r][c];
+    }
+  }
+}
+
+TEST_P(AssembledNlpTest, HessianMatchesFiniteDifferencesOfLagrangianGradient) {
+  const Scenario s = testing::small_scenario(GetParam().kind, 3, GetParam().num_targets);
+  const CollocationNlp nlp(s);
+  const Layout& l = nlp.layout();
+  const Eigen::VectorXd z = perturbed_point(s, nlp);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<double> lambda(l.num_constraints());
+  for (double& v : lambda) v = unit(rng);
+  const double objective_factor = 0.7;
+
+  const auto& jr = nlp.sparsity().jacobian_rows;
+  const auto& jc = nlp.sparsity().jacobian_cols;
+  auto lagrangian_gradient = [&](const double* x, double* grad) {
+    nlp.objective_gradient(x, grad);
+    for (int i = 0; i < l.num_variables(); ++i) grad[i] *= objective_factor;
+    std::vector<double> jac(jr.size());
+    nlp.jacobian_values(x, jac.data());
+    for (std::size_t k = 0; k < jac.size(); ++k) grad[jc[k]] += lambda[jr[k]] * jac[k];
+  };
+  std::vector<double> z_vec(z.data(), z.data() + z.size());
+  const auto fd = central_jacobian(lagrangian_gradient, z_vec, l.num_variables());
+
+  std::vector<double> values(nlp.sparsity().hessian_rows.size());
+  ASSERT_TRUE(nlp.hessian_values(z.data(), objective_factor, lambda.data(), values.data()));
+  std::vector<std::vector<double>> dense(l.num_variables(),
+                                         std::vector<double>(l.num_variables(), 0.0));
+  for (std::size_t k = 0; k < values.size(); ++k) {
+    dense[nlp.sparsity().hessian_rows[k]][nlp.sparsity().hessian_cols[k]] += values[k];
+  }
+  for (int r = 0; r < l.num_variables(); ++r) {
+    for (int c = 0; c <= r; ++c) {
+      EXPECT_TRUE(close(dense[r][c], fd[r][c], kTolerance))
+          << "d2L/dz[" << r << "]dz[" << c << "]: assembled " << dense[r][c] << ", FD " << fd[r][c];
+    }
+  }
+}
+
+TEST_P(AssembledNlpTest, StructureIsLowerTriangularWithoutDuplicatesAndBlockDiagonal) {
+  const Scenario s = testing::small_scenario(GetParam().kind, 4, GetParam().num_targets);
+  const CollocationNlp nlp(s);
+  const Layout& l = nlp.layout();
+  const Sparsity& sp = nlp.sparsity();
+  std::set<std::pair<int, int>> seen;
+  for (std::size_t k = 0; k < sp.hessian_rows.size(); ++k) {
+    EXPECT_GE(sp.hessian_rows[k], sp.hessian_cols[k]);
+    EXPECT_TRUE(seen.insert({sp.hessian_rows[k], sp.hessian_cols[k]}).second) << "duplicate";
+    // Hessian blocks of consecutive segments overlap only in a shared node: entries span
+    // at most two nodes.
+    EXPECT_LE(sp.hessian_rows[k] / l.node_size() - sp.hessian_cols[k] / l.node_size(), 1);
+  }
+  seen.clear();
+  for (std::size_t k = 0; k < sp.jacobian_rows.size(); ++k) {
+    EXPECT_TRUE(seen.insert({sp.jacobian_rows[k], sp.jacobian_cols[k]}).second) << "duplicate";
+    // Block s: rows s*n .. s*n + n - 1, columns s*(n+m) .. (s+2)*(n+m) - 1.
+    const int segment = sp.jacobian_rows[k] / l.num_states();
+    EXPECT_GE(sp.jacobian_cols[k], segment * l.node_size());
+    EXPECT_LT(sp.jacobian_cols[k], (segment + 2) * l.node_size());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(ObjectivesAndTargetCounts, AssembledNlpTest,
+                         ::testing::Values(Instance{ObjectiveKind::kQuadratic, 1},
+                                           Instance{ObjectiveKind::kNorm, 2},
+                                           Instance{ObjectiveKind::kExponential, 4},
+                                           Instance{ObjectiveKind::kUncertainty, 1},
+                                           Instance{ObjectiveKind::kUncertainty, 4}),
+                         [](const ::testing::TestParamInfo<Instance>& param_info) {
+                           return std::string(to_string(param_info.param.kind)) + "_K" +
+                                  std::to_string(param_info.param.num_targets);
+                         });
+
+TEST(Layout, NodeMajorIndicesAndSegmentRows) {
+  const Layout l(5, 3);  // n = 7, m = 2
+  EXPECT_EQ(l.num_states(), 7);
+  EXPECT_EQ(l.node_size(), 9);
+  EXPECT_EQ(l.num_variables(), 6 * 9);
+  EXPECT_EQ(l.num_constraints(), 5 * 7);
+  EXPECT_EQ(l.state(2, Layout::kSpeed), 2 * 9 + 2);
+  EXPECT_EQ(l.uncertainty(2, 1), 2 * 9 + 5);
+  EXPECT_EQ(l.input(2, Layout::kBank), 2 * 9 + 8);
+  EXPECT_EQ(l.target_row(3, 2), 3 * 7 + 6);
+  const auto locals = l.target_locals(1, 2);
+  EXPECT_EQ(locals[0], 9);        // N of node 1
+  EXPECT_EQ(locals[5], 9 + 8);    // phi of node 1
+  EXPECT_EQ(locals[6], 18);       // N of node 2
+  EXPECT_EQ(locals[12], 9 + 6);   // U_2 of node 1
+  EXPECT_EQ(locals[13], 18 + 6);  // U_2 of node 2
+}
+
+}  // namespace
+}  // namespace iceplan
+
+namespace iceplan {
+namespace {
+
+TEST(CollocationNlpEvaluation, NonFiniteValuesAreReportedAsFailure) {
+  const Scenario s = testing::small_scenario(ObjectiveKind::kUncertainty, 3, 1);
+  const CollocationNlp nlp(s);
+  Eigen::VectorXd z = straight_flight_guess(s, nlp.layout());
+  std::vector<double> g(nlp.layout().num_constraints());
+  EXPECT_TRUE(nlp.constraints(z.data(), g.data()));
+  z[nlp.layout().state(2, Layout::kSpeed)] = 0.0;  // tan(phi) / V with V = 0
+  EXPECT_FALSE(nlp.constraints(z.data(), g.data()));
+}
+
+}  // namespace
+}  // namespace iceplan

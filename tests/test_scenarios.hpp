@@ -1,0 +1,57 @@
+// Scenarios built in code for tests, following FORMULATION.md's reference rows, so that
+// tests of the NLP do not depend on the YAML loader.
+#pragma once
+
+#include <string>
+
+#include "iceplan/scenario.hpp"
+
+namespace iceplan::testing {
+
+inline Target make_target(std::string name, double north_m, double east_m, double k = 0.05,
+                          double gamma = 100.0) {
+  Target t;
+  t.name = std::move(name);
+  t.north_m = north_m;
+  t.east_m = east_m;
+  t.uncertainty = UncertaintyModel{0.0, 5.0, k, gamma, 100.0};
+  return t;
+}
+
+// Start (0, 0, 11.2, 1.0), thesis bounds, `num_targets` of the 2x2 grid {100,150}^2.
+inline Scenario small_scenario(ObjectiveKind kind, int segments, int num_targets,
+                               double segment_length_s = 1.0) {
+  Scenario s;
+  s.name = "test";
+  s.horizon = {segments, segment_length_s};
+  s.start = {0.0, 0.0, 11.2, 1.0};
+  const double grid[4][2] = {{100, 100}, {100, 150}, {150, 100}, {150, 150}};
+  for (int t = 0; t < num_targets; ++t) {
+    s.targets.push_back(make_target("t" + std::to_string(t), grid[t % 4][0] + 50.0 * (t / 4),
+                                    grid[t % 4][1], 0.02));
+  }
+  s.objective.kind = kind;
+  s.objective.weights = {10.0, 1.0, 0.1};
+  s.output_dir = "out/test";
+  return s;
+}
+
+// FORMULATION.md row B2: quadratic, T1, S = 30, T = 1, weights (10, 120, 5).
+inline Scenario row_b2() {
+  Scenario s = small_scenario(ObjectiveKind::kQuadratic, 30, 0);
+  s.name = "b02";
+  s.targets.push_back(make_target("berg-a", 100, 100));
+  s.objective.weights = {10.0, 120.0, 5.0};
+  return s;
+}
+
+// FORMULATION.md row B9: uncertainty, T1, S = 30, T = 1, weights (100, 10, 1), k = 0.05.
+inline Scenario row_b9() {
+  Scenario s = small_scenario(ObjectiveKind::kUncertainty, 30, 0);
+  s.name = "b09";
+  s.targets.push_back(make_target("berg-a", 100, 100, 0.05, 100.0));
+  s.objective.weights = {100.0, 10.0, 1.0};
+  return s;
+}
+
+}  // namespace iceplan::testing
