@@ -52,7 +52,11 @@ target_link_libraries(iceplan_core
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::IPOPT yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 
-add_executable(iceplan src/cli/main.cpp)
+add_executable(iceplan
+  src/cli/main.cpp
+  src/cli/scenario_args.cpp
+  src/cli/solve_command.cpp
+)
 target_include_directories(iceplan PRIVATE src)
 target_compile_options(iceplan PRIVATE ${ICEPLAN_WARNINGS})
 target_link_libraries(iceplan PRIVATE iceplan_core fmt::fmt)

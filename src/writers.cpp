@@ -122,6 +122,10 @@ nlohmann::json summary_json(const Scenario& scenario, const Solution& solution,
   j["jacobian_nonzeros"] = s.jacobian_nonzeros;
   j["hessian_nonzeros"] = s.hessian_nonzeros;
   j["rk4_max_position_deviation_m"] = report.rk4_max_position_deviation_m;
+  j["overflight_radius_m"] = report.overflight_radius_m;
+  j["accel_effort_m2ps4"] = report.accel_effort;
+  j["bank_effort_rad2"] = report.bank_effort;
+  j["path_length_m"] = report.path_length_m;
   nlohmann::json targets = nlohmann::json::array();
   for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
     const Target& target = scenario.targets[t];
@@ -131,7 +135,10 @@ nlohmann::json summary_json(const Scenario& scenario, const Solution& solution,
                        {"drift_north_mps", target.drift_north_mps},
                        {"drift_east_mps", target.drift_east_mps},
                        {"min_distance_m", report.targets[t].min_distance_m},
-                       {"min_distance_t_s", report.targets[t].min_distance_t_s}});
+                       {"min_distance_t_s", report.targets[t].min_distance_t_s},
+                       {"overflights", report.targets[t].overflights},
+                       {"uncertainty_integral", report.targets[t].uncertainty_integral},
+                       {"uncertainty_final", report.targets[t].uncertainty_final}});
   }
   j["targets"] = targets;
   j["wind"] = {{"north_mps", scenario.wind.north_mps}, {"east_mps", scenario.wind.east_mps}};

@@ -42,3 +42,4 @@ add_test(NAME figures_from_solved_output
          COMMAND ${CMAKE_SOURCE_DIR}/tests/figures/test_figures.sh ${CMAKE_BINARY_DIR}/test-out/b09)
 set_tests_properties(figures_from_solved_output PROPERTIES FIXTURES_REQUIRED solved_b09
                      ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
+iceplan_add_gtest(report_test report_test.cpp)

@@ -1,5 +1,6 @@
-// What a plan achieves, measured after the solve: its RK4 re-simulation and, per target,
-// how close the planned path comes and when.
+// What a plan achieves, measured after the solve on one yardstick whatever the objective:
+// its RK4 re-simulation, and per target how close the path comes, how often it passes over,
+// and the information uncertainty the scenario's uncertainty model gives along the path.
 #pragma once
 
 #include <string>
@@ -11,18 +12,30 @@
 
 namespace iceplan {
 
+inline constexpr double kDefaultOverflightRadius_m = 5.0;
+
 struct TargetReport {
   std::string name;
   double min_distance_m = 0.0;  // over the planned nodes, to the target's true position
   double min_distance_t_s = 0.0;
+  int overflights = 0;  // separate entries into the overflight radius along the simulated path
+  double uncertainty_integral = 0.0;  // int_0^{S T} U dt along the simulated path (trapezoid)
+  double uncertainty_final = 0.0;     // U at the end of the horizon
 };
 
 struct PlanReport {
-  Trajectory simulation;                    // the planner's model flown with the plan's inputs
-  double rk4_max_position_deviation_m = 0;  // simulation vs planned nodes
+  Trajectory simulation;  // the planner's model flown with the plan's inputs (UAV states)
+  double rk4_max_position_deviation_m = 0.0;  // simulation vs planned nodes
+  double overflight_radius_m = kDefaultOverflightRadius_m;
+  double accel_effort = 0.0;   // sum_j a_j^2 over the nodes
+  double bank_effort = 0.0;    // sum_j phi_j^2 over the nodes (rad^2)
+  double path_length_m = 0.0;  // of the simulated path
   std::vector<TargetReport> targets;
 };
 
-PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution);
+// Uncertainty is scored for every target (modelled in the NLP or not) with its true motion,
+// along the path the plan flies in the planner's model.
+PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
+                         double overflight_radius_m = kDefaultOverflightRadius_m);
 
 }  // namespace iceplan
