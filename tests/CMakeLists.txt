@@ -43,3 +43,4 @@ add_test(NAME figures_from_solved_output
 set_tests_properties(figures_from_solved_output PROPERTIES FIXTURES_REQUIRED solved_b09
                      ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
 iceplan_add_gtest(report_test report_test.cpp)
+iceplan_add_gtest(initial_guess_test initial_guess_test.cpp)

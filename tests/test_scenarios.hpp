@@ -27,8 +27,9 @@ inline Scenario small_scenario(ObjectiveKind kind, int segments, int num_targets
   s.start = {0.0, 0.0, 11.2, 1.0};
   const double grid[4][2] = {{100, 100}, {100, 150}, {150, 100}, {150, 150}};
   for (int t = 0; t < num_targets; ++t) {
-    s.targets.push_back(make_target("t" + std::to_string(t), grid[t % 4][0] + 50.0 * (t / 4),
-                                    grid[t % 4][1], 0.02));
+    std::string name = "t";  // not "t" + ...: GCC 12 -Wrestrict false positive (PR 105329)
+    name += std::to_string(t);
+    s.targets.push_back(make_target(name, grid[t % 4][0] + 50.0 * (t / 4), grid[t % 4][1], 0.02));
   }
   s.objective.kind = kind;
   s.objective.weights = {10.0, 1.0, 0.1};

@@ -12,6 +12,11 @@ namespace iceplan {
 // 10 substeps per segment, uncertainty states included; all inputs 0. Returns z.
 Eigen::VectorXd straight_flight_guess(const Scenario& scenario, const Layout& layout);
 
+// Straight flight with zero inputs integrated by the collocation scheme itself: node s+1
+// solves segment s's Hermite-Simpson defect by Newton (thesis eq. 2.41), so the initial point
+// satisfies every defect (to 1e-12) instead of only approximately (RK4).
+Eigen::VectorXd collocation_guess(const Scenario& scenario, const Layout& layout);
+
 // The guess scenario.initial_guess names.
 Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout);
 

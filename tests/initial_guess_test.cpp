@@ -1,0 +1,67 @@
+// Initial points: the straight-flight RK4 guess (thesis 3.9) and the collocation guess that
+// satisfies the NLP's own defects.
+#include <gtest/gtest.h>
+
+#include "collocation_nlp.hpp"
+#include "iceplan/initial_guess.hpp"
+#include "test_scenarios.hpp"
+
+namespace iceplan {
+namespace {
+
+double max_defect(const Scenario& s, const Eigen::VectorXd& z) {
+  const CollocationNlp nlp(s);
+  std::vector<double> g(nlp.layout().num_constraints());
+  EXPECT_TRUE(nlp.constraints(z.data(), g.data()));
+  double worst = 0.0;
+  for (double v : g) worst = std::max(worst, std::abs(v));
+  return worst;
+}
+
+Scenario four_drifting_targets_in_known_wind() {
+  Scenario s = testing::small_scenario(ObjectiveKind::kUncertainty, 30, 4);
+  s.wind = {-5.0, 1.0};
+  s.planner.wind_known = true;
+  s.planner.targets_constant_velocity = true;
+  for (Target& t : s.targets) t.drift_north_mps = 1.5, t.drift_east_mps = -0.5;
+  return s;
+}
+
+TEST(InitialGuess, StraightFlightStartsAtTheStartWithZeroInputs) {
+  const Scenario s = four_drifting_targets_in_known_wind();
+  const Layout layout(s.horizon.segments, s.num_modelled_targets());
+  const Eigen::VectorXd z = straight_flight_guess(s, layout);
+  EXPECT_DOUBLE_EQ(z[layout.state(0, Layout::kSpeed)], 11.2);
+  EXPECT_DOUBLE_EQ(z[layout.uncertainty(0, 3)], 100.0);
+  for (int j = 0; j < layout.num_nodes(); ++j) {
+    EXPECT_EQ(z[layout.input(j, Layout::kAccel)], 0.0);
+    EXPECT_EQ(z[layout.input(j, Layout::kBank)], 0.0);
+    EXPECT_DOUBLE_EQ(z[layout.state(j, Layout::kHeading)], 1.0);  // straight: psi constant
+  }
+  // Ground track = air velocity plus the known wind.
+  const double expected_north = 30.0 * (11.2 * std::cos(1.0) - 5.0);
+  EXPECT_NEAR(z[layout.state(30, Layout::kNorth)], expected_north, 1e-9);
+}
+
+TEST(InitialGuess, CollocationGuessHasAllDefectsBelow1e9) {
+  Scenario s = four_drifting_targets_in_known_wind();
+  const Layout layout(s.horizon.segments, s.num_modelled_targets());
+  const Eigen::VectorXd collocation = collocation_guess(s, layout);
+  EXPECT_LT(max_defect(s, collocation), 1e-9);
+  // The RK4 guess is close to it but does not satisfy the defects exactly.
+  const Eigen::VectorXd rk4 = straight_flight_guess(s, layout);
+  EXPECT_GT(max_defect(s, rk4), 1e-9);
+  EXPECT_LT((collocation - rk4).cwiseAbs().maxCoeff(), 5.0);
+}
+
+TEST(InitialGuess, ScenarioKeySelectsTheGuess) {
+  Scenario s = testing::small_scenario(ObjectiveKind::kUncertainty, 10, 2);
+  const Layout layout(s.horizon.segments, s.num_modelled_targets());
+  s.initial_guess = InitialGuessKind::kCollocation;
+  EXPECT_LT(max_defect(s, initial_guess(s, layout)), 1e-9);
+  s.initial_guess = InitialGuessKind::kStraight;
+  EXPECT_EQ(initial_guess(s, layout), straight_flight_guess(s, layout));
+}
+
+}  // namespace
+}  // namespace iceplan
