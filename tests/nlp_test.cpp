@@ -27,6 +27,16 @@ struct Instance {
 
 class AssembledNlpTest : public ::testing::TestWithParam<Instance> {
  protected:
+  // Wind and target drift in the planner's model: the kernels see them as parameters.
+  static Scenario drifting_in_wind(const Instance& instance) {
+    Scenario s = testing::small_scenario(instance.kind, 3, instance.num_targets);
+    s.wind = {-3.0, 1.0};
+    s.planner.wind_known = true;
+    s.planner.targets_constant_velocity = true;
+    for (Target& t : s.targets) t.drift_north_mps = 1.2, t.drift_east_mps = -0.8;
+    return s;
+  }
+
   // A point near the straight-flight guess, with non-zero inputs so every term is active.
   static Eigen::VectorXd perturbed_point(const Scenario& s, const CollocationNlp& nlp) {
     Eigen::VectorXd z = straight_flight_guess(s, nlp.layout());
@@ -47,9 +57,7 @@ class AssembledNlpTest : public ::testing::TestWithParam<Instance> {
 };
 
 TEST_P(AssembledNlpTest, JacobianMatchesFiniteDifferencesOfG) {
-  Scenario s = testing::small_scenario(GetParam().kind, 3, GetParam().num_targets);
-  s.wind = {-3.0, 1.0};
-  s.planner.wind_known = true;
+  const Scenario s = drifting_in_wind(GetParam());
   const CollocationNlp nlp(s);
   const Layout& l = nlp.layout();
   const Eigen::VectorXd z = perturbed_point(s, nlp);
@@ -72,7 +80,7 @@ TEST_P(AssembledNlpTest, JacobianMatchesFiniteDifferencesOfG) {
 }
 
 TEST_P(AssembledNlpTest, HessianMatchesFiniteDifferencesOfLagrangianGradient) {
-  const Scenario s = testing::small_scenario(GetParam().kind, 3, GetParam().num_targets);
+  const Scenario s = drifting_in_wind(GetParam());
   const CollocationNlp nlp(s);
   const Layout& l = nlp.layout();
   const Eigen::VectorXd z = perturbed_point(s, nlp);
@@ -175,6 +183,43 @@ TEST(CollocationNlpEvaluation, NonFiniteValuesAreReportedAsFailure) {
   EXPECT_TRUE(nlp.constraints(z.data(), g.data()));
   z[nlp.layout().state(2, Layout::kSpeed)] = 0.0;  // tan(phi) / V with V = 0
   EXPECT_FALSE(nlp.constraints(z.data(), g.data()));
+}
+
+}  // namespace
+}  // namespace iceplan
+
+namespace iceplan {
+namespace {
+
+TEST(KernelParameters, DriftingTargetPositionsAreP0PlusVtAtNodesAndCollocationPoints) {
+  Scenario s = testing::small_scenario(ObjectiveKind::kUncertainty, 5, 2, 2.0);
+  s.planner.targets_constant_velocity = true;
+  s.targets[1].drift_north_mps = 1.5;
+  s.targets[1].drift_east_mps = -0.5;
+  const Layout layout(5, 2);
+  const KernelParameters params(s, layout);
+  const Target& t = s.targets[1];
+  for (int seg = 0; seg < 5; ++seg) {
+    const double t0 = seg * 2.0, tc = t0 + 1.0, t1 = t0 + 2.0;
+    const double* p = params.target(seg, 1);  // [T wN wE TN0 TE0 TNc TEc TN1 TE1 ...]
+    EXPECT_DOUBLE_EQ(p[3], t.north_m + 1.5 * t0);
+    EXPECT_DOUBLE_EQ(p[4], t.east_m - 0.5 * t0);
+    EXPECT_DOUBLE_EQ(p[5], t.north_m + 1.5 * tc);
+    EXPECT_DOUBLE_EQ(p[6], t.east_m - 0.5 * tc);
+    EXPECT_DOUBLE_EQ(p[7], t.north_m + 1.5 * t1);
+    EXPECT_DOUBLE_EQ(p[8], t.east_m - 0.5 * t1);
+  }
+  // Stationary in the planner's model unless it says constant_velocity.
+  s.planner.targets_constant_velocity = false;
+  const KernelParameters stationary(s, layout);
+  EXPECT_DOUBLE_EQ(stationary.target(4, 1)[7], t.north_m);
+  // The distance objectives see the node-time position too.
+  Scenario q = s;
+  q.objective.kind = ObjectiveKind::kQuadratic;
+  q.planner.targets_constant_velocity = true;
+  const KernelParameters distance(q, Layout(5, 0));
+  EXPECT_DOUBLE_EQ(distance.distance_term(3, 1)[0], t.north_m + 1.5 * 6.0);
+  EXPECT_DOUBLE_EQ(distance.distance_term(3, 1)[1], t.east_m - 0.5 * 6.0);
 }
 
 }  // namespace
