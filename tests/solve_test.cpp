@@ -4,7 +4,9 @@
 
 #include <cmath>
 
+#include "iceplan/dynamics.hpp"
 #include "iceplan/report.hpp"
+#include "iceplan/simulate.hpp"
 #include "iceplan/solve.hpp"
 #include "test_scenarios.hpp"
 
@@ -79,6 +81,35 @@ TEST(Solve, PlannerReusesItsNlpAcrossSolves) {
   EXPECT_TRUE(first.summary.solved);
   EXPECT_TRUE(second.summary.solved);
   EXPECT_DOUBLE_EQ(second.states(0, 0), 20.0);
+}
+
+}  // namespace
+}  // namespace iceplan
+
+namespace iceplan {
+namespace {
+
+// Issue 6: with the wind in the planner's model, the plant flying in that same wind follows
+// the plan; planning without it, the same wind pushes the plant far off.
+TEST(Solve, PlanWithKnownWindIsFlownFaithfullyInThatWind) {
+  Scenario s = testing::row_b9();
+  s.wind = {-5.0, 0.0};  // from the north, as the thesis's 4.10.7
+  s.planner.wind_known = true;
+  const Solution plan = solve(s, quiet());
+  ASSERT_TRUE(plan.summary.solved) << plan.summary.status;
+  auto deviation_in_true_wind = [&](const Solution& p) {
+    const ContinuousModel truth = true_model(s);
+    const Trajectory flown =
+        simulate_inputs(truth, start_state(s, 1), p.inputs, p.segment_length_s);
+    return max_position_deviation(flown, p);
+  };
+  EXPECT_LT(deviation_in_true_wind(plan), 5.0);
+
+  Scenario unaware = s;
+  unaware.planner.wind_known = false;
+  const Solution naive = solve(unaware, quiet());
+  ASSERT_TRUE(naive.summary.solved);
+  EXPECT_GT(deviation_in_true_wind(naive), 50.0);  // 5 m/s for 30 s, minus what turns cancel
 }
 
 }  // namespace
