@@ -69,10 +69,26 @@ assumptions:
     nodes the path can pass closer, as the thesis itself notes in section 4.10.3.
 
 discussion: >-
-  Placeholder: the comparison of iceplan's results with the thesis will be written here after
-  the scenarios have been solved (edit this field in scenarios/thesis/manifest.yaml and
-  regenerate the README with scripts/thesis_table.py).
-
+  Every exact-Hessian row reaches Ipopt's "Optimal Solution Found", and every plan flies: the
+  RK4 re-simulation stays within 0.2 m of the planned nodes for T <= 1 s, 2 m at T = 2 s and
+  13 m at T = 5 s, the same trend as the thesis's Table 4.2 (the coarser the segments, the
+  further the continuous flight drifts from the collocation nodes). Iteration counts are 1-3x
+  the thesis's. This is expected, not a defect: the thesis ran Ipopt 3.8.1 with unstated
+  details of its start point, and FORMULATION.md measured that a 1e-15 relative perturbation
+  of the start moves Ipopt's count by up to 2x on this nonconvex NLP; iceplan's counts sit
+  inside the range of the CasADi reference implementation of the same NLP (B2 377 vs 304,
+  B9 258 vs 232, B12 733 vs 790, B14 590 vs 547, B15 903 vs 773).
+  The rows that differ in kind are of two sorts. (1) BFGS (Table 4.3): the thesis's
+  limited-memory runs stopped at merely acceptable points; Ipopt 3.11's L-BFGS reaches an optimal
+  one on both rows, so the thesis's remark that BFGS "was often unable to find the optimal
+  solution" does not reproduce with this Ipopt. (2) Local optima near the 5 m overflight line:
+  Fig. 4.4a/b (parameters not given by the thesis; see the assumptions) find figure-8-like
+  loops as the thesis does but one loop passes within 2-5 m of berg-b, which the thesis's did
+  not; Fig. 4.7 passes 5.5 m and 8.5 m from the targets where the thesis says "(almost)
+  directly above"; Fig. 4.8b circles the middle target as the thesis describes, but comes 7.6 m
+  rather than overhead to the lower-left one. All of these are the same qualitative shapes with
+  a different local optimum, which this nonconvex problem admits (FORMULATION.md: B9's
+  objective ranges over 372k-471k under tiny perturbations); none is a failed solve.
 entries:
   # ---- 4.4 single target, quadratic distance ------------------------------------------------
   - id: fig4_1a
