@@ -14,6 +14,9 @@ option(ICEPLAN_WERROR "Treat warnings as errors" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# Debian's libgeographiclib-dev ships a pkg-config file; its FindGeographicLib.cmake lives
+# outside CMake's module path and defines no target.
+pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 QUIET CONFIG)
@@ -44,18 +47,31 @@ add_library(iceplan_core STATIC
   src/solve.cpp
   src/simulate.cpp
   src/writers.cpp
+  src/batch.cpp
+  src/process_pool.cpp
+  src/geo.cpp
+  src/thinning.cpp
+  src/plan_directory.cpp
+  src/export.cpp
+  src/mpc.cpp
+  src/mpc_writers.cpp
+  src/warm_start.cpp
 )
 target_include_directories(iceplan_core PUBLIC include PRIVATE src)
 target_compile_options(iceplan_core PRIVATE ${ICEPLAN_WARNINGS})
 target_compile_definitions(iceplan_core PUBLIC ICEPLAN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(iceplan_core
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::IPOPT yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+  PRIVATE PkgConfig::IPOPT PkgConfig::GEOGRAPHICLIB yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
+          Threads::Threads)
 
 add_executable(iceplan
   src/cli/main.cpp
   src/cli/scenario_args.cpp
   src/cli/solve_command.cpp
+  src/cli/batch_command.cpp
+  src/cli/export_command.cpp
+  src/cli/mpc_command.cpp
 )
 target_include_directories(iceplan PRIVATE src)
 target_compile_options(iceplan PRIVATE ${ICEPLAN_WARNINGS})

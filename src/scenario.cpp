@@ -612,7 +612,8 @@ constexpr auto kGridKeys =
                                            "spacing_m", "name_prefix"},
            kPerTargetKeys);
 
-constexpr std::array<std::string_view, 3> kObjectiveKeys = {"kind", "weights", "exponential_k"};
+constexpr std::array<std::string_view, 4> kObjectiveKeys = {"kind", "weights", "exponential_k",
+                                                            "weights_by_kind"};
 constexpr std::array<std::string_view, 3> kWeightKeys = {"target", "accel", "bank"};
 constexpr std::array<std::string_view, 4> kSolverKeys = {"hessian", "tol", "max_iter", "ipopt"};
 constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
@@ -689,13 +690,27 @@ void read_uncertainty_fields(const Map& map, UncertaintyModel& model) {
   }
 }
 
+Weights read_weights(const Value& value) {
+  const Map weights = value.required_map(kWeightKeys);
+  Weights result;
+  result.target = weights["target"].number(kNonNegative);
+  result.accel = weights["accel"].number(kNonNegative);
+  result.bank = weights["bank"].number(kNonNegative);
+  return result;
+}
+
 void read_objective(const Value& value, Scenario& scenario) {
   const Map map = value.required_map(kObjectiveKeys);
   scenario.objective.kind = map["kind"].choice(kObjectiveKinds);
-  const Map weights = map["weights"].required_map(kWeightKeys);
-  scenario.objective.weights.target = weights["target"].number(kNonNegative);
-  scenario.objective.weights.accel = weights["accel"].number(kNonNegative);
-  scenario.objective.weights.bank = weights["bank"].number(kNonNegative);
+  scenario.objective.weights = read_weights(map["weights"]);
+  std::array<std::string_view, std::size(kObjectiveKinds)> kinds{};
+  for (std::size_t i = 0; i < kinds.size(); ++i) kinds[i] = kObjectiveKinds[i].text;
+  const Map by_kind = map["weights_by_kind"].map(kinds);
+  for (const Spelling<ObjectiveKind>& kind : kObjectiveKinds) {
+    if (by_kind.has(kind.text)) {
+      scenario.objective.weights_by_kind[kind.value] = read_weights(by_kind[kind.text]);
+    }
+  }
   scenario.exponential_k = map["exponential_k"].number_or(scenario.exponential_k, kPositive);
 }
 
@@ -1020,6 +1035,28 @@ YAML::Node parse_document(const std::string& text, const std::string& origin) {
 }
 
 }  // namespace
+
+Weights thesis_typical_weights(ObjectiveKind kind) {
+  switch (kind) {
+    case ObjectiveKind::kQuadratic:
+      return {10.0, 120.0, 5.0};
+    case ObjectiveKind::kNorm:
+      return {10.0, 100.0, 1.0};
+    case ObjectiveKind::kExponential:
+      return {100.0, 1.0, 1.0};
+    case ObjectiveKind::kUncertainty:
+      break;
+  }
+  return {10.0, 1.0, 0.1};
+}
+
+std::map<ObjectiveKind, Weights> thesis_weights_by_kind() {
+  std::map<ObjectiveKind, Weights> table;
+  for (const Spelling<ObjectiveKind>& kind : kObjectiveKinds) {
+    table[kind.value] = thesis_typical_weights(kind.value);
+  }
+  return table;
+}
 
 const char* to_string(ObjectiveKind kind) { return spelling_of(kObjectiveKinds, kind); }
 const char* to_string(HessianMode mode) { return spelling_of(kHessianModes, mode); }

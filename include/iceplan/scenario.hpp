@@ -3,6 +3,7 @@
 // for any Scenario that load_scenario() returns.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <variant>
@@ -67,9 +68,19 @@ struct Weights {
   double bank = 1.0;    // W_r
 };
 
+// The thesis's typical weights per objective kind: chapter 4.8.3 for quadratic (10, 120, 5),
+// norm (10, 100, 1) and exponential (100, 1, 1); chapter 4.9 with 4 targets for uncertainty
+// (10, 1, 0.1). FORMULATION.md rows B6-B8 and B13.
+Weights thesis_typical_weights(ObjectiveKind kind);
+std::map<ObjectiveKind, Weights> thesis_weights_by_kind();  // every kind
+
 struct Objective {
   ObjectiveKind kind = ObjectiveKind::kUncertainty;
   Weights weights;
+  // `objective.weights_by_kind`: the weights to use when this scenario is switched to another
+  // kind (iceplan batch's objective axis). Holds every kind; a kind the file does not list
+  // keeps thesis_typical_weights(). Not used by a plain solve.
+  std::map<ObjectiveKind, Weights> weights_by_kind = thesis_weights_by_kind();
 };
 
 // One Ipopt option passed verbatim: Ipopt has string, integer and numeric options.

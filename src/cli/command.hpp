@@ -31,5 +31,8 @@ struct ScenarioArgs {
 
 Command add_solve_command(CLI::App& app);
 Command add_check_command(CLI::App& app);
+Command add_batch_command(CLI::App& app);
+Command add_export_command(CLI::App& app);
+Command add_mpc_command(CLI::App& app);
 
 }  // namespace iceplan::cli

@@ -48,6 +48,7 @@ Command add_solve_command(CLI::App& app) {
     ScenarioArgs scenario;
     std::string out_dir;
     bool quiet = false;
+    double overflight_radius_m = kDefaultOverflightRadius_m;
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = app.add_subcommand("solve", "Plan a path for a scenario and write it to CSV");
@@ -55,6 +56,11 @@ Command add_solve_command(CLI::App& app) {
   command->add_option("--out", args->out_dir,
                       "Output directory (default: the scenario's `output`)");
   command->add_flag("--quiet", args->quiet, "Do not show Ipopt's iteration log");
+  command
+      ->add_option("--overflight-radius-m", args->overflight_radius_m,
+                   "Radius within which a pass counts as an overflight (summary.json)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   return {command, [args] {
             const Scenario scenario = args->scenario.load();
             const std::string out_dir = args->out_dir.empty() ? scenario.output_dir : args->out_dir;
@@ -63,7 +69,7 @@ Command add_solve_command(CLI::App& app) {
             Planner planner(scenario, options);  // rejects bad Ipopt options before any output
             const OutputDirectory directory(out_dir);
             const Solution solution = planner.solve(scenario);
-            const PlanReport report = evaluate_plan(scenario, solution);
+            const PlanReport report = evaluate_plan(scenario, solution, args->overflight_radius_m);
             directory.write_files(solve_output_files(scenario, solution, report));
             print_summary(scenario, solution, report, out_dir);
             return solution.summary.solved ? kExitSolved : kExitSolverFailed;

@@ -1,0 +1,146 @@
+// Online path planning (thesis 2.5, 3.7, 4.10, 4.11): a receding-horizon NMPC loop against a
+// simulated world. Every replan period the planner solves from the plant's measured state
+// (uncertainty states included) with the target positions it has heard so far; the plant flies
+// the plan's inputs through the true model (wind, drifting targets) for one replan period.
+// Re-solves are hot-started from the previous plan shifted in time. A solve that fails, is
+// infeasible or overruns its CPU budget never stops the flight: one cold retry if budget remains,
+// else the rest of the last good plan, else straight and level flight.
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "iceplan/scenario.hpp"
+#include "iceplan/solution.hpp"
+
+namespace iceplan {
+
+// What a step flew when its own solve gave no plan.
+enum class Fallback {
+  kNone,           // the step's own plan
+  kPreviousPlan,   // the remaining inputs of the last good plan (zero beyond its horizon)
+  kStraightLevel,  // no plan left: a = 0, phi = 0
+};
+const char* to_string(Fallback fallback);  // "none", "previous_plan", "straight_level"
+
+// How the primal guess of a hot start is made from the previous plan (src/warm_start.hpp).
+enum class ShiftGuess {
+  kCopy,       // the previous plan's later nodes as they are (node 0 alone moves)
+  kTranslate,  // the same, north/east moved by (measured - planned) at node 0: the UAV
+               // kinematics are translation-invariant, so its defects stay as solved
+  kRollout,    // the shifted inputs flown by RK4 from the measured state in the planner's
+               // model: every defect, uncertainty included, near zero
+};
+
+// How re-solves are hot-started: the shift (src/warm_start.hpp) and the Ipopt options of a
+// warm-started solve. Each option has the value a cold solve uses, so that options set for a
+// warm solve never leak into the next cold one (the Ipopt application is shared).
+struct WarmStartRecipe {
+  struct Option {
+    IpoptOption warm;
+    IpoptOption cold;  // Ipopt's default, or the scenario's own solver.ipopt value
+  };
+  ShiftGuess guess = ShiftGuess::kCopy;
+  bool multipliers = true;        // shift the multipliers too (warm_start_init_point = yes)
+  double interior_margin = 1e-8;  // clamp of the shifted guess inside its bounds (relative)
+  std::vector<Option> options;
+};
+
+// The recipe measured on Ipopt 3.11 (see mpc.cpp), with cold values taken from `scenario`.
+WarmStartRecipe default_warm_start_recipe(const Scenario& scenario);
+
+// One row of mpc_log.csv.
+struct MpcStep {
+  int step = 0;
+  double t_s = 0.0;                // flight time at which the solve starts
+  std::string status = "Not_Run";  // the last attempt's Ipopt status, or Injected_Failure
+  bool solved = false;
+  int attempts = 0;                // Ipopt calls (0 when a failure was injected)
+  int iterations = 0;              // summed over attempts
+  double solve_wall_ms = 0.0;      // summed over attempts
+  bool warm_start = false;         // the first attempt was hot-started
+  bool retried = false;            // a cold retry ran after a failed warm attempt
+  Fallback fallback = Fallback::kNone;
+  int flown_plan = -1;             // index into MpcResult::plans of the plan flown; -1: none
+  std::string event;               // what went wrong and what was done, "" when nothing did
+  // MpcOptions::compare_cold: the same solve from a cold start (not flown).
+  std::string cold_status;
+  int cold_iterations = -1;
+  double cold_solve_wall_ms = -1.0;
+};
+
+// A plan the planner produced (failed solves produce none).
+struct MpcPlan {
+  int step = 0;               // the step that solved it
+  double start_time_s = 0.0;  // flight time of its node 0
+  Eigen::MatrixXd states;     // (S + 1) x n, as Solution::states
+  Eigen::MatrixXd inputs;     // (S + 1) x 2
+  SolveSummary summary;
+};
+
+// The plant's flight sampled every RK4 step (T/10). Row k: time, state at that time, the input
+// applied from that time on (the last row: the input at the end), each target's true position.
+struct FlownPath {
+  std::vector<double> t_s;
+  Eigen::MatrixXd states;   // N, E, V, psi, then U of every target (true model)
+  Eigen::MatrixXd inputs;   // a, phi
+  Eigen::MatrixXd targets;  // per target: north, east (true position p0 + v t)
+};
+
+struct MpcTargetSummary {
+  std::string name;
+  double min_distance_m = 0.0;  // over the flown samples, to the target's true position
+  double min_distance_t_s = 0.0;
+  int overflights = 0;                // separate entries into the overflight radius
+  double uncertainty_integral = 0.0;  // int U dt over the flight (trapezoid), true model
+  double uncertainty_final = 0.0;
+};
+
+struct MpcSummary {
+  int steps = 0;
+  double duration_s = 0.0;
+  int failed_steps = 0;     // steps whose solve gave no plan (injected failures included)
+  int failed_attempts = 0;  // Ipopt calls that did not converge (rescued by a retry or not)
+  int retries = 0;
+  int fallbacks_previous_plan = 0;
+  int fallbacks_straight_level = 0;
+  int warm_steps = 0;
+  // Over the steps that called Ipopt (wall time summed over a step's attempts).
+  double solve_ms_median = 0.0;
+  double solve_ms_p95 = 0.0;
+  double solve_ms_max = 0.0;
+  double iterations_median = 0.0;
+  long total_iterations = 0;
+  double overflight_radius_m = 5.0;
+  std::vector<MpcTargetSummary> targets;
+};
+
+struct MpcResult {
+  FlownPath flown;
+  FlownPath open_loop;  // the first step's inputs flown open loop over its whole horizon
+  std::vector<MpcPlan> plans;
+  std::vector<MpcStep> log;
+  MpcSummary summary;
+};
+
+struct MpcOptions {
+  bool print_ipopt_log = false;
+  // Also solve every hot-started step cold from the same state (not flown): paired iteration
+  // and time counts in the log for comparing cold against warm on one flight.
+  bool compare_cold = false;
+  // Replaces default_warm_start_recipe() (experiments, benchmarks).
+  std::optional<WarmStartRecipe> recipe;
+  // Tests of the retry path: at these steps the warm attempt fails without calling Ipopt.
+  std::vector<int> fail_warm_attempt_at_steps;
+  // Called after every step (progress lines of the CLI).
+  std::function<void(const MpcStep&)> on_step;
+};
+
+// Flies scenario.mpc (InputError when the scenario has no `mpc:` section). Throws only for
+// set-up problems (ScenarioError for a bad Ipopt option); solver failures are logged steps.
+MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options = {});
+
+}  // namespace iceplan

@@ -1,0 +1,93 @@
+// `iceplan export`: a plan's output directory as a mission file for QGroundControl (.plan,
+// .waypoints), QGIS (.geojson) or Google Earth (.kml).
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+
+#include "command.hpp"
+#include "iceplan/errors.hpp"
+#include "iceplan/export.hpp"
+#include "iceplan/writers.hpp"
+
+namespace iceplan::cli {
+
+Command add_export_command(CLI::App& app) {
+  struct Args {
+    std::string directory;
+    std::string format;
+    std::string output;
+    std::string origin;
+    double altitude_m = 0.0;
+    int every = 1;
+    double tolerance_m = 0.0;
+    double speed_step_mps = kDefaultSpeedStep_mps;
+    CLI::Option* altitude_option = nullptr;
+    CLI::Option* tolerance_option = nullptr;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = app.add_subcommand(
+      "export",
+      "Write a plan's output directory as a QGroundControl, MAVLink, GeoJSON or KML "
+      "mission");
+  command
+      ->add_option("OUTDIR", args->directory,
+                   "A plan's output directory (iceplan solve, or iceplan mpc's flown.csv)")
+      ->required();
+  command
+      ->add_option("--format", args->format,
+                   "qgc (QGroundControl .plan) | wpl (QGC WPL 110 .waypoints) | geojson | kml")
+      ->required();
+  command->add_option("-o,--output", args->output,
+                      "Output file (default: OUTDIR/mission.plan, .waypoints, .geojson, .kml)");
+  CLI::Option* every = command->add_option(
+      "--every", args->every, "Keep every Nth node as a waypoint (and the last; default 1)");
+  args->tolerance_option = command->add_option(
+      "--tolerance-m", args->tolerance_m,
+      "Keep the nodes Douglas-Peucker needs to stay within D metres of the planned path");
+  every->excludes(args->tolerance_option);
+  command->add_option("--origin", args->origin,
+                      "Local frame origin LAT,LON[,ALT] in degrees and metres, overriding "
+                      "summary.json's geo");
+  args->altitude_option = command->add_option("--altitude-m", args->altitude_m,
+                                              "Flight altitude above the origin, overriding geo");
+  command->add_option("--speed-step-mps", args->speed_step_mps,
+                      "Add a change-speed item where the planned speed moves by more than this "
+                      "(default 1)");
+  return {command, [args] {
+            const ExportFormat format = parse_export_format(args->format);
+            Thinning thinning;
+            thinning.every = args->every;
+            if (args->tolerance_option->count() > 0) {
+              if (!(args->tolerance_m > 0.0)) {
+                throw InputError("--tolerance-m: expected a distance in metres > 0, got " +
+                                 format_number(args->tolerance_m));
+              }
+              thinning.tolerance_m = args->tolerance_m;
+            }
+            validate_thinning(thinning);
+            GeoOverride override_geo;
+            if (!args->origin.empty()) parse_origin(args->origin, override_geo);
+            if (args->altitude_option->count() > 0) override_geo.altitude_m = args->altitude_m;
+
+            const ExportPlan plan = read_plan_directory(args->directory);
+            const GeoReference geo = resolve_geo_reference(plan, override_geo);
+            const GeoMission mission = make_geo_mission(plan, geo, thinning);
+            const std::string text = export_text(mission, format, args->speed_step_mps);
+            const std::string path =
+                args->output.empty()
+                    ? (std::filesystem::path(args->directory) / default_export_file_name(format))
+                          .string()
+                    : args->output;
+            write_file_atomically(path, text);
+            fmt::print(
+                "iceplan: wrote {} ({} waypoints of {} nodes from {}; origin {}, {}, "
+                "{} m above it)\n",
+                path, mission.waypoints.size(), mission.num_plan_nodes, plan.path_file,
+                format_number(geo.origin_lat_deg), format_number(geo.origin_lon_deg),
+                format_number(geo.altitude_m));
+            return kExitSolved;
+          }};
+}
+
+}  // namespace iceplan::cli

@@ -1,0 +1,100 @@
+// `iceplan mpc`: fly a scenario's online-planning loop against its simulated world.
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "command.hpp"
+#include "iceplan/errors.hpp"
+#include "iceplan/mpc.hpp"
+#include "iceplan/solve.hpp"
+#include "iceplan/writers.hpp"
+#include "mpc_writers.hpp"
+
+namespace iceplan::cli {
+namespace {
+
+void print_step(const MpcStep& s) {
+  fmt::print("  step {:3d}  t = {:6.1f} s  {:<28} {:4d} it {:8.1f} ms  {}{}{}\n", s.step, s.t_s,
+             s.status, s.iterations, s.solve_wall_ms, s.warm_start ? "warm" : "cold",
+             s.retried ? " +retry" : "",
+             s.fallback == Fallback::kNone ? "" : fmt::format("  FALLBACK {}", to_string(s.fallback)));
+  if (!s.event.empty()) fmt::print("             {}\n", s.event);
+  if (s.cold_iterations >= 0) {
+    fmt::print("             cold twin: {} after {} it, {:.1f} ms\n", s.cold_status,
+               s.cold_iterations, s.cold_solve_wall_ms);
+  }
+}
+
+void print_summary(const Scenario& scenario, const MpcResult& result, const std::string& out) {
+  const MpcSummary& s = result.summary;
+  const MpcSettings& mpc = *scenario.mpc;
+  fmt::print("\niceplan mpc: {}\n", scenario.name);
+  fmt::print("  flight      {} s in {} steps, re-planned every {} s, targets heard every {} s\n",
+             format_number(s.duration_s), s.steps, format_number(mpc.replan_every_s),
+             format_number(mpc.target_update_every_s));
+  fmt::print("  solves      {} failed step(s), {} failed attempt(s), {} cold retr{}, "
+             "fallbacks: {} previous plan, {} straight and level\n",
+             s.failed_steps, s.failed_attempts, s.retries, s.retries == 1 ? "y" : "ies",
+             s.fallbacks_previous_plan, s.fallbacks_straight_level);
+  fmt::print("  solve time  median {:.1f} ms, p95 {:.1f} ms, max {:.1f} ms; median {} "
+             "iterations ({} hot-started steps)\n",
+             s.solve_ms_median, s.solve_ms_p95, s.solve_ms_max, format_number(s.iterations_median),
+             s.warm_steps);
+  for (const MpcTargetSummary& t : s.targets) {
+    fmt::print("  {:<11} closest {:.2f} m at t = {} s; int U dt = {:.6g}\n", t.name,
+               t.min_distance_m, format_number(t.min_distance_t_s), t.uncertainty_integral);
+  }
+  fmt::print("  wrote       {}/\n", out);
+}
+
+}  // namespace
+
+Command add_mpc_command(CLI::App& app) {
+  struct Args {
+    ScenarioArgs scenario;
+    std::string out_dir;
+    bool quiet = false;
+    bool ipopt_log = false;
+    bool compare_cold = false;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App* command = app.add_subcommand(
+      "mpc",
+      "Fly the scenario's online-planning loop (its mpc: section) in a simulated world and write "
+      "flown.csv, open_loop.csv, plans.csv, mpc_log.csv and summary.json. Exit status 0 when the "
+      "flight completed, even if some solves failed and fallbacks were flown (mpc_log.csv and "
+      "summary.json say which); 2 on bad input.");
+  args->scenario.add_to(*command);
+  command->add_option("--out", args->out_dir,
+                      "Output directory (default: the scenario's `output`)");
+  command->add_flag("--quiet", args->quiet, "Print only the summary, not a line per step");
+  command->add_flag("--ipopt-log", args->ipopt_log, "Show Ipopt's log of every solve");
+  command->add_flag("--compare-cold", args->compare_cold,
+                    "Also solve every hot-started step cold from the same state (not flown) and "
+                    "log its iterations and time in mpc_log.csv (cold_* columns)");
+  return {command, [args] {
+            const Scenario scenario = args->scenario.load();
+            if (!scenario.mpc) {
+              throw InputError(args->scenario.path +
+                               ": no mpc: section; add one (see docs/outputs.md, Online planning) "
+                               "or give --set mpc.duration_s=30");
+            }
+            const std::string out_dir = args->out_dir.empty() ? scenario.output_dir : args->out_dir;
+            {
+              SolveOptions options;
+              options.print_log = false;
+              const Planner check(scenario, options);  // rejects bad Ipopt options before output
+            }
+            const OutputDirectory directory(out_dir);
+            MpcOptions options;
+            options.print_ipopt_log = args->ipopt_log;
+            options.compare_cold = args->compare_cold;
+            if (!args->quiet) options.on_step = print_step;
+            const MpcResult result = run_mpc(scenario, options);
+            directory.write_files(mpc_output_files(scenario, result));
+            print_summary(scenario, result, out_dir);
+            return kExitSolved;
+          }};
+}
+
+}  // namespace iceplan::cli

@@ -1,0 +1,452 @@
+// The geo-referenced mission and its four file formats. Formats are built from one
+// GeoMission, so a .plan, a .waypoints, a .geojson and a .kml of one export show the same
+// waypoints at the same places.
+#include "iceplan/export.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+#include <system_error>
+#include <utility>
+
+#include "iceplan/errors.hpp"
+#include "iceplan/writers.hpp"
+
+namespace iceplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+
+// The planner's north/east is a horizontal frame and its altitude a separate constant, so
+// every horizontal position (the UAV's and the targets') comes from the tangent plane through
+// the origin: a node straight above a target in the plan is straight above it on the map.
+GeoPoint horizontal_position(const GeoReference& geo, double north_m, double east_m,
+                             double height_m) {
+  GeoPoint point = to_geodetic(geo, {north_m, east_m, 0.0});
+  point.height_m = height_m;
+  return point;
+}
+
+double flight_height_m(const GeoReference& geo) { return geo.origin_alt_m + geo.altitude_m; }
+
+double heading_deg(double heading_rad) {
+  double degrees = std::fmod(heading_rad * 180.0 / std::numbers::pi, 360.0);
+  if (degrees < 0.0) degrees += 360.0;
+  return degrees;
+}
+
+std::string xml_escaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+// "lon,lat[,alt]": the coordinate order of KML (and of GeoJSON's arrays).
+std::string kml_coordinate(const GeoPoint& point, bool with_height) {
+  std::string text = format_number(point.longitude_deg);
+  text += ',';
+  text += format_number(point.latitude_deg);
+  if (with_height) {
+    text += ',';
+    text += format_number(point.height_m);
+  }
+  return text;
+}
+
+// RFC 7946 §3.1.1: longitude first.
+nlohmann::ordered_json geojson_position(const GeoPoint& point) {
+  return nlohmann::ordered_json::array({point.longitude_deg, point.latitude_deg});
+}
+
+nlohmann::ordered_json geojson_feature(nlohmann::ordered_json geometry,
+                                       nlohmann::ordered_json properties) {
+  return {{"type", "Feature"},
+          {"geometry", std::move(geometry)},
+          {"properties", std::move(properties)}};
+}
+
+}  // namespace
+
+GeoMission make_geo_mission(const ExportPlan& plan, const GeoReference& geo,
+                            const Thinning& thinning) {
+  validate_geo_reference(geo, "geo-reference");
+  if (plan.nodes.size() < 2) {
+    throw InputError(plan.directory + ": a path needs at least two nodes");
+  }
+  GeoMission mission;
+  mission.name = plan.scenario;
+  mission.path_file = plan.path_file;
+  mission.geo = geo;
+  mission.num_plan_nodes = plan.nodes.size();
+  mission.extra_columns = plan.extra_columns;
+  for (const std::size_t index : thin_nodes(plan, thinning)) {
+    const PlanNode& node = plan.nodes[index];
+    mission.waypoints.push_back(
+        {index, node, horizontal_position(geo, node.north_m, node.east_m, flight_height_m(geo))});
+  }
+  const double t_first_s = plan.nodes.front().t_s;
+  const double t_last_s = plan.nodes.back().t_s;
+  for (const ExportTarget& target : plan.targets) {
+    auto at = [&](double t_s) {
+      return horizontal_position(geo, target.north_m + target.drift_north_mps * t_s,
+                                 target.east_m + target.drift_east_mps * t_s, geo.origin_alt_m);
+    };
+    MissionTarget placed{target, at(t_first_s), {}};
+    if (target.drifts()) placed.track = {at(t_first_s), at(t_last_s)};
+    mission.targets.push_back(std::move(placed));
+  }
+  return mission;
+}
+
+std::vector<MavlinkMissionItem> mavlink_mission_items(const GeoMission& mission,
+                                                      double speed_step_mps) {
+  std::vector<MavlinkMissionItem> items;
+  // QGroundControl's SpeedSection writes (and recognises on load) exactly this form for a
+  // fixed wing: frame MISSION, param1 0 = airspeed, param2 speed, param3 -1 = throttle
+  // unchanged, param4 0 = absolute, params 5-7 zero (src/MissionManager/SpeedSection.cc).
+  auto change_speed = [](double speed_mps) {
+    MavlinkMissionItem item;
+    item.command = kMavCmdDoChangeSpeed;
+    item.frame = kMavFrameMission;
+    item.params = {0.0, speed_mps, -1.0, 0.0, 0.0, 0.0, 0.0};
+    return item;
+  };
+  double commanded_mps = kUnset;
+  for (std::size_t w = 0; w < mission.waypoints.size(); ++w) {
+    const MissionWaypoint& waypoint = mission.waypoints[w];
+    MavlinkMissionItem item;
+    item.command = kMavCmdNavWaypoint;
+    item.frame = kMavFrameGlobalRelativeAlt;
+    // hold 0 s, acceptance radius 0 (the autopilot's default), pass-through 0, yaw unset.
+    item.params = {0.0,
+                   0.0,
+                   0.0,
+                   kUnset,
+                   waypoint.position.latitude_deg,
+                   waypoint.position.longitude_deg,
+                   mission.geo.altitude_m};
+    items.push_back(item);
+    const bool last = w + 1 == mission.waypoints.size();
+    const double speed_mps = waypoint.node.speed_mps;
+    // The first change is unconditional: the .plan's cruiseSpeed only feeds QGroundControl's
+    // time estimates and never reaches the vehicle.
+    if (!last &&
+        (std::isnan(commanded_mps) || std::abs(speed_mps - commanded_mps) > speed_step_mps)) {
+      items.push_back(change_speed(speed_mps));
+      commanded_mps = speed_mps;
+    }
+  }
+  return items;
+}
+
+// The .plan format as QGroundControl writes and reads it: docs.qgroundcontrol.com, "Plan File
+// Format" (docs/en/qgc-dev-guide/file_formats/plan.md), checked against the source of
+// mavlink/qgroundcontrol: PlanMasterController (fileType "Plan", version 1, groundStation;
+// mission, geoFence and rallyPoints objects required), MissionController::save and
+// _loadJsonMissionFileV2 (mission version 2; plannedHomePosition [lat, lon, AMSL alt] and
+// items arrays, firmwareType and vehicleType numbers, cruiseSpeed, hoverSpeed,
+// globalPlanAltitudeMode), MissionItem::save/load (type "SimpleItem", frame, command,
+// autoContinue bool, doJumpId, params: 7 values, null for NaN) and SimpleMissionItem::save
+// (AltitudeMode, Altitude, AMSLAltAboveTerrain on items with a coordinate; AltitudeMode 1 is
+// QGroundControlQmlGlobal::AltitudeModeRelative). QGroundControl's JSON objects are sorted by
+// key and indented by 4, as nlohmann::json writes them here.
+std::string qgc_plan_text(const GeoMission& mission, double speed_step_mps) {
+  constexpr int kAltitudeModeRelative = 1;
+  nlohmann::json items = nlohmann::json::array();
+  int sequence = 1;  // 0 is the planned home position
+  for (const MavlinkMissionItem& item : mavlink_mission_items(mission, speed_step_mps)) {
+    nlohmann::json params = nlohmann::json::array();
+    for (const double value : item.params) {
+      params.push_back(std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value));
+    }
+    nlohmann::json saved = {{"type", "SimpleItem"},    {"frame", item.frame},
+                            {"command", item.command}, {"autoContinue", item.auto_continue},
+                            {"doJumpId", sequence++},  {"params", params}};
+    if (item.command == kMavCmdNavWaypoint) {
+      saved["AltitudeMode"] = kAltitudeModeRelative;
+      saved["Altitude"] = mission.geo.altitude_m;
+      saved["AMSLAltAboveTerrain"] = nullptr;  // QGroundControl: no terrain query made
+    }
+    items.push_back(std::move(saved));
+  }
+  const MissionWaypoint& start = mission.waypoints.front();
+  const double cruise_mps = start.node.speed_mps;
+  const nlohmann::json plan = {
+      {"fileType", "Plan"},
+      {"version", 1},
+      // QGroundControl only checks that this is a string; the format's documentation and
+      // QGroundControl's own files name QGroundControl.
+      {"groundStation", "QGroundControl"},
+      {"mission",
+       {{"version", 2},
+        {"firmwareType", kMavAutopilotPx4},
+        {"vehicleType", kMavTypeFixedWing},
+        {"cruiseSpeed", cruise_mps},
+        {"hoverSpeed", cruise_mps},
+        {"globalPlanAltitudeMode", kAltitudeModeRelative},
+        {"plannedHomePosition",
+         {start.position.latitude_deg, start.position.longitude_deg, mission.geo.origin_alt_m}},
+        {"items", items}}},
+      {"geoFence",
+       {{"circles", nlohmann::json::array()},
+        {"polygons", nlohmann::json::array()},
+        {"version", 2}}},
+      {"rallyPoints", {{"points", nlohmann::json::array()}, {"version", 2}}}};
+  return plan.dump(4) + "\n";
+}
+
+// The plain-text mission of mavlink.io/en/file_formats ("Mission Plain-Text File Format"):
+// "QGC WPL 110", then one tab-separated line per item: INDEX CURRENT FRAME COMMAND PARAM1..4
+// LAT LON ALT AUTOCONTINUE. Item 0 is the home position (QGroundControl's
+// MissionController::_loadTextMissionFile: "planned home position is already in position 0"),
+// with an absolute altitude.
+std::string waypoint_file_text(const GeoMission& mission, double speed_step_mps) {
+  auto line = [](int index, bool current, int frame, int command,
+                 const std::array<double, 7>& params, bool auto_continue) {
+    std::string text = std::to_string(index) + "\t" + (current ? "1" : "0") + "\t" +
+                       std::to_string(frame) + "\t" + std::to_string(command);
+    // An unset parameter is 0 here: "nan" is not a number every reader of this format takes.
+    for (const double value : params) {
+      text += '\t';
+      text += format_number(std::isnan(value) ? 0.0 : value);
+    }
+    return text + "\t" + (auto_continue ? "1" : "0") + "\n";
+  };
+  const MissionWaypoint& start = mission.waypoints.front();
+  std::string text = "QGC WPL 110\n";
+  text += line(0, true, kMavFrameGlobal, kMavCmdNavWaypoint,
+               {0.0, 0.0, 0.0, 0.0, start.position.latitude_deg, start.position.longitude_deg,
+                mission.geo.origin_alt_m},
+               true);
+  int index = 1;
+  for (const MavlinkMissionItem& item : mavlink_mission_items(mission, speed_step_mps)) {
+    text += line(index++, false, item.frame, item.command, item.params, item.auto_continue);
+  }
+  return text;
+}
+
+// GeoJSON (RFC 7946): positions are [longitude, latitude] in WGS84. One LineString for the
+// path, one Point per waypoint with the plan's values, one Point per target and, for a drifting
+// target, a LineString of its track over the plan. `kind` tells the features apart in QGIS.
+std::string geojson_text(const GeoMission& mission) {
+  using Json = nlohmann::ordered_json;
+  Json features = Json::array();
+  Json path = Json::array();
+  for (const MissionWaypoint& waypoint : mission.waypoints) {
+    path.push_back(geojson_position(waypoint.position));
+  }
+  features.push_back(geojson_feature({{"type", "LineString"}, {"coordinates", path}},
+                                     {{"kind", "path"},
+                                      {"scenario", mission.name},
+                                      {"source", mission.path_file},
+                                      {"waypoints", mission.waypoints.size()},
+                                      {"plan_nodes", mission.num_plan_nodes},
+                                      {"altitude_m", mission.geo.altitude_m},
+                                      {"origin_lat_deg", mission.geo.origin_lat_deg},
+                                      {"origin_lon_deg", mission.geo.origin_lon_deg},
+                                      {"origin_alt_m", mission.geo.origin_alt_m}}));
+  for (std::size_t w = 0; w < mission.waypoints.size(); ++w) {
+    const MissionWaypoint& waypoint = mission.waypoints[w];
+    const PlanNode& node = waypoint.node;
+    Json properties = {{"kind", "node"},
+                       {"waypoint", w},
+                       {"node", waypoint.node_index},
+                       {"t_s", node.t_s},
+                       {"north_m", node.north_m},
+                       {"east_m", node.east_m},
+                       {"altitude_m", mission.geo.altitude_m},
+                       {"speed_mps", node.speed_mps},
+                       {"heading_rad", node.heading_rad},
+                       {"heading_deg", heading_deg(node.heading_rad)}};
+    for (std::size_t e = 0; e < mission.extra_columns.size() && e < node.extras.size(); ++e) {
+      // NaN is not JSON: an unknown value is null.
+      properties[mission.extra_columns[e]] =
+          std::isfinite(node.extras[e]) ? Json(node.extras[e]) : Json(nullptr);
+    }
+    features.push_back(geojson_feature(
+        {{"type", "Point"}, {"coordinates", geojson_position(waypoint.position)}}, properties));
+  }
+  for (const MissionTarget& placed : mission.targets) {
+    const ExportTarget& target = placed.target;
+    features.push_back(
+        geojson_feature({{"type", "Point"}, {"coordinates", geojson_position(placed.position)}},
+                        {{"kind", "target"},
+                         {"name", target.name},
+                         {"t_s", mission.waypoints.front().node.t_s},
+                         {"north_m", target.north_m},
+                         {"east_m", target.east_m},
+                         {"drift_north_mps", target.drift_north_mps},
+                         {"drift_east_mps", target.drift_east_mps}}));
+    if (!placed.track.empty()) {
+      Json track = Json::array();
+      for (const GeoPoint& point : placed.track) track.push_back(geojson_position(point));
+      features.push_back(geojson_feature({{"type", "LineString"}, {"coordinates", track}},
+                                         {{"kind", "target_track"},
+                                          {"name", target.name},
+                                          {"drift_north_mps", target.drift_north_mps},
+                                          {"drift_east_mps", target.drift_east_mps}}));
+    }
+  }
+  // One feature a line: small, and a diff of two exports reads feature by feature.
+  std::string text =
+      "{\"type\": \"FeatureCollection\", \"name\": " + Json(mission.name + " mission").dump() +
+      ", \"features\": [\n";
+  for (std::size_t f = 0; f < features.size(); ++f) {
+    text += features[f].dump();
+    text += f + 1 < features.size() ? ",\n" : "\n";
+  }
+  return text + "]}\n";
+}
+
+// KML 2.2 (OGC): coordinates "lon,lat,alt"; the path flies at its absolute altitude, the
+// targets sit on the sea (clamped to the ground).
+std::string kml_text(const GeoMission& mission) {
+  std::string path;
+  for (const MissionWaypoint& waypoint : mission.waypoints) {
+    if (!path.empty()) path += ' ';
+    path += kml_coordinate(waypoint.position, true);
+  }
+  std::string kml = fmt::format(
+      R"(<?xml version="1.0" encoding="UTF-8"?>
+<kml xmlns="http://www.opengis.net/kml/2.2">
+<Document>
+  <name>{} mission</name>
+  <description>iceplan plan from {}: {} waypoints of {} nodes at {} m above the origin</description>
+  <Style id="path"><LineStyle><color>ff0000ff</color><width>3</width></LineStyle></Style>
+  <Style id="track"><LineStyle><color>ffffff00</color><width>2</width></LineStyle></Style>
+  <Placemark>
+    <name>planned path</name>
+    <styleUrl>#path</styleUrl>
+    <LineString><altitudeMode>absolute</altitudeMode><coordinates>{}</coordinates></LineString>
+  </Placemark>
+  <Folder>
+    <name>waypoints</name>
+)",
+      xml_escaped(mission.name), xml_escaped(mission.path_file), mission.waypoints.size(),
+      mission.num_plan_nodes, format_number(mission.geo.altitude_m), path);
+  for (const MissionWaypoint& waypoint : mission.waypoints) {
+    // For the eye: the exact values are in the GeoJSON export.
+    kml += fmt::format(
+        "    <Placemark><name>{}</name><description>t = {} s, {:.1f} m/s, heading {:.0f} "
+        "deg</description><Point><altitudeMode>absolute</altitudeMode><coordinates>{}"
+        "</coordinates></Point></Placemark>\n",
+        waypoint.node_index, format_number(waypoint.node.t_s), waypoint.node.speed_mps,
+        heading_deg(waypoint.node.heading_rad), kml_coordinate(waypoint.position, true));
+  }
+  kml += "  </Folder>\n  <Folder>\n    <name>targets</name>\n";
+  for (const MissionTarget& placed : mission.targets) {
+    const std::string name = xml_escaped(placed.target.name);
+    kml += "    <Placemark><name>" + name + "</name><Point><coordinates>" +
+           kml_coordinate(placed.position, false) + "</coordinates></Point></Placemark>\n";
+    if (!placed.track.empty()) {
+      std::string track;
+      for (const GeoPoint& point : placed.track) {
+        if (!track.empty()) track += ' ';
+        track += kml_coordinate(point, false);
+      }
+      kml += "    <Placemark><name>" + name +
+             " drift</name><styleUrl>#track</styleUrl><LineString><tessellate>1</tessellate>"
+             "<coordinates>" +
+             track + "</coordinates></LineString></Placemark>\n";
+    }
+  }
+  kml += "  </Folder>\n</Document>\n</kml>\n";
+  return kml;
+}
+
+ExportFormat parse_export_format(const std::string& name) {
+  if (name == "qgc") return ExportFormat::kQgcPlan;
+  if (name == "wpl") return ExportFormat::kWaypointFile;
+  if (name == "geojson") return ExportFormat::kGeoJson;
+  if (name == "kml") return ExportFormat::kKml;
+  throw InputError(
+      "--format: expected qgc (QGroundControl .plan), wpl (QGC WPL 110 waypoints), "
+      "geojson or kml, got '" +
+      name + "'");
+}
+
+const char* default_export_file_name(ExportFormat format) {
+  switch (format) {
+    case ExportFormat::kQgcPlan:
+      return "mission.plan";
+    case ExportFormat::kWaypointFile:
+      return "mission.waypoints";
+    case ExportFormat::kGeoJson:
+      return "mission.geojson";
+    case ExportFormat::kKml:
+      return "mission.kml";
+  }
+  return "mission";
+}
+
+std::string export_text(const GeoMission& mission, ExportFormat format, double speed_step_mps) {
+  if (!std::isfinite(speed_step_mps) || speed_step_mps < 0.0) {
+    throw InputError("--speed-step-mps: expected a speed in m/s >= 0, got " +
+                     format_number(speed_step_mps));
+  }
+  switch (format) {
+    case ExportFormat::kQgcPlan:
+      return qgc_plan_text(mission, speed_step_mps);
+    case ExportFormat::kWaypointFile:
+      return waypoint_file_text(mission, speed_step_mps);
+    case ExportFormat::kGeoJson:
+      return geojson_text(mission);
+    case ExportFormat::kKml:
+      return kml_text(mission);
+  }
+  return {};
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  const fs::path final_path(path);
+  const fs::path tmp(path + ".tmp");
+  std::error_code ec;
+  const fs::path parent = final_path.has_parent_path() ? final_path.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec)) {
+    throw InputError("cannot write '" + path + "': directory '" + parent.string() +
+                     "' does not exist");
+  }
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.close();
+    if (!out) {
+      fs::remove(tmp, ec);
+      throw InputError("cannot write '" + tmp.string() + "'");
+    }
+  }
+  fs::rename(tmp, final_path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw InputError("cannot rename '" + tmp.string() + "' into '" + path + "': " + ec.message());
+  }
+}
+
+}  // namespace iceplan

@@ -1,0 +1,379 @@
+#include "iceplan/mpc.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "iceplan/dynamics.hpp"
+#include "iceplan/errors.hpp"
+#include "iceplan/report.hpp"
+#include "iceplan/simulate.hpp"
+#include "iceplan/solve.hpp"
+#include "warm_start.hpp"
+
+namespace iceplan {
+
+const char* to_string(Fallback fallback) {
+  switch (fallback) {
+    case Fallback::kNone:
+      return "none";
+    case Fallback::kPreviousPlan:
+      return "previous_plan";
+    case Fallback::kStraightLevel:
+      return "straight_level";
+  }
+  return "none";
+}
+
+namespace {
+
+constexpr double kTimeTolerance_s = 1e-9;
+// A cold retry needs at least this much of the step's budget left to be worth starting.
+constexpr double kMinRetryBudget_s = 1e-3;
+
+// An option's cold value: the scenario's own solver.ipopt setting if it has one, else `fallback`
+// (Ipopt 3.11's default).
+IpoptOption cold_value(const Scenario& scenario, IpoptOption fallback) {
+  for (const IpoptOption& option : scenario.solver.ipopt) {
+    if (option.name == fallback.name) return option;
+  }
+  return fallback;
+}
+
+WarmStartRecipe::Option warm_option(const Scenario& scenario, const std::string& name,
+                                    std::variant<std::string, int, double> warm,
+                                    std::variant<std::string, int, double> ipopt_default) {
+  return {{name, std::move(warm)}, cold_value(scenario, {name, std::move(ipopt_default)})};
+}
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double rank = p * static_cast<double>(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(rank));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (rank - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
+// The input of a node-wise sequence at time tau after its node 0, linearly interpolated.
+Input input_at(const Eigen::MatrixXd& sequence, double segment_length_s, double tau_s) {
+  const int last = static_cast<int>(sequence.rows()) - 1;
+  const double position = std::clamp(tau_s / segment_length_s, 0.0, static_cast<double>(last));
+  const int s = std::min(static_cast<int>(std::floor(position)), std::max(last - 1, 0));
+  const double w = last == 0 ? 0.0 : position - s;
+  const int s1 = std::min(s + 1, last);
+  return {(1.0 - w) * sequence(s, 0) + w * sequence(s1, 0),
+          (1.0 - w) * sequence(s, 1) + w * sequence(s1, 1)};
+}
+
+int substeps_for(double duration_s, double h_s) {
+  return std::max(1, static_cast<int>(std::ceil(duration_s / h_s - 1e-9)));
+}
+
+// Flies `sequence` (node 0 at flight time t0) for fly_s seconds in `model` at RK4 steps of
+// T/10, appending one row per step start to `path` from `row` on. Returns the next row.
+int fly(const ContinuousModel& model, double t0_s, double fly_s, double segment_length_s,
+        const Eigen::MatrixXd& sequence, Eigen::VectorXd& x, FlownPath& path, int row) {
+  const double h = segment_length_s / kSimulationSubsteps;
+  const int steps = substeps_for(fly_s, h);
+  for (int i = 0; i < steps; ++i) {
+    const double tau = i * segment_length_s / kSimulationSubsteps;
+    const double step_h = std::min(h, fly_s - tau);
+    const Input u0 = input_at(sequence, segment_length_s, tau);
+    const Input u1 = input_at(sequence, segment_length_s, tau + step_h);
+    const double t = t0_s + tau;
+    path.t_s[row] = t;
+    path.states.row(row) = x.transpose();
+    path.inputs(row, 0) = u0.accel_mps2;
+    path.inputs(row, 1) = u0.bank_rad;
+    for (std::size_t k = 0; k < model.targets.size(); ++k) {
+      const auto c = static_cast<Eigen::Index>(2 * k);
+      path.targets(row, c) = model.targets[k].north_at(t);
+      path.targets(row, c + 1) = model.targets[k].east_at(t);
+    }
+    x = rk4_step(model, t, step_h, x, u0, u1);
+    ++row;
+  }
+  return row;
+}
+
+void final_row(const ContinuousModel& model, double t_s, const Eigen::VectorXd& x,
+               const Input& u, FlownPath& path, int row) {
+  path.t_s[row] = t_s;
+  path.states.row(row) = x.transpose();
+  path.inputs(row, 0) = u.accel_mps2;
+  path.inputs(row, 1) = u.bank_rad;
+  for (std::size_t k = 0; k < model.targets.size(); ++k) {
+    const auto c = static_cast<Eigen::Index>(2 * k);
+    path.targets(row, c) = model.targets[k].north_at(t_s);
+    path.targets(row, c + 1) = model.targets[k].east_at(t_s);
+  }
+}
+
+void allocate(FlownPath& path, int rows, int num_states, int num_targets) {
+  path.t_s.assign(static_cast<std::size_t>(rows), 0.0);
+  path.states.setZero(rows, num_states);
+  path.inputs.setZero(rows, 2);
+  path.targets.setZero(rows, 2 * num_targets);
+}
+
+bool usable(const Solution& solution) {
+  return solution.summary.solved && solution.inputs.allFinite() && solution.states.allFinite();
+}
+
+std::vector<MpcTargetSummary> score_targets(const Scenario& scenario, const FlownPath& flown,
+                                            double radius_m) {
+  std::vector<MpcTargetSummary> out;
+  const auto rows = static_cast<Eigen::Index>(flown.t_s.size());
+  for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
+    MpcTargetSummary s;
+    s.name = scenario.targets[t].name;
+    s.min_distance_m = std::numeric_limits<double>::infinity();
+    const auto c = static_cast<Eigen::Index>(2 * t);
+    const Eigen::Index u = 4 + static_cast<Eigen::Index>(t);
+    bool inside = false;
+    for (Eigen::Index k = 0; k < rows; ++k) {
+      const double d = std::hypot(flown.states(k, 0) - flown.targets(k, c),
+                                  flown.states(k, 1) - flown.targets(k, c + 1));
+      if (d < s.min_distance_m) {
+        s.min_distance_m = d;
+        s.min_distance_t_s = flown.t_s[k];
+      }
+      if (d <= radius_m && !inside) ++s.overflights;
+      inside = d <= radius_m;
+      if (k > 0) {
+        s.uncertainty_integral += 0.5 * (flown.states(k, u) + flown.states(k - 1, u)) *
+                                  (flown.t_s[k] - flown.t_s[k - 1]);
+      }
+    }
+    s.uncertainty_final = flown.states(rows - 1, u);
+    out.push_back(s);
+  }
+  return out;
+}
+
+MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
+  MpcSummary s;
+  s.steps = static_cast<int>(result.log.size());
+  s.duration_s = result.flown.t_s.empty() ? 0.0 : result.flown.t_s.back();
+  s.overflight_radius_m = kDefaultOverflightRadius_m;
+  std::vector<double> times_ms, iterations;
+  for (const MpcStep& step : result.log) {
+    if (!step.solved) ++s.failed_steps;
+    if (step.retried) ++s.retries;
+    if (step.warm_start) ++s.warm_steps;
+    if (step.fallback == Fallback::kPreviousPlan) ++s.fallbacks_previous_plan;
+    if (step.fallback == Fallback::kStraightLevel) ++s.fallbacks_straight_level;
+    s.failed_attempts += step.attempts - (step.solved ? 1 : 0);
+    s.total_iterations += step.iterations;
+    if (step.attempts > 0) {
+      times_ms.push_back(step.solve_wall_ms);
+      iterations.push_back(step.iterations);
+    }
+  }
+  s.solve_ms_median = percentile(times_ms, 0.5);
+  s.solve_ms_p95 = percentile(times_ms, 0.95);
+  s.solve_ms_max = times_ms.empty() ? 0.0 : *std::max_element(times_ms.begin(), times_ms.end());
+  s.iterations_median = percentile(iterations, 0.5);
+  s.targets = score_targets(scenario, result.flown, s.overflight_radius_m);
+  return s;
+}
+
+}  // namespace
+
+WarmStartRecipe default_warm_start_recipe(const Scenario& scenario) {
+  WarmStartRecipe recipe;
+  recipe.multipliers = true;
+  recipe.interior_margin = 1e-8;
+  recipe.options = {
+      warm_option(scenario, "mu_init", 1e-6, 0.1),
+      warm_option(scenario, "warm_start_bound_push", 1e-9, 1e-3),
+      warm_option(scenario, "warm_start_bound_frac", 1e-9, 1e-3),
+      warm_option(scenario, "warm_start_slack_bound_push", 1e-9, 1e-3),
+      warm_option(scenario, "warm_start_slack_bound_frac", 1e-9, 1e-3),
+      warm_option(scenario, "warm_start_mult_bound_push", 1e-9, 1e-3),
+  };
+  return recipe;
+}
+
+MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
+  if (!scenario.mpc) {
+    throw InputError("scenario '" + scenario.name +
+                     "' has no mpc: section (add one, or --set mpc.duration_s=30)");
+  }
+  const MpcSettings& mpc = *scenario.mpc;
+  const int S = scenario.horizon.segments;
+  const double T = scenario.horizon.segment_length_s;
+  const double h = T / kSimulationSubsteps;
+  const int replan_nodes = static_cast<int>(std::lround(mpc.replan_every_s / T));
+  const double replan_s = replan_nodes * T;
+  const int num_steps =
+      std::max(1, static_cast<int>(std::ceil(mpc.duration_s / replan_s - kTimeTolerance_s)));
+  const int num_targets = static_cast<int>(scenario.targets.size());
+  const WarmStartRecipe recipe = options.recipe ? *options.recipe : default_warm_start_recipe(scenario);
+
+  // Everything the loop touches is sized here, once (acados's rule): the Planner (NLP
+  // structure, Ipopt application), the per-solve scenario, the option lists, the flown path.
+  SolveOptions solve_options;
+  solve_options.print_log = options.print_ipopt_log;
+  Planner planner(scenario, solve_options);
+  Scenario next = scenario;
+  std::vector<IpoptOption> warm_options, cold_options;
+  for (const WarmStartRecipe::Option& option : recipe.options) {
+    warm_options.push_back(option.warm);
+    cold_options.push_back(option.cold);
+  }
+  warm_options.push_back({"max_cpu_time", mpc.max_cpu_time_s});
+  cold_options.push_back({"max_cpu_time", mpc.max_cpu_time_s});
+  const ShiftSettings shift{recipe.guess, recipe.interior_margin, recipe.multipliers};
+
+  const ContinuousModel truth = true_model(scenario);
+  MpcResult result;
+  int total_rows = 1;
+  for (int k = 0; k < num_steps; ++k) {
+    total_rows += substeps_for(std::min(replan_s, mpc.duration_s - k * replan_s), h);
+  }
+  allocate(result.flown, total_rows, 4 + num_targets, num_targets);
+  result.log.reserve(static_cast<std::size_t>(num_steps));
+  result.plans.reserve(static_cast<std::size_t>(num_steps));
+  Eigen::MatrixXd sequence = Eigen::MatrixXd::Zero(S + 1, 2);  // the inputs flown this step
+  Eigen::VectorXd x = start_state(scenario, num_targets);       // the plant
+  int row = 0;
+  int last_good = -1;  // index into result.plans
+  Solution last_solution;
+
+  for (int k = 0; k < num_steps; ++k) {
+    const double t = k * replan_s;
+    MpcStep step;
+    step.step = k;
+    step.t_s = t;
+
+    // What the planner knows: the plant's state and the targets' last reported positions.
+    const double heard_s =
+        std::floor(t / mpc.target_update_every_s + kTimeTolerance_s) * mpc.target_update_every_s;
+    next.start = {x[0], x[1], x[2], x[3]};
+    for (int i = 0; i < num_targets; ++i) {
+      next.targets[i].north_m = truth.targets[i].north_at(heard_s);
+      next.targets[i].east_m = truth.targets[i].east_at(heard_s);
+      next.targets[i].uncertainty.initial = x[4 + i];
+    }
+
+    const bool injected = std::find(mpc.inject_failures_at_steps.begin(),
+                                    mpc.inject_failures_at_steps.end(),
+                                    k) != mpc.inject_failures_at_steps.end();
+    int elapsed_nodes = 0;
+    if (last_good >= 0) {
+      elapsed_nodes =
+          static_cast<int>(std::lround((t - result.plans[last_good].start_time_s) / T));
+    }
+    const bool warm = mpc.warm_start && last_good >= 0 && elapsed_nodes < S;
+    step.warm_start = warm;
+    Solution solution;
+    double used_s = 0.0;
+    std::string first_status;
+    if (injected) {
+      step.status = "Injected_Failure";
+      step.event = "failure injected";
+    } else {
+      if (warm && std::find(options.fail_warm_attempt_at_steps.begin(),
+                            options.fail_warm_attempt_at_steps.end(),
+                            k) != options.fail_warm_attempt_at_steps.end()) {
+        solution.summary.status = "Injected_Warm_Failure";
+      } else {
+        if (warm) {
+          const WarmStart start = shifted_warm_start(last_solution, elapsed_nodes, next, shift);
+          warm_options.back().value = mpc.max_cpu_time_s;
+          solution = planner.solve(next, &start, warm_options);
+        } else {
+          cold_options.back().value = mpc.max_cpu_time_s;
+          solution = planner.solve(next, nullptr, cold_options);
+        }
+        ++step.attempts;
+        used_s += solution.summary.wall_time_s;
+        step.iterations += solution.summary.iterations;
+      }
+      step.status = solution.summary.status;
+      if (!usable(solution) && warm) {
+        first_status = solution.summary.status;
+        const double remaining_s = mpc.max_cpu_time_s - used_s;
+        if (remaining_s > kMinRetryBudget_s) {
+          cold_options.back().value = remaining_s;
+          solution = planner.solve(next, nullptr, cold_options);
+          ++step.attempts;
+          used_s += solution.summary.wall_time_s;
+          step.iterations += solution.summary.iterations;
+          step.retried = true;
+          step.status = solution.summary.status;
+          step.event = fmt::format("warm solve failed ({}); cold retry with {:.1f} ms left: {}",
+                                   first_status, 1e3 * remaining_s, step.status);
+        } else {
+          step.event = fmt::format("warm solve failed ({}); no budget left for a retry",
+                                   first_status);
+        }
+      } else if (!usable(solution)) {
+        step.event = fmt::format("solve failed ({})", step.status);
+      }
+    }
+    step.solve_wall_ms = 1e3 * used_s;
+    step.solved = !injected && usable(solution);
+
+    if (step.solved) {
+      MpcPlan plan;
+      plan.step = k;
+      plan.start_time_s = t;
+      plan.states = solution.states;
+      plan.inputs = solution.inputs;
+      plan.summary = solution.summary;
+      result.plans.push_back(std::move(plan));
+      last_good = static_cast<int>(result.plans.size()) - 1;
+      last_solution = std::move(solution);
+      sequence = result.plans[last_good].inputs;
+      step.flown_plan = last_good;
+    } else {
+      // A solution in hand (thesis 4.11): the rest of the last good plan, zero past its end.
+      sequence.setZero();
+      const int offset = last_good >= 0 ? static_cast<int>(std::lround(
+                                              (t - result.plans[last_good].start_time_s) / T))
+                                        : S + 1;
+      if (offset < S) {
+        const Eigen::MatrixXd& inputs = result.plans[last_good].inputs;
+        sequence.topRows(S + 1 - offset) = inputs.bottomRows(S + 1 - offset);
+        step.fallback = Fallback::kPreviousPlan;
+        step.flown_plan = last_good;
+        step.event += fmt::format("; flying the remaining inputs of the plan solved at t = {} s",
+                                  result.plans[last_good].start_time_s);
+      } else {
+        step.fallback = Fallback::kStraightLevel;
+        step.event += "; no plan left: straight and level flight";
+      }
+    }
+
+    if (options.compare_cold && step.warm_start && step.attempts > 0) {
+      cold_options.back().value = mpc.max_cpu_time_s;
+      const Solution cold = planner.solve(next, nullptr, cold_options);
+      step.cold_status = cold.summary.status;
+      step.cold_iterations = cold.summary.iterations;
+      step.cold_solve_wall_ms = 1e3 * cold.summary.wall_time_s;
+    }
+
+    if (k == 0) {
+      // The first plan flown open loop through the true world, over its whole horizon.
+      allocate(result.open_loop, S * kSimulationSubsteps + 1, 4 + num_targets, num_targets);
+      Eigen::VectorXd open = x;
+      const int end = fly(truth, 0.0, S * T, T, sequence, open, result.open_loop, 0);
+      final_row(truth, S * T, open, input_at(sequence, T, S * T), result.open_loop, end);
+    }
+
+    const double fly_s = std::min(replan_s, mpc.duration_s - t);
+    row = fly(truth, t, fly_s, T, sequence, x, result.flown, row);
+    if (k == num_steps - 1) final_row(truth, t + fly_s, x, input_at(sequence, T, fly_s), result.flown, row);
+    result.log.push_back(step);
+    if (options.on_step) options.on_step(result.log.back());
+  }
+  result.summary = summarize(scenario, result);
+  return result;
+}
+
+}  // namespace iceplan

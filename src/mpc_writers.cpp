@@ -1,0 +1,172 @@
+#include "mpc_writers.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "iceplan/writers.hpp"
+
+namespace iceplan {
+namespace {
+
+std::string path_csv(const Scenario& scenario, const FlownPath& path) {
+  std::string out = "t_s,north_m,east_m,speed_mps,heading_rad,accel_mps2,bank_rad";
+  for (const Target& t : scenario.targets) {
+    out += ',' + t.name + "_north_m," + t.name + "_east_m,U_" + t.name;
+  }
+  out += '\n';
+  for (std::size_t k = 0; k < path.t_s.size(); ++k) {
+    const auto r = static_cast<Eigen::Index>(k);
+    out += format_number(path.t_s[k]);
+    for (int i = 0; i < 4; ++i) out += ',' + format_number(path.states(r, i));
+    out += ',' + format_number(path.inputs(r, 0)) + ',' + format_number(path.inputs(r, 1));
+    for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
+      const auto c = static_cast<Eigen::Index>(t);
+      out += ',' + format_number(path.targets(r, 2 * c)) + ',' +
+             format_number(path.targets(r, 2 * c + 1)) + ',' + format_number(path.states(r, 4 + c));
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string plans_csv(const Scenario& scenario, const MpcResult& result) {
+  const int modelled = scenario.num_modelled_targets();
+  std::string out =
+      "plan,step,node,t_s,north_m,east_m,speed_mps,heading_rad,accel_mps2,bank_rad";
+  for (int t = 0; t < modelled; ++t) out += ",U_" + scenario.targets[t].name;
+  out += '\n';
+  const double T = scenario.horizon.segment_length_s;
+  for (std::size_t p = 0; p < result.plans.size(); ++p) {
+    const MpcPlan& plan = result.plans[p];
+    for (Eigen::Index j = 0; j < plan.states.rows(); ++j) {
+      out += std::to_string(p) + ',' + std::to_string(plan.step) + ',' + std::to_string(j) + ',' +
+             format_number(plan.start_time_s + static_cast<double>(j) * T);
+      for (int i = 0; i < 4; ++i) out += ',' + format_number(plan.states(j, i));
+      out += ',' + format_number(plan.inputs(j, 0)) + ',' + format_number(plan.inputs(j, 1));
+      for (int t = 0; t < modelled; ++t) out += ',' + format_number(plan.states(j, 4 + t));
+      out += '\n';
+    }
+  }
+  return out;
+}
+
+std::string log_csv(const MpcResult& result, bool with_cold) {
+  std::string out =
+      "step,t_s,status,solved,attempts,iterations,solve_wall_ms,warm_start,retried,fallback,"
+      "flown_plan";
+  if (with_cold) out += ",cold_status,cold_iterations,cold_solve_wall_ms";
+  out += '\n';
+  for (const MpcStep& s : result.log) {
+    out += std::to_string(s.step) + ',' + format_number(s.t_s) + ',' + s.status + ',' +
+           (s.solved ? "1" : "0") + ',' + std::to_string(s.attempts) + ',' +
+           std::to_string(s.iterations) + ',' + format_number(s.solve_wall_ms) + ',' +
+           (s.warm_start ? "1" : "0") + ',' + (s.retried ? "1" : "0") + ',' +
+           to_string(s.fallback) + ',' + std::to_string(s.flown_plan);
+    if (with_cold) {
+      // Steps that were not hot-started have no cold twin: empty fields.
+      if (s.cold_iterations >= 0) {
+        out += ',' + s.cold_status + ',' + std::to_string(s.cold_iterations) + ',' +
+               format_number(s.cold_solve_wall_ms);
+      } else {
+        out += ",,,";
+      }
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+nlohmann::json summary_json(const Scenario& scenario, const MpcResult& result) {
+  const MpcSummary& s = result.summary;
+  const MpcSettings& mpc = *scenario.mpc;
+  double solve_s = 0.0;
+  for (const MpcStep& step : result.log) solve_s += 1e-3 * step.solve_wall_ms;
+  nlohmann::json j;
+  j["iceplan_version"] = ICEPLAN_VERSION;
+  j["command"] = "mpc";
+  j["scenario"] = scenario.name;
+  j["scenario_file"] = scenario.source_path;
+  j["objective"] = to_string(scenario.objective.kind);
+  j["weights"] = {{"target", scenario.objective.weights.target},
+                  {"accel", scenario.objective.weights.accel},
+                  {"bank", scenario.objective.weights.bank}};
+  j["hessian"] = to_string(scenario.solver.hessian);
+  j["horizon"] = {{"segments", scenario.horizon.segments},
+                  {"segment_length_s", scenario.horizon.segment_length_s}};
+  j["start"] = {{"north_m", scenario.start.north_m},
+                {"east_m", scenario.start.east_m},
+                {"speed_mps", scenario.start.speed_mps},
+                {"heading_rad", scenario.start.heading_rad}};
+  j["mpc"] = {{"duration_s", mpc.duration_s},
+              {"replan_every_s", mpc.replan_every_s},
+              {"target_update_every_s", mpc.target_update_every_s},
+              {"warm_start", mpc.warm_start},
+              {"max_cpu_time_s", mpc.max_cpu_time_s},
+              {"inject_failures_at_steps", mpc.inject_failures_at_steps}};
+  // The flight always completes; "solved" says whether every step had its own plan.
+  j["status"] = "Flight_Completed";
+  j["solved"] = s.failed_steps == 0;
+  j["steps"] = s.steps;
+  j["flown_duration_s"] = s.duration_s;
+  j["failures"] = s.failed_steps;
+  j["failed_attempts"] = s.failed_attempts;
+  j["retries"] = s.retries;
+  j["fallbacks"] = {{"previous_plan", s.fallbacks_previous_plan},
+                    {"straight_level", s.fallbacks_straight_level},
+                    {"total", s.fallbacks_previous_plan + s.fallbacks_straight_level}};
+  j["warm_steps"] = s.warm_steps;
+  j["solve_time_ms"] = {
+      {"median", s.solve_ms_median}, {"p95", s.solve_ms_p95}, {"max", s.solve_ms_max}};
+  j["iterations_median"] = s.iterations_median;
+  j["iterations"] = s.total_iterations;  // summed over the flight
+  j["wall_time_s"] = solve_s;            // solve wall time summed over the flight
+  j["overflight_radius_m"] = s.overflight_radius_m;
+  nlohmann::json targets = nlohmann::json::array();
+  for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
+    const Target& target = scenario.targets[t];
+    const MpcTargetSummary& r = s.targets[t];
+    targets.push_back({{"name", target.name},
+                       {"north_m", target.north_m},
+                       {"east_m", target.east_m},
+                       {"drift_north_mps", target.drift_north_mps},
+                       {"drift_east_mps", target.drift_east_mps},
+                       {"min_distance_m", r.min_distance_m},
+                       {"min_distance_t_s", r.min_distance_t_s},
+                       {"overflights", r.overflights},
+                       {"uncertainty_integral", r.uncertainty_integral},
+                       {"uncertainty_final", r.uncertainty_final}});
+  }
+  j["targets"] = targets;
+  j["wind"] = {{"north_mps", scenario.wind.north_mps}, {"east_mps", scenario.wind.east_mps}};
+  j["planner"] = {
+      {"targets", scenario.planner.targets_constant_velocity ? "constant_velocity" : "stationary"},
+      {"wind", scenario.planner.wind_known ? "known" : "none"}};
+  if (scenario.geo) {
+    j["geo"] = {{"origin_lat_deg", scenario.geo->origin_lat_deg},
+                {"origin_lon_deg", scenario.geo->origin_lon_deg},
+                {"origin_alt_m", scenario.geo->origin_alt_m},
+                {"altitude_m", scenario.geo->altitude_m}};
+  }
+  nlohmann::json events = nlohmann::json::array();
+  for (const MpcStep& step : result.log) {
+    if (!step.event.empty()) {
+      events.push_back({{"step", step.step}, {"t_s", step.t_s}, {"event", step.event}});
+    }
+  }
+  j["events"] = events;
+  return j;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> mpc_output_files(const Scenario& scenario,
+                                                                  const MpcResult& result) {
+  bool with_cold = false;
+  for (const MpcStep& s : result.log) with_cold = with_cold || s.cold_iterations >= 0;
+  return {{"flown.csv", path_csv(scenario, result.flown)},
+          {"open_loop.csv", path_csv(scenario, result.open_loop)},
+          {"plans.csv", plans_csv(scenario, result)},
+          {"mpc_log.csv", log_csv(result, with_cold)},
+          {"summary.json", summary_json(scenario, result).dump(2) + "\n"}};
+}
+
+}  // namespace iceplan

@@ -1,0 +1,58 @@
+// A small process pool: runs child processes (posix_spawn), at most `jobs` at a time, each with
+// its stdout and stderr going to files, and reports each one's exit as it happens. No threads:
+// the calling thread waits on the children (pidfd + poll, so a finished child is noticed at once
+// and a periodic tick can redraw a progress line).
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace iceplan {
+
+struct ProcessSpec {
+  std::string program;            // a path (not looked up on PATH)
+  std::vector<std::string> args;  // argv[1..]
+  std::string stdout_path;        // created or truncated; "" = /dev/null
+  std::string stderr_path;
+  // Set in the child's environment unless the parent's environment already has them.
+  std::vector<std::pair<std::string, std::string>> default_env;
+};
+
+struct ProcessResult {
+  bool started = false;
+  std::string start_error;  // why it could not be started (no such program, ...)
+  int exit_code = -1;       // when it exited normally
+  int signal = 0;           // when a signal ended it (then exit_code is -1)
+  double wall_s = 0.0;      // from spawn to exit
+
+  bool exited_normally() const { return started && signal == 0; }
+};
+
+struct PoolCallbacks {
+  std::function<void(std::size_t index)> on_start;
+  std::function<void(std::size_t index, const ProcessResult& result)> on_finish;
+  std::function<void()> on_tick;  // every tick_s while children run
+  double tick_s = 0.25;
+};
+
+// Starts the specs in index order, at most `jobs` (>= 1) at once, and waits for all of them.
+// Returns the results by index; a spec that cannot be started is a result, not an exception.
+std::vector<ProcessResult> run_processes(const std::vector<ProcessSpec>& specs, int jobs,
+                                         const PoolCallbacks& callbacks = {});
+
+// This program's own executable (/proc/self/exe), for re-running it as a child.
+std::string current_executable();
+
+// The CPUs this process may run on (its affinity mask, as Slurm and taskset restrict it).
+int available_cpus();
+
+// "SIGSEGV" for 11, "signal 99" for what has no name.
+std::string signal_name(int signal);
+
+// The last `max_bytes` of a file (starting at a line boundary when one is near), "" if absent.
+std::string read_file_tail(const std::string& path, std::size_t max_bytes);
+
+}  // namespace iceplan

@@ -1,0 +1,3 @@
+# Bad sweep file for batch_test: no base scenario
+axes:
+  horizon.segments: [10]
