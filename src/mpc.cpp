@@ -99,8 +99,8 @@ int fly(const ContinuousModel& model, double t0_s, double fly_s, double segment_
   return row;
 }
 
-void final_row(const ContinuousModel& model, double t_s, const Eigen::VectorXd& x,
-               const Input& u, FlownPath& path, int row) {
+void final_row(const ContinuousModel& model, double t_s, const Eigen::VectorXd& x, const Input& u,
+               FlownPath& path, int row) {
   path.t_s[row] = t_s;
   path.states.row(row) = x.transpose();
   path.inputs(row, 0) = u.accel_mps2;
@@ -144,8 +144,8 @@ std::vector<MpcTargetSummary> score_targets(const Scenario& scenario, const Flow
       if (d <= radius_m && !inside) ++s.overflights;
       inside = d <= radius_m;
       if (k > 0) {
-        s.uncertainty_integral += 0.5 * (flown.states(k, u) + flown.states(k - 1, u)) *
-                                  (flown.t_s[k] - flown.t_s[k - 1]);
+        s.uncertainty_integral +=
+            0.5 * (flown.states(k, u) + flown.states(k - 1, u)) * (flown.t_s[k] - flown.t_s[k - 1]);
       }
     }
     s.uncertainty_final = flown.states(rows - 1, u);
@@ -212,7 +212,8 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
   const int num_steps =
       std::max(1, static_cast<int>(std::ceil(mpc.duration_s / replan_s - kTimeTolerance_s)));
   const int num_targets = static_cast<int>(scenario.targets.size());
-  const WarmStartRecipe recipe = options.recipe ? *options.recipe : default_warm_start_recipe(scenario);
+  const WarmStartRecipe recipe =
+      options.recipe ? *options.recipe : default_warm_start_recipe(scenario);
 
   // Everything the loop touches is sized here, once (acados's rule): the Planner (NLP
   // structure, Ipopt application), the per-solve scenario, the option lists, the flown path.
@@ -239,7 +240,7 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
   result.log.reserve(static_cast<std::size_t>(num_steps));
   result.plans.reserve(static_cast<std::size_t>(num_steps));
   Eigen::MatrixXd sequence = Eigen::MatrixXd::Zero(S + 1, 2);  // the inputs flown this step
-  Eigen::VectorXd x = start_state(scenario, num_targets);       // the plant
+  Eigen::VectorXd x = start_state(scenario, num_targets);      // the plant
   int row = 0;
   int last_good = -1;  // index into result.plans
   Solution last_solution;
@@ -260,13 +261,12 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
       next.targets[i].uncertainty.initial = x[4 + i];
     }
 
-    const bool injected = std::find(mpc.inject_failures_at_steps.begin(),
-                                    mpc.inject_failures_at_steps.end(),
-                                    k) != mpc.inject_failures_at_steps.end();
+    const bool injected =
+        std::find(mpc.inject_failures_at_steps.begin(), mpc.inject_failures_at_steps.end(), k) !=
+        mpc.inject_failures_at_steps.end();
     int elapsed_nodes = 0;
     if (last_good >= 0) {
-      elapsed_nodes =
-          static_cast<int>(std::lround((t - result.plans[last_good].start_time_s) / T));
+      elapsed_nodes = static_cast<int>(std::lround((t - result.plans[last_good].start_time_s) / T));
     }
     const bool warm = mpc.warm_start && last_good >= 0 && elapsed_nodes < S;
     step.warm_start = warm;
@@ -309,8 +309,8 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
           step.event = fmt::format("warm solve failed ({}); cold retry with {:.1f} ms left: {}",
                                    first_status, 1e3 * remaining_s, step.status);
         } else {
-          step.event = fmt::format("warm solve failed ({}); no budget left for a retry",
-                                   first_status);
+          step.event =
+              fmt::format("warm solve failed ({}); no budget left for a retry", first_status);
         }
       } else if (!usable(solution)) {
         step.event = fmt::format("solve failed ({})", step.status);
@@ -334,9 +334,10 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
     } else {
       // A solution in hand (thesis 4.11): the rest of the last good plan, zero past its end.
       sequence.setZero();
-      const int offset = last_good >= 0 ? static_cast<int>(std::lround(
-                                              (t - result.plans[last_good].start_time_s) / T))
-                                        : S + 1;
+      const int offset =
+          last_good >= 0
+              ? static_cast<int>(std::lround((t - result.plans[last_good].start_time_s) / T))
+              : S + 1;
       if (offset < S) {
         const Eigen::MatrixXd& inputs = result.plans[last_good].inputs;
         sequence.topRows(S + 1 - offset) = inputs.bottomRows(S + 1 - offset);
@@ -368,7 +369,8 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
 
     const double fly_s = std::min(replan_s, mpc.duration_s - t);
     row = fly(truth, t, fly_s, T, sequence, x, result.flown, row);
-    if (k == num_steps - 1) final_row(truth, t + fly_s, x, input_at(sequence, T, fly_s), result.flown, row);
+    if (k == num_steps - 1)
+      final_row(truth, t + fly_s, x, input_at(sequence, T, fly_s), result.flown, row);
     result.log.push_back(step);
     if (options.on_step) options.on_step(result.log.back());
   }

@@ -30,8 +30,7 @@ std::string path_csv(const Scenario& scenario, const FlownPath& path) {
 
 std::string plans_csv(const Scenario& scenario, const MpcResult& result) {
   const int modelled = scenario.num_modelled_targets();
-  std::string out =
-      "plan,step,node,t_s,north_m,east_m,speed_mps,heading_rad,accel_mps2,bank_rad";
+  std::string out = "plan,step,node,t_s,north_m,east_m,speed_mps,heading_rad,accel_mps2,bank_rad";
   for (int t = 0; t < modelled; ++t) out += ",U_" + scenario.targets[t].name;
   out += '\n';
   const double T = scenario.horizon.segment_length_s;

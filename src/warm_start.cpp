@@ -33,8 +33,7 @@ WarmStart shifted_warm_start(const Solution& previous, int elapsed_nodes, const 
   const Layout layout(next.horizon.segments, next.num_modelled_targets());
   const int S = layout.num_segments();
   const int e = elapsed_nodes;
-  if (previous.num_segments != S || previous.z.size() != layout.num_variables() || e < 0 ||
-      e > S) {
+  if (previous.num_segments != S || previous.z.size() != layout.num_variables() || e < 0 || e > S) {
     throw std::invalid_argument("shifted_warm_start: previous plan of another shape");
   }
   const int n = layout.num_states();
@@ -108,8 +107,8 @@ WarmStart shifted_warm_start(const Solution& previous, int elapsed_nodes, const 
   warm.lower_bound_multipliers.resize(layout.num_variables());
   warm.upper_bound_multipliers.resize(layout.num_variables());
   for (int s = 0; s < S; ++s) {
-    copy_block(previous.constraint_multipliers, std::min(s + e, S - 1),
-               warm.constraint_multipliers, s, n);
+    copy_block(previous.constraint_multipliers, std::min(s + e, S - 1), warm.constraint_multipliers,
+               s, n);
   }
   for (int j = 0; j <= S; ++j) {
     copy_block(previous.lower_bound_multipliers, std::min(j + e, S), warm.lower_bound_multipliers,

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
 #include "iceplan/errors.hpp"
 #include "process_pool.hpp"
 
@@ -30,29 +31,11 @@ const std::string kSweepDir = std::string(ICEPLAN_TEST_DATA_DIR) + "/sweeps";
 const std::string kSmallSweep = kSweepDir + "/small.sweep.yaml";
 const std::string kBase = kSweepDir + "/base_small.yaml";
 
-struct CliRun {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-CliRun run_cli(const std::string& args) {
-  const std::string command = std::string(ICEPLAN_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  CliRun run{-1, ""};
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using iceplan::testing::CliRun;
+using iceplan::testing::run_cli;
 
 fs::path scratch_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("iceplan_batch_test_" + name);
-  fs::remove_all(dir);
-  return dir;
+  return iceplan::testing::scratch_dir("batch_" + name);
 }
 
 std::string read_text(const fs::path& path) {

@@ -10,33 +10,17 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_runner.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-CliRun run_cli(const std::string& args) {
-  const std::string command = std::string(ICEPLAN_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  CliRun run{-1, ""};
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using iceplan::testing::CliRun;
+using iceplan::testing::run_cli;
 
 fs::path scratch_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("iceplan_cli_test_" + name);
-  fs::remove_all(dir);
-  return dir;
+  return iceplan::testing::scratch_dir("cli_" + name);
 }
 
 const std::string kScenario =
@@ -79,7 +63,7 @@ TEST(Cli, SolveWritesEveryOutputAndExitsZero) {
 TEST(Cli, SetOverridesReachIpoptOptions) {
   const fs::path out = scratch_dir("set");
   const CliRun run = run_cli("solve " + kScenario + " --quiet --out " + out.string() +
-                          " --set solver.ipopt.max_iter=3");
+                             " --set solver.ipopt.max_iter=3");
   EXPECT_EQ(run.exit_code, 3) << run.output;  // the solver failed: not converged in 3
   std::ifstream in(out / "summary.json");
   const nlohmann::json summary = nlohmann::json::parse(in);
@@ -91,7 +75,7 @@ TEST(Cli, SetOverridesReachIpoptOptions) {
 TEST(Cli, UnknownIpoptOptionIsBadInputAndWritesNothing) {
   const fs::path out = scratch_dir("bad_option");
   const CliRun run = run_cli("solve " + kScenario + " --quiet --out " + out.string() +
-                          " --set solver.ipopt.no_such_option=1");
+                             " --set solver.ipopt.no_such_option=1");
   EXPECT_EQ(run.exit_code, 2) << run.output;
   EXPECT_NE(run.output.find("solver.ipopt.no_such_option"), std::string::npos) << run.output;
   EXPECT_FALSE(fs::exists(out));
@@ -123,7 +107,8 @@ TEST(Cli, EveryBadScenarioExitsTwoNamesTheFileAndWritesNothing) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("bad_", 0) != 0) continue;
     const fs::path out = scratch_dir("bad_" + std::to_string(checked));
-    const CliRun solve = run_cli("solve " + entry.path().string() + " --quiet --out " + out.string());
+    const CliRun solve =
+        run_cli("solve " + entry.path().string() + " --quiet --out " + out.string());
     EXPECT_EQ(solve.exit_code, 2) << name << ": " << solve.output;
     EXPECT_NE(solve.output.find(name), std::string::npos) << name << ": " << solve.output;
     EXPECT_NE(solve.output.find("error"), std::string::npos) << name << ": " << solve.output;

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
 
@@ -618,24 +619,8 @@ TEST(Formats, FileIsWrittenAtomically) {
 
 // ---- The command line -----------------------------------------------------------------------
 
-struct CliRun {
-  int exit_code;
-  std::string output;
-};
-
-CliRun run_cli(const std::string& args) {
-  const std::string command = std::string(ICEPLAN_CLI_PATH) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  CliRun run{-1, ""};
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer;
-  std::size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using iceplan::testing::CliRun;
+using iceplan::testing::run_cli;
 
 const std::string kScenario =
     std::string(ICEPLAN_SOURCE_DIR) + "/scenarios/thesis/b09_uncertainty_1target.yaml";

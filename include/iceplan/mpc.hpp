@@ -58,14 +58,14 @@ struct MpcStep {
   double t_s = 0.0;                // flight time at which the solve starts
   std::string status = "Not_Run";  // the last attempt's Ipopt status, or Injected_Failure
   bool solved = false;
-  int attempts = 0;                // Ipopt calls (0 when a failure was injected)
-  int iterations = 0;              // summed over attempts
-  double solve_wall_ms = 0.0;      // summed over attempts
-  bool warm_start = false;         // the first attempt was hot-started
-  bool retried = false;            // a cold retry ran after a failed warm attempt
+  int attempts = 0;            // Ipopt calls (0 when a failure was injected)
+  int iterations = 0;          // summed over attempts
+  double solve_wall_ms = 0.0;  // summed over attempts
+  bool warm_start = false;     // the first attempt was hot-started
+  bool retried = false;        // a cold retry ran after a failed warm attempt
   Fallback fallback = Fallback::kNone;
-  int flown_plan = -1;             // index into MpcResult::plans of the plan flown; -1: none
-  std::string event;               // what went wrong and what was done, "" when nothing did
+  int flown_plan = -1;  // index into MpcResult::plans of the plan flown; -1: none
+  std::string event;    // what went wrong and what was done, "" when nothing did
   // MpcOptions::compare_cold: the same solve from a cold start (not flown).
   std::string cold_status;
   int cold_iterations = -1;

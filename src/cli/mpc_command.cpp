@@ -14,10 +14,10 @@ namespace iceplan::cli {
 namespace {
 
 void print_step(const MpcStep& s) {
-  fmt::print("  step {:3d}  t = {:6.1f} s  {:<28} {:4d} it {:8.1f} ms  {}{}{}\n", s.step, s.t_s,
-             s.status, s.iterations, s.solve_wall_ms, s.warm_start ? "warm" : "cold",
-             s.retried ? " +retry" : "",
-             s.fallback == Fallback::kNone ? "" : fmt::format("  FALLBACK {}", to_string(s.fallback)));
+  fmt::print(
+      "  step {:3d}  t = {:6.1f} s  {:<28} {:4d} it {:8.1f} ms  {}{}{}\n", s.step, s.t_s, s.status,
+      s.iterations, s.solve_wall_ms, s.warm_start ? "warm" : "cold", s.retried ? " +retry" : "",
+      s.fallback == Fallback::kNone ? "" : fmt::format("  FALLBACK {}", to_string(s.fallback)));
   if (!s.event.empty()) fmt::print("             {}\n", s.event);
   if (s.cold_iterations >= 0) {
     fmt::print("             cold twin: {} after {} it, {:.1f} ms\n", s.cold_status,
@@ -32,14 +32,16 @@ void print_summary(const Scenario& scenario, const MpcResult& result, const std:
   fmt::print("  flight      {} s in {} steps, re-planned every {} s, targets heard every {} s\n",
              format_number(s.duration_s), s.steps, format_number(mpc.replan_every_s),
              format_number(mpc.target_update_every_s));
-  fmt::print("  solves      {} failed step(s), {} failed attempt(s), {} cold retr{}, "
-             "fallbacks: {} previous plan, {} straight and level\n",
-             s.failed_steps, s.failed_attempts, s.retries, s.retries == 1 ? "y" : "ies",
-             s.fallbacks_previous_plan, s.fallbacks_straight_level);
-  fmt::print("  solve time  median {:.1f} ms, p95 {:.1f} ms, max {:.1f} ms; median {} "
-             "iterations ({} hot-started steps)\n",
-             s.solve_ms_median, s.solve_ms_p95, s.solve_ms_max, format_number(s.iterations_median),
-             s.warm_steps);
+  fmt::print(
+      "  solves      {} failed step(s), {} failed attempt(s), {} cold retr{}, "
+      "fallbacks: {} previous plan, {} straight and level\n",
+      s.failed_steps, s.failed_attempts, s.retries, s.retries == 1 ? "y" : "ies",
+      s.fallbacks_previous_plan, s.fallbacks_straight_level);
+  fmt::print(
+      "  solve time  median {:.1f} ms, p95 {:.1f} ms, max {:.1f} ms; median {} "
+      "iterations ({} hot-started steps)\n",
+      s.solve_ms_median, s.solve_ms_p95, s.solve_ms_max, format_number(s.iterations_median),
+      s.warm_steps);
   for (const MpcTargetSummary& t : s.targets) {
     fmt::print("  {:<11} closest {:.2f} m at t = {} s; int U dt = {:.6g}\n", t.name,
                t.min_distance_m, format_number(t.min_distance_t_s), t.uncertainty_integral);
