@@ -56,6 +56,7 @@ add_library(iceplan_core STATIC
   src/mpc.cpp
   src/mpc_writers.cpp
   src/warm_start.cpp
+  src/heap.cpp
 )
 target_include_directories(iceplan_core PUBLIC include PRIVATE src)
 target_compile_options(iceplan_core PRIVATE ${ICEPLAN_WARNINGS})
@@ -80,6 +81,12 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(iceplan PRIVATE CLI11::CLI11)
 endif()
 set_target_properties(iceplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# Benchmarks that print tables (scripts/bench_*.sh run them); timing never gates a test.
+add_executable(bench_mpc_warm_start bench/mpc_warm_start.cpp)
+target_compile_options(bench_mpc_warm_start PRIVATE ${ICEPLAN_WARNINGS})
+target_link_libraries(bench_mpc_warm_start PRIVATE iceplan_core fmt::fmt)
+set_target_properties(bench_mpc_warm_start PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Regenerate the kernels from the SymPy model: `cmake --build build --target codegen`.
 add_custom_target(codegen

@@ -183,12 +183,34 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
 
 }  // namespace
 
+// Measured on Ipopt 3.11.9 (MUMPS) with scripts/bench_mpc.sh: iterations of the hot-started
+// steps, median / p95, and the cold/warm ratio of total iterations over the flight, every step
+// also solved cold from the same state (mpc_targets_1s: 2 drifting targets, S = 30, re-plan
+// every 1 s; mpc_hotstart: 5 m/s wind, re-plan every 2 s):
+//
+//   recipe                                   targets_1s           hotstart (wind)
+//   primal only, Ipopt defaults              69 / 112, 6.2x       58 / 126, 5.4x
+//   primal only, mu_init 1e-6, pushes 1e-9   122 / 3000, 0.8x, 3 failed
+//   multipliers, mu_init 1e-6, pushes 1e-9   45 / 2529, 1.2x, 2 failed
+//   multipliers, mu_init 1e-4, pushes 1e-9   35 / 2211, 1.6x, 2 failed
+//   multipliers, mu_init 1e-2, pushes 1e-9   14 / 61, 19x         36 / 87, 8.2x
+//   multipliers, mu_init 0.1, pushes 1e-9    16 / 44, 21x         34 / 115, 7.8x
+//   the same, guess = rollout                15 / 44, 22x         32 / 76, 9.7x
+//   pushes 1e-6 / 1e-3 instead of 1e-9       16 / 42 / 52, 21x / 18x
+//
+// The small mu_init that warm-start folklore recommends is what fails here: the shifted point
+// is not the new problem's central path (the start state and the targets moved), and started
+// at mu = 1e-6 the barrier problem has no room to re-centre, so a few steps stall for thousands
+// of iterations. Ipopt's own mu_init (0.1) with the shifted multipliers and bound pushes of
+// 1e-9 keeps the shift's information and still re-centres. The pushes matter little (1e-9 is
+// the best by a hair); the rollout guess (every defect near zero) trims the tail.
 WarmStartRecipe default_warm_start_recipe(const Scenario& scenario) {
   WarmStartRecipe recipe;
+  recipe.guess = ShiftGuess::kRollout;
   recipe.multipliers = true;
   recipe.interior_margin = 1e-8;
   recipe.options = {
-      warm_option(scenario, "mu_init", 1e-6, 0.1),
+      warm_option(scenario, "mu_init", 0.1, 0.1),
       warm_option(scenario, "warm_start_bound_push", 1e-9, 1e-3),
       warm_option(scenario, "warm_start_bound_frac", 1e-9, 1e-3),
       warm_option(scenario, "warm_start_slack_bound_push", 1e-9, 1e-3),
@@ -255,9 +277,14 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
     const double heard_s =
         std::floor(t / mpc.target_update_every_s + kTimeTolerance_s) * mpc.target_update_every_s;
     next.start = {x[0], x[1], x[2], x[3]};
+    // A planner that models the drift also extrapolates the last report to the plan's time 0;
+    // one that assumes stationary targets takes the report as it is (the thesis, 4.10).
+    const double report_age_s = scenario.planner.targets_constant_velocity ? t - heard_s : 0.0;
     for (int i = 0; i < num_targets; ++i) {
-      next.targets[i].north_m = truth.targets[i].north_at(heard_s);
-      next.targets[i].east_m = truth.targets[i].east_at(heard_s);
+      next.targets[i].north_m =
+          truth.targets[i].north_at(heard_s) + report_age_s * scenario.targets[i].drift_north_mps;
+      next.targets[i].east_m =
+          truth.targets[i].east_at(heard_s) + report_age_s * scenario.targets[i].drift_east_mps;
       next.targets[i].uncertainty.initial = x[4 + i];
     }
 

@@ -1,33 +1,17 @@
 // The iceplan command line: a thin shell over the library, and the only place that chooses
 // exit codes (0 solved, 2 bad input, 3 solver failed).
 #include <fmt/format.h>
-#include <malloc.h>
 
 #include <exception>
 #include <vector>
 
 #include "command.hpp"
 #include "iceplan/errors.hpp"
-
-namespace {
-
-// MUMPS allocates and frees its factor workspace at every factorization (2-3 per Ipopt
-// iteration). glibc serves blocks that large with mmap and returns them with munmap, so each
-// factorization page-faults its workspace in again: on B15 that was 79k page faults and 1.3 s
-// of system time in a 9 s run. Keeping large blocks on the heap and never trimming it cut
-// that to 1.1k faults and 0.16 s (user time fell too, 7.95 -> 6.7 s).
-void keep_large_allocations_on_the_heap() {
-  constexpr int kOneGiB = 1 << 30;
-  mallopt(M_MMAP_THRESHOLD, kOneGiB);
-  mallopt(M_TRIM_THRESHOLD, kOneGiB);
-  mallopt(M_TOP_PAD, 64 << 20);
-}
-
-}  // namespace
+#include "iceplan/heap.hpp"
 
 int main(int argc, char** argv) {
   using namespace iceplan::cli;
-  keep_large_allocations_on_the_heap();
+  iceplan::keep_large_allocations_on_the_heap();
   CLI::App app{"iceplan: UAV path planning for ice intelligence (collocation NLP + Ipopt)"};
   app.set_version_flag("--version", std::string("iceplan ") + ICEPLAN_VERSION);
   app.require_subcommand(1);
