@@ -27,9 +27,12 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 TABLE = os.path.join(REPO, "scenarios", "thesis", "beyond_the_thesis.md")
 
 ONLINE = [  # scenario stem, what the thesis reports (section 4.10)
-    ("mpc_targets_1s", "4.10.2, Fig. 4.9: closest ~10 m to berg-a (t = 8 s), 5 m to berg-b"),
-    ("mpc_targets_10s", "4.10.6, Fig. 4.10: the UAV 'never comes close' to the targets"),
-    ("mpc_wind", "4.10.7, Fig. 4.11: wind pushes the UAV south of its plan; targets missed"),
+    ("mpc_targets_1s", "4.10.2, Fig. 4.9: closest ~10 m to berg-a (t = 8 s), ~5 m to berg-b "
+     "(t = 13 s)"),
+    ("mpc_targets_10s", "4.10.6, Fig. 4.10: 2 m from the last reported positions, but the true "
+     "bergs up to ~8.8 m away"),
+    ("mpc_wind", "4.10.7, Fig. 4.11: the first plan flown open loop ends 150 m south; the MPC "
+     "flight passes near berg-a, then berg-b (no distances given)"),
 ]
 VARIANTS = [  # name, --set overrides
     ("thesis", ["planner.targets=stationary", "planner.wind=none"]),
@@ -118,7 +121,7 @@ def online_table(out):
                     f"| {variant if i == 0 else ''} | {t['name']} "
                     f"| {t['min_distance_m']:.1f} ({t['min_distance_t_s']:.1f}) "
                     f"| {t['overflights']} | {t['uncertainty_integral']:.0f} "
-                    f"| {s['failed_steps'] if i == 0 else ''} |")
+                    f"| {s['failures'] if i == 0 else ''} |")
     return lines
 
 

@@ -195,22 +195,25 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
 //   multipliers, mu_init 1e-4, pushes 1e-9   35 / 2211, 1.6x, 2 failed
 //   multipliers, mu_init 1e-2, pushes 1e-9   14 / 61, 19x         36 / 87, 8.2x
 //   multipliers, mu_init 0.1, pushes 1e-9    16 / 44, 21x         34 / 115, 7.8x
-//   the same, guess = rollout                15 / 44, 22x         32 / 76, 9.7x
-//   pushes 1e-6 / 1e-3 instead of 1e-9       16 / 42 / 52, 21x / 18x
+//     the same, pushes 1e-6 / 1e-3           16 / 42 / 52, 21x / 18x
+//     the same, guess = rollout              15 / 44, 22x         32 / 76, 9.7x
+//   multipliers, mu_init 1, rollout          13 / 37, 24x         24 / 63, 11.5x   <- chosen
+//   multipliers, mu_init 10, rollout         15 / 39, 25x         22 / 63, 12.2x
 //
 // The small mu_init that warm-start folklore recommends is what fails here: the shifted point
 // is not the new problem's central path (the start state and the targets moved), and started
 // at mu = 1e-6 the barrier problem has no room to re-centre, so a few steps stall for thousands
-// of iterations. Ipopt's own mu_init (0.1) with the shifted multipliers and bound pushes of
-// 1e-9 keeps the shift's information and still re-centres. The pushes matter little (1e-9 is
-// the best by a hair); the rollout guess (every defect near zero) trims the tail.
+// of iterations. A large mu_init with the shifted multipliers and bound pushes of 1e-9 keeps
+// the shift's information and still re-centres (mu falls superlinearly once the point is
+// near-optimal); between 1 and 10 the counts plateau. The pushes matter little; the rollout
+// guess (every defect near zero) trims the tail.
 WarmStartRecipe default_warm_start_recipe(const Scenario& scenario) {
   WarmStartRecipe recipe;
   recipe.guess = ShiftGuess::kRollout;
   recipe.multipliers = true;
   recipe.interior_margin = 1e-8;
   recipe.options = {
-      warm_option(scenario, "mu_init", 0.1, 0.1),
+      warm_option(scenario, "mu_init", 1.0, 0.1),
       warm_option(scenario, "warm_start_bound_push", 1e-9, 1e-3),
       warm_option(scenario, "warm_start_bound_frac", 1e-9, 1e-3),
       warm_option(scenario, "warm_start_slack_bound_push", 1e-9, 1e-3),
