@@ -7,8 +7,10 @@
         with several kinds. Entries not solved yet are listed as skipped.
 
     figures.py OUTDIR... --out DIR [--kinds path,inputs,...] [--format png|pdf|svg]
-        Renders the chosen kinds (default: all; `uncertainty` only where uncertainty.csv
-        exists) for arbitrary output directories: <dir name>_<kind>.<format>.
+        Renders the chosen kinds for arbitrary output directories: <dir name>_<kind>.<format>.
+        Default: every kind of the directory's command; for `solve` output all the offline
+        kinds (`uncertainty` only where uncertainty.csv exists), for `mpc` output (flown.csv)
+        all the online kinds (`mpc_uncertainty` only for the uncertainty objective).
 
 Kinds, drawn as the thesis draws them (section 4.2: paths as east vs north, every other
 quantity as a zero-order-hold "stair" plot against time, a circle at every node):
@@ -18,6 +20,22 @@ quantity as a zero-order-hold "stair" plot against time, a circle at every node)
     states       speed (m/s) and heading (rad, deg on the right axis)
     uncertainty  information uncertainty of each target (uncertainty.csv)
     distance     distance from the planned nodes to each target's true position p0 + v t
+
+Online-planning kinds (output of `iceplan mpc`, thesis 4.10-4.11; the flight is drawn as the
+continuous line it is, sampled every RK4 step):
+    mpc_path         the first plan (plans.csv, a circle at every node) against the path flown
+                     by the receding-horizon loop (flown.csv) and the first plan's inputs flown
+                     open loop through the same world (open_loop.csv: Fig. 4.11's comparison
+                     under wind); each target's true track over the flight (flown.csv) with its
+                     start and end marked, and the re-plan points on the flown path
+    mpc_distance     distance from the flown UAV to each target's true position against time
+                     (and, for a drifting target, to its last reported position, which is
+                     what the planner aims at), the closest approach marked
+    mpc_solve        solve wall time (ms) and Ipopt iterations per MPC step (mpc_log.csv); the
+                     cold twin of every hot-started step where run with --compare-cold
+                     (Fig. 4.12); steps that flew a fallback marked
+    mpc_uncertainty  information uncertainty of each target along the flight (true model),
+                     beside what the first plan expected
 
 Exit status: 0 all requested figures written; 2 a bad or partial output directory, manifest,
 scenario file or argument (each problem is printed, naming the file and the missing column
@@ -36,11 +54,14 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import yaml  # noqa: E402
 
-KINDS = ("path", "path_vs_sim", "inputs", "states", "uncertainty", "distance")
+SOLVE_KINDS = ("path", "path_vs_sim", "inputs", "states", "uncertainty", "distance")
+MPC_KINDS = ("mpc_path", "mpc_distance", "mpc_solve", "mpc_uncertainty")
+KINDS = SOLVE_KINDS + MPC_KINDS
 FORMATS = ("png", "pdf", "svg")
 DPI = 150
 OVERFLIGHT_RADIUS_M = 5.0
@@ -50,7 +71,22 @@ CSV_COLUMNS = {
     "inputs.csv": ["node", "t_s", "accel_mps2", "bank_rad"],
     "uncertainty.csv": ["node", "t_s"],  # plus U_<target name>...
     "simulation.csv": ["t_s", "north_m", "east_m", "speed_mps", "heading_rad"],
+    # iceplan mpc (src/mpc_writers.cpp); flown.csv and open_loop.csv also have, per target of
+    # summary.json, <name>_north_m, <name>_east_m and U_<name> (required too, see TARGET_COLUMNS)
+    "flown.csv": ["t_s", "north_m", "east_m", "speed_mps", "heading_rad", "accel_mps2", "bank_rad"],
+    "open_loop.csv": ["t_s", "north_m", "east_m", "speed_mps", "heading_rad", "accel_mps2",
+                      "bank_rad"],
+    "plans.csv": ["plan", "step", "node", "t_s", "north_m", "east_m", "speed_mps", "heading_rad",
+                  "accel_mps2", "bank_rad"],  # plus U_<target name> of the modelled targets
+    "mpc_log.csv": ["step", "t_s", "iterations", "solve_wall_ms", "warm_start"],
 }
+# Required text columns (kept as strings), and optional ones: read where present, an empty
+# field is NaN (mpc_log.csv leaves the cold_* fields of a step without a cold twin empty).
+TEXT_COLUMNS = {"mpc_log.csv": ["status", "fallback"]}
+OPTIONAL_COLUMNS = {"mpc_log.csv": ["solved", "cold_iterations", "cold_solve_wall_ms"]}
+OPTIONAL_TEXT_COLUMNS = {"mpc_log.csv": ["cold_status", "event"]}
+TARGET_COLUMNS = {"flown.csv": ("{}_north_m", "{}_east_m", "U_{}"),
+                  "open_loop.csv": ("{}_north_m", "{}_east_m", "U_{}")}
 KIND_FILES = {
     "path": ["summary.json", "waypoints.csv"],
     "path_vs_sim": ["summary.json", "waypoints.csv", "simulation.csv"],
@@ -58,6 +94,10 @@ KIND_FILES = {
     "states": ["summary.json", "waypoints.csv"],
     "uncertainty": ["summary.json", "uncertainty.csv"],
     "distance": ["summary.json", "waypoints.csv"],
+    "mpc_path": ["summary.json", "plans.csv", "flown.csv", "open_loop.csv"],
+    "mpc_distance": ["summary.json", "flown.csv"],
+    "mpc_solve": ["summary.json", "mpc_log.csv"],
+    "mpc_uncertainty": ["summary.json", "flown.csv"],
 }
 TARGET_FIELDS = ("name", "north_m", "east_m")
 
@@ -108,20 +148,32 @@ class OutputDir:
             if not ucols:
                 raise InputError(f"{path}: missing column U_<target name> (no uncertainty column)")
             required += ucols
-        for col in required:
+        if name == "plans.csv":
+            required += [c for c in df.columns if c.startswith("U_")]
+        if name in TARGET_COLUMNS:  # one set per target of summary.json
+            for tg in self.targets():
+                required += [pattern.format(tg["name"]) for pattern in TARGET_COLUMNS[name]]
+        text = list(TEXT_COLUMNS.get(name, []))
+        for col in required + text:
             if col not in df.columns:
                 raise InputError(f"{path}: missing column {col}")
         if len(df) == 0:
             raise InputError(f"{path}: no data rows")
         out = pd.DataFrame(index=df.index)
-        for col in required:
-            values = pd.to_numeric(df[col].str.strip(), errors="coerce").astype(float)
+        optional = [c for c in OPTIONAL_COLUMNS.get(name, []) if c in df.columns]
+        for col in required + optional:
+            cells = df[col].str.strip()
+            values = pd.to_numeric(cells, errors="coerce").astype(float)
             bad = ~np.isfinite(values.to_numpy())
+            if col in optional:
+                bad &= (cells != "").to_numpy()  # empty: not given (NaN)
             if bad.any():
                 row = int(np.flatnonzero(bad)[0])
                 raise InputError(f"{path}: column {col}: not a finite number in data row {row + 1}: "
                                  f"{df[col].iloc[row]!r}")
             out[col] = values.astype(float)
+        for col in text + [c for c in OPTIONAL_TEXT_COLUMNS.get(name, []) if c in df.columns]:
+            out[col] = df[col].str.strip()
         self._cache[name] = out
         return out
 
@@ -367,6 +419,257 @@ def plot_distance(od, caption):
     return fig
 
 
+# --------------------------------------------------------------------------------------------
+# Online planning (iceplan mpc)
+
+def _first_plan(od):
+    """The rows of the first plan in plans.csv (plan 0: the first step that solved)."""
+    plans = od.csv("plans.csv")
+    first = plans[plans["plan"] == plans["plan"].min()].sort_values("node")
+    return first.reset_index(drop=True)
+
+
+def _mpc_settings(od):
+    mpc = od.summary().get("mpc")
+    return mpc if isinstance(mpc, dict) else {}
+
+
+def _flown_track(od, name, df=None):
+    df = od.csv("flown.csv") if df is None else df
+    return df[f"{name}_north_m"].to_numpy(), df[f"{name}_east_m"].to_numpy()
+
+
+def _report_times(od, t_end):
+    """Times the planner heard the targets (every mpc.target_update_every_s from 0, before the
+    flight ends; src/mpc.cpp), or []."""
+    every = _mpc_settings(od).get("target_update_every_s")
+    if not _is_number(every) or every <= 0:
+        return np.array([])
+    times = np.arange(0.0, t_end + 1e-9, float(every))
+    return times[times < t_end - 1e-9] if len(times) > 1 else times
+
+
+_COMPASS = ("north", "north-northeast", "northeast", "east-northeast", "east", "east-southeast",
+            "southeast", "south-southeast", "south", "south-southwest", "southwest",
+            "west-southwest", "west", "west-northwest", "northwest", "north-northwest")
+
+
+def _wind_text(summary):
+    """'wind 5 m/s from the north' (the direction it blows from), or None in still air."""
+    wind = summary.get("wind") or {}
+    wn, we = float(wind.get("north_mps", 0.0) or 0.0), float(wind.get("east_mps", 0.0) or 0.0)
+    if not (wn or we):
+        return None
+    bearing_from = math.degrees(math.atan2(-we, -wn)) % 360.0
+    text = f"wind {math.hypot(wn, we):g} m/s from the {_COMPASS[int(round(bearing_from / 22.5)) % 16]}"
+    if (summary.get("planner") or {}).get("wind") == "none":
+        text += ", unknown to the planner"
+    return text
+
+
+def _is_drifting(north, east):
+    return float(np.hypot(north[-1] - north[0], east[-1] - east[0])) > 1e-6
+
+
+def _fallback_steps(log):
+    """Rows of mpc_log.csv whose step flew a fallback (its own solve gave no plan)."""
+    return log[log["fallback"] != "none"]
+
+
+def plot_mpc_path(od, caption):
+    flown, open_loop = od.csv("flown.csv"), od.csv("open_loop.csv")
+    first = _first_plan(od)
+    t_end = float(flown["t_s"].iloc[-1])
+    fig, ax = plt.subplots(figsize=(6.8, 6.6))
+    step0 = int(first["step"].iloc[0])
+    when = "" if step0 == 0 else f", step {step0} at t = {first['t_s'].iloc[0]:g} s"
+    ax.plot(first["east_m"], first["north_m"], "-o", color="tab:blue", ms=4, mfc="white", lw=1.3,
+            label=f"first plan ({len(first)} nodes{when})", zorder=3)
+    # open_loop.csv flies step 0's inputs: the first plan's, unless step 0's solve failed
+    open_label = "first plan's inputs flown open loop"
+    if step0 != 0:
+        fallback = "no plan"
+        if od.has("mpc_log.csv"):
+            log0 = od.csv("mpc_log.csv")
+            log0 = log0[log0["step"] == 0]
+            if len(log0):
+                fallback = str(log0["fallback"].iloc[0]).replace("_", " ")
+        open_label = f"step 0's inputs flown open loop\n(its solve failed: {fallback})"
+    ax.plot(open_loop["east_m"], open_loop["north_m"], "--", color="tab:orange", lw=1.6,
+            label=open_label, zorder=2)
+    ax.plot(open_loop["east_m"].iloc[-1], open_loop["north_m"].iloc[-1], "s", color="tab:orange",
+            ms=5, zorder=2)
+    ax.plot(flown["east_m"], flown["north_m"], "-", color="tab:purple", lw=2.0,
+            label="flown (re-planned)", zorder=4)
+    ax.plot(flown["east_m"].iloc[-1], flown["north_m"].iloc[-1], "s", color="tab:purple", ms=5,
+            zorder=4)
+    if od.has("mpc_log.csv"):  # where each re-plan started; red rings: that step's solve failed
+        log = od.csv("mpc_log.csv")
+        t = log["t_s"].to_numpy()
+        n = np.interp(t, flown["t_s"], flown["north_m"])
+        e = np.interp(t, flown["t_s"], flown["east_m"])
+        ax.plot(e, n, "o", color="tab:purple", ms=3.5, ls="none", zorder=5,
+                label=f"re-plan points ({len(log)} steps)")
+        bad = (log["fallback"] != "none").to_numpy()
+        if bad.any():
+            ax.plot(e[bad], n[bad], "o", mfc="none", mec="red", ms=9, mew=1.4, ls="none",
+                    zorder=6, label=f"step flew a fallback ({int(bad.sum())})")
+    reports = _report_times(od, t_end)
+    tracked_labelled = reported_labelled = False
+    for i, tg in enumerate(od.targets()):
+        name = str(tg["name"])
+        tn, te = _flown_track(od, name, flown)
+        if _is_drifting(tn, te):
+            ax.plot(te, tn, "-", color="tab:red", lw=1.2, alpha=0.8, zorder=3,
+                    label=None if tracked_labelled else "target true track (x start, + end)")
+            ax.plot(te[-1], tn[-1], "+", color="tab:red", ms=11, mew=2.0, zorder=5)
+            tracked_labelled = True
+            if 1 < len(reports) <= 60:
+                rn = np.interp(reports, flown["t_s"], tn)
+                re_ = np.interp(reports, flown["t_s"], te)
+                every = _mpc_settings(od).get("target_update_every_s")
+                few = len(reports) <= 6
+                ax.plot(re_, rn, "o" if few else ".", color="tab:red", ms=4 if few else 3.5,
+                        ls="none", zorder=5,
+                        label=None if reported_labelled else f"reported to the planner (every {every:g} s)")
+                if few:  # label each report with its time
+                    for tr, n_r, e_r in zip(reports[1:], rn[1:], re_[1:]):
+                        ax.annotate(f"{tr:g} s", (e_r, n_r), xytext=(5, -3), textcoords="offset points",
+                                    color="tab:red", fontsize=7, zorder=7)
+                reported_labelled = True
+        ax.plot(te[0], tn[0], "x", color="tab:red", ms=10, mew=2.2, zorder=6,
+                label="targets" if i == 0 else None)
+        ax.annotate(name, (te[0], tn[0]), xytext=(6, -11), textcoords="offset points",
+                    color="tab:red", fontsize=8, zorder=7)
+    ax.plot(flown["east_m"].iloc[0], flown["north_m"].iloc[0], marker="*", color="tab:green",
+            ms=14, mec="black", mew=0.6, ls="none", zorder=7, label="start")
+    notes = [f"{t_end:g} s flight", "squares: path ends"]
+    wind = _wind_text(od.summary())
+    if wind:
+        notes.insert(1, wind)
+    ax.text(0.02, 0.02, "\n".join(notes), transform=ax.transAxes, fontsize=8, va="bottom",
+            bbox=dict(boxstyle="round", fc="white", alpha=0.8), zorder=8)
+    _path_axes(ax)
+    _title(fig, od, caption or "First plan, flown path and open-loop flight")
+    return fig
+
+
+def plot_mpc_distance(od, caption):
+    flown = od.csv("flown.csv")
+    t = flown["t_s"].to_numpy()
+    n, e = flown["north_m"].to_numpy(), flown["east_m"].to_numpy()
+    reports = _report_times(od, float(t[-1]))
+    fig, ax = plt.subplots(figsize=(7.0, 4.8))
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    top = 0.0
+    for i, tg in enumerate(od.targets()):
+        name, c = str(tg["name"]), colours[i % len(colours)]
+        tn, te = _flown_track(od, name, flown)
+        d = np.hypot(n - tn, e - te)
+        j = int(np.argmin(d))
+        ax.plot(t, d, "-", color=c, lw=1.6, label=f"{name}, true position (min {d[j]:.1f} m at {t[j]:g} s)")
+        ax.plot(t[j], d[j], "o", color=c, ms=6, mec="black", mew=0.6, zorder=5)
+        top = max(top, float(d.max()))
+        if _is_drifting(tn, te) and len(reports) > 0:
+            # the last report at or before each sample: the target the planner aims at
+            k = np.clip(np.searchsorted(reports, t + 1e-9, side="right") - 1, 0, len(reports) - 1)
+            rn = np.interp(reports, t, tn)[k]
+            re_ = np.interp(reports, t, te)[k]
+            dr = np.hypot(n - rn, e - re_)
+            jr = int(np.argmin(dr))
+            ax.plot(t, dr, "--", color=c, lw=1.1, alpha=0.85,
+                    label=f"{name}, last reported position (min {dr[jr]:.1f} m at {t[jr]:g} s)")
+            top = max(top, float(dr.max()))
+    ax.axhline(OVERFLIGHT_RADIUS_M, color="black", ls=":", lw=1.0,
+               label=f"overflight radius {OVERFLIGHT_RADIUS_M:g} m")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("distance from the flown UAV (m)")
+    ax.set_xlim(t[0], t[-1])
+    ax.set_ylim(bottom=-0.03 * top if top > 0 else 0.0)
+    ax.grid(True, alpha=0.3)
+    n_entries = len(ax.get_legend_handles_labels()[0])
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=1 if n_entries > 2 else n_entries,
+              fontsize=8, frameon=False)
+    _title(fig, od, caption or "Distance from the flown path to each target")
+    fig.tight_layout()
+    return fig
+
+
+def plot_mpc_solve(od, caption):
+    log = od.csv("mpc_log.csv")
+    step = log["step"].to_numpy()
+    has_cold = "cold_iterations" in log.columns and np.isfinite(log["cold_iterations"]).any()
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7.0, 6.0), sharex=True)
+    warm = log["warm_start"].to_numpy() != 0
+    bad = (log["fallback"] != "none").to_numpy()
+    for ax, col, cold_col in ((ax1, "solve_wall_ms", "cold_solve_wall_ms"),
+                              (ax2, "iterations", "cold_iterations")):
+        y = log[col].to_numpy()
+        ax.plot(step, y, "-o", color="tab:blue", ms=5, lw=1.4,
+                label="flown solve (hot start)" if warm.any() else "flown solve")
+        if warm.any() and (~warm).any():
+            ax.plot(step[~warm], y[~warm], "o", color="tab:blue", mfc="white", ms=5, ls="none",
+                    zorder=4, label="flown solve, cold start (no previous plan)")
+        if has_cold:
+            yc = log[cold_col].to_numpy()
+            ax.plot(step, yc, "--s", color="tab:orange", ms=4.5, lw=1.2,
+                    label="cold start from the same state (not flown)")
+        if bad.any():
+            ax.plot(step[bad], y[bad], "x", color="red", ms=11, mew=2.2, ls="none", zorder=6,
+                    label="solve failed: fallback flown")
+            for s in step[bad]:
+                ax.axvspan(s - 0.5, s + 0.5, color="red", alpha=0.08, lw=0)
+        ax.set_ylim(bottom=0.0)
+        ax.grid(True, alpha=0.3)
+    budget = _mpc_settings(od).get("max_cpu_time_s")
+    if _is_number(budget) and budget > 0:
+        ax1.axhline(1000.0 * budget, color="black", ls=":", lw=1.0,
+                    label=f"CPU budget per solve ({1000.0 * budget:g} ms)")
+    ax1.set_ylabel("solve wall time (ms)")
+    ax2.set_ylabel("Ipopt iterations")
+    every = _mpc_settings(od).get("replan_every_s")
+    ax2.set_xlabel("MPC step" + (f" (re-plan every {every:g} s)" if _is_number(every) else ""))
+    ax2.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
+    ax2.set_xlim(step.min() - 0.6, step.max() + 0.6)
+    if _is_number(every):
+        sec = ax1.secondary_xaxis("top", functions=(lambda x: x * every, lambda x: x / every))
+        sec.set_xlabel("flight time at the solve (s)")
+    handles, labels = ax1.get_legend_handles_labels()
+    s = od.summary()
+    n_bad = int(bad.sum())
+    tally = (f"{s.get('steps', len(log))} steps, {s.get('failures', n_bad)} failed, "
+             f"{n_bad} fallback{'' if n_bad == 1 else 's'} flown")
+    ax2.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2,
+               fontsize=8, frameon=False, title=tally, title_fontsize=8)
+    _title(fig, od, caption or "Solve time and iterations per MPC step")
+    fig.tight_layout()
+    return fig
+
+
+def plot_mpc_uncertainty(od, caption):
+    flown = od.csv("flown.csv")
+    first = _first_plan(od) if od.has("plans.csv") else None
+    fig, ax = plt.subplots(figsize=(7.0, 4.6))
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for i, tg in enumerate(od.targets()):
+        name, c = str(tg["name"]), colours[i % len(colours)]
+        ax.plot(flown["t_s"], flown[f"U_{name}"], "-", color=c, lw=1.6, label=f"{name}, flown")
+        if first is not None and f"U_{name}" in first.columns:
+            ax.plot(first["t_s"], first[f"U_{name}"], "--o", color=c, lw=1.0, ms=3, mfc="white",
+                    alpha=0.8, label=f"{name}, first plan")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("information uncertainty U (-)")
+    ax.set_xlim(flown["t_s"].iloc[0], flown["t_s"].iloc[-1])
+    ax.grid(True, alpha=0.3)
+    # column-major: one column per target (flown above first plan) where the plan has U
+    n_entries = len(ax.get_legend_handles_labels()[0])
+    per_target = n_entries // max(1, len(od.targets()))
+    _legend_below(ax, len(od.targets()) if per_target == 2 else n_entries, title="target")
+    _title(fig, od, caption or "Information uncertainty of each target along the flight")
+    fig.tight_layout()
+    return fig
+
+
 PLOTTERS = {
     "path": plot_path,
     "path_vs_sim": plot_path_vs_sim,
@@ -374,6 +677,10 @@ PLOTTERS = {
     "states": plot_states,
     "uncertainty": plot_uncertainty,
     "distance": plot_distance,
+    "mpc_path": plot_mpc_path,
+    "mpc_distance": plot_mpc_distance,
+    "mpc_solve": plot_mpc_solve,
+    "mpc_uncertainty": plot_mpc_uncertainty,
 }
 
 
@@ -516,6 +823,11 @@ def run_manifest(args):
     return errors
 
 
+def is_mpc_dir(od):
+    """Output of `iceplan mpc` (any of its own files present) rather than of `solve`."""
+    return any(od.has(f) for f in ("flown.csv", "mpc_log.csv", "plans.csv", "open_loop.csv"))
+
+
 def run_dirs(args):
     explicit = args.kinds is not None
     kinds = [k.strip() for k in args.kinds.split(",") if k.strip()] if explicit else list(KINDS)
@@ -536,9 +848,24 @@ def run_dirs(args):
             errors.append(f"{d}: not a directory")
             continue
         these = list(kinds)
-        if not explicit and not od.has("uncertainty.csv"):
-            these.remove("uncertainty")
-            print(f"{d}: no uncertainty.csv (objective is not uncertainty): uncertainty plot skipped")
+        if not explicit:
+            if is_mpc_dir(od):
+                these = list(MPC_KINDS)
+                try:
+                    objective = od.summary().get("objective")
+                except InputError as exc:
+                    errors.append(str(exc))
+                    continue
+                if objective != "uncertainty":
+                    these.remove("mpc_uncertainty")
+                    print(f"{d}: objective is {objective}, not uncertainty: "
+                          "mpc_uncertainty plot skipped")
+            else:
+                these = list(SOLVE_KINDS)
+                if not od.has("uncertainty.csv"):
+                    these.remove("uncertainty")
+                    print(f"{d}: no uncertainty.csv (objective is not uncertainty): "
+                          "uncertainty plot skipped")
         try:
             render(od, these, args.out, stem, args.format, suffix_single=True)
         except InputError as exc:

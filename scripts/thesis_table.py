@@ -13,13 +13,24 @@ the thesis overflew that iceplan misses or the reverse (the manifest's thesis_ov
 thesis_overflown_count), an acceptable-vs-optimal stop, or a failed solve. Runs not solved yet
 are listed as such. Never solves.
 
+Online-planning entries (output of `iceplan mpc`: flown.csv, mpc_log.csv, a summary.json with
+"command": "mpc") get their own table: steps, failed steps, fallbacks, median / p95 solve
+wall time and median iterations (hot start against the cold twin where mpc_log.csv has the
+cold_* columns), each target's closest approach (to its true and its last reported position,
+and when) and the open-loop flight's end, beside the thesis's numbers (the manifest's
+thesis_closest, thesis_open_loop_end_offset_m, thesis_solve_s, thesis_crashed_after_steps,
+thesis_overflown).
+
 Exit status: 0 written; 2 a bad manifest, scenario file or output directory (the README is
 still written, with the problem in the row; every problem is printed).
 """
 
 import argparse
+import math
 import os
 import sys
+
+import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import figures  # noqa: E402  (same directory: output-dir reading and manifest helpers)
@@ -52,6 +63,75 @@ def yes_no(b):
     return "yes" if b else "no"
 
 
+def is_mpc_entry(entry):
+    """An online-planning entry by its kinds (Result also looks for the scenario's `mpc:`)."""
+    return any(str(k).startswith("mpc_") for k in (entry.get("kinds") or []))
+
+
+class MpcStats:
+    """The numbers of one `iceplan mpc` output directory the online table shows."""
+
+    def __init__(self, od):
+        s = od.summary()
+        log = od.csv("mpc_log.csv")
+        self.steps = int(s.get("steps", len(log)))
+        self.failed = int(s.get("failures", int((log["fallback"] != "none").sum())))
+        fb = s.get("fallbacks")
+        self.fallbacks = int(fb.get("total")) if isinstance(fb, dict) and "total" in fb \
+            else int((log["fallback"] != "none").sum())
+        self.failed_steps = [int(x) for x in log.loc[log["fallback"] != "none", "step"]]
+        st = s.get("solve_time_ms") or {}
+        self.solve_median = st.get("median")
+        self.solve_p95 = st.get("p95")
+        self.it_median = s.get("iterations_median")
+        warm = log["warm_start"].to_numpy() != 0
+        self.warm_steps = int(warm.sum())
+        self.cold = None  # (warm median ms, cold median ms, warm median it, cold median it)
+        if "cold_iterations" in log.columns:
+            has = np.isfinite(log["cold_iterations"].to_numpy()) & warm
+            if has.any():
+                self.cold = (float(np.median(log["solve_wall_ms"].to_numpy()[has])),
+                             float(np.median(log["cold_solve_wall_ms"].to_numpy()[has])),
+                             float(np.median(log["iterations"].to_numpy()[has])),
+                             float(np.median(log["cold_iterations"].to_numpy()[has])))
+        self.first_solves = [(int(r.step), float(r.solve_wall_ms), str(r.status), str(r.fallback))
+                             for r in log.sort_values("step").itertuples()]
+        # closest approach of the flown path, to the true and to the last reported position
+        flown = od.csv("flown.csv")
+        t = flown["t_s"].to_numpy()
+        n, e = flown["north_m"].to_numpy(), flown["east_m"].to_numpy()
+        every = (s.get("mpc") or {}).get("target_update_every_s")
+        reports = np.arange(0.0, t[-1] + 1e-9, float(every)) if figures._is_number(every) and every > 0 \
+            else np.array([0.0])
+        k = np.clip(np.searchsorted(reports, t + 1e-9, side="right") - 1, 0, len(reports) - 1)
+        self.closest = {}  # name -> {"true": (m, t), "reported": (m, t)}
+        for tg in od.targets():
+            name = str(tg["name"])
+            tn, te = flown[f"{name}_north_m"].to_numpy(), flown[f"{name}_east_m"].to_numpy()
+            d = np.hypot(n - tn, e - te)
+            dr = np.hypot(n - np.interp(reports, t, tn)[k], e - np.interp(reports, t, te)[k])
+            j, jr = int(np.argmin(d)), int(np.argmin(dr))
+            self.closest[name] = {"true": (float(d[j]), float(t[j])),
+                                  "reported": (float(dr[jr]), float(t[jr]))}
+        self.duration = float(t[-1])
+        # the first plan's inputs flown open loop: how far from the plan's own end it ends
+        # (open_loop.csv flies step 0's inputs: not a plan's when step 0's solve failed)
+        self.open_loop_end = None
+        self.open_loop_note = None
+        if od.has("open_loop.csv") and od.has("plans.csv"):
+            ol, plans = od.csv("open_loop.csv"), od.csv("plans.csv")
+            first = plans[plans["plan"] == plans["plan"].min()].sort_values("node")
+            if int(first["step"].iloc[0]) != 0:
+                self.open_loop_note = "step 0 failed: no first plan flown open loop"
+                first = None
+        else:
+            first = None
+        if first is not None:
+            dn = float(ol["north_m"].iloc[-1] - first["north_m"].iloc[-1])
+            de = float(ol["east_m"].iloc[-1] - first["east_m"].iloc[-1])
+            self.open_loop_end = (math.hypot(dn, de), dn, de)
+
+
 class Result:
     """What one entry's output directory says (or why there is nothing)."""
 
@@ -63,12 +143,20 @@ class Result:
         self.output = None
         self.min_dist = {}  # name -> metres
         self.rk4 = None
+        self.mpc = None  # MpcStats of an online-planning run
+        self.is_mpc = is_mpc_entry(entry)
         try:
             self.scenario_path, self.output = figures.scenario_output(entry, roots)
+            scen = figures.load_yaml(self.scenario_path, f"scenario file of {entry['id']}")
+            self.is_mpc = self.is_mpc or (isinstance(scen, dict) and "mpc" in scen)
             self.out_dir = figures.resolve(self.output, roots)
             if os.path.isdir(self.out_dir):
                 od = figures.OutputDir(os.path.relpath(self.out_dir))
                 self.summary = od.summary()
+                if self.summary.get("command") == "mpc" or od.has("flown.csv"):
+                    self.is_mpc = True
+                if self.is_mpc:
+                    self.mpc = MpcStats(od)
                 for t in self.summary["targets"]:
                     d = t.get("min_distance_m")
                     self.min_dist[str(t["name"])] = float(d) if figures._is_number(d) else None
@@ -123,6 +211,106 @@ def differences(entry, res):
     return out
 
 
+def mpc_differences(entry, res, tol_m, tol_s, radius):
+    """Reasons an online-planning result differs in kind from the thesis's ([] when none)."""
+    if not res.ran or res.mpc is None:
+        return []
+    m, out = res.mpc, []
+    for name, want in (entry.get("thesis_closest") or {}).items():
+        if name not in m.closest:
+            out.append(f"manifest target {name} is not in summary.json")
+            continue
+        to = str(want.get("to", "true"))
+        d, t = m.closest[name]["reported" if to == "reported" else "true"]
+        where = "last reported position" if to == "reported" else "true position"
+        if abs(d - float(want["m"])) > tol_m:
+            out.append(f"closest to {name}'s {where} {d:.1f} m, thesis {float(want['m']):g} m")
+        elif abs(t - float(want["t_s"])) > tol_s:
+            out.append(f"closest to {name}'s {where} at t = {t:g} s, thesis at {float(want['t_s']):g} s "
+                       "(a different pass)")
+    for name, thesis_yes in (entry.get("thesis_overflown") or {}).items():
+        if name not in m.closest:
+            out.append(f"manifest target {name} is not in summary.json")
+            continue
+        d = m.closest[name]["true"][0]
+        if bool(thesis_yes) != (d <= radius):
+            out.append(f"thesis {'overflew' if thesis_yes else 'did not overfly'} {name}, "
+                       f"iceplan's flown path {'misses it' if thesis_yes else 'does'} ({d:.1f} m)")
+    want = entry.get("thesis_open_loop_end_offset_m")
+    if want is not None and m.open_loop_end is None and m.open_loop_note:
+        out.append(f"no open-loop flight of a first plan to compare ({m.open_loop_note})")
+    if want is not None and m.open_loop_end is not None:
+        got = m.open_loop_end[0]
+        if abs(got - float(want)) > 0.25 * float(want):
+            out.append(f"open-loop flight ends {got:.0f} m from the plan's end, thesis {float(want):g} m")
+    crashed = entry.get("thesis_crashed_after_steps")
+    if crashed is not None:
+        how = ("no step failed" if m.failed == 0 else
+               f"{m.failed} failed step{'' if m.failed == 1 else 's'}, each flying a fallback")
+        out.append(f"the thesis's controller crashed after {crashed} solves; iceplan flies all "
+                   f"{m.steps} steps ({how})")
+    first = entry.get("thesis_solve_s")
+    if first:
+        mine = m.first_solves[:len(first)]
+        failed = [s for s, _, _, fb in mine if fb != "none"]
+        if failed:
+            out.append(f"the thesis's first {len(first)} solves all converged and got faster; "
+                       f"iceplan's step(s) {', '.join(map(str, failed))} failed "
+                       f"({', '.join(sorted({st for s, _, st, fb in mine if fb != 'none'}))})")
+    if m.cold is not None and first:
+        if m.cold[0] >= m.cold[1]:
+            out.append(f"hot start not faster than cold (median {m.cold[0]:.0f} vs {m.cold[1]:.0f} ms)")
+    return out
+
+
+def mpc_thesis_cell(entry):
+    parts = []
+    for name, w in (entry.get("thesis_closest") or {}).items():
+        where = "last report" if str(w.get("to", "true")) == "reported" else "true"
+        parts.append(f"{name}: {float(w['m']):g} m at {float(w['t_s']):g} s ({where})")
+    for name, yes in (entry.get("thesis_overflown") or {}).items():
+        parts.append(f"{name}: {'overflown' if yes else 'not overflown'}")
+    if entry.get("thesis_open_loop_end_offset_m") is not None:
+        parts.append(f"open loop ends {float(entry['thesis_open_loop_end_offset_m']):g} m from the plan's end")
+    if entry.get("thesis_solve_s"):
+        parts.append("first solves " + ", ".join(f"{x:g}" for x in entry["thesis_solve_s"]) + " s")
+    if entry.get("thesis_crashed_after_steps") is not None:
+        parts.append(f"crashed after {entry['thesis_crashed_after_steps']} solves")
+    return "<br>".join(parts) if parts else "-"
+
+
+def mpc_target_cell(res, radius, show_open_loop=False):
+    m = res.mpc
+    parts = []
+    for name, c in m.closest.items():
+        (d, t), (dr, tr) = c["true"], c["reported"]
+        text = f"{name}: {d:.1f} m at {t:g} s"
+        if abs(dr - d) > 0.05 or abs(tr - t) > 0.05:
+            text += f" (last report {dr:.1f} m at {tr:g} s)"
+        if d <= radius:
+            text += ", overflown"
+        parts.append(text)
+    if m.open_loop_end is not None and (m.open_loop_end[0] > 1.0 or show_open_loop):
+        dist, dn, de = m.open_loop_end
+        parts.append(f"open loop ends {dist:.0f} m from the plan's end ({dn:+.0f} N, {de:+.0f} E)")
+    elif m.open_loop_note and show_open_loop:
+        parts.append(m.open_loop_note)
+    return "<br>".join(parts)
+
+
+def mpc_solve_cell(res, n_first):
+    m = res.mpc
+    med = f"{m.solve_median:.0f}" if figures._is_number(m.solve_median) else "-"
+    p95 = f"{m.solve_p95:.0f}" if figures._is_number(m.solve_p95) else "-"
+    text = f"{med} / {p95}"
+    if m.cold is not None:
+        text += f"<br>hot {m.cold[0]:.0f} vs cold {m.cold[1]:.0f} (median, {m.warm_steps} hot steps)"
+    if n_first:
+        text += "<br>first: " + ", ".join(
+            f"{ms:.0f}" + ("*" if fb != "none" else "") for _, ms, _, fb in m.first_solves[:n_first])
+    return text
+
+
 def target_cell(entry, res):
     if not res.ran:
         return "-"
@@ -156,22 +344,32 @@ def build(manifest_path, readme_path):
     L.append("# Thesis chapter 4, reproduced with iceplan")
     L.append("")
     L.append("One scenario file per run of the thesis's chapter 4 (offline planning, sections "
-             "4.4-4.9 and the IPOPT rows of Table 4.6); where a figure and a table row are the "
+             "4.4-4.9 and the IPOPT rows of Table 4.6; online planning, sections 4.10-4.11, "
+             "the mpc_*.yaml files); where a figure and a table row are the "
              "same run, one file serves both. Parameters follow the reference rows B1-B15 of "
              "FORMULATION.md; the values chosen where the thesis is silent are listed below.")
     L.append("")
-    L.append("Reproduce (from the repository root):")
+    L.append("Reproduce (from the repository root; `scripts/figures.sh` does all of this):")
     L.append("")
     L.append("```sh")
     L.append("for f in scenarios/thesis/*.yaml; do")
-    L.append('  [ "$(basename "$f")" = manifest.yaml ] || ./build/iceplan solve "$f"')
+    L.append('  case "$(basename "$f")" in')
+    L.append("    manifest.yaml) ;;")
+    L.append('    mpc_hotstart.yaml) ./build/iceplan mpc "$f" --compare-cold ;;')
+    L.append('    mpc_*.yaml) ./build/iceplan mpc "$f" ;;')
+    L.append('    *) ./build/iceplan solve "$f" ;;')
+    L.append("  esac")
     L.append("done")
     L.append(f"/usr/bin/python3 scripts/figures.py --manifest {manifest_rel} --out figures/")
     L.append("/usr/bin/python3 scripts/thesis_table.py")
     L.append("```")
     L.append("")
     n_ran = sum(1 for r in results.values() if r.ran)
-    diffs = {e["id"]: differences(e, results[e["id"]]) for e in entries}
+    tol_m = float(manifest.get("mpc_closest_tolerance_m", 5.0))
+    tol_s = float(manifest.get("mpc_closest_tolerance_s", 3.0))
+    diffs = {e["id"]: (mpc_differences(e, results[e["id"]], tol_m, tol_s, radius)
+                       if results[e["id"]].is_mpc else differences(e, results[e["id"]]))
+             for e in entries}
     n_diff = sum(1 for d in diffs.values() if d)
     L.append(f"{len(entries)} figure panels and table rows; {n_ran} with an iceplan result; "
              f"{n_diff} differ in kind from the thesis (marked **DIFFERS**). \"Overflown\" = a "
@@ -188,6 +386,8 @@ def build(manifest_path, readme_path):
     L.append("|---|---|---|---|---|---|---|---|---|---|")
     for e in entries:
         r = results[e["id"]]
+        if r.is_mpc:
+            continue  # the online-planning table below
         scen = r.scenario_path or e["scenario"]
         scen_link = f"[{os.path.basename(scen)}]({os.path.relpath(scen, readme_dir)})"
         if e.get("b_row"):
@@ -216,6 +416,51 @@ def build(manifest_path, readme_path):
             f"{thesis_rk4} / {rk4}", differs]) + " |")
     L.append("")
 
+    online = [e for e in entries if results[e["id"]].is_mpc]
+    if online:
+        L.append("## Online planning (sections 4.10-4.11)")
+        L.append("")
+        L.append("Flown with `iceplan mpc` (receding horizon against a simulated world; "
+                 "`--compare-cold` for Fig. 4.12). Closest approach is over the flown path "
+                 "sampled every RK4 step, to the target's true position and to its last position "
+                 "reported to the planner; \"overflown\" = within "
+                 f"{radius:g} m of the true position. Solve times are wall milliseconds per step "
+                 "(median / p95 over the steps that called Ipopt; * = the step's solve failed and "
+                 "it flew a fallback). A closest approach differs in kind when it is more than "
+                 f"{tol_m:g} m or {tol_s:g} s from the thesis's.")
+        L.append("")
+        L.append("| id | scenario | thesis: result | thesis: numbers | steps / failed / fallbacks "
+                 "| solve ms median / p95 | median it | iceplan: closest approach per target "
+                 "| differs in kind |")
+        L.append("|---|---|---|---|---|---|---|---|---|")
+        for e in online:
+            r = results[e["id"]]
+            scen = r.scenario_path or e["scenario"]
+            scen_link = f"[{os.path.basename(scen)}]({os.path.relpath(scen, readme_dir)})"
+            n_first = len(e.get("thesis_solve_s") or [])
+            if r.error:
+                steps, solve, it, targets = f"error: {r.error}", "-", "-", "-"
+            elif not r.ran or r.mpc is None:
+                steps, solve, it, targets = "not run", "-", "-", "-"
+            else:
+                m = r.mpc
+                steps = f"{m.steps} / {m.failed} / {m.fallbacks}"
+                if m.failed_steps:
+                    steps += f" (step {', '.join(map(str, m.failed_steps))})"
+                solve = mpc_solve_cell(r, n_first)
+                it = fmt_num(m.it_median)
+                if m.cold is not None:
+                    it += f"<br>hot {m.cold[2]:g} vs cold {m.cold[3]:g}"
+                targets = mpc_target_cell(
+                    r, radius, e.get("thesis_open_loop_end_offset_m") is not None)
+            d = diffs[e["id"]]
+            differs = ("**DIFFERS**: " + "; ".join(d)) if d else ("no" if r.ran else "-")
+            ident = f"**{e['id']}**" if d else e["id"]
+            L.append("| " + " | ".join(md(c) for c in [
+                ident, scen_link, e.get("thesis_says", ""), mpc_thesis_cell(e), steps, solve, it,
+                targets, differs]) + " |")
+        L.append("")
+
     L.append("## Scenario files")
     L.append("")
     L.append("| file | B row | used by | output | result |")
@@ -229,6 +474,8 @@ def build(manifest_path, readme_path):
         r = info["res"]
         out = r.output or "?"
         state = "error" if r.error else (str(r.summary.get("status", "?")) if r.ran else "not run")
+        if r.ran and r.mpc is not None:
+            state += f" ({r.mpc.steps} steps, {r.mpc.failed} failed)"
         L.append("| " + " | ".join(md(c) for c in [
             f"[{os.path.basename(scen)}]({os.path.relpath(scen, readme_dir)})", info["b"] or "-",
             ", ".join(info["ids"]), f"`{out}`", state]) + " |")

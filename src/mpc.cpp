@@ -30,6 +30,8 @@ const char* to_string(Fallback fallback) {
 namespace {
 
 constexpr double kTimeTolerance_s = 1e-9;
+// Ipopt 3.11's default max_cpu_time.
+constexpr double kUnlimitedCpuTime_s = 1e6;
 // A cold retry needs at least this much of the step's budget left to be worth starting.
 constexpr double kMinRetryBudget_s = 1e-3;
 
@@ -299,7 +301,12 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
       elapsed_nodes = static_cast<int>(std::lround((t - result.plans[last_good].start_time_s) / T));
     }
     const bool warm = mpc.warm_start && last_good >= 0 && elapsed_nodes < S;
-    step.warm_start = warm;
+    step.warm_start = warm && !injected;
+    // The first plan is made before take-off, with no deadline: budgeting it would make the
+    // whole flight depend on how loaded the machine was at the start (the first cold solve
+    // needs ~300 iterations, about the thesis scenarios' budget), and a fallback at t = 0 has
+    // no plan to fall back on.
+    const double budget_s = k == 0 ? kUnlimitedCpuTime_s : mpc.max_cpu_time_s;
     Solution solution;
     double used_s = 0.0;
     std::string first_status;
@@ -317,7 +324,7 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
           warm_options.back().value = mpc.max_cpu_time_s;
           solution = planner.solve(next, &start, warm_options);
         } else {
-          cold_options.back().value = mpc.max_cpu_time_s;
+          cold_options.back().value = budget_s;
           solution = planner.solve(next, nullptr, cold_options);
         }
         ++step.attempts;

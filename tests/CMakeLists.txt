@@ -42,6 +42,15 @@ add_test(NAME figures_from_solved_output
          COMMAND ${CMAKE_SOURCE_DIR}/tests/figures/test_figures.sh ${CMAKE_BINARY_DIR}/test-out/b09)
 set_tests_properties(figures_from_solved_output PROPERTIES FIXTURES_REQUIRED solved_b09
                      ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
+# The online-planning kinds on a small flown scenario (fixture, with the cold twin of each step).
+add_test(NAME fly_mpc_small_for_figures
+         COMMAND $<TARGET_FILE:iceplan> mpc ${CMAKE_SOURCE_DIR}/tests/figures/mpc_small.yaml
+                 --compare-cold --quiet --out ${CMAKE_BINARY_DIR}/test-out/mpc_small)
+set_tests_properties(fly_mpc_small_for_figures PROPERTIES FIXTURES_SETUP flown_mpc_small)
+add_test(NAME figures_from_mpc_output
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/figures/test_figures_mpc.sh ${CMAKE_BINARY_DIR}/test-out/mpc_small)
+set_tests_properties(figures_from_mpc_output PROPERTIES FIXTURES_REQUIRED flown_mpc_small
+                     ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
 iceplan_add_gtest(report_test report_test.cpp)
 iceplan_add_gtest(initial_guess_test initial_guess_test.cpp)
 iceplan_add_gtest(export_test export_test.cpp)
@@ -50,3 +59,7 @@ add_dependencies(export_test iceplan)
 iceplan_add_gtest(batch_test batch_test.cpp)
 target_link_libraries(batch_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(batch_test iceplan)
+iceplan_add_gtest(warm_start_test warm_start_test.cpp)
+iceplan_add_gtest(mpc_test mpc_test.cpp)
+target_link_libraries(mpc_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(mpc_test iceplan)

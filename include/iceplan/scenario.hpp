@@ -121,7 +121,8 @@ struct MpcSettings {
   double replan_every_s = 2.0;  // a positive multiple of segment_length_s, <= the horizon
   double target_update_every_s = 1.0;
   bool warm_start = true;
-  double max_cpu_time_s = 1.0;
+  double max_cpu_time_s = 1.0;  // per re-solve (Ipopt max_cpu_time); the first plan, made
+                                // before take-off, has no budget
   std::vector<int> inject_failures_at_steps;  // fault injection for tests: these solves fail
 };
 

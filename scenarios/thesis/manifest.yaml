@@ -1,5 +1,6 @@
 # Machine-readable index of the thesis chapter 4 reproduction (offline planning, sections 4.4-4.9
-# and the IPOPT rows of Table 4.6). One entry per figure panel and per table row.
+# and the IPOPT rows of Table 4.6; online planning, sections 4.10-4.11, flown with `iceplan mpc`).
+# One entry per figure panel and per table row.
 #
 # Read by scripts/figures.py (renders every entry with `kinds` whose output directory exists) and
 # by scripts/thesis_table.py (generates scenarios/thesis/README.md; that README is never edited
@@ -13,7 +14,10 @@
 #   scenario                the scenario file, relative to the repository root; its `output:`
 #                           names the iceplan output directory the entry is drawn from
 #   b_row                   FORMULATION.md reference row, or null (figure without a table row)
-#   kinds                   plots: path | path_vs_sim | inputs | states | uncertainty | distance;
+#   kinds                   plots: path | path_vs_sim | inputs | states | uncertainty | distance
+#                           (output of `iceplan solve`), mpc_path | mpc_distance | mpc_solve |
+#                           mpc_uncertainty (output of `iceplan mpc`: an entry whose scenario has
+#                           an `mpc:` section is an online-planning entry, flown, not solved);
 #                           [] for a table row whose run is already drawn by a figure entry
 #   thesis_says             the thesis's own words about the result (quoted or closely
 #                           paraphrased; [sic] spelling corrected)
@@ -28,9 +32,26 @@
 #   thesis_overflown_count  how many targets the thesis's path passes above, where it says so but
 #                           not which ones
 #   thesis_rk4_deviation_m  the thesis's (approximate) largest planned-vs-RK4 position deviation
-# "Overflown" on iceplan's side: a planned node within overflight_radius_m of the target.
+# Online-planning entries only (sections 4.10-4.11):
+#   thesis_closest          {target name: {m, t_s, to}}: the flown path's closest approach the
+#                           thesis reports, in metres at t_s seconds; to = reported (the target's
+#                           last reported position, what the planner aimed at) or true (the
+#                           drifting iceberg itself)
+#   thesis_open_loop_end_offset_m
+#                           how far the first plan's inputs flown open loop end from the plan's end
+#   thesis_solve_s          the thesis's solve times of the first MPC steps, in order
+#   thesis_crashed_after_steps
+#                           the number of steps after which the thesis's controller crashed
+# "Overflown" on iceplan's side: a planned node within overflight_radius_m of the target (offline);
+# a sample of the flown path (every RK4 step, T/10) within it of the target's true position
+# (online).
 
 overflight_radius_m: 5.0
+# An online entry's closest approach differs in kind from the thesis's when it is more than this
+# far from the thesis's distance or happens more than this long before or after it (a different
+# pass).
+mpc_closest_tolerance_m: 5.0
+mpc_closest_tolerance_s: 3.0
 
 assumptions:
   - >-
@@ -67,6 +88,27 @@ assumptions:
   - >-
     "Overflown" is judged at the planned nodes only (minimum node distance <= 5 m): between two
     nodes the path can pass closer, as the thesis itself notes in section 4.10.3.
+  - >-
+    Online planning (Fig. 4.9-4.12) is flown by `iceplan mpc` in a simulated world: the plant
+    flies each plan's inputs with RK4 through the true model (drifting targets, wind) for one
+    re-plan period, then the planner re-solves from the measured state, uncertainty states
+    included, hot-started from the previous plan. A step whose solve fails or overruns its CPU
+    budget flies the rest of the last good plan (a fallback) instead of stopping. The scenario
+    files (mpc_*.yaml) list their parameters and the thesis's results in their comments.
+  - >-
+    Panels of Fig. 4.9 and 4.10: a = the first plan against the flown path, with the targets'
+    tracks; b = distance from the flown UAV to each target against time (drawn to both the true
+    and the last reported position). The thesis's distances in 4.10 are to the targets' "last
+    known location", and its Fig. 4.9b is read the same way (its simulation knew only the updated
+    positions), so their closest approaches are compared with iceplan's to the last reported
+    position. Fig. 4.11 is one panel in the thesis (first plan, open-loop flight, flown path);
+    fig4_11_mpc_distance is added to judge its "very far from any targets". Fig. 4.12 is an
+    excerpt of Ipopt's log in the thesis; here it is the solve time and iteration count of every
+    step, hot start against a cold start from the same state (--compare-cold).
+  - >-
+    The thesis moves Target 0 (berg-a) "2 meters north and 1 meter left" per second but names its
+    drift "north-northeast"; east (+1 m/s) is used. The thesis states no CPU budget per solve:
+    0.5 s (half the 1 s re-plan period) for Fig. 4.9 and 1.0 s for the others.
 
 discussion: >-
   Every exact-Hessian row reaches Ipopt's "Optimal Solution Found", and every plan flies: the
@@ -89,6 +131,21 @@ discussion: >-
   rather than overhead to the lower-left one. All of these are the same qualitative shapes with
   a different local optimum, which this nonconvex problem admits (FORMULATION.md: B9's
   objective ranges over 372k-471k under tiny perturbations); none is a failed solve.
+  Online planning (Fig. 4.9-4.12, flown by `iceplan mpc`) always completes its flight: a step
+  whose solve fails or overruns its CPU budget flies the rest of the last plan (or straight and
+  level when there is none) and the log says so, so the thesis's crash of Fig. 4.12 cannot
+  recur; iceplan's hot start also begins from the measured state with the uncertainty states
+  included, which the thesis names as the cause of its 1e22-infeasible start point. Hot-started
+  solves take a fraction of the iterations and time of a cold solve from the same state
+  (fig4_12 draws both for every step), the thesis's finding for its first four steps. The first
+  plan's inputs flown open loop in the 5 m/s wind end 150 m south of the plan's end, the
+  thesis's 30 s x 5 m/s. The closest approaches are not the thesis's metres and can change from
+  run to run: a flight depends on which solves fit their CPU budget (Fig. 4.9's first, cold
+  solve needs about as much CPU as its 0.5 s budget, so on a loaded machine the flight starts
+  with a second or two of straight and level flight and every later plan differs), and, as the
+  thesis itself says of Fig. 4.9 (4.10.3), near the targets a small change of the start point
+  gives a completely different path. Compare the shapes and magnitudes of these rows, not the
+  metres.
 entries:
   # ---- 4.4 single target, quadratic distance ------------------------------------------------
   - id: fig4_1a
@@ -592,6 +649,115 @@ entries:
     thesis_iterations: 332
     thesis_cpu_s: 6.642
     thesis_solution: optimal
+
+  # ---- 4.10 online planning: updated target info ---------------------------------------------
+  - id: fig4_9a
+    source: Figure 4.9a, section 4.10.2
+    caption: NMPC updating path and target every second (first plan and flown path)
+    scenario: scenarios/thesis/mpc_targets_1s.yaml
+    b_row: null
+    kinds: [mpc_path]
+    thesis_says: >-
+      "The flewn path is almost identical to the first calculated for first 8 seconds, but after
+      that, they differ." After first passing Target 0 the smooth "figure 8" does not appear:
+      "the path does a left-right-left turn, while flying in parallel with both targets, as if it
+      keeps changing mind"; a smooth turn after 12-13 s when it crosses Target 1's track, then
+      "indecisive" again at 25 s.
+    thesis_iterations: null
+    thesis_cpu_s: null
+    thesis_closest:
+      berg-a: {m: 10.0, t_s: 8.0, to: reported}
+      berg-b: {m: 5.0, t_s: 13.0, to: reported}
+
+  - id: fig4_9b
+    source: Figure 4.9b, section 4.10.3
+    caption: NMPC updating path and target every second (distance to the targets)
+    scenario: scenarios/thesis/mpc_targets_1s.yaml
+    b_row: null
+    kinds: [mpc_distance]
+    thesis_says: >-
+      "The flown path does not come very close to any of the targets. The closest it gets to
+      Target 0 is approximately 10 meters, after 8 seconds flight. ... The flown path is closer to
+      Target 1, as the distance is down to 5 meters after 13 seconds" (lower between the nodes).
+    thesis_iterations: null
+    thesis_cpu_s: null
+    thesis_closest:
+      berg-a: {m: 10.0, t_s: 8.0, to: reported}
+      berg-b: {m: 5.0, t_s: 13.0, to: reported}
+
+  - id: fig4_10a
+    source: Figure 4.10a, section 4.10.6
+    caption: NMPC updating path and targets every 10th second (first plan and flown path)
+    scenario: scenarios/thesis/mpc_targets_10s.yaml
+    b_row: null
+    kinds: [mpc_path]
+    thesis_says: >-
+      "Here, the UAV is given more time to close in on the targets before the path is
+      recalculated. It is in figure 4.10a seen that the UAV comes as close as 2 meters away from
+      the last known location of both targets." "Because the path is updated more slowly, the
+      flown UAV path is more smooth than the flown path in the example with updates every second."
+    thesis_iterations: null
+    thesis_cpu_s: null
+    thesis_closest:
+      berg-a: {m: 2.0, t_s: 23.0, to: reported}
+      berg-b: {m: 2.0, t_s: 13.0, to: reported}
+
+  - id: fig4_10b
+    source: Figure 4.10b, section 4.10.6
+    caption: NMPC updating path and targets every 10th second (distance to the targets)
+    scenario: scenarios/thesis/mpc_targets_10s.yaml
+    b_row: null
+    kinds: [mpc_distance]
+    thesis_says: >-
+      Closest to Target 1 after 13 s, 2 m from its last known position, but that report is 3 s
+      old: the iceberg "could be as much as 2 + 3 x 2.8 = 10.4 meters away"; closest to Target 0's
+      last known position after 23 s (2 m; worst case 8.78 m from the iceberg). "The worst case
+      minimum distance to the targets were quite similar when updating position every 1 and 10
+      seconds."
+    thesis_iterations: null
+    thesis_cpu_s: null
+    thesis_closest:
+      berg-a: {m: 2.0, t_s: 23.0, to: reported}
+      berg-b: {m: 2.0, t_s: 13.0, to: reported}
+
+  # ---- 4.10.7 online planning against wind ------------------------------------------------------
+  - id: fig4_11
+    source: Figure 4.11, section 4.10.7
+    caption: "Wind disturbance: NMPC updating path every 2nd second"
+    scenario: scenarios/thesis/mpc_wind.yaml
+    b_row: null
+    kinds: [mpc_path, mpc_distance]
+    thesis_says: >-
+      The first plan has "the now familiar "figure 8" shape, passing directly above both
+      targets"; its inputs flown in the wind end "30 s * 5 m/s = 150 m south of where it is
+      supposed to end". The NMPC path follows the first plan (a little further south) while
+      Target 0 is the closer, goes close to Target 0, then to Target 1, turns wide in the wind:
+      "the last 22 seconds of the flight is very different from the originally calculated path.
+      The flown path is very far from any targets, where it is unable to reduce the information
+      uncertainty."
+    thesis_iterations: null
+    thesis_cpu_s: null
+    thesis_open_loop_end_offset_m: 150.0
+    thesis_overflown: {berg-a: false}   # "goes close to Target 0"; how close to Target 1: not said
+
+  # ---- 4.11 hot start ---------------------------------------------------------------------------
+  - id: fig4_12
+    source: Figure 4.12, section 4.11
+    caption: Development in computational times with Hot Start MPC
+    scenario: scenarios/thesis/mpc_hotstart.yaml
+    b_row: null
+    kinds: [mpc_solve]
+    thesis_says: >-
+      "The calculation times and number of iteration drops significantly after the first
+      iteration of the MPC controller. The first NLP is solved in about a second, the next in 0.7,
+      then 0.35 and then 0.174 second is the lowest. However, after the fifth optimization, the
+      start point for the next optimization became very infeasible" (primal infeasibility about
+      1e22: the start node's uncertainty states were not updated) and, after 3000 iterations
+      without a solution, "the MPC controller crashed."
+    thesis_iterations: null
+    thesis_cpu_s: null
+    thesis_solve_s: [1.0, 0.7, 0.35, 0.174]
+    thesis_crashed_after_steps: 5
 
   # ---- 4.12 comparison with fmincon (the IPOPT rows only) ----------------------------------------
   - id: table4_6_ipopt_S30
