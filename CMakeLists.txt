@@ -57,6 +57,7 @@ add_library(iceplan_core STATIC
   src/mpc_writers.cpp
   src/warm_start.cpp
   src/heap.cpp
+  src/summary_json.cpp
 )
 target_include_directories(iceplan_core PUBLIC include PRIVATE src)
 target_compile_options(iceplan_core PRIVATE ${ICEPLAN_WARNINGS})

@@ -187,7 +187,7 @@ def guess_table(out):
             its[guess] = int(solver["iterations"])
             totals[guess] += its[guess]
             cells += [solver["status"], str(its[guess]), f"{1e3 * float(solver['wall_time_s']):.0f}",
-                      f"{float(solver['objective']):.6g}"]
+                      f"{float(solver['objective_value']):.6g}"]
         fewer += its["collocation"] < its["straight"]
         lines.append("| " + " | ".join(cells) + " |")
     lines += ["", f"Total iterations: straight {totals['straight']}, collocation "

@@ -490,6 +490,14 @@ def build(manifest_path, readme_path):
     L.append("")
     L.append(" ".join(str(manifest.get("discussion") or "(none yet)").split()))
     L.append("")
+    # The experiments beyond the thesis (scripts/beyond_thesis.py) write their own tables; the
+    # README carries them so that one file answers both "what did the thesis get" and "what
+    # changes when the planner knows more".
+    beyond = os.path.join(readme_dir, "beyond_the_thesis.md")
+    if os.path.exists(beyond):
+        with open(beyond, encoding="utf-8") as f:
+            L += [line for line in f.read().splitlines() if not line.startswith("<!--")]
+        L.append("")
 
     text = "\n".join(L)
     tmp = readme_path + ".tmp"

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "iceplan/writers.hpp"
+#include "summary_json.hpp"
 
 namespace iceplan {
 namespace {
@@ -79,22 +80,8 @@ nlohmann::json summary_json(const Scenario& scenario, const MpcResult& result) {
   const MpcSettings& mpc = *scenario.mpc;
   double solve_s = 0.0;
   for (const MpcStep& step : result.log) solve_s += 1e-3 * step.solve_wall_ms;
-  nlohmann::json j;
-  j["iceplan_version"] = ICEPLAN_VERSION;
+  nlohmann::json j = scenario_summary_json(scenario);
   j["command"] = "mpc";
-  j["scenario"] = scenario.name;
-  j["scenario_file"] = scenario.source_path;
-  j["objective"] = to_string(scenario.objective.kind);
-  j["weights"] = {{"target", scenario.objective.weights.target},
-                  {"accel", scenario.objective.weights.accel},
-                  {"bank", scenario.objective.weights.bank}};
-  j["hessian"] = to_string(scenario.solver.hessian);
-  j["horizon"] = {{"segments", scenario.horizon.segments},
-                  {"segment_length_s", scenario.horizon.segment_length_s}};
-  j["start"] = {{"north_m", scenario.start.north_m},
-                {"east_m", scenario.start.east_m},
-                {"speed_mps", scenario.start.speed_mps},
-                {"heading_rad", scenario.start.heading_rad}};
   j["mpc"] = {{"duration_s", mpc.duration_s},
               {"replan_every_s", mpc.replan_every_s},
               {"target_update_every_s", mpc.target_update_every_s},
@@ -119,32 +106,7 @@ nlohmann::json summary_json(const Scenario& scenario, const MpcResult& result) {
   j["iterations"] = s.total_iterations;  // summed over the flight
   j["wall_time_s"] = solve_s;            // solve wall time summed over the flight
   j["overflight_radius_m"] = s.overflight_radius_m;
-  nlohmann::json targets = nlohmann::json::array();
-  for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
-    const Target& target = scenario.targets[t];
-    const MpcTargetSummary& r = s.targets[t];
-    targets.push_back({{"name", target.name},
-                       {"north_m", target.north_m},
-                       {"east_m", target.east_m},
-                       {"drift_north_mps", target.drift_north_mps},
-                       {"drift_east_mps", target.drift_east_mps},
-                       {"min_distance_m", r.min_distance_m},
-                       {"min_distance_t_s", r.min_distance_t_s},
-                       {"overflights", r.overflights},
-                       {"uncertainty_integral", r.uncertainty_integral},
-                       {"uncertainty_final", r.uncertainty_final}});
-  }
-  j["targets"] = targets;
-  j["wind"] = {{"north_mps", scenario.wind.north_mps}, {"east_mps", scenario.wind.east_mps}};
-  j["planner"] = {
-      {"targets", scenario.planner.targets_constant_velocity ? "constant_velocity" : "stationary"},
-      {"wind", scenario.planner.wind_known ? "known" : "none"}};
-  if (scenario.geo) {
-    j["geo"] = {{"origin_lat_deg", scenario.geo->origin_lat_deg},
-                {"origin_lon_deg", scenario.geo->origin_lon_deg},
-                {"origin_alt_m", scenario.geo->origin_alt_m},
-                {"altitude_m", scenario.geo->altitude_m}};
-  }
+  add_targets_and_world_json(j, scenario, s.targets);
   nlohmann::json events = nlohmann::json::array();
   for (const MpcStep& step : result.log) {
     if (!step.event.empty()) {

@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "iceplan/errors.hpp"
+#include "summary_json.hpp"
 
 namespace iceplan {
 namespace fs = std::filesystem;
@@ -91,22 +92,8 @@ std::string csv_row(std::initializer_list<double> values, int node = -1) {
 nlohmann::json summary_json(const Scenario& scenario, const Solution& solution,
                             const PlanReport& report) {
   const SolveSummary& s = solution.summary;
-  nlohmann::json j;
-  j["iceplan_version"] = ICEPLAN_VERSION;
-  j["scenario"] = scenario.name;
-  j["scenario_file"] = scenario.source_path;
-  j["objective"] = to_string(scenario.objective.kind);
-  j["weights"] = {{"target", scenario.objective.weights.target},
-                  {"accel", scenario.objective.weights.accel},
-                  {"bank", scenario.objective.weights.bank}};
-  j["hessian"] = to_string(scenario.solver.hessian);
+  nlohmann::json j = scenario_summary_json(scenario);
   j["initial_guess"] = to_string(scenario.initial_guess);
-  j["horizon"] = {{"segments", scenario.horizon.segments},
-                  {"segment_length_s", scenario.horizon.segment_length_s}};
-  j["start"] = {{"north_m", scenario.start.north_m},
-                {"east_m", scenario.start.east_m},
-                {"speed_mps", scenario.start.speed_mps},
-                {"heading_rad", scenario.start.heading_rad}};
   j["status"] = s.status;
   j["status_message"] = s.status_message;
   j["solved"] = s.solved;
@@ -126,31 +113,7 @@ nlohmann::json summary_json(const Scenario& scenario, const Solution& solution,
   j["accel_effort_m2ps4"] = report.accel_effort;
   j["bank_effort_rad2"] = report.bank_effort;
   j["path_length_m"] = report.path_length_m;
-  nlohmann::json targets = nlohmann::json::array();
-  for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
-    const Target& target = scenario.targets[t];
-    targets.push_back({{"name", target.name},
-                       {"north_m", target.north_m},
-                       {"east_m", target.east_m},
-                       {"drift_north_mps", target.drift_north_mps},
-                       {"drift_east_mps", target.drift_east_mps},
-                       {"min_distance_m", report.targets[t].min_distance_m},
-                       {"min_distance_t_s", report.targets[t].min_distance_t_s},
-                       {"overflights", report.targets[t].overflights},
-                       {"uncertainty_integral", report.targets[t].uncertainty_integral},
-                       {"uncertainty_final", report.targets[t].uncertainty_final}});
-  }
-  j["targets"] = targets;
-  j["wind"] = {{"north_mps", scenario.wind.north_mps}, {"east_mps", scenario.wind.east_mps}};
-  j["planner"] = {
-      {"targets", scenario.planner.targets_constant_velocity ? "constant_velocity" : "stationary"},
-      {"wind", scenario.planner.wind_known ? "known" : "none"}};
-  if (scenario.geo) {
-    j["geo"] = {{"origin_lat_deg", scenario.geo->origin_lat_deg},
-                {"origin_lon_deg", scenario.geo->origin_lon_deg},
-                {"origin_alt_m", scenario.geo->origin_alt_m},
-                {"altitude_m", scenario.geo->altitude_m}};
-  }
+  add_targets_and_world_json(j, scenario, report.targets);
   return j;
 }
 

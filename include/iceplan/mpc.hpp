@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
 #include "iceplan/solution.hpp"
 
@@ -90,14 +91,9 @@ struct FlownPath {
   Eigen::MatrixXd targets;  // per target: north, east (true position p0 + v t)
 };
 
-struct MpcTargetSummary {
-  std::string name;
-  double min_distance_m = 0.0;  // over the flown samples, to the target's true position
-  double min_distance_t_s = 0.0;
-  int overflights = 0;                // separate entries into the overflight radius
-  double uncertainty_integral = 0.0;  // int U dt over the flight (trapezoid), true model
-  double uncertainty_final = 0.0;
-};
+// The offline plan's yardstick (report.hpp), here over the flown samples and to each target's
+// true position: min distance and when, overflights, int U dt over the flight, final U.
+using MpcTargetSummary = TargetReport;
 
 struct MpcSummary {
   int steps = 0;
