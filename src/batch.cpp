@@ -6,6 +6,7 @@
 // a batch, a shard and a merge of shards all build it the same way.
 #include "iceplan/batch.hpp"
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -39,6 +40,8 @@ constexpr std::size_t kMaxRuns = 100000;
 constexpr std::size_t kMaxFolderName = 200;  // file systems allow 255 bytes per name
 constexpr std::size_t kStderrTailBytes = 2000;
 constexpr const char* kManifestFile = "batch.json";
+constexpr const char* kSummaryCsvFile = "summary.csv";
+constexpr const char* kSummaryMdFile = "summary.md";
 constexpr const char* kRunRecordFile = "run.json";
 
 constexpr std::array<std::string_view, 6> kSweepKeys = {
@@ -423,8 +426,13 @@ json manifest_json(const Sweep& sweep, const std::vector<SweepRun>& runs, const 
     for (const AxisValue& value : axis.values) labels.push_back(value.label);
     axes.push_back({{"key_path", axis.key_path}, {"name", axis.name}, {"labels", labels}});
   }
+  // With each run's overrides, so that shards run with another `set:` or --set do not merge.
   json run_list = json::array();
-  for (const SweepRun& run : runs) run_list.push_back({{"index", run.index}, {"name", run.name}});
+  for (const SweepRun& run : runs) {
+    json overrides = json::array();
+    for (const Override& o : run.overrides) overrides.push_back(o.key_path + "=" + o.value);
+    run_list.push_back({{"index", run.index}, {"name", run.name}, {"set", overrides}});
+  }
   return {{"iceplan_version", ICEPLAN_VERSION},
           {"sweep", sweep.file},
           {"base", sweep.base},
@@ -459,6 +467,14 @@ struct LoadedRun {
   json record;  // run.json
   std::optional<json> summary;
 };
+
+bool is_solved(const LoadedRun& run) {
+  return run.record.value("outcome", std::string()) == to_string(RunOutcome::kSolved);
+}
+
+std::size_t count_solved(const std::vector<LoadedRun>& runs) {
+  return static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), is_solved));
+}
 
 // obj[key] without inserting or asserting: null when obj is not an object or lacks the key.
 const json& field(const json& obj, const char* key) {
@@ -676,32 +692,58 @@ std::string markdown_cell(const std::string& text) {
   return out;
 }
 
+std::vector<std::string> axis_names_of(const json& manifest) {
+  std::vector<std::string> names;
+  for (const json& axis : manifest.value("axes", json::array())) {
+    names.push_back(axis.value("name", std::string()));
+  }
+  return names;
+}
+
+// A measured value to six significant digits, for the eye (summary.csv has it exactly).
+std::string rounded(const std::string& text) {
+  if (text.find_first_of(".eE") == std::string::npos) return text;  // integers and words
+  const std::optional<double> value = parse_double(text);
+  if (!value || !std::isfinite(*value)) return text;
+  return fmt::format("{:.6g}", *value);
+}
+
 std::string to_markdown(const SummaryTable& table, const json& manifest,
                         const std::vector<LoadedRun>& runs, const std::string& sort_metric) {
   const SortKey key = parse_sort(sort_metric);
+  // Axis labels name the run folders: as written. Everything after them is rounded.
+  std::vector<bool> round(table.columns.size(), false);
+  const std::vector<std::string> axes = axis_names_of(manifest);
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    const std::string& name = table.columns[c];
+    round[c] =
+        std::find(head_columns().begin(), head_columns().end(), name) == head_columns().end() &&
+        std::find(axes.begin(), axes.end(), name) == axes.end();
+  }
   std::ostringstream md;
-  const std::size_t solved =
-      static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [](const LoadedRun& run) {
-        return run.record.value("outcome", std::string()) == "solved";
-      }));
+  const std::size_t solved = count_solved(runs);
   md << "# iceplan batch: " << manifest.value("sweep", std::string()) << "\n\n";
   md << "Base scenario `" << manifest.value("base", std::string()) << "`; " << runs.size()
      << " runs, " << solved << " solved, " << runs.size() - solved << " not; sorted by `"
      << key.column << "`" << (key.descending ? " (descending)" : "") << ". Overflights within "
      << format_number(manifest.value("overflight_radius_m", 0.0))
-     << " m. Columns: README.md, \"Batch comparison\".\n\n";
+     << " m. Numbers to 6 significant digits (summary.csv has them exactly); columns: "
+        "docs/outputs.md, \"iceplan batch\".\n\n";
   md << "| " << join(table.columns, " | ") << " |\n|";
   for (std::size_t c = 0; c < table.columns.size(); ++c) md << "---|";
   md << "\n";
   for (const std::size_t r : sorted_rows(table, key)) {
     std::vector<std::string> cells;
-    for (const std::string& text : table.rows[r]) cells.push_back(markdown_cell(text));
+    for (std::size_t c = 0; c < table.rows[r].size(); ++c) {
+      const std::string& text = table.rows[r][c];
+      cells.push_back(markdown_cell(round[c] ? rounded(text) : text));
+    }
     md << "| " << join(cells, " | ") << " |\n";
   }
   bool heading = false;
   for (const LoadedRun& run : runs) {
     const json& r = run.record;
-    if (r.value("outcome", std::string()) == "solved") continue;
+    if (is_solved(run)) continue;
     if (!heading) md << "\n## Runs that did not solve\n";
     heading = true;
     md << "\n### run " << r.value("index", 0) << ": `" << r.value("name", std::string())
@@ -727,42 +769,77 @@ std::string to_markdown(const SummaryTable& table, const json& manifest,
   return md.str();
 }
 
-std::vector<std::string> axis_names_of(const json& manifest) {
-  std::vector<std::string> names;
-  for (const json& axis : manifest.value("axes", json::array())) {
-    names.push_back(axis.value("name", std::string()));
-  }
-  return names;
-}
-
 LoadedRun load_run(const fs::path& run_dir) {
   LoadedRun run;
-  if (std::optional<json> record = read_json(run_dir / kRunRecordFile)) run.record = *record;
+  std::optional<json> record = read_json(run_dir / kRunRecordFile);
+  if (record && record->is_object()) run.record = std::move(*record);
   run.summary = read_json(run_dir / "summary.json");
   if (run.summary && !run.summary->is_object()) run.summary.reset();
   return run;
 }
 
-// Writes summary.csv, summary.md and batch.json into `out`.
-std::vector<std::string> write_summary(const OutputDirectory& out, const json& manifest,
-                                       const std::vector<LoadedRun>& runs,
-                                       const std::string& sort_metric) {
-  const SummaryTable table = build_table(axis_names_of(manifest), runs);
-  out.write_files({{"summary.csv", to_csv(table)},
-                   {"summary.md", to_markdown(table, manifest, runs, sort_metric)},
-                   {kManifestFile, manifest.dump(2) + "\n"}});
-  const fs::path dir(out.path());
-  return {(dir / "summary.csv").string(), (dir / "summary.md").string(),
-          (dir / kManifestFile).string()};
+// DIR/batch.json, checked for what merge relies on; InputError naming the file otherwise.
+json read_manifest(const std::string& dir) {
+  const fs::path file = fs::path(dir) / kManifestFile;
+  const auto bad = [&](const std::string& what) {
+    return InputError("merge: '" + dir + "' is not an iceplan batch directory (" + file.string() +
+                      ": " + what + ")");
+  };
+  const std::optional<json> read = read_json(file);
+  if (!read) throw bad("missing or not JSON");
+  const json& manifest = *read;
+  if (!field(manifest, "runs").is_array() || !field(manifest, "axes").is_array()) {
+    throw bad("expected an object with the arrays runs and axes");
+  }
+  const json& shard = field(manifest, "shard");
+  const json& index = field(shard, "index");
+  const json& count = field(shard, "count");
+  if (!index.is_number_integer() || !count.is_number_integer() || count.get<int>() < 1 ||
+      index.get<int>() < 1 || index.get<int>() > count.get<int>()) {
+    throw bad("expected shard: {index, count} with 1 <= index <= count");
+  }
+  for (const json& run : manifest["runs"]) {
+    const json& name = field(run, "name");
+    const bool plain_name = name.is_string() && !name.get<std::string>().empty() &&
+                            name.get<std::string>().find('/') == std::string::npos && name != "." &&
+                            name != "..";
+    if (!field(run, "index").is_number_integer() || !plain_name) {
+      throw bad("expected runs of {index, name} with folder names");
+    }
+  }
+  for (const json& axis : manifest["axes"]) {
+    if (!field(axis, "name").is_string()) throw bad("expected axes of {name, ...}");
+  }
+  return manifest;
 }
 
-// A run's folder, emptied of a previous run's files (it is iceplan's: OutputDirectory checks).
-void prepare_run_dir(const std::string& path) {
-  const OutputDirectory dir(path);
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(path, ec)) {
-    if (entry.path().filename() == OutputDirectory::kMarker) continue;
-    fs::remove_all(entry.path(), ec);
+// Writes summary.csv, summary.md and batch.json into `out`.
+BatchResult write_summary(const OutputDirectory& out, const json& manifest,
+                          const std::vector<LoadedRun>& runs, const std::string& sort_metric) {
+  const SummaryTable table = build_table(axis_names_of(manifest), runs);
+  out.write_files({{kSummaryCsvFile, to_csv(table)},
+                   {kSummaryMdFile, to_markdown(table, manifest, runs, sort_metric)},
+                   {kManifestFile, manifest.dump(2) + "\n"}});
+  const fs::path dir(out.path());
+  BatchResult result;
+  result.runs = static_cast<int>(runs.size());
+  result.solved = static_cast<int>(count_solved(runs));
+  result.written = {(dir / kSummaryCsvFile).string(), (dir / kSummaryMdFile).string(),
+                    (dir / kManifestFile).string()};
+  return result;
+}
+
+// Run folders about to be (re)written: every one is checked (and created when absent) before
+// any is emptied of a previous run's files, so a user's folder in the way stops the batch with
+// nothing of anyone's touched.
+void prepare_run_dirs(const std::vector<fs::path>& paths) {
+  for (const fs::path& path : paths) OutputDirectory{path.string()};
+  for (const fs::path& path : paths) {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(path, ec)) {
+      if (entry.path().filename() == OutputDirectory::kMarker) continue;
+      fs::remove_all(entry.path(), ec);
+    }
   }
 }
 
@@ -1060,15 +1137,25 @@ BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
   if (options.executable.empty()) throw InputError("cannot find the iceplan executable to run");
 
   const OutputDirectory out(options.out_dir);
+  std::vector<fs::path> run_dirs;
+  for (const SweepRun* run : selected) run_dirs.push_back(out_path / run->name);
+  prepare_run_dirs(run_dirs);
+  // The manifest first, so that a shard cut short still merges (--partial); a previous
+  // batch's summary goes, so that the folder never shows a summary of other runs.
+  const json manifest = manifest_json(sweep, runs, options.shard, sort_metric);
+  for (const char* stale : {kSummaryCsvFile, kSummaryMdFile}) {
+    std::error_code ec;
+    fs::remove(out_path / stale, ec);
+  }
+  out.write_files({{kManifestFile, manifest.dump(2) + "\n"}});
+
   std::vector<ProcessSpec> specs;
   for (std::size_t i = 0; i < selected.size(); ++i) {
-    const std::string run_dir = (out_path / selected[i]->name).string();
-    prepare_run_dir(run_dir);
     ProcessSpec spec;
     spec.program = options.executable;
     spec.args = statics[i]["arguments"].get<std::vector<std::string>>();
-    spec.stdout_path = (fs::path(run_dir) / "stdout.txt").string();
-    spec.stderr_path = (fs::path(run_dir) / "stderr.txt").string();
+    spec.stdout_path = (run_dirs[i] / "stdout.txt").string();
+    spec.stderr_path = (run_dirs[i] / "stderr.txt").string();
     // One core per run: --jobs is the parallelism.
     spec.default_env = {{"OMP_NUM_THREADS", "1"}, {"OPENBLAS_NUM_THREADS", "1"}};
     specs.push_back(std::move(spec));
@@ -1081,8 +1168,6 @@ BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
   BatchProgress state;
   state.total = static_cast<int>(selected.size());
   std::vector<LoadedRun> loaded(selected.size());
-  BatchResult result;
-  result.runs = state.total;
 
   PoolCallbacks callbacks;
   callbacks.on_start = [&](std::size_t) { ++state.running; };
@@ -1108,17 +1193,14 @@ BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
 
     --state.running;
     ++state.done;
-    if (outcome == RunOutcome::kSolved) {
-      ++result.solved;
-    } else {
-      ++state.failed;
-    }
+    if (outcome != RunOutcome::kSolved) ++state.failed;
     if (progress) {
       BatchProgress event = state;
       event.elapsed_s = elapsed();
       event.run = selected[i];
       event.record = &record;
       event.outcome = outcome;
+      if (summary && summary->is_object()) event.status = cell(field(*summary, "status"));
       progress(event);
     }
   };
@@ -1130,9 +1212,9 @@ BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
     };
   }
   run_processes(specs, options.jobs, callbacks);
-  result.wall_s = elapsed();
-  result.written = write_summary(out, manifest_json(sweep, runs, options.shard, sort_metric),
-                                 loaded, sort_metric);
+  const double wall_s = elapsed();
+  BatchResult result = write_summary(out, manifest, loaded, sort_metric);
+  result.wall_s = wall_s;
   return result;
 }
 
@@ -1141,28 +1223,24 @@ BatchResult merge_batches(const std::vector<std::string>& dirs, const MergeOptio
   std::optional<json> first;
   std::map<int, std::pair<fs::path, LoadedRun>> found;  // run index -> (its folder, record)
   for (const std::string& dir : dirs) {
-    std::optional<json> manifest = read_json(fs::path(dir) / kManifestFile);
-    if (!manifest || !manifest->is_object()) {
-      throw InputError("merge: '" + dir + "' is not an iceplan batch directory (no readable " +
-                       kManifestFile + ")");
-    }
+    const json manifest = read_manifest(dir);
     if (!first) {
       first = manifest;
     } else {
       for (const char* key : {"base", "axes", "runs", "overflight_radius_m"}) {
-        if ((*manifest)[key] != (*first)[key]) {
+        if (field(manifest, key) != field(*first, key)) {
           throw InputError("merge: '" + dir + "' is a batch of another sweep than '" + dirs[0] +
-                           "' (its " + key + " differ)");
+                           "' (its " + key + " differ" +
+                           (std::string_view(key) == "runs" ? ": other runs or other --set" : "") +
+                           ")");
         }
       }
     }
-    const int count = (*manifest)["shard"].value("count", 1);
-    const int index = (*manifest)["shard"].value("index", 1);
-    const Shard shard{index, std::max(count, 1)};
-    for (const json& run : (*manifest)["runs"]) {
-      const int run_index = run.value("index", -1);
+    const Shard shard{manifest["shard"]["index"].get<int>(), manifest["shard"]["count"].get<int>()};
+    for (const json& run : manifest["runs"]) {
+      const int run_index = run["index"].get<int>();
       if (!shard.contains(run_index)) continue;
-      const fs::path run_dir = fs::path(dir) / run.value("name", std::string());
+      const fs::path run_dir = fs::path(dir) / run["name"].get<std::string>();
       LoadedRun loaded = load_run(run_dir);
       if (loaded.record.is_null()) continue;  // not run (an interrupted shard)
       if (const auto it = found.find(run_index); it != found.end()) {
@@ -1175,8 +1253,8 @@ BatchResult merge_batches(const std::vector<std::string>& dirs, const MergeOptio
   }
   std::vector<std::string> missing;
   for (const json& run : (*first)["runs"]) {
-    if (found.count(run.value("index", -1)) == 0)
-      missing.push_back(run.value("name", std::string()));
+    if (found.count(run["index"].get<int>()) == 0)
+      missing.push_back(run["name"].get<std::string>());
   }
   if (!missing.empty() && !options.allow_partial) {
     const std::size_t shown = std::min<std::size_t>(missing.size(), 5);
@@ -1201,25 +1279,24 @@ BatchResult merge_batches(const std::vector<std::string>& dirs, const MergeOptio
   check_sort(sort_metric, table_columns(axis_names_of(manifest), records));
 
   const OutputDirectory out(options.out_dir);
-  for (auto& [index, entry] : found) {
+  std::vector<std::pair<fs::path, fs::path>> copies;  // source, target
+  for (const auto& [index, entry] : found) {
     const fs::path& source = entry.first;
     const fs::path target = fs::path(out.path()) / source.filename();
     std::error_code ec;
-    if (!fs::equivalent(source, target, ec)) {
-      prepare_run_dir(target.string());
-      fs::copy(source, target, fs::copy_options::recursive | fs::copy_options::overwrite_existing,
-               ec);
-      if (ec) throw InputError("merge: cannot copy '" + source.string() + "': " + ec.message());
-    }
-    runs.push_back(std::move(entry.second));
+    if (!fs::equivalent(source, target, ec)) copies.emplace_back(source, target);
   }
-  BatchResult result;
-  result.runs = static_cast<int>(runs.size());
-  result.solved = static_cast<int>(std::count_if(runs.begin(), runs.end(), [](const LoadedRun& r) {
-    return r.record.value("outcome", std::string()) == "solved";
-  }));
-  result.written = write_summary(out, manifest, runs, sort_metric);
-  return result;
+  std::vector<fs::path> targets;
+  for (const auto& copy : copies) targets.push_back(copy.second);
+  prepare_run_dirs(targets);
+  for (const auto& [source, target] : copies) {
+    std::error_code ec;
+    fs::copy(source, target, fs::copy_options::recursive | fs::copy_options::overwrite_existing,
+             ec);
+    if (ec) throw InputError("merge: cannot copy '" + source.string() + "': " + ec.message());
+  }
+  for (auto& [index, entry] : found) runs.push_back(std::move(entry.second));
+  return write_summary(out, manifest, runs, sort_metric);
 }
 
 bool is_timing_column(const std::string& column) { return timing_columns().count(column) > 0; }

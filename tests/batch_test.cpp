@@ -12,6 +12,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -20,6 +22,7 @@
 
 #include "cli_runner.hpp"
 #include "iceplan/errors.hpp"
+#include "iceplan/writers.hpp"
 #include "process_pool.hpp"
 
 namespace iceplan {
@@ -311,6 +314,26 @@ TEST(Sweep, ShardsPartitionTheRuns) {
   }
 }
 
+TEST(Sweep, HessianAndSegmentLengthAxesReachTheRuns) {
+  const fs::path dir = scratch_dir("sweep_hessian");
+  const std::string file = write_file(dir / "h.sweep.yaml", "base: " + kBase + R"(
+axes:
+  solver.hessian: [exact, bfgs]
+  horizon.segment_length_s: [0.5, 1.0]
+)");
+  const Sweep sweep = load_sweep(file);
+  EXPECT_EQ(sweep.axes[0].name, "solver.hessian");  // `hessian` is a column of its own
+  EXPECT_EQ(sweep.axes[1].name, "segment_length_s");
+  const std::vector<SweepRun> runs = expand_sweep(sweep);
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[0].hessian, HessianMode::kExact);
+  EXPECT_EQ(runs[2].hessian, HessianMode::kLimitedMemory);
+  EXPECT_EQ(runs[2].segment_length_s, 0.5);
+  EXPECT_EQ(runs[3].segment_length_s, 1.0);
+  EXPECT_EQ(runs[3].name, "solver.hessian=bfgs_segment_length_s=1.0");
+  fs::remove_all(dir);
+}
+
 // Every bad sweep file: exit 2 before any run, the file, line and key named.
 struct BadSweep {
   const char* file;
@@ -479,7 +502,42 @@ TEST(Batch, MergedShardsEqualTheUnshardedSummary) {
   const CliRun allowed = run_cli("batch merge " + s1.string() + " --partial --out " + bad.string());
   EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
   EXPECT_EQ(read_summary(bad).rows.size(), 2u);
-  for (const fs::path& dir : {whole, s1, s2, merged, bad}) fs::remove_all(dir);
+
+  // A shard run with another --set is a shard of another sweep.
+  const fs::path other = scratch_dir("shard2_other_set");
+  ASSERT_EQ(run_cli("batch " + kSmallSweep + " --shard 2/2 --jobs 1 --set solver.max_iter=2999" +
+                    " --out " + other.string())
+                .exit_code,
+            0);
+  const CliRun mixed =
+      run_cli("batch merge " + s1.string() + " " + other.string() + " --out " + bad.string());
+  EXPECT_EQ(mixed.exit_code, 2) << mixed.output;
+  EXPECT_NE(mixed.output.find("--set"), std::string::npos) << mixed.output;
+
+  // A user's directory as --out: refused, nothing in it touched.
+  const fs::path mine = scratch_dir("merge_users_dir");
+  write_file(mine / "notes.txt", "mine\n");
+  const CliRun users =
+      run_cli("batch merge " + s1.string() + " " + s2.string() + " --out " + mine.string());
+  EXPECT_EQ(users.exit_code, 2) << users.output;
+  EXPECT_NE(users.output.find("not written by iceplan"), std::string::npos) << users.output;
+  EXPECT_EQ(std::distance(fs::directory_iterator(mine), fs::directory_iterator()), 1);
+  EXPECT_EQ(read_text(mine / "notes.txt"), "mine\n");
+  for (const fs::path& dir : {whole, s1, s2, merged, bad, other, mine}) fs::remove_all(dir);
+}
+
+TEST(Batch, MergeOfADirectoryWithABadManifestIsBadInput) {
+  const fs::path dir = scratch_dir("bad_manifest");
+  write_file(dir / "batch.json", R"({"runs": [{"index": 0, "name": "../escape"}], "axes": [],
+"shard": {"index": 1, "count": 1}})");
+  const CliRun run = run_cli("batch merge " + dir.string() + " --out " + (dir / "m").string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("batch.json: expected runs of {index, name}"), std::string::npos)
+      << run.output;
+  write_file(dir / "batch.json", "[1, 2]");
+  EXPECT_EQ(run_cli("batch merge " + dir.string() + " --out " + (dir / "m").string()).exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir / "m"));
+  fs::remove_all(dir);
 }
 
 TEST(Batch, FailedRunIsRecordedAndTheBatchExitsThree) {
@@ -505,28 +563,43 @@ TEST(Batch, FailedRunIsRecordedAndTheBatchExitsThree) {
   fs::remove_all(out);
 }
 
+// The small sweep run in-process by a stand-in for iceplan solve: a shell script, whose $5
+// is its --out (the run folder).
+struct FakeBatch {
+  FakeBatch(const std::string& name, const std::string& script) : dir(scratch_dir(name)) {
+    options.executable = write_file(dir / "fake_iceplan.sh", script);
+    chmod(options.executable.c_str(), 0755);
+    options.out_dir = (dir / "out").string();
+    options.jobs = 2;
+  }
+  ~FakeBatch() { fs::remove_all(dir); }
+  FakeBatch(const FakeBatch&) = delete;
+  FakeBatch& operator=(const FakeBatch&) = delete;
+
+  BatchResult run(const std::function<void(const BatchProgress&)>& progress = {}) const {
+    return run_batch(sweep, runs, options, progress);
+  }
+  fs::path run_dir(std::size_t r) const { return dir / "out" / runs.at(r).name; }
+
+  fs::path dir;
+  Sweep sweep = load_sweep(kSmallSweep);
+  std::vector<SweepRun> runs = expand_sweep(sweep);
+  BatchOptions options;
+};
+
 TEST(Batch, CrashedRunsAreRecordedAndTheBatchGoesOn) {
-  // A stand-in for iceplan that dies of a signal on one run and cannot write on the other.
-  const fs::path dir = scratch_dir("crash");
-  const std::string fake = write_file(dir / "fake_iceplan.sh", R"(#!/bin/sh
+  // Dies of a signal on one run and cannot write on the other.
+  const FakeBatch batch("crash", R"(#!/bin/sh
 echo "about to crash" >&2
 case "$*" in *segments=15*) kill -SEGV $$ ;; esac
 exit 2
 )");
-  chmod(fake.c_str(), 0755);
-  const Sweep sweep = load_sweep(kSmallSweep);
-  const std::vector<SweepRun> runs = expand_sweep(sweep);
-  BatchOptions options;
-  options.executable = fake;
-  options.out_dir = (dir / "out").string();
-  options.jobs = 2;
   int reported = 0;
-  const BatchResult result =
-      run_batch(sweep, runs, options, [&](const BatchProgress& p) { reported += p.run ? 1 : 0; });
+  const BatchResult result = batch.run([&](const BatchProgress& p) { reported += p.run ? 1 : 0; });
   EXPECT_EQ(result.runs, 4);
   EXPECT_EQ(result.solved, 0);
   EXPECT_EQ(reported, 4);
-  const SummaryTable table = read_summary(dir / "out");
+  const SummaryTable table = read_summary(batch.dir / "out");
   ASSERT_EQ(table.rows.size(), 4u);
   EXPECT_EQ(cell(table, 0, "outcome"), "error");  // exit 2, no summary.json
   EXPECT_EQ(cell(table, 0, "exit_code"), "2");
@@ -534,10 +607,54 @@ exit 2
   EXPECT_EQ(cell(table, 1, "signal"), "SIGSEGV");
   EXPECT_EQ(cell(table, 1, "exit_code"), "");
   EXPECT_EQ(cell(table, 1, "iterations"), "");
-  const nlohmann::json record = read_json(dir / "out" / runs[1].name / "run.json");
+  const nlohmann::json record = read_json(batch.run_dir(1) / "run.json");
   EXPECT_EQ(record["stderr_tail"], "about to crash\n");
-  EXPECT_NE(read_text(dir / "out" / "summary.md").find("about to crash"), std::string::npos);
-  fs::remove_all(dir);
+  EXPECT_NE(read_text(batch.dir / "out" / "summary.md").find("about to crash"), std::string::npos);
+}
+
+TEST(Batch, RefusesAUsersOutputDirectoryAndTouchesNothing) {
+  const fs::path mine = scratch_dir("users_dir");
+  write_file(mine / "notes.txt", "mine\n");
+  const CliRun run = run_cli("batch " + kSmallSweep + " --out " + mine.string());
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find("'" + mine.string() + "' is not empty and was not written by iceplan"),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("runs of"), std::string::npos) << run.output;  // nothing started
+  EXPECT_EQ(std::distance(fs::directory_iterator(mine), fs::directory_iterator()), 1);
+  EXPECT_EQ(read_text(mine / "notes.txt"), "mine\n");
+  fs::remove_all(mine);
+}
+
+// Reports on stderr what it finds of a previous batch, and exits 2.
+constexpr const char* kReporter = R"(#!/bin/sh
+test -f "$5/../batch.json" && echo manifest >&2
+test -f "$5/../summary.csv" && echo stale-summary >&2
+test -f "$5/old.txt" && echo stale-run-file >&2
+exit 2
+)";
+
+TEST(Batch, ManifestComesFirstAndAPreviousBatchLeavesNothingBehind) {
+  const FakeBatch batch("manifest_first", kReporter);
+  for (int pass = 0; pass < 2; ++pass) {
+    batch.run();  // the first leaves a summary and run files behind
+    ASSERT_TRUE(fs::exists(batch.dir / "out" / "summary.csv"));
+    for (std::size_t r = 0; r < batch.runs.size(); ++r) {
+      const nlohmann::json record = read_json(batch.run_dir(r) / "run.json");
+      EXPECT_EQ(record["stderr_tail"], "manifest\n") << "pass " << pass << ", run " << r;
+    }
+    write_file(batch.run_dir(0) / "old.txt", "a previous run's file\n");
+  }
+}
+
+TEST(Batch, AUsersFolderWhereARunGoesStopsTheBatchBeforeAnyFolderIsEmptied) {
+  const FakeBatch batch("run_folder_in_the_way", kReporter);
+  batch.run();
+  write_file(batch.run_dir(0) / "old.txt", "a previous run's file\n");
+  fs::remove(batch.run_dir(3) / OutputDirectory::kMarker);  // now a user's folder
+  EXPECT_THROW(batch.run(), InputError);
+  EXPECT_TRUE(fs::exists(batch.run_dir(0) / "old.txt"));
+  EXPECT_TRUE(fs::exists(batch.run_dir(3) / "run.json"));
 }
 
 TEST(Batch, ObjectivesAllRunsTheScenarioUnderEveryKind) {

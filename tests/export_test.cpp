@@ -700,3 +700,29 @@ TEST(ExportCli, BadInputExitsTwoWithAMessage) {
 }
 
 }  // namespace
+
+TEST(ExportCli, ExistingOutputFileIsLeftAloneUnlessForced) {
+  const fs::path dir = scratch_dir("cli_existing");
+  for (const char* file : {"waypoints.csv", "inputs.csv", "uncertainty.csv", "summary.json"}) {
+    fs::copy_file(kOfflineDir / file, dir / file);
+  }
+  const fs::path users = dir / "users_mission.plan";
+  std::ofstream(users) << "the user's own file\n";
+  const std::string args =
+      "export " + dir.string() + " --format qgc --origin=75,-50 -o " + users.string();
+
+  const CliRun refused = run_cli(args);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find(users.string()), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("--force"), std::string::npos) << refused.output;
+  EXPECT_EQ(read_text(users), "the user's own file\n");
+
+  const CliRun forced = run_cli(args + " --force");
+  EXPECT_EQ(forced.exit_code, 0) << forced.output;
+  expect_loadable_by_qgroundcontrol(nlohmann::json::parse(read_text(users)));
+
+  // OUTDIR's own mission file is iceplan's: exporting again replaces it without --force.
+  ASSERT_EQ(run_cli("export " + dir.string() + " --format wpl --origin=75,-50").exit_code, 0);
+  EXPECT_EQ(run_cli("export " + dir.string() + " --format wpl --origin=75,-50").exit_code, 0);
+  fs::remove_all(dir);
+}

@@ -149,6 +149,7 @@ struct BatchProgress {
   const SweepRun* run = nullptr;  // the run that just finished; nullptr on a periodic tick
   const RunRecord* record = nullptr;
   std::optional<RunOutcome> outcome;
+  std::string status;  // the finished run's Ipopt status (its summary.json), "" if none
 };
 
 struct BatchResult {
@@ -163,9 +164,10 @@ struct BatchResult {
 void check_sort_metric(const Sweep& sweep, const std::vector<SweepRun>& runs,
                        const std::string& metric);
 
-// Runs the shard's runs (`jobs` processes at a time) and writes OUT/RUN/... for each, then
-// OUT/summary.csv, OUT/summary.md and OUT/batch.json. Throws InputError when the output
-// directory cannot be used.
+// Runs the shard's runs (`jobs` processes at a time). First it checks OUT and every run folder
+// (InputError, nothing emptied, when one holds someone else's files), empties the run folders,
+// writes OUT/batch.json and removes a previous summary; then OUT/RUN/... for each run as it
+// ends; last OUT/summary.csv and OUT/summary.md (docs/outputs.md, "iceplan batch").
 BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
                       const BatchOptions& options,
                       const std::function<void(const BatchProgress&)>& progress = {});

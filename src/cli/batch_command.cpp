@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "command.hpp"
 #include "iceplan/batch.hpp"
 #include "iceplan/errors.hpp"
+#include "iceplan/writers.hpp"
 #include "process_pool.hpp"
 
 namespace iceplan::cli {
@@ -42,6 +44,7 @@ Each run is `iceplan solve BASE --quiet --out OUT/RUN --set ...` in its own proc
 named from the axis values (kind=norm_segments=60). OUT/RUN also holds stdout.txt, stderr.txt
 and run.json; OUT/summary.csv and OUT/summary.md hold one row per run.
 --shard i/n runs the runs whose index % n == i - 1; `iceplan batch merge` joins the shards.
+Every column of summary.csv with its unit, and the folder layout: docs/outputs.md.
 Exit codes: 0 every run solved, 3 any run did not, 2 bad sweep file or arguments.)";
 
 struct BatchArgs {
@@ -87,7 +90,8 @@ std::string describe_end(const BatchProgress& p) {
     return fmt::format("solved ({:.2f} s)", p.record->wall_ms / 1000.0);
   if (p.record->signal != 0) return fmt::format("crashed ({})", signal_name(p.record->signal));
   if (!p.record->start_error.empty()) return "not started: " + p.record->start_error;
-  return fmt::format("{} (exit code {})", to_string(*p.outcome), p.record->exit_code);
+  return fmt::format("{} (exit code {}{}{})", to_string(*p.outcome), p.record->exit_code,
+                     p.status.empty() ? "" : ", ", p.status);
 }
 
 // A live line on a terminal; one plain line per finished run otherwise.
@@ -123,6 +127,12 @@ class ProgressPrinter {
 
   bool live_;
 };
+
+// Names the summary files and gives the exit code: 0 when every run solved, 3 otherwise.
+int finish(const BatchResult& result) {
+  for (const std::string& file : result.written) fmt::print("wrote {}\n", file);
+  return result.solved == result.runs ? kExitSolved : kExitSolverFailed;
+}
 
 int run_sweep(const BatchArgs& args) {
   const bool objectives_form = !args.objectives.empty();
@@ -168,20 +178,22 @@ int run_sweep(const BatchArgs& args) {
     return kExitSolved;
   }
 
+  // A user's directory in the way is bad input before anything is printed or run.
+  const OutputDirectory out(options.out_dir);
   const std::string shard_text = options.shard.count > 1
                                      ? fmt::format(" (shard {}/{}: {} of {})", options.shard.index,
                                                    options.shard.count, in_shard, runs.size())
                                      : "";
   fmt::print(stderr, "iceplan batch: {} runs{} of {}, {} at a time, into {}/\n", in_shard,
-             shard_text, sweep.file, options.jobs, options.out_dir);
+             shard_text, sweep.file, std::max(1, std::min(options.jobs, in_shard)),
+             options.out_dir);
   ProgressPrinter printer;
   const BatchResult result =
       run_batch(sweep, runs, options, [&](const BatchProgress& p) { printer(p); });
   printer.finish();
   fmt::print(stderr, "iceplan batch: {} runs in {:.1f} s: {} solved, {} not\n", result.runs,
              result.wall_s, result.solved, result.runs - result.solved);
-  for (const std::string& file : result.written) fmt::print("wrote {}\n", file);
-  return result.solved == result.runs ? kExitSolved : kExitSolverFailed;
+  return finish(result);
 }
 
 int run_merge(const BatchArgs& args) {
@@ -192,8 +204,7 @@ int run_merge(const BatchArgs& args) {
   const BatchResult result = merge_batches(args.merge_dirs, options);
   fmt::print(stderr, "iceplan batch merge: {} runs from {} directories: {} solved, {} not\n",
              result.runs, args.merge_dirs.size(), result.solved, result.runs - result.solved);
-  for (const std::string& file : result.written) fmt::print("wrote {}\n", file);
-  return result.solved == result.runs ? kExitSolved : kExitSolverFailed;
+  return finish(result);
 }
 
 }  // namespace

@@ -17,6 +17,7 @@ Command add_export_command(CLI::App& app) {
     std::string directory;
     std::string format;
     std::string output;
+    bool force = false;
     std::string origin;
     double altitude_m = 0.0;
     int every = 1;
@@ -40,6 +41,8 @@ Command add_export_command(CLI::App& app) {
       ->required();
   command->add_option("-o,--output", args->output,
                       "Output file (default: OUTDIR/mission.plan, .waypoints, .geojson, .kml)");
+  command->add_flag("--force", args->force,
+                    "Replace an existing -o FILE (without it, an existing file is left alone)");
   CLI::Option* every = command->add_option(
       "--every", args->every, "Keep every Nth node as a waypoint (and the last; default 1)");
   args->tolerance_option = command->add_option(
@@ -79,6 +82,13 @@ Command add_export_command(CLI::App& app) {
                     ? (std::filesystem::path(args->directory) / default_export_file_name(format))
                           .string()
                     : args->output;
+            // A file of the user's is never replaced unasked; OUTDIR's own mission file is
+            // iceplan's to rewrite.
+            if (!args->output.empty() && !args->force && std::filesystem::exists(path)) {
+              throw InputError(path +
+                               ": exists, and iceplan does not replace a file it may not have "
+                               "written; choose another -o FILE or pass --force");
+            }
             write_file_atomically(path, text);
             fmt::print(
                 "iceplan: wrote {} ({} waypoints of {} nodes from {}; origin {}, {}, "
