@@ -139,13 +139,14 @@ discussion: >-
   solves take a fraction of the iterations and time of a cold solve from the same state
   (fig4_12 draws both for every step), the thesis's finding for its first four steps. The first
   plan's inputs flown open loop in the 5 m/s wind end 150 m south of the plan's end, the
-  thesis's 30 s x 5 m/s. The closest approaches are not the thesis's metres and can change from
-  run to run: a flight depends on which solves fit their CPU budget (Fig. 4.9's first, cold
-  solve needs about as much CPU as its 0.5 s budget, so on a loaded machine the flight starts
-  with a second or two of straight and level flight and every later plan differs), and, as the
-  thesis itself says of Fig. 4.9 (4.10.3), near the targets a small change of the start point
-  gives a completely different path. Compare the shapes and magnitudes of these rows, not the
-  metres.
+  thesis's 30 s x 5 m/s. The closest approaches are not the thesis's metres. The first plan is
+  made before take-off without a CPU budget, and the hot-started re-solves need 13-24
+  iterations at the median (37-63 at p95), far inside their budgets, so a flight no longer
+  depends on how loaded the machine is; but, as the thesis itself says of Fig. 4.9 (4.10.3),
+  near the targets a small change of the start point gives a completely different path, and
+  berg-b's 22 m against the thesis's 5 m in Fig. 4.9 is one such path. Compare the shapes and
+  magnitudes of these rows, not the metres; the predictive planner of "Beyond the thesis"
+  below is what brings the UAV over the drifting bergs.
 entries:
   # ---- 4.4 single target, quadratic distance ------------------------------------------------
   - id: fig4_1a
