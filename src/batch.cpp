@@ -14,6 +14,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -408,8 +409,14 @@ std::optional<json> read_json(const fs::path& path) {
   }
 }
 
-RunOutcome classify(const RunRecord& record, const std::optional<json>& summary) {
+RunOutcome classify(const RunRecord& record, const std::optional<json>& summary,
+                    bool stop_requested) {
+  if (record.start_error == kInterruptedStartError) return RunOutcome::kInterrupted;
   if (!record.start_error.empty()) return RunOutcome::kError;
+  // The pool's SIGTERM (or the terminal's SIGINT) after a stop request is not a crash.
+  if (stop_requested && (record.signal == SIGTERM || record.signal == SIGINT)) {
+    return RunOutcome::kInterrupted;
+  }
   if (record.signal != 0) return RunOutcome::kCrashed;
   const bool has_summary = summary && summary->is_object() && summary->contains("status");
   const bool solved = has_summary && summary->value("solved", false);
@@ -1104,6 +1111,8 @@ const char* to_string(RunOutcome outcome) {
       return "error";
     case RunOutcome::kCrashed:
       return "crashed";
+    case RunOutcome::kInterrupted:
+      return "interrupted";
   }
   return "error";
 }
@@ -1180,7 +1189,8 @@ BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
     record.wall_ms = process.wall_s * 1000.0;
     record.stderr_tail = read_file_tail((run_dir / "stderr.txt").string(), kStderrTailBytes);
     std::optional<json> summary = read_json(run_dir / "summary.json");
-    const RunOutcome outcome = classify(record, summary);
+    const RunOutcome outcome =
+        classify(record, summary, options.stop_requested && options.stop_requested());
     json full = statics[i];
     full["outcome"] = to_string(outcome);
     full["exit_code"] = record.exit_code;
@@ -1211,6 +1221,7 @@ BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
       progress(event);
     };
   }
+  callbacks.stop_requested = options.stop_requested;
   run_processes(specs, options.jobs, callbacks);
   const double wall_s = elapsed();
   BatchResult result = write_summary(out, manifest, loaded, sort_metric);
@@ -1242,7 +1253,11 @@ BatchResult merge_batches(const std::vector<std::string>& dirs, const MergeOptio
       if (!shard.contains(run_index)) continue;
       const fs::path run_dir = fs::path(dir) / run["name"].get<std::string>();
       LoadedRun loaded = load_run(run_dir);
-      if (loaded.record.is_null()) continue;  // not run (an interrupted shard)
+      // Not run, or stopped before it finished: as good as missing (rerun it, or --partial).
+      if (loaded.record.is_null() ||
+          loaded.record.value("outcome", std::string()) == to_string(RunOutcome::kInterrupted)) {
+        continue;
+      }
       if (const auto it = found.find(run_index); it != found.end()) {
         throw InputError("merge: run " + std::to_string(run_index) + " (" +
                          run.value("name", std::string()) + ") is in both '" +

@@ -28,6 +28,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// How often a pending stop request is looked at while children run.
+constexpr int kStopCheckMs = 100;
 // Without pidfds (kernels before 5.3) the pool polls waitpid at this period.
 constexpr std::chrono::milliseconds kFallbackPoll{5};
 
@@ -135,7 +137,18 @@ std::vector<ProcessResult> run_processes(const std::vector<ProcessSpec>& specs, 
     if (callbacks.on_finish) callbacks.on_finish(index, results[index]);
   };
 
+  bool stopping = false;
   while (next < specs.size() || !running.empty()) {
+    if (!stopping && callbacks.stop_requested && callbacks.stop_requested()) {
+      stopping = true;
+      for (const Running& child : running) kill(child.pid, SIGTERM);
+      while (next < specs.size()) {
+        const std::size_t index = next++;
+        results[index].start_error = kInterruptedStartError;
+        finish(index);
+      }
+      if (running.empty()) break;
+    }
     while (running.size() < limit && next < specs.size()) {
       const std::size_t index = next++;
       if (callbacks.on_start) callbacks.on_start(index);
@@ -157,6 +170,10 @@ std::vector<ProcessResult> run_processes(const std::vector<ProcessSpec>& specs, 
       const auto until_tick = next_tick - Clock::now();
       timeout_ms = static_cast<int>(std::max<long long>(
           0, std::chrono::duration_cast<std::chrono::milliseconds>(until_tick).count() + 1));
+    }
+    // A stop request that lands just before poll() must not wait for a child to exit.
+    if (callbacks.stop_requested && !stopping) {
+      timeout_ms = timeout_ms < 0 ? kStopCheckMs : std::min(timeout_ms, kStopCheckMs);
     }
     const bool have_pidfds = std::all_of(running.begin(), running.end(),
                                          [](const Running& child) { return child.pidfd >= 0; });

@@ -31,10 +31,17 @@ struct ProcessResult {
   bool exited_normally() const { return started && signal == 0; }
 };
 
+// The start_error of a spec not started because of a stop request.
+inline constexpr const char* kInterruptedStartError = "interrupted";
+
 struct PoolCallbacks {
   std::function<void(std::size_t index)> on_start;
   std::function<void(std::size_t index, const ProcessResult& result)> on_finish;
   std::function<void()> on_tick;  // every tick_s while children run
+  // Polled between waits (a signal handler's flag): once true, no further child is started
+  // (each unstarted one is reported finished with start_error "interrupted"), and every running
+  // child is sent SIGTERM once and reaped as usual.
+  std::function<bool()> stop_requested;
   double tick_s = 0.25;
 };
 

@@ -126,6 +126,10 @@ struct BatchOptions {
   int jobs = 1;
   Shard shard;
   std::string sort_metric;  // "" = the sweep's, else by run
+  // Polled while runs go (the CLI's SIGINT/SIGTERM flag): once true, no further run starts,
+  // running ones get SIGTERM, and the summary of what finished is written (interrupted runs
+  // are rows with start_error "interrupted"), so a cut-short batch can still be merged.
+  std::function<bool()> stop_requested;
 };
 
 // What happened to one run, as the batch saw it (RUNDIR/run.json).
@@ -137,8 +141,8 @@ struct RunRecord {
   std::string stderr_tail;  // the end of RUNDIR/stderr.txt
 };
 
-enum class RunOutcome { kSolved, kFailed, kError, kCrashed };
-const char* to_string(RunOutcome outcome);  // solved | failed | error | crashed
+enum class RunOutcome { kSolved, kFailed, kError, kCrashed, kInterrupted };
+const char* to_string(RunOutcome outcome);  // solved | failed | error | crashed | interrupted
 
 struct BatchProgress {
   int done = 0;

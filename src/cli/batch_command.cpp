@@ -1,9 +1,12 @@
 // `iceplan batch` (run a sweep, each run a child `iceplan solve`) and `iceplan batch merge`.
 #include <fmt/format.h>
+#include <signal.h>
+
 #include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -128,6 +131,32 @@ class ProgressPrinter {
   bool live_;
 };
 
+// While alive, SIGINT and SIGTERM (Ctrl-C, Slurm's time limit, kill) ask the batch to stop
+// instead of killing it: no new run starts, running ones get SIGTERM, and the summary of what
+// finished is still written. The previous handlers come back when it goes.
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    struct sigaction action {};
+    action.sa_handler = [](int) { flag_ = 1; };
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_int_);
+    sigaction(SIGTERM, &action, &previous_term_);
+  }
+  ~StopOnSignals() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+  static bool requested() { return flag_ != 0; }
+
+ private:
+  static inline volatile std::sig_atomic_t flag_ = 0;
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
+};
+
 // Names the summary files and gives the exit code: 0 when every run solved, 3 otherwise.
 int finish(const BatchResult& result) {
   for (const std::string& file : result.written) fmt::print("wrote {}\n", file);
@@ -188,12 +217,21 @@ int run_sweep(const BatchArgs& args) {
              shard_text, sweep.file, std::max(1, std::min(options.jobs, in_shard)),
              options.out_dir);
   ProgressPrinter printer;
+  const StopOnSignals stop;
+  options.stop_requested = [] { return StopOnSignals::requested(); };
   const BatchResult result =
       run_batch(sweep, runs, options, [&](const BatchProgress& p) { printer(p); });
   printer.finish();
   fmt::print(stderr, "iceplan batch: {} runs in {:.1f} s: {} solved, {} not\n", result.runs,
              result.wall_s, result.solved, result.runs - result.solved);
-  return finish(result);
+  const int code = finish(result);
+  if (StopOnSignals::requested()) {
+    fmt::print(stderr,
+               "iceplan batch: interrupted; the summary covers the runs that finished (the rest "
+               "are rows marked interrupted); rerun, or merge with --partial\n");
+    return kExitInterrupted;
+  }
+  return code;
 }
 
 int run_merge(const BatchArgs& args) {

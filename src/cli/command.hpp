@@ -14,6 +14,7 @@ namespace iceplan::cli {
 inline constexpr int kExitSolved = 0;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitSolverFailed = 3;
+inline constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as shells report it
 
 struct Command {
   CLI::App* app = nullptr;
