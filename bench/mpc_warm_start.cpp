@@ -52,7 +52,8 @@ void set_warm(WarmStartRecipe& recipe, const std::string& name, double value) {
 
 // A recipe from a spec "default" or "key=value;key=value": mult=0|1 (shift the multipliers),
 // mu=<mu_init>, push=<every warm_start_*_push/frac>, margin=<interior margin>,
-// guess=copy|translate|rollout. Keys not given keep default_warm_start_recipe()'s values.
+// guess=copy|translate|rollout, ipopt.<option>=<value> (warm and cold alike). Keys not given keep
+// default_warm_start_recipe()'s values.
 WarmStartRecipe parse_recipe(const std::string& spec, const Scenario& scenario) {
   WarmStartRecipe recipe = iceplan::default_warm_start_recipe(scenario);
   if (spec == "default") return recipe;
@@ -88,8 +89,18 @@ WarmStartRecipe parse_recipe(const std::string& spec, const Scenario& scenario) 
       } else {
         throw iceplan::InputError("recipe guess '" + value + "': copy, translate or rollout");
       }
+    } else if (key.rfind("ipopt.", 0) == 0) {
+      // Any other Ipopt option for the warm solves: a number if it reads as one.
+      char* parsed_end = nullptr;
+      const double number = std::strtod(value.c_str(), &parsed_end);
+      WarmStartRecipe::Option option;
+      option.warm = {key.substr(6), value};
+      if (parsed_end != value.c_str() && *parsed_end == '\0') option.warm.value = number;
+      option.cold = option.warm;  // set for the cold twin too: what the option does to both
+      recipe.options.push_back(option);
     } else {
-      throw iceplan::InputError("recipe key '" + key + "': mult, mu, push, margin or guess");
+      throw iceplan::InputError("recipe key '" + key +
+                                "': mult, mu, push, margin, guess or ipopt.<option>");
     }
   }
   return recipe;

@@ -201,6 +201,7 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
 //     the same, guess = rollout              15 / 44, 22x         32 / 76, 9.7x
 //   multipliers, mu_init 1, rollout          13 / 37, 24x         24 / 63, 11.5x   <- chosen
 //   multipliers, mu_init 10, rollout         15 / 39, 25x         22 / 63, 12.2x
+//   chosen, with mu_strategy adaptive        16 / 37, no fewer iterations, 2x the time each
 //
 // The small mu_init that warm-start folklore recommends is what fails here: the shifted point
 // is not the new problem's central path (the start state and the targets moved), and started
