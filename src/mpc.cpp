@@ -74,6 +74,21 @@ int substeps_for(double duration_s, double h_s) {
   return std::max(1, static_cast<int>(std::ceil(duration_s / h_s - 1e-9)));
 }
 
+// Row `row` of `path`: the time, the state, the input applied from then on, and every
+// target's true position at that time.
+void record_sample(const ContinuousModel& model, double t_s, const Eigen::VectorXd& x,
+                   const Input& u, FlownPath& path, int row) {
+  path.t_s[row] = t_s;
+  path.states.row(row) = x.transpose();
+  path.inputs(row, 0) = u.accel_mps2;
+  path.inputs(row, 1) = u.bank_rad;
+  for (std::size_t k = 0; k < model.targets.size(); ++k) {
+    const auto c = static_cast<Eigen::Index>(2 * k);
+    path.targets(row, c) = model.targets[k].north_at(t_s);
+    path.targets(row, c + 1) = model.targets[k].east_at(t_s);
+  }
+}
+
 // Flies `sequence` (node 0 at flight time t0) for fly_s seconds in `model` at RK4 steps of
 // T/10, appending one row per step start to `path` from `row` on. Returns the next row.
 int fly(const ContinuousModel& model, double t0_s, double fly_s, double segment_length_s,
@@ -86,32 +101,11 @@ int fly(const ContinuousModel& model, double t0_s, double fly_s, double segment_
     const Input u0 = input_at(sequence, segment_length_s, tau);
     const Input u1 = input_at(sequence, segment_length_s, tau + step_h);
     const double t = t0_s + tau;
-    path.t_s[row] = t;
-    path.states.row(row) = x.transpose();
-    path.inputs(row, 0) = u0.accel_mps2;
-    path.inputs(row, 1) = u0.bank_rad;
-    for (std::size_t k = 0; k < model.targets.size(); ++k) {
-      const auto c = static_cast<Eigen::Index>(2 * k);
-      path.targets(row, c) = model.targets[k].north_at(t);
-      path.targets(row, c + 1) = model.targets[k].east_at(t);
-    }
+    record_sample(model, t, x, u0, path, row);
     x = rk4_step(model, t, step_h, x, u0, u1);
     ++row;
   }
   return row;
-}
-
-void final_row(const ContinuousModel& model, double t_s, const Eigen::VectorXd& x, const Input& u,
-               FlownPath& path, int row) {
-  path.t_s[row] = t_s;
-  path.states.row(row) = x.transpose();
-  path.inputs(row, 0) = u.accel_mps2;
-  path.inputs(row, 1) = u.bank_rad;
-  for (std::size_t k = 0; k < model.targets.size(); ++k) {
-    const auto c = static_cast<Eigen::Index>(2 * k);
-    path.targets(row, c) = model.targets[k].north_at(t_s);
-    path.targets(row, c + 1) = model.targets[k].east_at(t_s);
-  }
 }
 
 void allocate(FlownPath& path, int rows, int num_states, int num_targets) {
@@ -402,13 +396,13 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
       allocate(result.open_loop, S * kSimulationSubsteps + 1, 4 + num_targets, num_targets);
       Eigen::VectorXd open = x;
       const int end = fly(truth, 0.0, S * T, T, sequence, open, result.open_loop, 0);
-      final_row(truth, S * T, open, input_at(sequence, T, S * T), result.open_loop, end);
+      record_sample(truth, S * T, open, input_at(sequence, T, S * T), result.open_loop, end);
     }
 
     const double fly_s = std::min(replan_s, mpc.duration_s - t);
     row = fly(truth, t, fly_s, T, sequence, x, result.flown, row);
     if (k == num_steps - 1)
-      final_row(truth, t + fly_s, x, input_at(sequence, T, fly_s), result.flown, row);
+      record_sample(truth, t + fly_s, x, input_at(sequence, T, fly_s), result.flown, row);
     result.log.push_back(step);
     if (options.on_step) options.on_step(result.log.back());
   }
