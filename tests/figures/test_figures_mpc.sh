@@ -47,28 +47,7 @@ for f in flown.csv open_loop.csv plans.csv mpc_log.csv summary.json; do
 done
 
 # Non-empty and more than one colour; prints one line per bad file.
-check_pngs() {
-  "$PY" - "$@" <<'EOF'
-import os, sys
-import matplotlib
-matplotlib.use("Agg")
-import matplotlib.image as mpimg
-import numpy as np
-bad = 0
-for path in sys.argv[1:]:
-    if not os.path.isfile(path) or os.path.getsize(path) == 0:
-        print(f"{path}: missing or empty"); bad += 1; continue
-    try:
-        img = mpimg.imread(path)
-    except Exception as exc:
-        print(f"{path}: not a readable PNG: {exc}"); bad += 1; continue
-    px = img.reshape(-1, img.shape[-1]) if img.ndim == 3 else img.reshape(-1, 1)
-    colours = len(np.unique(px, axis=0))
-    if colours < 2:
-        print(f"{path}: blank (one colour)"); bad += 1
-sys.exit(1 if bad else 0)
-EOF
-}
+check_pngs() { "$PY" "$here/check_pngs.py" "$@"; }
 
 # Removes a column from a CSV in place: drop_column FILE COLUMN
 drop_column() {
