@@ -174,6 +174,16 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
   s.solve_ms_max = times_ms.empty() ? 0.0 : *std::max_element(times_ms.begin(), times_ms.end());
   s.iterations_median = percentile(iterations, 0.5);
   s.targets = score_targets(scenario, result.flown, s.overflight_radius_m);
+  const FlownPath& flown = result.flown;
+  for (Eigen::Index k = 1; k < static_cast<Eigen::Index>(flown.t_s.size()); ++k) {
+    s.path_length_m += std::hypot(flown.states(k, 0) - flown.states(k - 1, 0),
+                                  flown.states(k, 1) - flown.states(k - 1, 1));
+  }
+  for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(flown.t_s.size());
+       k += kSimulationSubsteps) {
+    s.accel_effort += flown.inputs(k, 0) * flown.inputs(k, 0);
+    s.bank_effort += flown.inputs(k, 1) * flown.inputs(k, 1);
+  }
   return s;
 }
 

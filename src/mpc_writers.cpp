@@ -106,6 +106,9 @@ nlohmann::json summary_json(const Scenario& scenario, const MpcResult& result) {
   j["iterations"] = s.total_iterations;  // summed over the flight
   j["wall_time_s"] = solve_s;            // solve wall time summed over the flight
   j["overflight_radius_m"] = s.overflight_radius_m;
+  j["path_length_m"] = s.path_length_m;
+  j["accel_effort_m2ps4"] = s.accel_effort;
+  j["bank_effort_rad2"] = s.bank_effort;
   add_targets_and_world_json(j, scenario, s.targets);
   nlohmann::json events = nlohmann::json::array();
   for (const MpcStep& step : result.log) {

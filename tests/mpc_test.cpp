@@ -236,6 +236,36 @@ TEST(Mpc, FailureAtStepZeroFliesStraightAndLevel) {
   EXPECT_EQ(result.plans[0].step, 1);
 }
 
+// The yardstick's path and effort terms over a flight with no plan at all (every solve
+// fails): straight and level in still air, so the path is speed x duration and no effort.
+// With plans, the efforts are the sums over the node times of the inputs flown there.
+TEST(Mpc, FlightPathLengthAndEffortsAreTheYardsticks) {
+  const Scenario level = load("still_air.yaml", {"mpc.inject_failures_at_steps=[0, 1, 2, 3, 4]"});
+  const MpcResult straight = run_mpc(level);
+  expect_flight_completed(level, straight);
+  EXPECT_NEAR(straight.summary.path_length_m, level.start.speed_mps * level.mpc->duration_s, 1e-9);
+  EXPECT_EQ(straight.summary.accel_effort, 0.0);
+  EXPECT_EQ(straight.summary.bank_effort, 0.0);
+
+  const Scenario scenario = load("still_air.yaml");
+  const MpcResult result = run_mpc(scenario);
+  const FlownPath& flown = result.flown;
+  double accel = 0.0, bank = 0.0;
+  const double T = scenario.horizon.segment_length_s;
+  for (int j = 0; j * T <= scenario.mpc->duration_s + kTimeTolerance_s; ++j) {
+    const Eigen::Index row = row_at(flown, j * T);
+    accel += flown.inputs(row, 0) * flown.inputs(row, 0);
+    bank += flown.inputs(row, 1) * flown.inputs(row, 1);
+  }
+  EXPECT_NEAR(result.summary.accel_effort, accel, 1e-12 * std::max(1.0, accel));
+  EXPECT_NEAR(result.summary.bank_effort, bank, 1e-12 * std::max(1.0, bank));
+  EXPECT_GT(result.summary.bank_effort, 0.0);  // it turned towards the targets
+  // Longer than the straight line from start to end, shorter than flying at top speed.
+  const Eigen::Index end = static_cast<Eigen::Index>(flown.t_s.size()) - 1;
+  EXPECT_GT(result.summary.path_length_m, std::hypot(flown.states(end, 0), flown.states(end, 1)));
+  EXPECT_LT(result.summary.path_length_m, scenario.bounds.speed_max_mps * scenario.mpc->duration_s);
+}
+
 // The last good plan runs out: 2 s steps into a 12-segment plan of 1 s segments, so failures
 // from step 1 on fly plan 0 from nodes 2, 4, .., 10; at step 6 (node 12, its end) nothing is
 // left and the UAV flies straight and level.
@@ -480,6 +510,9 @@ TEST(MpcOutput, FilesHaveTheDocumentedColumnsAndRoundTripTheResult) {
   EXPECT_EQ(j["iterations_median"], s.iterations_median);
   EXPECT_EQ(j["iterations"], s.total_iterations);
   EXPECT_EQ(j["overflight_radius_m"], s.overflight_radius_m);
+  EXPECT_EQ(j["path_length_m"], s.path_length_m);
+  EXPECT_EQ(j["accel_effort_m2ps4"], s.accel_effort);
+  EXPECT_EQ(j["bank_effort_rad2"], s.bank_effort);
   EXPECT_EQ(j["mpc"]["inject_failures_at_steps"].get<std::vector<int>>(), std::vector<int>{1});
   ASSERT_EQ(j["targets"].size(), s.targets.size());
   for (std::size_t t = 0; t < s.targets.size(); ++t) {

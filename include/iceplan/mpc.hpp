@@ -111,6 +111,12 @@ struct MpcSummary {
   double iterations_median = 0.0;
   long total_iterations = 0;
   double overflight_radius_m = 5.0;
+  // The offline yardstick's path and effort terms, over the flight: the length of the flown
+  // path, and sum a^2, sum phi^2 of the inputs flown at the node times (every T), so that a
+  // flight and a plan of the same horizon score on one scale.
+  double path_length_m = 0.0;
+  double accel_effort = 0.0;
+  double bank_effort = 0.0;
   std::vector<MpcTargetSummary> targets;
 };
 
