@@ -119,37 +119,6 @@ bool usable(const Solution& solution) {
   return solution.summary.solved && solution.inputs.allFinite() && solution.states.allFinite();
 }
 
-std::vector<MpcTargetSummary> score_targets(const Scenario& scenario, const FlownPath& flown,
-                                            double radius_m) {
-  std::vector<MpcTargetSummary> out;
-  const auto rows = static_cast<Eigen::Index>(flown.t_s.size());
-  for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
-    MpcTargetSummary s;
-    s.name = scenario.targets[t].name;
-    s.min_distance_m = std::numeric_limits<double>::infinity();
-    const auto c = static_cast<Eigen::Index>(2 * t);
-    const Eigen::Index u = 4 + static_cast<Eigen::Index>(t);
-    bool inside = false;
-    for (Eigen::Index k = 0; k < rows; ++k) {
-      const double d = std::hypot(flown.states(k, 0) - flown.targets(k, c),
-                                  flown.states(k, 1) - flown.targets(k, c + 1));
-      if (d < s.min_distance_m) {
-        s.min_distance_m = d;
-        s.min_distance_t_s = flown.t_s[k];
-      }
-      if (d <= radius_m && !inside) ++s.overflights;
-      inside = d <= radius_m;
-      if (k > 0) {
-        s.uncertainty_integral +=
-            0.5 * (flown.states(k, u) + flown.states(k - 1, u)) * (flown.t_s[k] - flown.t_s[k - 1]);
-      }
-    }
-    s.uncertainty_final = flown.states(rows - 1, u);
-    out.push_back(s);
-  }
-  return out;
-}
-
 MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
   MpcSummary s;
   s.steps = static_cast<int>(result.log.size());
@@ -173,12 +142,13 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
   s.solve_ms_p95 = percentile(times_ms, 0.95);
   s.solve_ms_max = times_ms.empty() ? 0.0 : *std::max_element(times_ms.begin(), times_ms.end());
   s.iterations_median = percentile(iterations, 0.5);
-  s.targets = score_targets(scenario, result.flown, s.overflight_radius_m);
+  // The same yardstick as an offline plan's re-simulation, along the flight in the true world.
   const FlownPath& flown = result.flown;
-  for (Eigen::Index k = 1; k < static_cast<Eigen::Index>(flown.t_s.size()); ++k) {
-    s.path_length_m += std::hypot(flown.states(k, 0) - flown.states(k - 1, 0),
-                                  flown.states(k, 1) - flown.states(k - 1, 1));
-  }
+  PathScore along = score_sampled_path(flown.t_s, flown.states, true_model(scenario).targets,
+                                       s.overflight_radius_m);
+  s.path_length_m = along.path_length_m;
+  s.targets = std::move(along.targets);
+  for (std::size_t t = 0; t < s.targets.size(); ++t) s.targets[t].name = scenario.targets[t].name;
   for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(flown.t_s.size());
        k += kSimulationSubsteps) {
     s.accel_effort += flown.inputs(k, 0) * flown.inputs(k, 0);

@@ -3,7 +3,44 @@
 #include <cmath>
 #include <limits>
 
+#include "iceplan/layout.hpp"
+
 namespace iceplan {
+
+PathScore score_sampled_path(const std::vector<double>& t_s, const Eigen::MatrixXd& states,
+                             const std::vector<TargetMotion>& targets, double overflight_radius_m) {
+  PathScore score;
+  const auto rows = static_cast<Eigen::Index>(t_s.size());
+  for (Eigen::Index k = 1; k < rows; ++k) {
+    score.path_length_m += std::hypot(states(k, Layout::kNorth) - states(k - 1, Layout::kNorth),
+                                      states(k, Layout::kEast) - states(k - 1, Layout::kEast));
+  }
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    const TargetMotion& motion = targets[t];
+    const Eigen::Index u = Layout::kNumUavStates + static_cast<Eigen::Index>(t);
+    TargetReport target;
+    target.min_distance_m = std::numeric_limits<double>::infinity();
+    bool inside = false;
+    for (Eigen::Index k = 0; k < rows; ++k) {
+      const double time = t_s[static_cast<std::size_t>(k)];
+      const double d = std::hypot(states(k, Layout::kNorth) - motion.north_at(time),
+                                  states(k, Layout::kEast) - motion.east_at(time));
+      if (d < target.min_distance_m) {
+        target.min_distance_m = d;
+        target.min_distance_t_s = time;
+      }
+      if (d <= overflight_radius_m && !inside) ++target.overflights;
+      inside = d <= overflight_radius_m;
+      if (k > 0) {
+        target.uncertainty_integral +=
+            0.5 * (states(k, u) + states(k - 1, u)) * (time - t_s[static_cast<std::size_t>(k - 1)]);
+      }
+    }
+    target.uncertainty_final = rows > 0 ? states(rows - 1, u) : 0.0;
+    score.targets.push_back(target);
+  }
+  return score;
+}
 
 PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
                          double overflight_radius_m) {
@@ -23,40 +60,26 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
     report.accel_effort += solution.inputs(j, 0) * solution.inputs(j, 0);
     report.bank_effort += solution.inputs(j, 1) * solution.inputs(j, 1);
   }
-  for (Eigen::Index k = 1; k < flown.states.rows(); ++k) {
-    report.path_length_m += std::hypot(flown.states(k, 0) - flown.states(k - 1, 0),
-                                       flown.states(k, 1) - flown.states(k - 1, 1));
-  }
-
+  const PathScore along =
+      score_sampled_path(flown.t_s, flown.states, scoring.targets, overflight_radius_m);
+  report.path_length_m = along.path_length_m;
+  report.targets = along.targets;
+  // The closest approach is the planned nodes', not the re-simulation's: the plan is what is
+  // flown, the re-simulation only checks it.
   for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
     const TargetMotion& motion = scoring.targets[t];
-    TargetReport target;
+    TargetReport& target = report.targets[t];
     target.name = scenario.targets[t].name;
     target.min_distance_m = std::numeric_limits<double>::infinity();
     for (int j = 0; j < solution.num_nodes(); ++j) {
       const double time = solution.time_s(j);
-      const double d = std::hypot(solution.states(j, 0) - motion.north_at(time),
-                                  solution.states(j, 1) - motion.east_at(time));
+      const double d = std::hypot(solution.states(j, Layout::kNorth) - motion.north_at(time),
+                                  solution.states(j, Layout::kEast) - motion.east_at(time));
       if (d < target.min_distance_m) {
         target.min_distance_m = d;
         target.min_distance_t_s = time;
       }
     }
-    const Eigen::Index u = 4 + static_cast<Eigen::Index>(t);
-    bool inside = false;
-    for (Eigen::Index k = 0; k < flown.states.rows(); ++k) {
-      const double time = flown.t_s[k];
-      const double d = std::hypot(flown.states(k, 0) - motion.north_at(time),
-                                  flown.states(k, 1) - motion.east_at(time));
-      if (d <= overflight_radius_m && !inside) ++target.overflights;
-      inside = d <= overflight_radius_m;
-      if (k > 0) {
-        target.uncertainty_integral +=
-            0.5 * (flown.states(k, u) + flown.states(k - 1, u)) * (time - flown.t_s[k - 1]);
-      }
-    }
-    target.uncertainty_final = flown.states(flown.states.rows() - 1, u);
-    report.targets.push_back(target);
   }
   return report;
 }

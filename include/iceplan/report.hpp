@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "iceplan/dynamics.hpp"
 #include "iceplan/scenario.hpp"
 #include "iceplan/simulate.hpp"
 #include "iceplan/solution.hpp"
@@ -32,6 +33,17 @@ struct PlanReport {
   double path_length_m = 0.0;  // of the simulated path
   std::vector<TargetReport> targets;
 };
+
+// The yardstick along a sampled path (an RK4 re-simulation, or an online flight): `states`
+// has one row per time of `t_s`, columns [N, E, V, psi, U_0 ..] with one U per target of
+// `targets`. Per target: the closest approach over the samples and its time, separate entries
+// into the overflight radius, int U dt (trapezoid) and the final U; and the path's length.
+struct PathScore {
+  double path_length_m = 0.0;
+  std::vector<TargetReport> targets;  // names left empty: the caller knows them
+};
+PathScore score_sampled_path(const std::vector<double>& t_s, const Eigen::MatrixXd& states,
+                             const std::vector<TargetMotion>& targets, double overflight_radius_m);
 
 // Uncertainty is scored for every target (modelled in the NLP or not) with its true motion,
 // along the path the plan flies in the planner's model.
