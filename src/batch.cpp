@@ -341,10 +341,10 @@ std::string describe_overrides(const std::vector<SourcedOverride>& overrides) {
 
 // Loads with the overrides; a loader error caused by one of them is reported where that
 // override was written. `context` (e.g. the run) is added to errors that no override explains.
-Scenario load_checked(const Sweep& sweep, const std::vector<SourcedOverride>& overrides,
-                      const std::string& context) {
+Scenario load_checked(const Sweep& sweep, const std::string& base_text,
+                      const std::vector<SourcedOverride>& overrides, const std::string& context) {
   try {
-    return load_scenario(sweep.base, plain(overrides));
+    return load_scenario_text(base_text, sweep.base, plain(overrides));
   } catch (const ScenarioError& error) {
     for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
       if (!related(it->value.key_path, error.key())) continue;
@@ -1005,6 +1005,8 @@ Shard parse_shard(const std::string& text) {
 }
 
 std::vector<SweepRun> expand_sweep(const Sweep& sweep, const std::vector<Override>& extra) {
+  // Read once: every run is the same file under other overrides (up to kMaxRuns of them).
+  const std::string base_text = read_scenario_file(sweep.base);
   // The base with what every run shares: its errors are the base file's or the set:'s own.
   std::vector<SourcedOverride> shared;
   for (const SweepSetting& setting : sweep.settings) {
@@ -1015,7 +1017,7 @@ std::vector<SweepRun> expand_sweep(const Sweep& sweep, const std::vector<Overrid
   {
     std::vector<SourcedOverride> all = shared;
     all.insert(all.end(), command_line.begin(), command_line.end());
-    load_checked(sweep, all, "");
+    load_checked(sweep, base_text, all, "");
   }
 
   std::size_t total = 1;
@@ -1052,14 +1054,14 @@ std::vector<SweepRun> expand_sweep(const Sweep& sweep, const std::vector<Overrid
     overrides.insert(overrides.end(), command_line.begin(), command_line.end());
     const std::string context =
         "run " + std::to_string(r) + " " + run.name + ": --set " + describe_overrides(overrides);
-    Scenario scenario = load_checked(sweep, overrides, context);
+    Scenario scenario = load_checked(sweep, base_text, overrides, context);
     if (kind_value != nullptr && !kind_value->gives_weights) {
       // The kind's weights from the table, before the axes so that a weights axis still wins.
       const Weights weights = scenario.objective.weights_by_kind.at(scenario.objective.kind);
       const SourcedOverride derived{
           {"objective.weights", weights_flow(weights)}, &kind_value->where, &kind_value->where};
       overrides.insert(overrides.begin() + static_cast<std::ptrdiff_t>(shared.size()), derived);
-      scenario = load_checked(sweep, overrides, context);
+      scenario = load_checked(sweep, base_text, overrides, context);
     }
 
     run.overrides = plain(overrides);

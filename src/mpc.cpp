@@ -8,6 +8,7 @@
 
 #include "iceplan/dynamics.hpp"
 #include "iceplan/errors.hpp"
+#include "iceplan/layout.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/simulate.hpp"
 #include "iceplan/solve.hpp"
@@ -238,7 +239,7 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
   for (int k = 0; k < num_steps; ++k) {
     total_rows += substeps_for(std::min(replan_s, mpc.duration_s - k * replan_s), h);
   }
-  allocate(result.flown, total_rows, 4 + num_targets, num_targets);
+  allocate(result.flown, total_rows, Layout::kNumUavStates + num_targets, num_targets);
   result.log.reserve(static_cast<std::size_t>(num_steps));
   result.plans.reserve(static_cast<std::size_t>(num_steps));
   Eigen::MatrixXd sequence = Eigen::MatrixXd::Zero(S + 1, 2);  // the inputs flown this step
@@ -256,7 +257,7 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
     // What the planner knows: the plant's state and the targets' last reported positions.
     const double heard_s =
         std::floor(t / mpc.target_update_every_s + kTimeTolerance_s) * mpc.target_update_every_s;
-    next.start = {x[0], x[1], x[2], x[3]};
+    next.start = {x[Layout::kNorth], x[Layout::kEast], x[Layout::kSpeed], x[Layout::kHeading]};
     // A planner that models the drift also extrapolates the last report to the plan's time 0;
     // one that assumes stationary targets takes the report as it is (the thesis, 4.10).
     const double report_age_s = scenario.planner.targets_constant_velocity ? t - heard_s : 0.0;
@@ -265,7 +266,7 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
           truth.targets[i].north_at(heard_s) + report_age_s * scenario.targets[i].drift_north_mps;
       next.targets[i].east_m =
           truth.targets[i].east_at(heard_s) + report_age_s * scenario.targets[i].drift_east_mps;
-      next.targets[i].uncertainty.initial = x[4 + i];
+      next.targets[i].uncertainty.initial = x[Layout::kNumUavStates + i];
     }
 
     const bool injected =
@@ -373,7 +374,8 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
 
     if (k == 0) {
       // The first plan flown open loop through the true world, over its whole horizon.
-      allocate(result.open_loop, S * kSimulationSubsteps + 1, 4 + num_targets, num_targets);
+      allocate(result.open_loop, S * kSimulationSubsteps + 1, Layout::kNumUavStates + num_targets,
+               num_targets);
       Eigen::VectorXd open = x;
       const int end = fly(truth, 0.0, S * T, T, sequence, open, result.open_loop, 0);
       record_sample(truth, S * T, open, input_at(sequence, T, S * T), result.open_loop, end);

@@ -145,6 +145,7 @@ std::vector<ProcessResult> run_processes(const std::vector<ProcessSpec>& specs, 
       while (next < specs.size()) {
         const std::size_t index = next++;
         results[index].start_error = kInterruptedStartError;
+        if (callbacks.on_start) callbacks.on_start(index);  // every on_finish has its on_start
         finish(index);
       }
       if (running.empty()) break;

@@ -27,14 +27,14 @@ struct ProcessResult {
   int exit_code = -1;       // when it exited normally
   int signal = 0;           // when a signal ended it (then exit_code is -1)
   double wall_s = 0.0;      // from spawn to exit
-
-  bool exited_normally() const { return started && signal == 0; }
 };
 
 // The start_error of a spec not started because of a stop request.
 inline constexpr const char* kInterruptedStartError = "interrupted";
 
 struct PoolCallbacks {
+  // Called once for every spec when its turn comes (before it is spawned, or before it is
+  // reported interrupted), and always before that spec's on_finish.
   std::function<void(std::size_t index)> on_start;
   std::function<void(std::size_t index, const ProcessResult& result)> on_finish;
   std::function<void()> on_tick;  // every tick_s while children run

@@ -1093,7 +1093,7 @@ Scenario load_scenario_text(const std::string& yaml_text, const std::string& ori
   return read_scenario(Value(provenance, root, "", YAML::Mark()));
 }
 
-Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+std::string read_scenario_file(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
     throw ScenarioError(path, 0, 0, "", "cannot open file: it is a directory");
@@ -1103,7 +1103,11 @@ Scenario load_scenario(const std::string& path, const std::vector<Override>& ove
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ScenarioError(path, 0, 0, "", "cannot read file");
-  Scenario scenario = load_scenario_text(text.str(), path, overrides);
+  return text.str();
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
+  Scenario scenario = load_scenario_text(read_scenario_file(path), path, overrides);
   scenario.source_path = path;
   return scenario;
 }

@@ -164,6 +164,10 @@ Override parse_override(const std::string& text);
 // path) and validates. Throws ScenarioError on the first problem found.
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides = {});
 
+// A scenario file's text (ScenarioError naming the file when it cannot be read), for callers
+// that load one file under many overrides (a sweep) and read it once.
+std::string read_scenario_file(const std::string& path);
+
 // The same from YAML text; `origin` names the source in error messages.
 Scenario load_scenario_text(const std::string& yaml_text, const std::string& origin,
                             const std::vector<Override>& overrides = {});
