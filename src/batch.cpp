@@ -77,15 +77,6 @@ std::string sanitize(std::string_view label) {
   return out;
 }
 
-std::optional<double> parse_double(std::string_view text) {
-  double value = 0.0;
-  if (text.empty()) return std::nullopt;
-  if (text[0] == '+') text.remove_prefix(1);
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return std::nullopt;
-  return value;
-}
-
 // ---------------------------------------------------------------------------------------------
 // YAML of the sweep file.
 
@@ -677,8 +668,8 @@ std::vector<std::size_t> sorted_rows(const SummaryTable& table, const SortKey& k
     const std::string& y = table.rows[b][*column];
     if (x.empty() != y.empty()) return y.empty();  // empty cells last, either direction
     if (x.empty()) return false;
-    const std::optional<double> nx = parse_double(x);
-    const std::optional<double> ny = parse_double(y);
+    const std::optional<double> nx = parse_number(x);
+    const std::optional<double> ny = parse_number(y);
     if (nx && ny) return key.descending ? *nx > *ny : *nx < *ny;
     return key.descending ? x > y : x < y;
   };
@@ -710,7 +701,7 @@ std::vector<std::string> axis_names_of(const json& manifest) {
 // A measured value to six significant digits, for the eye (summary.csv has it exactly).
 std::string rounded(const std::string& text) {
   if (text.find_first_of(".eE") == std::string::npos) return text;  // integers and words
-  const std::optional<double> value = parse_double(text);
+  const std::optional<double> value = parse_number(text);
   if (!value || !std::isfinite(*value)) return text;
   return fmt::format("{:.6g}", *value);
 }
@@ -905,7 +896,7 @@ Sweep load_sweep(const std::string& path) {
       sweep.sort_metric = reader.text(name, node, "a summary column name");
     } else if (name == "overflight_radius_m") {
       const std::optional<double> radius =
-          node.IsScalar() ? parse_double(node.Scalar()) : std::nullopt;
+          node.IsScalar() ? parse_number(node.Scalar()) : std::nullopt;
       if (!radius || !std::isfinite(*radius) || *radius <= 0.0) {
         reader.fail(name, node, "expected a number > 0, got " + describe(node));
       }

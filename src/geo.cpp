@@ -2,7 +2,6 @@
 // LocalCartesian goes through geocentric coordinates exactly, so the round trip is good to
 // nanometres over any distance a UAV flies.
 #include <GeographicLib/LocalCartesian.hpp>
-#include <charconv>
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -29,16 +28,14 @@ GeographicLib::LocalCartesian frame_of(const GeoReference& geo) {
 double parse_origin_number(std::string_view text, const std::string& whole) {
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
   while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  double value = 0.0;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) {
+  const std::optional<double> value = parse_number(text);
+  if (!value) {
     throw InputError(
         "--origin: expected LAT,LON or LAT,LON,ALT in degrees and metres (e.g. "
         "--origin=75.0,-50.0,0), got '" +
         whole + "'");
   }
-  return value;
+  return *value;
 }
 
 }  // namespace

@@ -4,7 +4,6 @@
 // that gain columns still read; a file that is truncated, short of a column or out of step
 // with its siblings is a partial directory and says so.
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -32,11 +31,10 @@ constexpr const char* kFlownFile = "flown.csv";
 
 bool parse_number(std::string_view text, double& value) {
   while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
-  while (!text.empty() && (text.back() == ' ' || text.back() == '\r')) text.remove_suffix(1);
-  if (text.empty()) return false;
-  if (text.front() == '+') text.remove_prefix(1);  // from_chars does not take a leading '+'
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  return result.ec == std::errc() && result.ptr == text.data() + text.size();
+  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
+  const std::optional<double> number = iceplan::parse_number(text);
+  if (number) value = *number;
+  return number.has_value();
 }
 
 std::vector<std::string> split(const std::string& line, char separator) {

@@ -21,6 +21,16 @@ std::string format_number(double value) {
   return std::string(buffer, result.ptr);
 }
 
+std::optional<double> parse_number(std::string_view text) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);  // from_chars takes no '+'
+  double value = 0.0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) {
+    return std::nullopt;
+  }
+  return value;
+}
+
 OutputDirectory::OutputDirectory(std::string path) : path_(std::move(path)) {
   std::error_code ec;
   const fs::path dir(path_);

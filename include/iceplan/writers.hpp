@@ -2,7 +2,9 @@
 // not at all, into directories that iceplan owns.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -14,6 +16,10 @@ namespace iceplan {
 
 // Shortest text that reads back as the same double ("0.1", "1e-08", "nan").
 std::string format_number(double value);
+
+// The inverse: the whole of `text` as a double (a leading '+' allowed, no white space), or
+// nullopt. Callers trim what their format allows around a number.
+std::optional<double> parse_number(std::string_view text);
 
 // A directory iceplan may write into: created by iceplan (it leaves a marker file there),
 // or empty. Anything else is a user's directory: InputError, nothing touched.
