@@ -7,8 +7,6 @@
 
 #include <array>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -22,7 +20,6 @@
 namespace iceplan {
 namespace {
 
-namespace fs = std::filesystem;
 
 constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
 
@@ -421,32 +418,6 @@ std::string export_text(const GeoMission& mission, ExportFormat format, double s
       return kml_text(mission);
   }
   return {};
-}
-
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const fs::path final_path(path);
-  const fs::path tmp(path + ".tmp");
-  std::error_code ec;
-  const fs::path parent = final_path.has_parent_path() ? final_path.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, ec)) {
-    throw InputError("cannot write '" + path + "': directory '" + parent.string() +
-                     "' does not exist");
-  }
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.close();
-    if (!out) {
-      fs::remove(tmp, ec);
-      throw InputError("cannot write '" + tmp.string() + "'");
-    }
-  }
-  fs::rename(tmp, final_path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw InputError("cannot rename '" + tmp.string() + "' into '" + path + "': " + ec.message());
-  }
 }
 
 }  // namespace iceplan

@@ -31,6 +31,39 @@ std::optional<double> parse_number(std::string_view text) {
   return value;
 }
 
+namespace {
+
+// Writes `content` to `tmp`; false, with `tmp` removed, when it could not be written whole.
+bool write_whole_file(const fs::path& tmp, const std::string& content) {
+  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+  out << content;
+  out.close();
+  if (out) return true;
+  std::error_code ignored;
+  fs::remove(tmp, ignored);
+  return false;
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  const fs::path final_path(path);
+  const fs::path tmp(path + ".tmp");
+  std::error_code ec;
+  const fs::path parent = final_path.has_parent_path() ? final_path.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec)) {
+    throw InputError("cannot write '" + path + "': directory '" + parent.string() +
+                     "' does not exist");
+  }
+  if (!write_whole_file(tmp, content)) throw InputError("cannot write '" + tmp.string() + "'");
+  fs::rename(tmp, final_path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw InputError("cannot rename '" + tmp.string() + "' into '" + path + "': " + ec.message());
+  }
+}
+
 OutputDirectory::OutputDirectory(std::string path) : path_(std::move(path)) {
   std::error_code ec;
   const fs::path dir(path_);
@@ -67,10 +100,7 @@ void OutputDirectory::write_files(
   for (const auto& [name, content] : name_and_content) {
     const fs::path final_path = dir / name;
     const fs::path tmp = dir / ("." + name + ".tmp");
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << content;
-    out.close();
-    if (!out) {
+    if (!write_whole_file(tmp, content)) {
       discard();
       throw InputError("cannot write '" + final_path.string() + "'");
     }

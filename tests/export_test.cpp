@@ -19,6 +19,7 @@
 #include "cli_runner.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
+#include "iceplan/writers.hpp"
 
 namespace {
 

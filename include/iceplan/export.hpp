@@ -188,7 +188,4 @@ std::string kml_text(const GeoMission& mission);
 
 std::string export_text(const GeoMission& mission, ExportFormat format, double speed_step_mps);
 
-// Writes `path` + ".tmp" and renames it into place: the file is complete or untouched.
-void write_file_atomically(const std::string& path, const std::string& content);
-
 }  // namespace iceplan

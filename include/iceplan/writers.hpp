@@ -21,6 +21,10 @@ std::string format_number(double value);
 // nullopt. Callers trim what their format allows around a number.
 std::optional<double> parse_number(std::string_view text);
 
+// Writes `path` + ".tmp" and renames it into place: the file is complete or untouched. For a
+// single file anywhere (an export's -o FILE); OutputDirectory stages a whole set.
+void write_file_atomically(const std::string& path, const std::string& content);
+
 // A directory iceplan may write into: created by iceplan (it leaves a marker file there),
 // or empty. Anything else is a user's directory: InputError, nothing touched.
 class OutputDirectory {
