@@ -29,6 +29,7 @@
 #include "iceplan/errors.hpp"
 #include "iceplan/writers.hpp"
 #include "process_pool.hpp"
+#include "text.hpp"
 
 namespace iceplan {
 namespace {
@@ -52,18 +53,6 @@ constexpr std::array<std::string_view, 4> kKindEntryKeys = {"kind", "weights", "
 
 // ---------------------------------------------------------------------------------------------
 // Text.
-
-std::string quote(std::string_view text) { return "'" + std::string(text) + "'"; }
-
-template <typename Range>
-std::string join(const Range& words, std::string_view separator) {
-  std::string out;
-  for (const auto& word : words) {
-    if (!out.empty()) out += separator;
-    out += word;
-  }
-  return out;
-}
 
 bool is_plain_safe(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '.' || c == '+' ||

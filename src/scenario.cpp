@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "iceplan/errors.hpp"
+#include "text.hpp"
 
 namespace iceplan {
 namespace {
@@ -54,22 +55,11 @@ std::string format_number(double value) {
   return std::string(buffer.data(), result.ptr);
 }
 
-std::string quote(std::string_view text) { return "'" + std::string(text) + "'"; }
-
 std::string trim(std::string_view text) {
   const std::size_t first = text.find_first_not_of(" \t");
   if (first == std::string_view::npos) return "";
   const std::size_t last = text.find_last_not_of(" \t");
   return std::string(text.substr(first, last - first + 1));
-}
-
-std::string join(std::span<const std::string_view> words, std::string_view separator) {
-  std::string out;
-  for (const std::string_view word : words) {
-    if (!out.empty()) out += separator;
-    out += word;
-  }
-  return out;
 }
 
 std::string count_of(std::size_t count, const std::string& noun) {
