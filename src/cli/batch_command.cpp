@@ -131,6 +131,14 @@ class ProgressPrinter {
   bool live_;
 };
 
+// `word` in single quotes for a POSIX shell, a ' inside written as '\'' (--list prints commands
+// a user may paste, e.g. a target set like [{name: 'a b', ...}]).
+std::string shell_quoted(const std::string& word) {
+  std::string out = "'";
+  for (const char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
 // While alive, SIGINT and SIGTERM (Ctrl-C, Slurm's time limit, kill) ask the batch to stop
 // instead of killing it: no new run starts, running ones get SIGTERM, and the summary of what
 // finished is still written. The previous handlers come back when it goes.
@@ -200,7 +208,7 @@ int run_sweep(const BatchArgs& args) {
       std::string command = "iceplan";
       for (const std::string& word :
            solve_arguments(sweep, run, (fs::path(options.out_dir) / run.name).string())) {
-        command += " '" + word + "'";
+        command += " " + shell_quoted(word);
       }
       fmt::print("{}\t{}\t{}\n", run.index, run.name, command);
     }
