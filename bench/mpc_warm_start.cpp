@@ -26,18 +26,10 @@ namespace {
 
 using iceplan::IpoptOption;
 using iceplan::MpcOptions;
+using iceplan::percentile;
 using iceplan::Scenario;
 using iceplan::ShiftGuess;
 using iceplan::WarmStartRecipe;
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double rank = p * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(rank);
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (rank - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
 
 // Replaces (or adds) option `name` of the recipe's warm list.
 void set_warm(WarmStartRecipe& recipe, const std::string& name, double value) {

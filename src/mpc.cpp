@@ -28,6 +28,15 @@ const char* to_string(Fallback fallback) {
   return "none";
 }
 
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double rank = p * static_cast<double>(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(rank));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (rank - static_cast<double>(lo)) * (values[hi] - values[lo]);
+}
+
 namespace {
 
 constexpr double kTimeTolerance_s = 1e-9;
@@ -49,15 +58,6 @@ WarmStartRecipe::Option warm_option(const Scenario& scenario, const std::string&
                                     std::variant<std::string, int, double> warm,
                                     std::variant<std::string, int, double> ipopt_default) {
   return {{name, std::move(warm)}, cold_value(scenario, {name, std::move(ipopt_default)})};
-}
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double rank = p * static_cast<double>(values.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(rank));
-  const std::size_t hi = std::min(lo + 1, values.size() - 1);
-  return values[lo] + (rank - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
 // The input of a node-wise sequence at time tau after its node 0, linearly interpolated.

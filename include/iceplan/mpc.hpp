@@ -53,6 +53,10 @@ struct WarmStartRecipe {
 // The recipe measured on Ipopt 3.11 (see mpc.cpp), with cold values taken from `scenario`.
 WarmStartRecipe default_warm_start_recipe(const Scenario& scenario);
 
+// The p-quantile (0 <= p <= 1) of `values`, linear between order statistics; 0 when empty.
+// MpcSummary's medians and p95s, and the hot-start benchmark's.
+double percentile(std::vector<double> values, double p);
+
 // One row of mpc_log.csv.
 struct MpcStep {
   int step = 0;
