@@ -14,17 +14,8 @@
 # Prints every failure; exits 1 if any. Uses Debian's python3 (override: ICEPLAN_PYTHON).
 set -u
 
-here=$(cd "$(dirname "$0")" && pwd)
-repo=$(cd "$here/../.." && pwd)
-PY=${ICEPLAN_PYTHON:-/usr/bin/python3}
-FIG="$repo/scripts/figures.py"
-TABLE="$repo/scripts/thesis_table.py"
-
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/iceplan-figtest.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-pass() { echo "ok:   $*"; }
+# shellcheck source=common.sh
+. "$(dirname "$0")/common.sh"
 
 if [ $# -ge 1 ]; then
   [ -d "$1" ] || { echo "FAIL: $1 is not a directory"; exit 1; }
@@ -35,8 +26,6 @@ else
   echo "testing on a fake output directory"
 fi
 
-# Non-empty and more than one colour; prints one line per bad file.
-check_pngs() { "$PY" "$here/check_pngs.py" "$@"; }
 
 # ---- 1. all kinds ---------------------------------------------------------------------------
 kinds="path path_vs_sim inputs states distance"
@@ -150,8 +139,4 @@ else
   fail "thesis_table.py exited non-zero:"$'\n'"$out"
 fi
 
-if [ $failures -ne 0 ]; then
-  echo "$failures check(s) FAILED"
-  exit 1
-fi
-echo "all figure checks passed"
+finish "figure"

@@ -18,18 +18,9 @@
 # Prints every failure; exits 1 if any. Uses Debian's python3 (override: ICEPLAN_PYTHON).
 set -u
 
-here=$(cd "$(dirname "$0")" && pwd)
-repo=$(cd "$here/../.." && pwd)
-PY=${ICEPLAN_PYTHON:-/usr/bin/python3}
-FIG="$repo/scripts/figures.py"
-TABLE="$repo/scripts/thesis_table.py"
+# shellcheck source=common.sh
+. "$(dirname "$0")/common.sh"
 KINDS="mpc_path mpc_distance mpc_solve mpc_uncertainty"
-
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/iceplan-figmpctest.XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-pass() { echo "ok:   $*"; }
 
 if [ $# -ge 1 ]; then
   [ -d "$1" ] || { echo "FAIL: $1 is not a directory"; exit 1; }
@@ -46,8 +37,6 @@ for f in flown.csv open_loop.csv plans.csv mpc_log.csv summary.json; do
   [ -f "$tmp/run/$f" ] || { echo "FAIL: $tmp/run has no $f (not iceplan mpc output?)"; exit 1; }
 done
 
-# Non-empty and more than one colour; prints one line per bad file.
-check_pngs() { "$PY" "$here/check_pngs.py" "$@"; }
 
 # Removes a column from a CSV in place: drop_column FILE COLUMN
 drop_column() {
@@ -195,8 +184,4 @@ else
   fail "thesis_table.py with mpc entries exited non-zero:"$'\n'"$out"
 fi
 
-if [ $failures -ne 0 ]; then
-  echo "$failures check(s) FAILED"
-  exit 1
-fi
-echo "all mpc figure checks passed"
+finish "mpc figure"
