@@ -20,12 +20,6 @@ double clamp_inside(double v, double lower, double upper, double margin) {
   return std::clamp(v, lo, hi);
 }
 
-// Copies one node's n + m values (or one segment's n rows) from `from` block to `to` block.
-void copy_block(const Eigen::VectorXd& source, int from, Eigen::VectorXd& target, int to,
-                int size) {
-  target.segment(to * size, size) = source.segment(from * size, size);
-}
-
 }  // namespace
 
 WarmStart shifted_warm_start(const Solution& previous, int elapsed_nodes, const Scenario& next,
@@ -38,10 +32,21 @@ WarmStart shifted_warm_start(const Solution& previous, int elapsed_nodes, const 
   }
   const int n = layout.num_states();
   const int node_size = layout.node_size();
+  // Node `from`'s block of one z-shaped vector into node `to`'s of another; likewise a
+  // segment's block of a g-shaped one.
+  const auto copy_node = [&](const Eigen::VectorXd& source, int from, Eigen::VectorXd& target,
+                             int to) {
+    target.segment(layout.node_begin(to), node_size) =
+        source.segment(layout.node_begin(from), node_size);
+  };
+  const auto copy_segment = [&](const Eigen::VectorXd& source, int from, Eigen::VectorXd& target,
+                                int to) {
+    target.segment(layout.segment_begin(to), n) = source.segment(layout.segment_begin(from), n);
+  };
 
   WarmStart warm;
   warm.z.resize(layout.num_variables());
-  for (int j = 0; j + e <= S; ++j) copy_block(previous.z, j + e, warm.z, j, node_size);
+  for (int j = 0; j + e <= S; ++j) copy_node(previous.z, j + e, warm.z, j);
 
   const ContinuousModel model = planner_model(next);
   const double T = next.horizon.segment_length_s;
@@ -107,14 +112,14 @@ WarmStart shifted_warm_start(const Solution& previous, int elapsed_nodes, const 
   warm.lower_bound_multipliers.resize(layout.num_variables());
   warm.upper_bound_multipliers.resize(layout.num_variables());
   for (int s = 0; s < S; ++s) {
-    copy_block(previous.constraint_multipliers, std::min(s + e, S - 1), warm.constraint_multipliers,
-               s, n);
+    copy_segment(previous.constraint_multipliers, std::min(s + e, S - 1),
+                 warm.constraint_multipliers, s);
   }
   for (int j = 0; j <= S; ++j) {
-    copy_block(previous.lower_bound_multipliers, std::min(j + e, S), warm.lower_bound_multipliers,
-               j, node_size);
-    copy_block(previous.upper_bound_multipliers, std::min(j + e, S), warm.upper_bound_multipliers,
-               j, node_size);
+    copy_node(previous.lower_bound_multipliers, std::min(j + e, S), warm.lower_bound_multipliers,
+              j);
+    copy_node(previous.upper_bound_multipliers, std::min(j + e, S), warm.upper_bound_multipliers,
+              j);
   }
   return warm;
 }

@@ -36,6 +36,11 @@ class Layout {
   int input(int node, int i) const { return node * node_size() + num_states() + i; }
   int uncertainty(int node, int target) const { return state(node, kNumUavStates + target); }
 
+  // Node j's values in z are the node_size() entries from state(j, 0) on (node-major); a
+  // segment's defects in g the num_states() rows from defect_row(s, 0) on.
+  int node_begin(int node) const { return state(node, 0); }
+  int segment_begin(int segment) const { return defect_row(segment, 0); }
+
   // Row in g.
   int defect_row(int segment, int i) const { return segment * num_states() + i; }
   int uav_rows(int segment) const { return defect_row(segment, 0); }  // first of 4 rows
