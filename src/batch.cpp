@@ -161,7 +161,7 @@ class SweepReader {
   void check_key_path(const std::string& key, const std::string& key_path,
                       const YAML::Node& at) const {
     try {
-      parse_override(key_path + "=0");
+      iceplan::check_key_path(key_path);
     } catch (const ScenarioError& error) {
       fail(key, at, error.expected());
     }

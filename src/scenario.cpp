@@ -1052,6 +1052,8 @@ const char* to_string(ObjectiveKind kind) { return spelling_of(kObjectiveKinds, 
 const char* to_string(HessianMode mode) { return spelling_of(kHessianModes, mode); }
 const char* to_string(InitialGuessKind kind) { return spelling_of(kInitialGuesses, kind); }
 
+void check_key_path(const std::string& key_path) { parse_key_path(key_path); }
+
 Override parse_override(const std::string& text) {
   const std::size_t equals = text.find('=');
   if (equals == std::string::npos) {
@@ -1063,7 +1065,7 @@ Override parse_override(const std::string& text) {
     throw ScenarioError(kOverrideSource, 0, 0, "",
                         "expected key.path=value with a key path before '=', got " + quote(text));
   }
-  parse_key_path(result.key_path);  // report a malformed path now, before any file is read
+  check_key_path(result.key_path);  // report a malformed path now, before any file is read
   result.value = text.substr(equals + 1);
   return result;
 }

@@ -157,6 +157,10 @@ struct Override {
   std::string value;     // parsed as a YAML scalar or flow collection
 };
 
+// Throws ScenarioError when `key_path` is not of the form horizon.segments or
+// targets[0].north_m (whether the key exists is the loader's to say).
+void check_key_path(const std::string& key_path);
+
 // Parses "key.path=value"; throws ScenarioError naming the malformed text.
 Override parse_override(const std::string& text);
 
