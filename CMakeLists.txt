@@ -34,30 +34,33 @@ if(ICEPLAN_WERROR)
   list(APPEND ICEPLAN_WARNINGS -Werror)
 endif()
 
+# One list per pipeline stage, in pipeline order; each folder of src/ is one stage or command.
+set(ICEPLAN_SCENARIO_SOURCES src/errors.cpp src/scenario/scenario.cpp)
+set(ICEPLAN_MODEL_SOURCES src/model/dynamics.cpp src/model/simulate.cpp src/model/report.cpp)
+set(ICEPLAN_NLP_SOURCES
+  src/nlp/layout.cpp
+  src/nlp/kernel_params.cpp
+  src/nlp/sparsity.cpp
+  src/nlp/collocation_nlp.cpp
+  src/nlp/initial_guess.cpp
+  src/nlp/solve.cpp)
+set(ICEPLAN_OUTPUT_SOURCES src/output/writers.cpp src/output/summary_json.cpp)
+set(ICEPLAN_BATCH_SOURCES src/batch/batch.cpp src/batch/process_pool.cpp)
+set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp)
+set(ICEPLAN_EXPORT_SOURCES
+  src/export/geo.cpp
+  src/export/thinning.cpp
+  src/export/plan_directory.cpp
+  src/export/export.cpp)
+
 add_library(iceplan_core STATIC
-  src/errors.cpp
-  src/scenario.cpp
-  src/layout.cpp
-  src/dynamics.cpp
-  src/collocation_nlp.cpp
-  src/kernel_params.cpp
-  src/initial_guess.cpp
-  src/report.cpp
-  src/sparsity.cpp
-  src/solve.cpp
-  src/simulate.cpp
-  src/writers.cpp
-  src/batch.cpp
-  src/process_pool.cpp
-  src/geo.cpp
-  src/thinning.cpp
-  src/plan_directory.cpp
-  src/export.cpp
-  src/mpc.cpp
-  src/mpc_writers.cpp
-  src/warm_start.cpp
-  src/heap.cpp
-  src/summary_json.cpp
+  ${ICEPLAN_SCENARIO_SOURCES}
+  ${ICEPLAN_MODEL_SOURCES}
+  ${ICEPLAN_NLP_SOURCES}
+  ${ICEPLAN_OUTPUT_SOURCES}
+  ${ICEPLAN_BATCH_SOURCES}
+  ${ICEPLAN_MPC_SOURCES}
+  ${ICEPLAN_EXPORT_SOURCES}
 )
 target_include_directories(iceplan_core PUBLIC include PRIVATE src)
 target_compile_options(iceplan_core PRIVATE ${ICEPLAN_WARNINGS})
@@ -74,6 +77,7 @@ add_executable(iceplan
   src/cli/batch_command.cpp
   src/cli/export_command.cpp
   src/cli/mpc_command.cpp
+  src/cli/heap.cpp
 )
 target_include_directories(iceplan PRIVATE src)
 target_compile_options(iceplan PRIVATE ${ICEPLAN_WARNINGS})
@@ -86,6 +90,8 @@ set_target_properties(iceplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY
 # Benchmarks that print tables (scripts/bench_*.sh run them); timing never gates a test.
 add_executable(bench_mpc_warm_start bench/mpc_warm_start.cpp)
 target_compile_options(bench_mpc_warm_start PRIVATE ${ICEPLAN_WARNINGS})
+target_sources(bench_mpc_warm_start PRIVATE src/cli/heap.cpp)
+target_include_directories(bench_mpc_warm_start PRIVATE src)
 target_link_libraries(bench_mpc_warm_start PRIVATE iceplan_core fmt::fmt)
 set_target_properties(bench_mpc_warm_start PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
@@ -93,7 +99,29 @@ set_target_properties(bench_mpc_warm_start PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 add_custom_target(codegen
   COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/codegen/generate.py
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  COMMENT "Regenerating src/generated/ from codegen/model.py")
+  COMMENT "Regenerating src/nlp/generated/ from codegen/model.py")
+
+# `cmake --install build --prefix P`: the CLI, the library and its public headers, the figure and
+# comparison scripts the README documents, and the example scenarios.
+include(GNUInstallDirs)
+install(TARGETS iceplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS iceplan_core ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/iceplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(PROGRAMS scripts/figures.py scripts/compare.py scripts/thesis_table.py
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/iceplan/scripts)
+install(DIRECTORY scenarios/examples scenarios/thesis scenarios/sweeps
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/iceplan/scenarios)
+install(FILES README.md docs/outputs.md docs/formulation.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# `cd build && cpack -G DEB`: a .deb whose dependencies are the runtime halves of the Debian
+# packages scripts/setup.sh installs (dpkg-shlibdeps finds the libraries; Python for scripts).
+set(CPACK_PACKAGE_NAME iceplan)
+set(CPACK_PACKAGE_CONTACT "iceplan developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "UAV path planner for ice intelligence (collocation NLP, Ipopt)")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3, python3-numpy, python3-pandas, python3-matplotlib, python3-yaml")
+include(CPack)
 
 if(ICEPLAN_BUILD_TESTS)
   enable_testing()

@@ -17,8 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/heap.hpp"
 #include "iceplan/errors.hpp"
-#include "iceplan/heap.hpp"
 #include "iceplan/mpc.hpp"
 #include "iceplan/scenario.hpp"
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes src/generated/*.hpp from codegen/model.py.
+"""Writes src/nlp/generated/*.hpp from codegen/model.py.
 
     python3 codegen/generate.py              regenerate in place
     python3 codegen/generate.py --check      regenerate into a temporary folder, print a
@@ -24,7 +24,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import model  # noqa: E402
 
 REPO_ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEFAULT_OUT = os.path.join(REPO_ROOT, "src", "generated")
+DEFAULT_OUT = os.path.join(REPO_ROOT, "src", "nlp", "generated")
 
 
 class KernelPrinter(CXX11CodePrinter):
@@ -188,16 +188,16 @@ def check(committed_dir):
                 sys.stdout.writelines(difflib.unified_diff(
                     old_text, new_text, "committed/" + name, "regenerated/" + name))
         if stale:
-            print("src/generated/ is stale: run `python3 codegen/generate.py` and commit the result.")
+            print("src/nlp/generated/ is stale: run `python3 codegen/generate.py` and commit the result.")
             return 1
-        print("src/generated/ is up to date (%d files)." % len(fresh))
+        print("src/nlp/generated/ is up to date (%d files)." % len(fresh))
         return 0
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--check", action="store_true", help="verify the committed files are current")
-    parser.add_argument("--out", default=DEFAULT_OUT, help="output folder (default src/generated)")
+    parser.add_argument("--out", default=DEFAULT_OUT, help="output folder (default src/nlp/generated)")
     args = parser.parse_args()
     if args.check:
         return check(args.out)

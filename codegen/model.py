@@ -1,4 +1,4 @@
-"""The symbolic statement of iceplan's NLP pieces (FORMULATION.md), one kernel each.
+"""The symbolic statement of iceplan's NLP pieces (docs/formulation.md), one kernel each.
 
 Every kernel is a segment-local (or node-local) function with a documented local
 variable tuple `z`, a parameter tuple `p` and `rows` outputs. generate.py derives the
@@ -28,7 +28,7 @@ def _symbols(names):
 
 
 def uav_rates(north, east, speed, heading, accel, bank, wind_north, wind_east):
-    """f(x, u) of the UAV, FORMULATION.md 'Dynamics'."""
+    """f(x, u) of the UAV, docs/formulation.md 'Dynamics'."""
     del north, east  # the kinematics do not depend on position
     return [
         speed * sp.cos(heading) + wind_north,

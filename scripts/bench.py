@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Benchmark of the reference rows B1-B15, B5q, B6q of FORMULATION.md.
+"""Benchmark of the reference rows B1-B15, B5q, B6q of docs/formulation.md.
 
 Runs `iceplan solve --quiet` REPEAT times per row and prints one table: status, iterations,
 objective, median wall ms of the solve (OptimizeTNLP, from summary.json), ms per iteration,
 and the share of the solve spent in function evaluations (Ipopt's CPU accounting and our own
 wall timer). Also prints the thesis's iterations / CPU s and the CasADi reference where
-FORMULATION.md gives one. Timing belongs here, never in tests.
+docs/formulation.md gives one. Timing belongs here, never in tests.
 """
 
 import argparse
@@ -38,7 +38,7 @@ ROWS = [  # row, scenario file stem, thesis iterations, thesis CPU s
     ("B15", "b15_uncertainty_9targets", 332, 6.642),
 ]
 CASADI = {"B2": (304, 310), "B9": (232, 230), "B12": (790, 1500), "B14": (547, 1300),
-          "B15": (773, 4200)}  # iterations, wall ms (FORMULATION.md, medians of 3)
+          "B15": (773, 4200)}  # iterations, wall ms (docs/formulation.md, medians of 3)
 
 
 def solve(cli, scenario, out_dir, extra):

@@ -71,7 +71,7 @@ CSV_COLUMNS = {
     "inputs.csv": ["node", "t_s", "accel_mps2", "bank_rad"],
     "uncertainty.csv": ["node", "t_s"],  # plus U_<target name>...
     "simulation.csv": ["t_s", "north_m", "east_m", "speed_mps", "heading_rad"],
-    # iceplan mpc (src/mpc_writers.cpp); flown.csv and open_loop.csv also have, per target of
+    # iceplan mpc (src/mpc/mpc_writers.cpp); flown.csv and open_loop.csv also have, per target of
     # summary.json, <name>_north_m, <name>_east_m and U_<name> (required too, see TARGET_COLUMNS)
     "flown.csv": ["t_s", "north_m", "east_m", "speed_mps", "heading_rad", "accel_mps2", "bank_rad"],
     "open_loop.csv": ["t_s", "north_m", "east_m", "speed_mps", "heading_rad", "accel_mps2",
@@ -441,7 +441,7 @@ def _flown_track(od, name, df=None):
 
 def _report_times(od, t_end):
     """Times the planner heard the targets (every mpc.target_update_every_s from 0, before the
-    flight ends; src/mpc.cpp), or []."""
+    flight ends; src/mpc/mpc.cpp), or []."""
     every = _mpc_settings(od).get("target_update_every_s")
     if not _is_number(every) or every <= 0:
         return np.array([])

@@ -347,7 +347,7 @@ def build(manifest_path, readme_path):
              "4.4-4.9 and the IPOPT rows of Table 4.6; online planning, sections 4.10-4.11, "
              "the mpc_*.yaml files); where a figure and a table row are the "
              "same run, one file serves both. Parameters follow the reference rows B1-B15 of "
-             "FORMULATION.md; the values chosen where the thesis is silent are listed below.")
+             "docs/formulation.md; the values chosen where the thesis is silent are listed below.")
     L.append("")
     L.append("Reproduce (from the repository root; `scripts/figures.sh` does all of this):")
     L.append("")
@@ -375,7 +375,7 @@ def build(manifest_path, readme_path):
              f"{n_diff} differ in kind from the thesis (marked **DIFFERS**). \"Overflown\" = a "
              f"planned node within {radius:g} m of the target. Thesis CPU times are from a 2012 "
              "Core2 Duo under Windows with Ipopt 3.8.1: compare orders of magnitude, and "
-             "iteration counts as distributions (FORMULATION.md, \"What to expect\").")
+             "iteration counts as distributions (docs/formulation.md, \"What to expect\").")
     L.append("")
 
     L.append("## Results")

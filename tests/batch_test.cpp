@@ -21,10 +21,10 @@
 #include <string>
 #include <vector>
 
+#include "batch/process_pool.hpp"
 #include "cli_runner.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/writers.hpp"
-#include "process_pool.hpp"
 
 namespace iceplan {
 namespace {

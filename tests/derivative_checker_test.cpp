@@ -8,9 +8,9 @@
 #include <random>
 #include <sstream>
 
-#include "iceplan/initial_guess.hpp"
-#include "iceplan/layout.hpp"
 #include "iceplan/solve.hpp"
+#include "nlp/initial_guess.hpp"
+#include "nlp/layout.hpp"
 #include "test_scenarios.hpp"
 
 namespace iceplan {

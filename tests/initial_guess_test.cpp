@@ -2,8 +2,8 @@
 // satisfies the NLP's own defects.
 #include <gtest/gtest.h>
 
-#include "collocation_nlp.hpp"
-#include "iceplan/initial_guess.hpp"
+#include "nlp/collocation_nlp.hpp"
+#include "nlp/initial_guess.hpp"
 #include "test_scenarios.hpp"
 
 namespace iceplan {

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "finite_difference.hpp"
-#include "generated/objective_terms.hpp"
-#include "generated/uav_defect.hpp"
-#include "generated/uncertainty_defect.hpp"
-#include "kernel.hpp"
+#include "nlp/generated/objective_terms.hpp"
+#include "nlp/generated/uav_defect.hpp"
+#include "nlp/generated/uncertainty_defect.hpp"
+#include "nlp/kernel.hpp"
 
 namespace iceplan {
 namespace {

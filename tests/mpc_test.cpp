@@ -1,4 +1,4 @@
-// The online planner (receding-horizon NMPC, src/mpc.cpp) flown end to end on small scenarios
+// The online planner (receding-horizon NMPC, src/mpc/mpc.cpp) flown end to end on small scenarios
 // (tests/data/mpc/): hot start against cold start, a flight in wind, injected failures and their
 // fallbacks, the retry path, the flown path against the first plan, consistent start points,
 // the output files, and bad mpc: sections through the CLI.
@@ -20,7 +20,7 @@
 #include "iceplan/mpc.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
-#include "mpc_writers.hpp"
+#include "mpc/mpc_writers.hpp"
 
 namespace iceplan {
 namespace {

@@ -7,9 +7,9 @@
 #include <set>
 #include <utility>
 
-#include "collocation_nlp.hpp"
 #include "finite_difference.hpp"
-#include "iceplan/initial_guess.hpp"
+#include "nlp/collocation_nlp.hpp"
+#include "nlp/initial_guess.hpp"
 #include "test_scenarios.hpp"
 
 namespace iceplan {

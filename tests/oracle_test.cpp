@@ -6,9 +6,9 @@
 #include <cmath>
 #include <random>
 
-#include "generated/uav_defect.hpp"
-#include "generated/uncertainty_defect.hpp"
 #include "iceplan/dynamics.hpp"
+#include "nlp/generated/uav_defect.hpp"
+#include "nlp/generated/uncertainty_defect.hpp"
 
 namespace iceplan {
 namespace {
@@ -18,7 +18,7 @@ struct Node {
   Input u;
 };
 
-// d = f(x_c, u_c) - xdot_c, FORMULATION.md, from the plain model.
+// d = f(x_c, u_c) - xdot_c, docs/formulation.md, from the plain model.
 Eigen::VectorXd hand_written_defect(const ContinuousModel& model, double t0, double T,
                                     const Node& a, const Node& b) {
   const Eigen::VectorXd f0 = rates(model, t0, a.x, a.u);

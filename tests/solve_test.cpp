@@ -1,4 +1,4 @@
-// End-to-end solves of FORMULATION.md rows B2 and B9, compared on scalars (status,
+// End-to-end solves of docs/formulation.md rows B2 and B9, compared on scalars (status,
 // violation, RK4 deviation, geometry), not trajectories byte for byte.
 #include <gtest/gtest.h>
 

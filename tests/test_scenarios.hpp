@@ -1,4 +1,4 @@
-// Scenarios built in code for tests, following FORMULATION.md's reference rows, so that
+// Scenarios built in code for tests, following docs/formulation.md's reference rows, so that
 // tests of the NLP do not depend on the YAML loader.
 #pragma once
 
@@ -37,7 +37,7 @@ inline Scenario small_scenario(ObjectiveKind kind, int segments, int num_targets
   return s;
 }
 
-// FORMULATION.md row B2: quadratic, T1, S = 30, T = 1, weights (10, 120, 5).
+// docs/formulation.md row B2: quadratic, T1, S = 30, T = 1, weights (10, 120, 5).
 inline Scenario row_b2() {
   Scenario s = small_scenario(ObjectiveKind::kQuadratic, 30, 0);
   s.name = "b02";
@@ -46,7 +46,7 @@ inline Scenario row_b2() {
   return s;
 }
 
-// FORMULATION.md row B9: uncertainty, T1, S = 30, T = 1, weights (100, 10, 1), k = 0.05.
+// docs/formulation.md row B9: uncertainty, T1, S = 30, T = 1, weights (100, 10, 1), k = 0.05.
 inline Scenario row_b9() {
   Scenario s = small_scenario(ObjectiveKind::kUncertainty, 30, 0);
   s.name = "b09";

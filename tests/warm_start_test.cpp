@@ -1,7 +1,7 @@
 // The hot start of a receding-horizon re-solve (src/warm_start.hpp), alone: a real solved plan
 // shifted to a measured state that is not where the plan said the UAV would be, checked node by
 // node against the contract in the header, and against the NLP's own bounds and defects.
-#include "warm_start.hpp"
+#include "mpc/warm_start.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,11 +9,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "collocation_nlp.hpp"
 #include "iceplan/dynamics.hpp"
-#include "iceplan/layout.hpp"
 #include "iceplan/simulate.hpp"
 #include "iceplan/solve.hpp"
+#include "nlp/collocation_nlp.hpp"
+#include "nlp/layout.hpp"
 #include "test_scenarios.hpp"
 
 namespace iceplan {

@@ -1,4 +1,4 @@
-// The continuous model f(x, u; p) of FORMULATION.md in plain C++: the oracle the generated
+// The continuous model f(x, u; p) of docs/formulation.md in plain C++: the oracle the generated
 // kernels are tested against, and the integrator behind initial guesses, the re-simulation
 // of plans and the simulated world of online planning.
 #pragma once
@@ -9,6 +9,22 @@
 #include "iceplan/scenario.hpp"
 
 namespace iceplan {
+
+// The order of the model's state x = [N, E, V, psi, U_0 .. U_{K-1}] and input u = [a, phi],
+// owned here: plan nodes, simulations, flights and the NLP's Layout all index with these.
+namespace state {
+inline constexpr int kNorth = 0;
+inline constexpr int kEast = 1;
+inline constexpr int kSpeed = 2;
+inline constexpr int kHeading = 3;
+inline constexpr int kNumUav = 4;  // the UAV's states; one uncertainty per target follows
+constexpr int uncertainty(int target) { return kNumUav + target; }
+}  // namespace state
+namespace input {
+inline constexpr int kAccel = 0;
+inline constexpr int kBank = 1;
+inline constexpr int kCount = 2;
+}  // namespace input
 
 inline constexpr double kGravity_mps2 = 9.81;
 // rho = sqrt(dN^2 + dE^2 + eps^2): plain sqrt has an infinite Hessian over the target.

@@ -1,4 +1,4 @@
-// The errors a user can act on. The CLI maps them to exit codes (2 bad input, 3 solver).
+// The errors a user can act on. The CLI maps them to exit codes (iceplan/exit_codes.hpp).
 #pragma once
 
 #include <stdexcept>
@@ -29,6 +29,13 @@ class ScenarioError : public std::runtime_error {
 
 // Input that is not a scenario: an output directory to read, an export option, ...
 class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// An output could not be written: the disk is full, a directory is not writable, a rename
+// failed. Not the user's input, and not the solver.
+class OutputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

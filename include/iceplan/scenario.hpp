@@ -70,7 +70,7 @@ struct Weights {
 
 // The thesis's typical weights per objective kind: chapter 4.8.3 for quadratic (10, 120, 5),
 // norm (10, 100, 1) and exponential (100, 1, 1); chapter 4.9 with 4 targets for uncertainty
-// (10, 1, 0.1). FORMULATION.md rows B6-B8 and B13.
+// (10, 1, 0.1). docs/formulation.md rows B6-B8 and B13.
 Weights thesis_typical_weights(ObjectiveKind kind);
 std::map<ObjectiveKind, Weights> thesis_weights_by_kind();  // every kind
 

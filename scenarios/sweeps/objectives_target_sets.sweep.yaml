@@ -1,5 +1,5 @@
 # Each objective (thesis typical weights) on the thesis's target sets T1, T2 and T4
-# (FORMULATION.md "Reference scenarios"), 30 segments of 1 s, uncertainty model k = 0.03 as in
+# (docs/formulation.md "Reference scenarios"), 30 segments of 1 s, uncertainty model k = 0.03 as in
 # row B10. 12 runs; compare.py draws one path panel per target set, one colour per objective.
 # Run:  iceplan batch scenarios/sweeps/objectives_target_sets.sweep.yaml
 base: ../thesis/b06_quadratic_4targets_exact.yaml

@@ -2,9 +2,9 @@
 # Used by:
 #   - Fig. 4.3a (optimal and RK4-simulated path, T = 0.5 s), section 4.5
 #   - Table 4.2 row S = 30, T = 0.5 (145 iterations, 0.421 CPU s), section 4.5.2
-# Parameters: row B1 of FORMULATION.md ("Reference scenarios"), exactly.
+# Parameters: row B1 of docs/formulation.md ("Reference scenarios"), exactly.
 # In words: minimise the summed squared distance to the targets (thesis eq. 3.11 / 4.1-4.2) for
-#   one target, berg-a at (north, east) = (100, 100) m (FORMULATION target set T1); 30 segments
+#   one target, berg-a at (north, east) = (100, 100) m (docs/formulation.md target set T1); 30 segments
 #   of 0.5 s (15 s horizon, 31 nodes); weights W_T = 10 (targets), W_a = 120 (acceleration),
 #   W_r = 5 (bank). Start at the origin at the stall speed 11.2 m/s, heading 1.0 rad (roughly
 #   north-east, thesis 4.4); thesis Table 3.1 bounds (speed 11.2..26.8 m/s, acceleration -3..3

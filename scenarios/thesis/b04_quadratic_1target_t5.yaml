@@ -1,9 +1,9 @@
 # Thesis chapter 4 reproduction: b04-quadratic-1-target-T5.
 # Used by:
 #   - Table 4.2 row S = 30, T = 5.0 (370 iterations, 1.325 CPU s), section 4.5.2 (no figure)
-# Parameters: row B4 of FORMULATION.md ("Reference scenarios"), exactly.
+# Parameters: row B4 of docs/formulation.md ("Reference scenarios"), exactly.
 # In words: minimise the summed squared distance to the targets (thesis eq. 3.11 / 4.1-4.2) for
-#   one target, berg-a at (north, east) = (100, 100) m (FORMULATION target set T1); 30 segments
+#   one target, berg-a at (north, east) = (100, 100) m (docs/formulation.md target set T1); 30 segments
 #   of 5.0 s (150 s horizon, 31 nodes); weights W_T = 10 (targets), W_a = 120 (acceleration),
 #   W_r = 5 (bank). Start at the origin at the stall speed 11.2 m/s, heading 1.0 rad (roughly
 #   north-east, thesis 4.4); thesis Table 3.1 bounds (speed 11.2..26.8 m/s, acceleration -3..3

@@ -3,9 +3,9 @@
 #   - Table 4.3 row S = 60, 1 target, exact Hessian (307 iterations, 1.567 CPU s, optimal),
 #     section 4.6
 #   - Table 4.6 IPOPT row S = 60 (1.567 CPU s), section 4.12
-# Parameters: row B5 of FORMULATION.md ("Reference scenarios"), exactly.
+# Parameters: row B5 of docs/formulation.md ("Reference scenarios"), exactly.
 # In words: minimise the summed squared distance to the targets (thesis eq. 3.11 / 4.1-4.2) for
-#   one target, berg-a at (north, east) = (100, 100) m (FORMULATION target set T1); 60 segments
+#   one target, berg-a at (north, east) = (100, 100) m (docs/formulation.md target set T1); 60 segments
 #   of 1.0 s (60 s horizon, 61 nodes); weights W_T = 10 (targets), W_a = 120 (acceleration),
 #   W_r = 5 (bank). Start at the origin at the stall speed 11.2 m/s, heading 1.0 rad (roughly
 #   north-east, thesis 4.4); thesis Table 3.1 bounds (speed 11.2..26.8 m/s, acceleration -3..3

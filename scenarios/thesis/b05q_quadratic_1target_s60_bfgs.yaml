@@ -2,9 +2,9 @@
 # Used by:
 #   - Table 4.3 row S = 60, 1 target, BFGS (145 iterations, 0.847 CPU s, acceptable solution),
 #     section 4.6
-# Parameters: row B5q of FORMULATION.md ("Reference scenarios"), exactly.
+# Parameters: row B5q of docs/formulation.md ("Reference scenarios"), exactly.
 # In words: minimise the summed squared distance to the targets (thesis eq. 3.11 / 4.1-4.2) for
-#   one target, berg-a at (north, east) = (100, 100) m (FORMULATION target set T1); 60 segments
+#   one target, berg-a at (north, east) = (100, 100) m (docs/formulation.md target set T1); 60 segments
 #   of 1.0 s (60 s horizon, 61 nodes); weights W_T = 10 (targets), W_a = 120 (acceleration),
 #   W_r = 5 (bank). Start at the origin at the stall speed 11.2 m/s, heading 1.0 rad (roughly
 #   north-east, thesis 4.4); thesis Table 3.1 bounds (speed 11.2..26.8 m/s, acceleration -3..3

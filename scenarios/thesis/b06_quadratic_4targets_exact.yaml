@@ -4,7 +4,7 @@
 #   - Table 4.3 row S = 60, 4 targets, exact Hessian (306 iterations, 1.530 CPU s, optimal),
 #     section 4.6
 #   - Table 4.4 row Quadratic (306 iterations, 1.530 s), section 4.8.4
-# Parameters: row B6 of FORMULATION.md ("Reference scenarios"), exactly.
+# Parameters: row B6 of docs/formulation.md ("Reference scenarios"), exactly.
 # In words: minimise the summed squared distance to the targets (thesis eq. 3.11 / 4.1-4.2) for
 #   four targets on the 2x2 grid {100, 150} x {100, 150} m (target set T4), named t<i><j> with i
 #   the north index and j the east index, listed north-major: t00 (100,100), t01 (100,150), t10
@@ -14,7 +14,7 @@
 #   11.2..26.8 m/s, acceleration -3..3 m/s^2, bank -30..30 deg); exact Hessian, Ipopt defaults
 #   (tol 1e-8), max_iter 3000; straight-flight RK4 initial point with zero inputs (thesis 3.9).
 # No uncertainty states are modelled (K = 0): the objective uses the distances only.
-# Weights: Tables 4.3 / 4.4 list none; as in FORMULATION.md, the "typical" weights of section
+# Weights: Tables 4.3 / 4.4 list none; as in docs/formulation.md, the "typical" weights of section
 #   4.8.3 for this objective.
 # Thesis result: much closer to visiting all targets than with 2 targets, but not a perfect
 #   result.

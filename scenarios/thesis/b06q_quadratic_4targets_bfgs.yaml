@@ -2,7 +2,7 @@
 # Used by:
 #   - Table 4.3 row S = 60, 4 targets, BFGS (644 iterations, 4.103 CPU s, acceptable solution),
 #     section 4.6
-# Parameters: row B6q of FORMULATION.md ("Reference scenarios"), exactly.
+# Parameters: row B6q of docs/formulation.md ("Reference scenarios"), exactly.
 # In words: minimise the summed squared distance to the targets (thesis eq. 3.11 / 4.1-4.2) for
 #   four targets on the 2x2 grid {100, 150} x {100, 150} m (target set T4), named t<i><j> with i
 #   the north index and j the east index, listed north-major: t00 (100,100), t01 (100,150), t10
@@ -13,7 +13,7 @@
 #   approximation (Ipopt hessian_approximation = limited-memory), Ipopt defaults (tol 1e-8),
 #   max_iter 3000; straight-flight RK4 initial point with zero inputs (thesis 3.9).
 # No uncertainty states are modelled (K = 0): the objective uses the distances only.
-# Weights: Tables 4.3 / 4.4 list none; as in FORMULATION.md, the "typical" weights of section
+# Weights: Tables 4.3 / 4.4 list none; as in docs/formulation.md, the "typical" weights of section
 #   4.8.3 for this objective.
 # Thesis result: acceptable solution; acceptable paths tended to go a bit to the side of the
 #   targets.

@@ -2,7 +2,7 @@
 # Used by:
 #   - Fig. 4.5c (exponential distance, 4 targets), section 4.8.2
 #   - Table 4.4 row Exponential (176 iterations, 0.820 s), section 4.8.4
-# Parameters: row B8 of FORMULATION.md ("Reference scenarios"), exactly.
+# Parameters: row B8 of docs/formulation.md ("Reference scenarios"), exactly.
 # In words: minimise the summed negative exponential of the distance, -exp(-k rho) (thesis eq.
 #   3.16 / 4.4) for four targets on the 2x2 grid {100, 150} x {100, 150} m (target set T4),
 #   named t<i><j> with i the north index and j the east index, listed north-major: t00
@@ -13,7 +13,7 @@
 #   acceleration -3..3 m/s^2, bank -30..30 deg); exact Hessian, Ipopt defaults (tol 1e-8),
 #   max_iter 3000; straight-flight RK4 initial point with zero inputs (thesis 3.9).
 # No uncertainty states are modelled (K = 0): the objective uses the distances only.
-# Weights: Tables 4.3 / 4.4 list none; as in FORMULATION.md, the "typical" weights of section
+# Weights: Tables 4.3 / 4.4 list none; as in docs/formulation.md, the "typical" weights of section
 #   4.8.3 for this objective.
 # Thesis result: much closer to visiting all targets than with 2 targets, but not a perfect
 #   result.

@@ -2,9 +2,9 @@
 # Used by:
 #   - Fig. 4.6a (path) and 4.6b (uncertainty), section 4.9.1
 #   - Table 4.5 row 1 (30 segments, 1 target: 102 iterations, 0.366 CPU s), section 4.9.6
-# Parameters: row B9 of FORMULATION.md ("Reference scenarios"), exactly.
+# Parameters: row B9 of docs/formulation.md ("Reference scenarios"), exactly.
 # In words: minimise the summed information uncertainty U of the targets (thesis eq. 4.5) for
-#   one target, berg-a at (north, east) = (100, 100) m (FORMULATION target set T1); 30 segments
+#   one target, berg-a at (north, east) = (100, 100) m (docs/formulation.md target set T1); 30 segments
 #   of 1.0 s (30 s horizon, 31 nodes); weights W_T = 100 (targets), W_a = 10 (acceleration),
 #   W_r = 1 (bank); uncertainty model dU/dt = U (alpha - b exp(-k rho)) + gamma with alpha = 0,
 #   b = 5, k = 0.05, gamma = 100, U(0) = 100 for every target. Start at the origin at the stall

@@ -2,7 +2,7 @@
 # Used by:
 #   - Table 4.5 row 3 (30 segments, 2 targets, k = 0.02: 247 iterations, 1.047 CPU s), section
 #     4.9.6 (no figure)
-# Parameters: row B11 of FORMULATION.md ("Reference scenarios"), exactly.
+# Parameters: row B11 of docs/formulation.md ("Reference scenarios"), exactly.
 # In words: minimise the summed information uncertainty U of the targets (thesis eq. 4.5) for
 #   two targets, berg-a at (100, 100) m and berg-b at (100, 150) m (target set T2, thesis
 #   4.9.2); 30 segments of 1.0 s (30 s horizon, 31 nodes); weights W_T = 100 (targets), W_a = 10

@@ -2,7 +2,7 @@
 # Used by:
 #   - Table 4.5 row 5 (30 segments, 2x2 grid: 90 iterations, 0.495 CPU s), section 4.9.6 (no
 #     figure)
-# Parameters: row B13 of FORMULATION.md ("Reference scenarios"), exactly.
+# Parameters: row B13 of docs/formulation.md ("Reference scenarios"), exactly.
 # In words: minimise the summed information uncertainty U of the targets (thesis eq. 4.5) for
 #   four targets on the 2x2 grid {100, 150} x {100, 150} m (target set T4), named t<i><j> with i
 #   the north index and j the east index, listed north-major: t00 (100,100), t01 (100,150), t10

@@ -2,7 +2,7 @@
 # Used by:
 #   - Fig. 4.8a (2x2 grid, minimising uncertainty), section 4.9.3
 #   - Table 4.5 row 6 (60 segments, 2x2 grid: 243 iterations, 2.239 CPU s), section 4.9.6
-# Parameters: row B14 of FORMULATION.md ("Reference scenarios"), exactly.
+# Parameters: row B14 of docs/formulation.md ("Reference scenarios"), exactly.
 # In words: minimise the summed information uncertainty U of the targets (thesis eq. 4.5) for
 #   four targets on the 2x2 grid {100, 150} x {100, 150} m (target set T4), named t<i><j> with i
 #   the north index and j the east index, listed north-major: t00 (100,100), t01 (100,150), t10

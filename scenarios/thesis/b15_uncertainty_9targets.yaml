@@ -2,7 +2,7 @@
 # Used by:
 #   - Fig. 4.8b (3x3 grid, minimising uncertainty), section 4.9.3
 #   - Table 4.5 row 7 (60 segments, 3x3 grid: 332 iterations, 6.642 CPU s), section 4.9.6
-# Parameters: row B15 of FORMULATION.md ("Reference scenarios"), exactly.
+# Parameters: row B15 of docs/formulation.md ("Reference scenarios"), exactly.
 # In words: minimise the summed information uncertainty U of the targets (thesis eq. 4.5) for
 #   nine targets on the 3x3 grid {100, 150, 200} x {100, 150, 200} m (target set T9), named
 #   t<i><j> with i the north index and j the east index, listed north-major: t00 (100,100), t01

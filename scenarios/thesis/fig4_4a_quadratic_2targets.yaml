@@ -1,7 +1,7 @@
 # Thesis chapter 4 reproduction: fig4-4a-quadratic-2-targets.
 # Used by:
 #   - Fig. 4.4a (quadratic distance, 2 targets), section 4.8.1 (no table row)
-# Parameters: not a FORMULATION.md B row (a figure without a table row); common values as in the
+# Parameters: not a docs/formulation.md B row (a figure without a table row); common values as in the
 #   B rows.
 # In words: minimise the summed squared distance to the targets (thesis eq. 3.11 / 4.1-4.2) for
 #   two targets, berg-a at (100, 100) m and berg-b at (100, 150) m (target set T2, thesis

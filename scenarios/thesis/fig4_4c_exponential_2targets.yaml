@@ -1,7 +1,7 @@
 # Thesis chapter 4 reproduction: fig4-4c-exponential-2-targets.
 # Used by:
 #   - Fig. 4.4c (exponential distance, 2 targets), section 4.8.1 (no table row)
-# Parameters: not a FORMULATION.md B row (a figure without a table row); common values as in the
+# Parameters: not a docs/formulation.md B row (a figure without a table row); common values as in the
 #   B rows.
 # In words: minimise the summed negative exponential of the distance, -exp(-k rho) (thesis eq.
 #   3.16 / 4.4) for two targets, berg-a at (100, 100) m and berg-b at (100, 150) m (target set

@@ -2,7 +2,7 @@
 # Used by:
 #   - Fig. 4.7a (path) and 4.7b (uncertainties), section 4.9.2 (no table row; the nearest is
 #     Table 4.5 row 2 = B10, which has k = 0.03)
-# Parameters: not a FORMULATION.md B row (a figure without a table row); common values as in the
+# Parameters: not a docs/formulation.md B row (a figure without a table row); common values as in the
 #   B rows.
 # In words: minimise the summed information uncertainty U of the targets (thesis eq. 4.5) for
 #   two targets, berg-a at (100, 100) m and berg-b at (100, 150) m (target set T2, thesis

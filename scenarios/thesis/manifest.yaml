@@ -13,7 +13,7 @@
 #   caption                 the thesis's caption (figures) or row description (tables)
 #   scenario                the scenario file, relative to the repository root; its `output:`
 #                           names the iceplan output directory the entry is drawn from
-#   b_row                   FORMULATION.md reference row, or null (figure without a table row)
+#   b_row                   docs/formulation.md reference row, or null (figure without a table row)
 #   kinds                   plots: path | path_vs_sim | inputs | states | uncertainty | distance
 #                           (output of `iceplan solve`), mpc_path | mpc_distance | mpc_solve |
 #                           mpc_uncertainty (output of `iceplan mpc`: an entry whose scenario has
@@ -23,7 +23,7 @@
 #                           paraphrased; [sic] spelling corrected)
 #   thesis_iterations, thesis_cpu_s
 #                           Ipopt iterations / CPU seconds the thesis reports for this run
-#                           (FORMULATION.md's table, per B row), null where it reports none
+#                           (docs/formulation.md's table, per B row), null where it reports none
 #   thesis_solution         optimal | acceptable, where the thesis says
 #   thesis_overflown        {target name: true|false}: whether the thesis's path passes directly
 #                           above that target (true) or explicitly not (false); a target not
@@ -55,7 +55,7 @@ mpc_closest_tolerance_s: 3.0
 
 assumptions:
   - >-
-    Fig. 4.4a-c (2 targets, distance minimizing) is not a FORMULATION.md row and the thesis
+    Fig. 4.4a-c (2 targets, distance minimizing) is not a docs/formulation.md row and the thesis
     gives neither horizon nor weights for it. Chosen: targets T2 ((100,100) and (100,150), as in
     section 4.9.2), 60 segments of 1.0 s (as the 4-target runs of the same section, Fig. 4.5 /
     Table 4.4, so the two figures differ only in the target set), and the "typical" weights of
@@ -76,7 +76,7 @@ assumptions:
     Fig. 4.1 and 4.2 are B2 (the thesis gives 0.733 CPU s for them, the T = 1.0 row of Table 4.2);
     Fig. 4.3a is B1 (T = 0.5) and Fig. 4.3b is B3 (T = 2.0).
   - >-
-    Grid targets are named `t<i><j>`, i the north index and j the east index, in FORMULATION's
+    Grid targets are named `t<i><j>`, i the north index and j the east index, in docs/formulation.md's
     north-major order: t00 (100,100), t01 (100,150), t10 (150,100), t11 (150,150) for the 2x2
     grid. The thesis plots east on x and north on y, so "lower left" is t00, "south-eastern" of
     the 2x2 grid is t01 (100,150), "lower right" of the 3x3 grid is t02 (100,200), "top right"
@@ -116,7 +116,7 @@ discussion: >-
   13 m at T = 5 s, the same trend as the thesis's Table 4.2 (the coarser the segments, the
   further the continuous flight drifts from the collocation nodes). Iteration counts are 1-3x
   the thesis's. This is expected, not a defect: the thesis ran Ipopt 3.8.1 with unstated
-  details of its start point, and FORMULATION.md measured that a 1e-15 relative perturbation
+  details of its start point, and docs/formulation.md measured that a 1e-15 relative perturbation
   of the start moves Ipopt's count by up to 2x on this nonconvex NLP; iceplan's counts sit
   inside the range of the CasADi reference implementation of the same NLP (B2 377 vs 304,
   B9 258 vs 232, B12 733 vs 790, B14 590 vs 547, B15 903 vs 773).
@@ -129,7 +129,7 @@ discussion: >-
   not; Fig. 4.7 passes 5.5 m and 8.5 m from the targets where the thesis says "(almost)
   directly above"; Fig. 4.8b circles the middle target as the thesis describes, but comes 7.6 m
   rather than overhead to the lower-left one. All of these are the same qualitative shapes with
-  a different local optimum, which this nonconvex problem admits (FORMULATION.md: B9's
+  a different local optimum, which this nonconvex problem admits (docs/formulation.md: B9's
   objective ranges over 372k-471k under tiny perturbations); none is a failed solve.
   Online planning (Fig. 4.9-4.12, flown by `iceplan mpc`) always completes its flight: a step
   whose solve fails or overruns its CPU budget flies the rest of the last plan (or straight and

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "command.hpp"
+#include "batch/process_pool.hpp"
+#include "cli/command.hpp"
 #include "iceplan/batch.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/writers.hpp"
-#include "process_pool.hpp"
 
 namespace iceplan::cli {
 namespace {

@@ -7,14 +7,17 @@
 #include <string>
 #include <vector>
 
+#include "iceplan/exit_codes.hpp"
 #include "iceplan/scenario.hpp"
 
 namespace iceplan::cli {
 
-inline constexpr int kExitSolved = 0;
-inline constexpr int kExitBadInput = 2;
-inline constexpr int kExitSolverFailed = 3;
-inline constexpr int kExitInterrupted = 130;  // 128 + SIGINT, as shells report it
+using iceplan::kExitBadInput;
+using iceplan::kExitInternalError;
+using iceplan::kExitInterrupted;
+using iceplan::kExitOutputFailed;
+using iceplan::kExitSolved;
+using iceplan::kExitSolverFailed;
 
 struct Command {
   CLI::App* app = nullptr;

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "command.hpp"
+#include "cli/command.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
 #include "iceplan/writers.hpp"

@@ -1,13 +1,13 @@
 // The iceplan command line: a thin shell over the library, and the only place that chooses
-// exit codes (0 solved, 2 bad input, 3 solver failed).
+// exit codes (iceplan/exit_codes.hpp).
 #include <fmt/format.h>
 
 #include <exception>
 #include <vector>
 
-#include "command.hpp"
+#include "cli/command.hpp"
+#include "cli/heap.hpp"
 #include "iceplan/errors.hpp"
-#include "iceplan/heap.hpp"
 
 int main(int argc, char** argv) {
   using namespace iceplan::cli;
@@ -35,12 +35,16 @@ int main(int argc, char** argv) {
   } catch (const iceplan::InputError& e) {
     fmt::print(stderr, "iceplan: error: {}\n", e.what());
     return kExitBadInput;
+  } catch (const iceplan::OutputError& e) {
+    fmt::print(stderr, "iceplan: error: {}\n", e.what());
+    return kExitOutputFailed;
   } catch (const iceplan::SolveError& e) {
     fmt::print(stderr, "iceplan: solver error: {}\n", e.what());
     return kExitSolverFailed;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "iceplan: internal error: {}\n", e.what());
-    return kExitSolverFailed;
+    // Every input and output error has its own type above: what reaches here is a bug.
+    fmt::print(stderr, "iceplan: internal error (please report): {}\n", e.what());
+    return kExitInternalError;
   }
   return kExitBadInput;
 }

@@ -3,12 +3,12 @@
 
 #include <memory>
 
-#include "command.hpp"
+#include "cli/command.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/mpc.hpp"
 #include "iceplan/solve.hpp"
 #include "iceplan/writers.hpp"
-#include "mpc_writers.hpp"
+#include "mpc/mpc_writers.hpp"
 
 namespace iceplan::cli {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "command.hpp"
+#include "cli/command.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/solve.hpp"
 #include "iceplan/writers.hpp"

@@ -7,12 +7,12 @@
 //   first_row); template <Kernel K> void objective(const Locals<K>& locals, const double* params);
 #pragma once
 
-#include "generated/objective_terms.hpp"
-#include "generated/uav_defect.hpp"
-#include "generated/uncertainty_defect.hpp"
-#include "iceplan/layout.hpp"
-#include "kernel.hpp"
-#include "kernel_params.hpp"
+#include "nlp/generated/objective_terms.hpp"
+#include "nlp/generated/uav_defect.hpp"
+#include "nlp/generated/uncertainty_defect.hpp"
+#include "nlp/kernel.hpp"
+#include "nlp/kernel_params.hpp"
+#include "nlp/layout.hpp"
 
 namespace iceplan {
 

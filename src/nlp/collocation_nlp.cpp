@@ -1,12 +1,12 @@
-#include "collocation_nlp.hpp"
+#include "nlp/collocation_nlp.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
-#include "blocks.hpp"
 #include "iceplan/dynamics.hpp"
+#include "nlp/blocks.hpp"
 
 namespace iceplan {
 namespace {

@@ -8,18 +8,25 @@
 
 #include <array>
 
+#include "iceplan/dynamics.hpp"
+
 namespace iceplan {
 
 class Layout {
  public:
-  static constexpr int kNumUavStates = 4;
-  static constexpr int kNumInputs = 2;
+  static constexpr int kNumUavStates = state::kNumUav;
+  static constexpr int kNumInputs = input::kCount;
   // The local tuples the generated kernels take (see src/generated/*.hpp).
   static constexpr int kUavLocals = 2 * (kNumUavStates + kNumInputs);  // [N0..phi0 | N1..phi1]
   static constexpr int kTargetLocals = kUavLocals + 2;                 // ... + [U0 U1]
 
-  enum State { kNorth = 0, kEast = 1, kSpeed = 2, kHeading = 3 };
-  enum Input { kAccel = 0, kBank = 1 };
+  // The model's order (iceplan/dynamics.hpp), named here for indexing z.
+  static constexpr int kNorth = state::kNorth;
+  static constexpr int kEast = state::kEast;
+  static constexpr int kSpeed = state::kSpeed;
+  static constexpr int kHeading = state::kHeading;
+  static constexpr int kAccel = input::kAccel;
+  static constexpr int kBank = input::kBank;
 
   Layout(int num_segments, int num_modelled_targets);
 

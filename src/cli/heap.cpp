@@ -1,4 +1,4 @@
-#include "iceplan/heap.hpp"
+#include "cli/heap.hpp"
 
 #include <malloc.h>
 

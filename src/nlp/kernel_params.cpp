@@ -1,4 +1,4 @@
-#include "kernel_params.hpp"
+#include "nlp/kernel_params.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "iceplan/layout.hpp"
+#include "nlp/layout.hpp"
 
 #include <stdexcept>
 

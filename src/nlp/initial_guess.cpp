@@ -1,12 +1,12 @@
-#include "iceplan/initial_guess.hpp"
+#include "nlp/initial_guess.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "generated/uav_defect.hpp"
-#include "generated/uncertainty_defect.hpp"
 #include "iceplan/dynamics.hpp"
-#include "kernel_params.hpp"
+#include "nlp/generated/uav_defect.hpp"
+#include "nlp/generated/uncertainty_defect.hpp"
+#include "nlp/kernel_params.hpp"
 
 namespace iceplan {
 namespace {

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <limits>
 
-#include "iceplan/layout.hpp"
-
 namespace iceplan {
 
 PathScore score_sampled_path(const std::vector<double>& t_s, const Eigen::MatrixXd& states,
@@ -12,19 +10,19 @@ PathScore score_sampled_path(const std::vector<double>& t_s, const Eigen::Matrix
   PathScore score;
   const auto rows = static_cast<Eigen::Index>(t_s.size());
   for (Eigen::Index k = 1; k < rows; ++k) {
-    score.path_length_m += std::hypot(states(k, Layout::kNorth) - states(k - 1, Layout::kNorth),
-                                      states(k, Layout::kEast) - states(k - 1, Layout::kEast));
+    score.path_length_m += std::hypot(states(k, state::kNorth) - states(k - 1, state::kNorth),
+                                      states(k, state::kEast) - states(k - 1, state::kEast));
   }
   for (std::size_t t = 0; t < targets.size(); ++t) {
     const TargetMotion& motion = targets[t];
-    const Eigen::Index u = Layout::kNumUavStates + static_cast<Eigen::Index>(t);
+    const Eigen::Index u = state::kNumUav + static_cast<Eigen::Index>(t);
     TargetReport target;
     target.min_distance_m = std::numeric_limits<double>::infinity();
     bool inside = false;
     for (Eigen::Index k = 0; k < rows; ++k) {
       const double time = t_s[static_cast<std::size_t>(k)];
-      const double d = std::hypot(states(k, Layout::kNorth) - motion.north_at(time),
-                                  states(k, Layout::kEast) - motion.east_at(time));
+      const double d = std::hypot(states(k, state::kNorth) - motion.north_at(time),
+                                  states(k, state::kEast) - motion.east_at(time));
       if (d < target.min_distance_m) {
         target.min_distance_m = d;
         target.min_distance_t_s = time;
@@ -53,7 +51,7 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
   const Eigen::VectorXd x0 = start_state(scenario, static_cast<int>(scoring.targets.size()));
   const Trajectory flown = simulate_inputs(scoring, x0, solution.inputs, solution.segment_length_s);
   report.simulation.t_s = flown.t_s;
-  report.simulation.states = flown.states.leftCols(4);
+  report.simulation.states = flown.states.leftCols(state::kNumUav);
   report.rk4_max_position_deviation_m = max_position_deviation(report.simulation, solution);
 
   for (int j = 0; j < solution.num_nodes(); ++j) {
@@ -73,8 +71,8 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
     target.min_distance_m = std::numeric_limits<double>::infinity();
     for (int j = 0; j < solution.num_nodes(); ++j) {
       const double time = solution.time_s(j);
-      const double d = std::hypot(solution.states(j, Layout::kNorth) - motion.north_at(time),
-                                  solution.states(j, Layout::kEast) - motion.east_at(time));
+      const double d = std::hypot(solution.states(j, state::kNorth) - motion.north_at(time),
+                                  solution.states(j, state::kEast) - motion.east_at(time));
       if (d < target.min_distance_m) {
         target.min_distance_m = d;
         target.min_distance_t_s = time;

@@ -6,10 +6,10 @@
 #include <IpTNLP.hpp>
 #include <vector>
 
-#include "iceplan/layout.hpp"
 #include "iceplan/scenario.hpp"
-#include "kernel_params.hpp"
-#include "sparsity.hpp"
+#include "nlp/kernel_params.hpp"
+#include "nlp/layout.hpp"
+#include "nlp/sparsity.hpp"
 
 namespace iceplan {
 

@@ -1,4 +1,4 @@
-#include "summary_json.hpp"
+#include "output/summary_json.hpp"
 
 namespace iceplan {
 

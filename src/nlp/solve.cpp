@@ -7,9 +7,9 @@
 #include <chrono>
 #include <sstream>
 
-#include "collocation_nlp.hpp"
 #include "iceplan/errors.hpp"
-#include "iceplan/initial_guess.hpp"
+#include "nlp/collocation_nlp.hpp"
+#include "nlp/initial_guess.hpp"
 
 namespace iceplan {
 namespace {

@@ -1,12 +1,12 @@
-#include "warm_start.hpp"
+#include "mpc/warm_start.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "iceplan/dynamics.hpp"
-#include "iceplan/layout.hpp"
 #include "iceplan/simulate.hpp"
+#include "nlp/layout.hpp"
 
 namespace iceplan {
 namespace {

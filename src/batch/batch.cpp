@@ -26,9 +26,10 @@
 #include <system_error>
 #include <utility>
 
+#include "batch/process_pool.hpp"
 #include "iceplan/errors.hpp"
+#include "iceplan/exit_codes.hpp"
 #include "iceplan/writers.hpp"
-#include "process_pool.hpp"
 #include "text.hpp"
 
 namespace iceplan {
@@ -400,8 +401,8 @@ RunOutcome classify(const RunRecord& record, const std::optional<json>& summary,
   if (record.signal != 0) return RunOutcome::kCrashed;
   const bool has_summary = summary && summary->is_object() && summary->contains("status");
   const bool solved = has_summary && summary->value("solved", false);
-  if (record.exit_code == 0 && solved) return RunOutcome::kSolved;
-  if (record.exit_code == 3 && has_summary) return RunOutcome::kFailed;
+  if (record.exit_code == kExitSolved && solved) return RunOutcome::kSolved;
+  if (record.exit_code == kExitSolverFailed && has_summary) return RunOutcome::kFailed;
   return RunOutcome::kError;
 }
 
@@ -1290,7 +1291,7 @@ BatchResult merge_batches(const std::vector<std::string>& dirs, const MergeOptio
     std::error_code ec;
     fs::copy(source, target, fs::copy_options::recursive | fs::copy_options::overwrite_existing,
              ec);
-    if (ec) throw InputError("merge: cannot copy '" + source.string() + "': " + ec.message());
+    if (ec) throw OutputError("merge: cannot copy '" + source.string() + "': " + ec.message());
   }
   for (auto& [index, entry] : found) runs.push_back(std::move(entry.second));
   return write_summary(out, manifest, runs, sort_metric);

@@ -8,11 +8,10 @@
 
 #include "iceplan/dynamics.hpp"
 #include "iceplan/errors.hpp"
-#include "iceplan/layout.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/simulate.hpp"
 #include "iceplan/solve.hpp"
-#include "warm_start.hpp"
+#include "mpc/warm_start.hpp"
 
 namespace iceplan {
 
@@ -239,7 +238,7 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
   for (int k = 0; k < num_steps; ++k) {
     total_rows += substeps_for(std::min(replan_s, mpc.duration_s - k * replan_s), h);
   }
-  allocate(result.flown, total_rows, Layout::kNumUavStates + num_targets, num_targets);
+  allocate(result.flown, total_rows, state::kNumUav + num_targets, num_targets);
   result.log.reserve(static_cast<std::size_t>(num_steps));
   result.plans.reserve(static_cast<std::size_t>(num_steps));
   Eigen::MatrixXd sequence = Eigen::MatrixXd::Zero(S + 1, 2);  // the inputs flown this step
@@ -257,7 +256,7 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
     // What the planner knows: the plant's state and the targets' last reported positions.
     const double heard_s =
         std::floor(t / mpc.target_update_every_s + kTimeTolerance_s) * mpc.target_update_every_s;
-    next.start = {x[Layout::kNorth], x[Layout::kEast], x[Layout::kSpeed], x[Layout::kHeading]};
+    next.start = {x[state::kNorth], x[state::kEast], x[state::kSpeed], x[state::kHeading]};
     // A planner that models the drift also extrapolates the last report to the plan's time 0;
     // one that assumes stationary targets takes the report as it is (the thesis, 4.10).
     const double report_age_s = scenario.planner.targets_constant_velocity ? t - heard_s : 0.0;
@@ -266,7 +265,7 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
           truth.targets[i].north_at(heard_s) + report_age_s * scenario.targets[i].drift_north_mps;
       next.targets[i].east_m =
           truth.targets[i].east_at(heard_s) + report_age_s * scenario.targets[i].drift_east_mps;
-      next.targets[i].uncertainty.initial = x[Layout::kNumUavStates + i];
+      next.targets[i].uncertainty.initial = x[state::kNumUav + i];
     }
 
     const bool injected =
@@ -374,7 +373,7 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
 
     if (k == 0) {
       // The first plan flown open loop through the true world, over its whole horizon.
-      allocate(result.open_loop, S * kSimulationSubsteps + 1, Layout::kNumUavStates + num_targets,
+      allocate(result.open_loop, S * kSimulationSubsteps + 1, state::kNumUav + num_targets,
                num_targets);
       Eigen::VectorXd open = x;
       const int end = fly(truth, 0.0, S * T, T, sequence, open, result.open_loop, 0);

@@ -3,8 +3,8 @@
 
 #include <Eigen/Core>
 
-#include "iceplan/layout.hpp"
 #include "iceplan/scenario.hpp"
+#include "nlp/layout.hpp"
 
 namespace iceplan {
 

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "iceplan/layout.hpp"
-#include "kernel_params.hpp"
+#include "nlp/kernel_params.hpp"
+#include "nlp/layout.hpp"
 
 namespace iceplan {
 

@@ -5,12 +5,12 @@
 
 #include <vector>
 
-#include "generated/objective_terms.hpp"
-#include "generated/uav_defect.hpp"
-#include "generated/uncertainty_defect.hpp"
 #include "iceplan/dynamics.hpp"
-#include "iceplan/layout.hpp"
 #include "iceplan/scenario.hpp"
+#include "nlp/generated/objective_terms.hpp"
+#include "nlp/generated/uav_defect.hpp"
+#include "nlp/generated/uncertainty_defect.hpp"
+#include "nlp/layout.hpp"
 
 namespace iceplan {
 

@@ -1,4 +1,4 @@
-#include "process_pool.hpp"
+#include "batch/process_pool.hpp"
 
 #include <fcntl.h>
 #include <poll.h>

@@ -8,7 +8,7 @@
 #include <system_error>
 
 #include "iceplan/errors.hpp"
-#include "summary_json.hpp"
+#include "output/summary_json.hpp"
 
 namespace iceplan {
 namespace fs = std::filesystem;
@@ -55,12 +55,12 @@ void write_file_atomically(const std::string& path, const std::string& content) 
     throw InputError("cannot write '" + path + "': directory '" + parent.string() +
                      "' does not exist");
   }
-  if (!write_whole_file(tmp, content)) throw InputError("cannot write '" + tmp.string() + "'");
+  if (!write_whole_file(tmp, content)) throw OutputError("cannot write '" + tmp.string() + "'");
   fs::rename(tmp, final_path, ec);
   if (ec) {
     std::error_code ignored;
     fs::remove(tmp, ignored);
-    throw InputError("cannot rename '" + tmp.string() + "' into '" + path + "': " + ec.message());
+    throw OutputError("cannot rename '" + tmp.string() + "' into '" + path + "': " + ec.message());
   }
 }
 
@@ -81,12 +81,12 @@ OutputDirectory::OutputDirectory(std::string path) : path_(std::move(path)) {
   } else {
     fs::create_directories(dir, ec);
     if (ec) {
-      throw InputError("cannot create output directory '" + path_ + "': " + ec.message());
+      throw OutputError("cannot create output directory '" + path_ + "': " + ec.message());
     }
   }
   std::ofstream marker(dir / kMarker);
   marker << "This directory was written by iceplan; its files may be overwritten by iceplan.\n";
-  if (!marker) throw InputError("cannot write into output directory '" + path_ + "'");
+  if (!marker) throw OutputError("cannot write into output directory '" + path_ + "'");
 }
 
 void OutputDirectory::write_files(
@@ -102,7 +102,7 @@ void OutputDirectory::write_files(
     const fs::path tmp = dir / ("." + name + ".tmp");
     if (!write_whole_file(tmp, content)) {
       discard();
-      throw InputError("cannot write '" + final_path.string() + "'");
+      throw OutputError("cannot write '" + final_path.string() + "'");
     }
     staged.emplace_back(tmp, final_path);
   }
@@ -111,7 +111,7 @@ void OutputDirectory::write_files(
     fs::rename(tmp, final_path, ec);
     if (ec) {
       discard();
-      throw InputError("cannot rename into '" + final_path.string() + "': " + ec.message());
+      throw OutputError("cannot rename into '" + final_path.string() + "': " + ec.message());
     }
   }
 }
@@ -172,14 +172,15 @@ std::vector<std::pair<std::string, std::string>> solve_output_files(const Scenar
   }
   files.emplace_back("waypoints.csv", std::move(waypoints));
   files.emplace_back("inputs.csv", std::move(inputs));
-  const int num_modelled = static_cast<int>(solution.states.cols()) - 4;
+  const int num_modelled = static_cast<int>(solution.states.cols()) - state::kNumUav;
   if (num_modelled > 0) {
     std::string u = "node,t_s";
     for (int t = 0; t < num_modelled; ++t) u += ",U_" + scenario.targets[t].name;
     u += '\n';
     for (int j = 0; j < solution.num_nodes(); ++j) {
       u += std::to_string(j) + ',' + format_number(solution.time_s(j));
-      for (int t = 0; t < num_modelled; ++t) u += ',' + format_number(solution.states(j, 4 + t));
+      for (int t = 0; t < num_modelled; ++t)
+        u += ',' + format_number(solution.states(j, state::uncertainty(t)));
       u += '\n';
     }
     files.emplace_back("uncertainty.csv", std::move(u));

@@ -20,7 +20,6 @@
 namespace iceplan {
 namespace {
 
-
 constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
 
 // The planner's north/east is a horizontal frame and its altitude a separate constant, so

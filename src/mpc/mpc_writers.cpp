@@ -1,10 +1,9 @@
-#include "mpc_writers.hpp"
+#include "mpc/mpc_writers.hpp"
 
 #include <nlohmann/json.hpp>
 
-#include "iceplan/layout.hpp"
 #include "iceplan/writers.hpp"
-#include "summary_json.hpp"
+#include "output/summary_json.hpp"
 
 namespace iceplan {
 namespace {
@@ -18,13 +17,13 @@ std::string path_csv(const Scenario& scenario, const FlownPath& path) {
   for (std::size_t k = 0; k < path.t_s.size(); ++k) {
     const auto r = static_cast<Eigen::Index>(k);
     out += format_number(path.t_s[k]);
-    for (int i = 0; i < Layout::kNumUavStates; ++i) out += ',' + format_number(path.states(r, i));
+    for (int i = 0; i < state::kNumUav; ++i) out += ',' + format_number(path.states(r, i));
     out += ',' + format_number(path.inputs(r, 0)) + ',' + format_number(path.inputs(r, 1));
     for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
       const auto c = static_cast<Eigen::Index>(t);
       out += ',' + format_number(path.targets(r, 2 * c)) + ',' +
              format_number(path.targets(r, 2 * c + 1)) + ',' +
-             format_number(path.states(r, Layout::kNumUavStates + c));
+             format_number(path.states(r, state::kNumUav + c));
     }
     out += '\n';
   }
@@ -42,10 +41,10 @@ std::string plans_csv(const Scenario& scenario, const MpcResult& result) {
     for (Eigen::Index j = 0; j < plan.states.rows(); ++j) {
       out += std::to_string(p) + ',' + std::to_string(plan.step) + ',' + std::to_string(j) + ',' +
              format_number(plan.start_time_s + static_cast<double>(j) * T);
-      for (int i = 0; i < Layout::kNumUavStates; ++i) out += ',' + format_number(plan.states(j, i));
+      for (int i = 0; i < state::kNumUav; ++i) out += ',' + format_number(plan.states(j, i));
       out += ',' + format_number(plan.inputs(j, 0)) + ',' + format_number(plan.inputs(j, 1));
       for (int t = 0; t < modelled; ++t) {
-        out += ',' + format_number(plan.states(j, Layout::kNumUavStates + t));
+        out += ',' + format_number(plan.states(j, state::kNumUav + t));
       }
       out += '\n';
     }

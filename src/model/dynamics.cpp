@@ -26,7 +26,7 @@ Eigen::VectorXd rates(const ContinuousModel& model, double t_s, const Eigen::Vec
     const double rho =
         smoothed_distance(north, east, target.north_at(target_time), target.east_at(target_time));
     const double beta = c.b * std::exp(-c.k * rho);
-    const Eigen::Index i = 4 + static_cast<Eigen::Index>(t);
+    const Eigen::Index i = state::uncertainty(static_cast<int>(t));
     dx[i] = x[i] * (c.alpha - beta) + c.gamma;
   }
   return dx;
@@ -81,12 +81,13 @@ ContinuousModel true_model(const Scenario& scenario) {
 }
 
 Eigen::VectorXd start_state(const Scenario& scenario, int num_uncertainty) {
-  Eigen::VectorXd x(4 + num_uncertainty);
+  Eigen::VectorXd x(state::kNumUav + num_uncertainty);
   x[0] = scenario.start.north_m;
   x[1] = scenario.start.east_m;
   x[2] = scenario.start.speed_mps;
   x[3] = scenario.start.heading_rad;
-  for (int t = 0; t < num_uncertainty; ++t) x[4 + t] = scenario.targets[t].uncertainty.initial;
+  for (int t = 0; t < num_uncertainty; ++t)
+    x[state::uncertainty(t)] = scenario.targets[t].uncertainty.initial;
   return x;
 }
 

@@ -1,9 +1,9 @@
-#include "sparsity.hpp"
+#include "nlp/sparsity.hpp"
 
 #include <algorithm>
 #include <unordered_map>
 
-#include "blocks.hpp"
+#include "nlp/blocks.hpp"
 
 namespace iceplan {
 namespace {
