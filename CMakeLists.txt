@@ -14,6 +14,13 @@ option(ICEPLAN_WERROR "Treat warnings as errors" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# src/kkt/ plugs into Ipopt through classes whose headers Debian does not ship; the copies in
+# third_party/ are 3.11.9's, and must match the library's ABI.
+if(NOT IPOPT_VERSION VERSION_EQUAL 3.11.9)
+  message(FATAL_ERROR "iceplan needs Ipopt 3.11.9 (Debian's coinor-libipopt-dev), found "
+                      "${IPOPT_VERSION}: third_party/ipopt-3.11.9/ holds that release's headers")
+endif()
+find_package(LAPACK REQUIRED)
 # Debian's libgeographiclib-dev ships a pkg-config file; its FindGeographicLib.cmake lives
 # outside CMake's module path and defines no target.
 pkg_check_modules(GEOGRAPHICLIB REQUIRED IMPORTED_TARGET geographiclib)
@@ -37,6 +44,7 @@ endif()
 # One list per pipeline stage, in pipeline order; each folder of src/ is one stage or command.
 set(ICEPLAN_SCENARIO_SOURCES src/errors.cpp src/scenario/scenario.cpp)
 set(ICEPLAN_MODEL_SOURCES src/model/dynamics.cpp src/model/simulate.cpp src/model/report.cpp)
+set(ICEPLAN_KKT_SOURCES src/kkt/block_tridiagonal_ldlt.cpp src/kkt/kkt_solver.cpp)
 set(ICEPLAN_NLP_SOURCES
   src/nlp/layout.cpp
   src/nlp/kernel_params.cpp
@@ -56,6 +64,7 @@ set(ICEPLAN_EXPORT_SOURCES
 add_library(iceplan_core STATIC
   ${ICEPLAN_SCENARIO_SOURCES}
   ${ICEPLAN_MODEL_SOURCES}
+  ${ICEPLAN_KKT_SOURCES}
   ${ICEPLAN_NLP_SOURCES}
   ${ICEPLAN_OUTPUT_SOURCES}
   ${ICEPLAN_BATCH_SOURCES}
@@ -63,12 +72,13 @@ add_library(iceplan_core STATIC
   ${ICEPLAN_EXPORT_SOURCES}
 )
 target_include_directories(iceplan_core PUBLIC include PRIVATE src)
+target_include_directories(iceplan_core SYSTEM PRIVATE third_party/ipopt-3.11.9/include/coin)
 target_compile_options(iceplan_core PRIVATE ${ICEPLAN_WARNINGS})
 target_compile_definitions(iceplan_core PUBLIC ICEPLAN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(iceplan_core
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::IPOPT PkgConfig::GEOGRAPHICLIB yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
-          Threads::Threads)
+          Threads::Threads LAPACK::LAPACK)
 
 add_executable(iceplan
   src/cli/main.cpp
@@ -94,6 +104,12 @@ target_sources(bench_mpc_warm_start PRIVATE src/cli/heap.cpp)
 target_include_directories(bench_mpc_warm_start PRIVATE src)
 target_link_libraries(bench_mpc_warm_start PRIVATE iceplan_core fmt::fmt)
 set_target_properties(bench_mpc_warm_start PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+add_executable(bench_block_tridiagonal_ldlt bench/block_tridiagonal_ldlt.cpp)
+target_include_directories(bench_block_tridiagonal_ldlt PRIVATE src)
+target_compile_options(bench_block_tridiagonal_ldlt PRIVATE ${ICEPLAN_WARNINGS})
+target_link_libraries(bench_block_tridiagonal_ldlt PRIVATE iceplan_core)
+set_target_properties(bench_block_tridiagonal_ldlt PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 # Regenerate the kernels from the SymPy model: `cmake --build build --target codegen`.
 add_custom_target(codegen

@@ -5,6 +5,7 @@ include(GoogleTest)
 function(iceplan_add_gtest name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
+  target_include_directories(${name} SYSTEM PRIVATE ${CMAKE_SOURCE_DIR}/third_party/ipopt-3.11.9/include/coin)
   target_compile_options(${name} PRIVATE ${ICEPLAN_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     ICEPLAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -17,6 +18,7 @@ endfunction()
 
 iceplan_add_gtest(scenario_test scenario_test.cpp)
 iceplan_add_gtest(kernel_test kernel_test.cpp)
+iceplan_add_gtest(block_tridiagonal_ldlt_test kkt/block_tridiagonal_ldlt_test.cpp)
 iceplan_add_gtest(nlp_test nlp_test.cpp)
 iceplan_add_gtest(oracle_test oracle_test.cpp)
 iceplan_add_gtest(derivative_checker_test derivative_checker_test.cpp)

@@ -13,11 +13,14 @@ namespace iceplan {
 
 enum class ObjectiveKind { kQuadratic, kNorm, kExponential, kUncertainty };
 enum class HessianMode { kExact, kLimitedMemory };
+// How Ipopt's KKT systems are factored: by stage (src/kkt/), or by MUMPS (the reference).
+enum class LinearSolverKind { kStructured, kMumps };
 enum class InitialGuessKind { kStraight, kCollocation };
 
 // "quadratic", "norm", "exponential", "uncertainty": the spelling of the scenario file.
 const char* to_string(ObjectiveKind kind);
 const char* to_string(HessianMode mode);
+const char* to_string(LinearSolverKind kind);
 const char* to_string(InitialGuessKind kind);
 
 // dU/dt = U (alpha - b exp(-k rho)) + gamma, U(0) = initial.
@@ -91,6 +94,7 @@ struct IpoptOption {
 
 struct SolverSettings {
   HessianMode hessian = HessianMode::kExact;
+  LinearSolverKind linear_solver = LinearSolverKind::kMumps;
   double tol = 1e-8;
   int max_iter = 3000;
   std::vector<IpoptOption> ipopt;  // in file order; applied after the settings above

@@ -22,6 +22,15 @@ struct SolveSummary {
   int num_constraints = 0;
   int jacobian_nonzeros = 0;
   int hessian_nonzeros = 0;
+  // The linear algebra of the solve (src/kkt/): which factorization, how often, how long.
+  std::string linear_solver = "mumps";  // the scenario's choice: structured | mumps
+  int structured_factorizations = 0;
+  int mumps_factorizations = 0;
+  double factorization_wall_time_s = 0.0;  // factorizations (and MUMPS's first solve with each)
+  double linear_solve_wall_time_s = 0.0;   // back-substitutions and refinement
+  bool linear_solver_fell_back = false;    // structured handed (part of) the solve to MUMPS
+  int fallback_after_factorizations = 0;
+  std::string fallback_reason;
 };
 
 struct Solution {

@@ -14,6 +14,9 @@ struct SolveOptions {
   bool print_log = true;  // Ipopt's banner and iteration log on stdout
   // Applied after the scenario's own solver settings (tests use derivative_test etc.).
   std::vector<IpoptOption> extra_ipopt_options;
+  // Tests only: the structured linear solver treats its factorization number N (1-based) as
+  // inaccurate and hands the rest of the solve to MUMPS (0: never).
+  int fail_structured_factorization_at = 0;
 };
 
 // A warm start: the primal point and, optionally, the multipliers of a previous solve in

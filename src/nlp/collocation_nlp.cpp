@@ -152,6 +152,20 @@ void CollocationNlp::set_bounds(const Scenario& scenario) {
   }
 }
 
+kkt::StageMap CollocationNlp::stage_map() const {
+  kkt::StageMap map;
+  map.num_stages = layout_.num_stages();
+  for (int i = 0; i < layout_.num_variables(); ++i) {
+    map.variable_stage.push_back(layout_.variable_stage(i));
+    map.variable_fixed.push_back(z_lower_[i] == z_upper_[i] ? 1 : 0);
+  }
+  for (int row = 0; row < layout_.num_constraints(); ++row) {
+    map.constraint_stage.push_back(layout_.constraint_stage(row));
+    map.constraint_equality.push_back(1);  // every defect is an equality
+  }
+  return map;
+}
+
 void CollocationNlp::set_starting_point(const Eigen::VectorXd& z,
                                         const Eigen::VectorXd& constraint_mult,
                                         const Eigen::VectorXd& lower_mult,

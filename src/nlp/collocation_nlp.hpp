@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "iceplan/scenario.hpp"
+#include "kkt/kkt_solver.hpp"
 #include "nlp/kernel_params.hpp"
 #include "nlp/layout.hpp"
 #include "nlp/sparsity.hpp"
@@ -28,6 +29,8 @@ class CollocationNlp : public Ipopt::TNLP {
   const Sparsity& sparsity() const { return sparsity_; }
   const Eigen::VectorXd& lower_bounds() const { return z_lower_; }
   const Eigen::VectorXd& upper_bounds() const { return z_upper_; }
+  // The stage of every variable and constraint, with what Ipopt keeps of them (src/kkt/).
+  kkt::StageMap stage_map() const;
 
   // The NLP's functions, usable without Ipopt (tests, verification). Each returns false
   // when a value is not finite.

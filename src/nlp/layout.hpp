@@ -55,6 +55,14 @@ class Layout {
     return defect_row(segment, kNumUavStates + target);
   }
 
+  // Stages of the KKT system (src/kkt/): node j's variables and the defects of segment j - 1,
+  // the last node those rows touch. Ordered by stage the KKT matrix is block-tridiagonal, and
+  // every leading block is itself a KKT matrix with a full-rank Jacobian (node 0's fixed
+  // states leave stage 0 with only its inputs, so segment 0's defects could not go there).
+  int num_stages() const { return num_nodes(); }
+  int variable_stage(int z_index) const { return z_index / node_size(); }
+  int constraint_stage(int g_row) const { return g_row / num_states() + 1; }
+
   // z indices of the kernels' local tuples for segment s (nodes s and s+1).
   std::array<int, kUavLocals> uav_locals(int segment) const;
   std::array<int, kTargetLocals> target_locals(int segment, int target) const;

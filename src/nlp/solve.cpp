@@ -1,13 +1,18 @@
 #include "iceplan/solve.hpp"
 
+#include <IpAlgBuilder.hpp>
 #include <IpIpoptApplication.hpp>
 #include <IpOrigIpoptNLP.hpp>
 #include <IpSolveStatistics.hpp>
+#include <IpStdAugSystemSolver.hpp>
+#include <IpTNLPAdapter.hpp>
+#include <IpTSymLinearSolver.hpp>
 
 #include <chrono>
 #include <sstream>
 
 #include "iceplan/errors.hpp"
+#include "kkt/kkt_solver.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
 
@@ -88,24 +93,48 @@ void set_option(Ipopt::OptionsList& options, const IpoptOption& option, const st
   }
 }
 
+kkt::KktSolverSettings kkt_settings(const Scenario& scenario, const SolveOptions& options) {
+  kkt::KktSolverSettings settings;
+  settings.factorization = scenario.solver.linear_solver == LinearSolverKind::kStructured
+                               ? kkt::Factorization::kStructured
+                               : kkt::Factorization::kMumps;
+  settings.fail_at_factorization = options.fail_structured_factorization_at;
+  return settings;
+}
+
 }  // namespace
 
 struct Planner::Impl {
   SolveOptions options;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<CollocationNlp> nlp;
+  // Every solve's KKT systems go through it, MUMPS included (which it counts and times).
+  Ipopt::SmartPtr<kkt::KktSolver> kkt;
+
+  Ipopt::ApplicationReturnStatus optimize(const Scenario& scenario) {
+    kkt->start_solve(nlp->stage_map(), kkt_settings(scenario, options));
+    // What OptimizeTNLP does, with Ipopt's linear solver replaced by ours (IpAlgBuilder.cpp
+    // uses the custom aug-system solver only for linear_solver=custom).
+    app->Options()->SetStringValue("linear_solver", "custom");
+    Ipopt::SmartPtr<Ipopt::NLP> adapter =
+        new Ipopt::TNLPAdapter(Ipopt::GetRawPtr(nlp), Ipopt::ConstPtr(app->Jnlst()));
+    Ipopt::SmartPtr<Ipopt::AugSystemSolver> aug_solver =
+        new Ipopt::StdAugSystemSolver(*new Ipopt::TSymLinearSolver(Ipopt::GetRawPtr(kkt), nullptr));
+    Ipopt::SmartPtr<Ipopt::AlgorithmBuilder> builder = new Ipopt::AlgorithmBuilder(aug_solver);
+    return app->OptimizeNLP(adapter, builder);
+  }
 };
 
 Planner::Planner(const Scenario& scenario, SolveOptions options) : impl_(new Impl) {
   impl_->options = std::move(options);
   impl_->nlp = new CollocationNlp(scenario);
+  impl_->kkt = new kkt::KktSolver(kkt_settings(scenario, impl_->options));
   impl_->app = IpoptApplicationFactory();
   std::istringstream no_options_file;  // never read a stray ipopt.opt from the working directory
   if (impl_->app->Initialize(no_options_file) != Ipopt::Solve_Succeeded) {
     throw SolveError("Ipopt could not be initialised");
   }
   Ipopt::OptionsList& o = *impl_->app->Options();
-  o.SetStringValue("linear_solver", "mumps");
   o.SetNumericValue("tol", scenario.solver.tol);
   o.SetIntegerValue("max_iter", scenario.solver.max_iter);
   o.SetStringValue("hessian_approximation",
@@ -151,7 +180,7 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
 
   nlp.reset_evaluation_timer();
   const auto start = std::chrono::steady_clock::now();
-  const Ipopt::ApplicationReturnStatus status = impl_->app->OptimizeTNLP(impl_->nlp);
+  const Ipopt::ApplicationReturnStatus status = impl_->optimize(scenario);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -169,6 +198,16 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
   summary.num_constraints = layout.num_constraints();
   summary.jacobian_nonzeros = static_cast<int>(nlp.sparsity().jacobian_rows.size());
   summary.hessian_nonzeros = static_cast<int>(nlp.sparsity().hessian_rows.size());
+  const kkt::KktSolverRecord& kkt = impl_->kkt->record();
+  summary.linear_solver = to_string(scenario.solver.linear_solver);
+  summary.structured_factorizations = kkt.structured_factorizations;
+  summary.mumps_factorizations = kkt.mumps_factorizations;
+  summary.factorization_wall_time_s = kkt.factor_wall_s;
+  summary.linear_solve_wall_time_s = kkt.solve_wall_s;
+  summary.linear_solver_fell_back =
+      scenario.solver.linear_solver == LinearSolverKind::kStructured && kkt.fell_back;
+  summary.fallback_after_factorizations = kkt.fallback_after_factorizations;
+  summary.fallback_reason = kkt.fallback_reason;
   Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = impl_->app->Statistics();
   if (Ipopt::IsValid(stats)) {
     summary.iterations = stats->IterationCount();

@@ -148,6 +148,14 @@ nlohmann::json summary_json(const Scenario& scenario, const Solution& solution,
   j["num_constraints"] = s.num_constraints;
   j["jacobian_nonzeros"] = s.jacobian_nonzeros;
   j["hessian_nonzeros"] = s.hessian_nonzeros;
+  j["linear_solver"] = {{"name", s.linear_solver},
+                        {"structured_factorizations", s.structured_factorizations},
+                        {"mumps_factorizations", s.mumps_factorizations},
+                        {"factorization_wall_time_s", s.factorization_wall_time_s},
+                        {"solve_wall_time_s", s.linear_solve_wall_time_s},
+                        {"fell_back_to_mumps", s.linear_solver_fell_back},
+                        {"fallback_after_factorizations", s.fallback_after_factorizations},
+                        {"fallback_reason", s.fallback_reason}};
   j["rk4_max_position_deviation_m"] = report.rk4_max_position_deviation_m;
   j["overflight_radius_m"] = report.overflight_radius_m;
   j["accel_effort_m2ps4"] = report.accel_effort;

@@ -272,6 +272,10 @@ constexpr Spelling<HessianMode> kHessianModes[] = {
     {"exact", HessianMode::kExact},
     {"bfgs", HessianMode::kLimitedMemory},
 };
+constexpr Spelling<LinearSolverKind> kLinearSolvers[] = {
+    {"structured", LinearSolverKind::kStructured},
+    {"mumps", LinearSolverKind::kMumps},
+};
 constexpr Spelling<InitialGuessKind> kInitialGuesses[] = {
     {"straight", InitialGuessKind::kStraight},
     {"collocation", InitialGuessKind::kCollocation},
@@ -605,7 +609,8 @@ constexpr auto kGridKeys =
 constexpr std::array<std::string_view, 4> kObjectiveKeys = {"kind", "weights", "exponential_k",
                                                             "weights_by_kind"};
 constexpr std::array<std::string_view, 3> kWeightKeys = {"target", "accel", "bank"};
-constexpr std::array<std::string_view, 4> kSolverKeys = {"hessian", "tol", "max_iter", "ipopt"};
+constexpr std::array<std::string_view, 5> kSolverKeys = {"hessian", "linear_solver", "tol",
+                                                         "max_iter", "ipopt"};
 constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
 constexpr std::array<std::string_view, 2> kPlannerKeys = {"targets", "wind"};
 constexpr std::array<std::string_view, 4> kGeoKeys = {"origin_lat_deg", "origin_lon_deg",
@@ -800,6 +805,7 @@ SolverSettings read_solver(const Value& value) {
   const Map map = value.map(kSolverKeys);
   SolverSettings solver;
   solver.hessian = map["hessian"].choice_or(solver.hessian, kHessianModes);
+  solver.linear_solver = map["linear_solver"].choice_or(solver.linear_solver, kLinearSolvers);
   solver.tol = map["tol"].number_or(solver.tol, kPositive);
   solver.max_iter = map["max_iter"].integer_or(solver.max_iter, kNonNegative);
   const Map ipopt = map["ipopt"].free_map("a map of Ipopt option names to values");
@@ -1050,6 +1056,7 @@ std::map<ObjectiveKind, Weights> thesis_weights_by_kind() {
 
 const char* to_string(ObjectiveKind kind) { return spelling_of(kObjectiveKinds, kind); }
 const char* to_string(HessianMode mode) { return spelling_of(kHessianModes, mode); }
+const char* to_string(LinearSolverKind kind) { return spelling_of(kLinearSolvers, kind); }
 const char* to_string(InitialGuessKind kind) { return spelling_of(kInitialGuesses, kind); }
 
 void check_key_path(const std::string& key_path) { parse_key_path(key_path); }

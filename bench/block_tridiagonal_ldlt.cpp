@@ -1,0 +1,70 @@
+// Timing of factor() and solve() for stage sizes typical of iceplan's collocation KKT systems.
+// Not a test: prints a table. Matrices are random KKT-shaped (diagonally dominant Hessian part,
+// negative constraint part) so every factorization succeeds.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "kkt/block_tridiagonal_ldlt.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void FillRandom(iceplan::kkt::BlockTridiagonalLdlt& ldlt, std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int s = 0; s < ldlt.num_stages(); ++s) {
+    const int n = ldlt.stage_size(s);
+    const int nx = (2 * n) / 3;  // First two thirds "primal" (positive), rest "dual" (negative).
+    double* a = ldlt.diagonal_block(s);
+    for (int j = 0; j < n; ++j) {
+      for (int i = j; i < n; ++i) a[i + j * n] = 0.1 * g(rng);
+      a[j + j * n] = j < nx ? 5.0 + n : -(5.0 + n);
+    }
+    if (s + 1 < ldlt.num_stages()) {
+      double* b = ldlt.coupling_block(s);
+      const int m = ldlt.stage_size(s + 1);
+      for (int i = 0; i < n * m; ++i) b[i] = 0.1 * g(rng);
+    }
+  }
+}
+
+// Minimum of `reps` timings of f, in microseconds: robust against a noisy shared machine.
+template <class F>
+double MinMicros(int reps, F&& f) {
+  std::vector<double> t(reps);
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = Clock::now();
+    f();
+    t[r] = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+  }
+  return *std::min_element(t.begin(), t.end());
+}
+
+}  // namespace
+
+int main() {
+  std::printf("%6s %7s %6s | %12s %12s %14s\n", "n_s", "stages", "dim", "factor [us]", "solve [us]",
+              "solve x8 [us]");
+  for (int n : {12, 25, 55}) {
+    for (int stages : {30, 60}) {
+      std::vector<int> sizes(stages, n);
+      sizes.front() = n / 2;  // First and last stages are smaller in collocation.
+      sizes.back() = (2 * n) / 3;
+      iceplan::kkt::BlockTridiagonalLdlt ldlt(sizes);
+      std::mt19937_64 rng(42);
+      FillRandom(ldlt, rng);
+      std::vector<double> rhs(static_cast<std::size_t>(ldlt.dimension()) * 8, 1.0);
+      bool ok = true;
+      const int reps = n > 30 ? 31 : 101;
+      const double tf = MinMicros(reps, [&] { ok = ldlt.factor() && ok; });
+      const double ts = MinMicros(reps, [&] { ldlt.solve(rhs.data(), 1); });
+      const double t8 = MinMicros(reps, [&] { ldlt.solve(rhs.data(), 8); });
+      std::printf("%6d %7d %6d | %12.1f %12.1f %14.1f%s\n", n, stages, ldlt.dimension(), tf, ts, t8,
+                  ok ? "" : "  (factor failed!)");
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,377 @@
+#include "kkt/block_tridiagonal_ldlt.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <utility>
+
+// Fortran LAPACK/BLAS entry points. The trailing size_t arguments are the hidden CHARACTER
+// lengths of the gfortran ABI; passing them keeps calls well defined with gfortran-built
+// libraries (reference LAPACK) and is harmless for C implementations (OpenBLAS, MKL).
+extern "C" {
+void dsytrf_rk_(const char* uplo, const int* n, double* a, const int* lda, double* e, int* ipiv,
+                double* work, const int* lwork, int* info, std::size_t uplo_len);
+void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
+            const int* n, const double* alpha, const double* a, const int* lda, double* b,
+            const int* ldb, std::size_t side_len, std::size_t uplo_len, std::size_t transa_len,
+            std::size_t diag_len);
+void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
+            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
+            const double* beta, double* c, const int* ldc, std::size_t transa_len,
+            std::size_t transb_len);
+void dsymm_(const char* side, const char* uplo, const int* m, const int* n, const double* alpha,
+            const double* a, const int* lda, const double* b, const int* ldb, const double* beta,
+            double* c, const int* ldc, std::size_t side_len, std::size_t uplo_len);
+}
+
+namespace iceplan::kkt {
+namespace {
+
+constexpr double kOne = 1.0;
+constexpr double kMinusOne = -1.0;
+constexpr double kZero = 0.0;
+
+// C = beta*C + alpha*op(A)*op(B). Skips empty products: BLAS rejects lda = 0, and a k = 0
+// product with beta = 1 is a no-op anyway.
+void Gemm(char ta, char tb, int m, int n, int k, double alpha, const double* a, int lda,
+          const double* b, int ldb, double beta, double* c, int ldc) {
+  if (m == 0 || n == 0 || k == 0) return;
+  dgemm_(&ta, &tb, &m, &n, &k, &alpha, a, &lda, b, &ldb, &beta, c, &ldc, 1, 1);
+}
+
+// Unit lower triangular solve with the L of a stage factor.
+void TrsmUnitLower(char trans, int n, int nrhs, const double* l, double* b, int ldb) {
+  const char side = 'L';
+  const char uplo = 'L';
+  const char diag = 'U';
+  dtrsm_(&side, &uplo, &trans, &diag, &n, &nrhs, &kOne, l, &n, b, &ldb, 1, 1, 1, 1);
+}
+
+double MaxAbs(const double* v, std::size_t n) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < n; ++i) m = std::max(m, std::abs(v[i]));
+  return m;
+}
+
+double MaxAbsLower(const double* a, int n) {
+  double m = 0.0;
+  for (int j = 0; j < n; ++j) {
+    for (int i = j; i < n; ++i) m = std::max(m, std::abs(a[i + std::size_t(j) * n]));
+  }
+  return m;
+}
+
+}  // namespace
+
+BlockTridiagonalLdlt::BlockTridiagonalLdlt(std::vector<int> stage_sizes)
+    : sizes_(std::move(stage_sizes)) {
+  const int S = num_stages();
+  offsets_.assign(S + 1, 0);
+  a_off_.assign(S + 1, 0);
+  b_off_.assign(S + 1, 0);
+  for (int s = 0; s < S; ++s) {
+    const int n = sizes_[s];
+    if (n < 0) throw std::invalid_argument("BlockTridiagonalLdlt: negative stage size");
+    const std::size_t next = (s + 1 < S) ? std::size_t(sizes_[s + 1]) : 0;
+    offsets_[s + 1] = offsets_[s] + n;
+    a_off_[s + 1] = a_off_[s] + std::size_t(n) * n;
+    b_off_[s + 1] = b_off_[s] + std::size_t(n) * next;
+  }
+  dim_ = offsets_[S];
+  a_.assign(a_off_[S], 0.0);
+  b_.assign(b_off_[S], 0.0);
+  d_.assign(a_off_[S], 0.0);
+  e_.assign(std::max(dim_, 1), 0.0);
+  ipiv_.assign(std::max(dim_, 1), 0);
+  z_.assign(b_off_[S], 0.0);
+  std::size_t max_coupling = 0;
+  for (int s = 0; s < S; ++s) max_coupling = std::max(max_coupling, b_off_[s + 1] - b_off_[s]);
+  w_.assign(max_coupling, 0.0);
+
+  // The optimal lwork is n * (block size) and the block size may depend on n, so query every
+  // stage size rather than only the largest.
+  const char uplo = 'L';
+  for (int s = 0; s < S; ++s) {
+    const int n = sizes_[s];
+    if (n == 0) continue;
+    double query = 0.0;
+    double dummy_a = 0.0;
+    double dummy_e = 0.0;
+    int dummy_piv = 0;
+    int info = 0;
+    const int lwork = -1;
+    dsytrf_rk_(&uplo, &n, &dummy_a, &n, &dummy_e, &dummy_piv, &query, &lwork, &info, 1);
+    if (info != 0) throw std::runtime_error("dsytrf_rk workspace query failed");
+    lwork_ = std::max(lwork_, static_cast<int>(query));
+  }
+  work_.assign(std::size_t(lwork_), 0.0);
+}
+
+double* BlockTridiagonalLdlt::coupling_block(int s) {
+  return (s + 1 < num_stages()) ? b_.data() + b_off_[s] : nullptr;
+}
+
+const double* BlockTridiagonalLdlt::coupling_block(int s) const {
+  return (s + 1 < num_stages()) ? b_.data() + b_off_[s] : nullptr;
+}
+
+void BlockTridiagonalLdlt::set_zero() {
+  std::fill(a_.begin(), a_.end(), 0.0);
+  std::fill(b_.begin(), b_.end(), 0.0);
+}
+
+bool BlockTridiagonalLdlt::increase_quality() {
+  constexpr double kMaxTolerance = 1e-6;
+  if (pivot_tolerance_ >= kMaxTolerance) return false;
+  pivot_tolerance_ = std::min(kMaxTolerance, pivot_tolerance_ * 100.0);
+  return true;
+}
+
+bool BlockTridiagonalLdlt::accumulate_inertia(int s, double threshold) {
+  const int n = sizes_[s];
+  const double* d = d_.data() + a_off_[s];
+  const int* piv = ipiv_.data() + offsets_[s];
+  bool ok = true;
+  // A NaN/Inf pivot (from NaN/Inf input) counts as singular: never report an inertia for it.
+  auto classify = [&](double lambda) {
+    if (!(std::abs(lambda) > threshold) || !std::isfinite(lambda)) {
+      ok = false;
+    } else if (lambda > 0.0) {
+      ++num_pos_;
+    } else {
+      ++num_neg_;
+    }
+  };
+  int k = 0;
+  while (k < n) {
+    const double dkk = d[k + std::size_t(k) * n];
+    if (piv[k] > 0) {
+      classify(dkk);
+      k += 1;
+      continue;
+    }
+    // 2x2 pivot block [a b; b c], b kept in e_ (ipiv(k), ipiv(k+1) < 0). The pivoting only
+    // picks it when |b| dominates, so b != 0. The det/trace sign rule would give the inertia,
+    // but the singularity test needs the small eigenvalue's magnitude, so compute both
+    // eigenvalues: the large one without cancellation, the small one as det / large.
+    assert(k + 1 < n);
+    const double a = dkk;
+    const double b = e_[offsets_[s] + k];
+    const double c = d[k + 1 + std::size_t(k + 1) * n];
+    const double half_trace = 0.5 * (a + c);
+    const double radius = std::hypot(0.5 * (a - c), b);
+    const double big = half_trace >= 0.0 ? half_trace + radius : half_trace - radius;
+    // Same scaling as LAPACK dsytri: avoids overflow of a*c and b*b.
+    const double det = b * b * ((a / b) * (c / b) - 1.0);
+    classify(big);
+    classify(big != 0.0 ? det / big : 0.0);
+    k += 2;
+  }
+  return ok;
+}
+
+void BlockTridiagonalLdlt::apply_lower_inverse(int s, double* rhs, int ld, int nrhs) const {
+  const int n = sizes_[s];
+  const int* piv = ipiv_.data() + offsets_[s];
+  // Interchanges in formation order; |ipiv(k)| is the partner row for 1x1 and 2x2 pivots alike.
+  for (int j = 0; j < nrhs; ++j) {
+    double* col = rhs + std::size_t(j) * ld;
+    for (int k = 0; k < n; ++k) {
+      const int kp = std::abs(piv[k]) - 1;
+      if (kp != k) std::swap(col[k], col[kp]);
+    }
+  }
+  TrsmUnitLower('N', n, nrhs, d_.data() + a_off_[s], rhs, ld);
+}
+
+void BlockTridiagonalLdlt::apply_lower_transpose_inverse(int s, double* rhs, int ld,
+                                                         int nrhs) const {
+  const int n = sizes_[s];
+  const int* piv = ipiv_.data() + offsets_[s];
+  TrsmUnitLower('T', n, nrhs, d_.data() + a_off_[s], rhs, ld);
+  for (int j = 0; j < nrhs; ++j) {
+    double* col = rhs + std::size_t(j) * ld;
+    for (int k = n - 1; k >= 0; --k) {
+      const int kp = std::abs(piv[k]) - 1;
+      if (kp != k) std::swap(col[k], col[kp]);
+    }
+  }
+}
+
+void BlockTridiagonalLdlt::apply_delta_inverse(int s, double* rhs, int ld, int nrhs) const {
+  const int n = sizes_[s];
+  const double* d = d_.data() + a_off_[s];
+  const double* e = e_.data() + offsets_[s];
+  const int* piv = ipiv_.data() + offsets_[s];
+  for (int k = 0; k < n;) {
+    if (piv[k] > 0) {
+      const double inv = 1.0 / d[k + std::size_t(k) * n];
+      for (int j = 0; j < nrhs; ++j) rhs[k + std::size_t(j) * ld] *= inv;
+      k += 1;
+    } else {
+      // Scaled by the off-diagonal as in LAPACK dsytrs_3, which keeps the 2x2 inverse free of
+      // overflow and of cancellation in the determinant.
+      const double offdiag = e[k];
+      const double a = d[k + std::size_t(k) * n] / offdiag;
+      const double c = d[k + 1 + std::size_t(k + 1) * n] / offdiag;
+      const double denom = a * c - 1.0;
+      for (int j = 0; j < nrhs; ++j) {
+        double* r = rhs + k + std::size_t(j) * ld;
+        const double r0 = r[0] / offdiag;
+        const double r1 = r[1] / offdiag;
+        r[0] = (c * r0 - r1) / denom;
+        r[1] = (a * r1 - r0) / denom;
+      }
+      k += 2;
+    }
+  }
+}
+
+// Default tolerance 1e-14 relative to max|K|: exact rank deficiency leaves pivots at roundoff
+// level (measured <= 1e-16 relative in the tests) while Ipopt's smallest delta_c
+// (1e-8 * mu^0.25 with mu >= 1e-11, i.e. ~6e-11) stays above it for max|K| up to ~1e3.
+//
+// With D_s = P L Delta L^T P^T and W_s = L^{-1} P^T B_s, the Schur update is
+// B_s^T D_s^{-1} B_s = W_s^T Delta^{-1} W_s = W_s^T Z_s. Forming it this way costs one
+// triangular solve plus a lower-triangle-only product (about n^3 + n^3 flops for square
+// blocks) instead of a full D_s^{-1} B_s solve plus a full product (2n^3 + 2n^3).
+bool BlockTridiagonalLdlt::factor() {
+  const int S = num_stages();
+  factored_ = false;
+  failed_stage_ = -1;
+  num_neg_ = 0;
+  num_pos_ = 0;
+  growth_ = 0.0;
+
+  scale_ = MaxAbs(b_.data(), b_.size());
+  for (int s = 0; s < S; ++s) scale_ = std::max(scale_, MaxAbsLower(diagonal_block(s), sizes_[s]));
+  const double threshold = pivot_tolerance_ * scale_;
+  std::copy(a_.begin(), a_.end(), d_.begin());
+
+  // Panel width of the lower-triangle product: narrow enough to skip most of the upper
+  // triangle, wide enough to keep the BLAS calls level 3.
+  constexpr int kPanel = 16;
+  const char uplo = 'L';
+  for (int s = 0; s < S; ++s) {
+    const int n = sizes_[s];
+    if (n == 0) continue;
+    double* d = d_.data() + a_off_[s];
+    if (scale_ > 0.0) growth_ = std::max(growth_, MaxAbsLower(d, n) / scale_);
+
+    int info = 0;
+    dsytrf_rk_(&uplo, &n, d, &n, e_.data() + offsets_[s], ipiv_.data() + offsets_[s], work_.data(),
+               &lwork_, &info, 1);
+    if (info < 0) std::abort();  // Argument error: a bug here, not a property of the matrix.
+    // info > 0 means an exact zero pivot; the factorization is still complete, so the inertia
+    // of D_s can still be read (its zero pivot fails the threshold test).
+    if (!accumulate_inertia(s, threshold) || info > 0) {
+      failed_stage_ = s;
+      return false;
+    }
+
+    const int m = s + 1 < S ? sizes_[s + 1] : 0;
+    if (m == 0) continue;
+    const std::size_t nm = b_off_[s + 1] - b_off_[s];
+    double* w = w_.data();
+    double* z = z_.data() + b_off_[s];
+    std::copy(b_.begin() + std::ptrdiff_t(b_off_[s]), b_.begin() + std::ptrdiff_t(b_off_[s + 1]),
+              w);
+    apply_lower_inverse(s, w, n, m);
+    std::copy(w, w + nm, z);
+    apply_delta_inverse(s, z, n, m);
+    // D_{s+1} = A_{s+1} - W^T Z, lower triangle only: dsytrf_rk reads nothing else, so the
+    // result is symmetric by construction.
+    double* d_next = d_.data() + a_off_[s + 1];
+    for (int j0 = 0; j0 < m; j0 += kPanel) {
+      const int width = std::min(kPanel, m - j0);
+      Gemm('T', 'N', m - j0, width, n, kMinusOne, w + std::size_t(j0) * n, n,
+           z + std::size_t(j0) * n, n, kOne, d_next + j0 + std::size_t(j0) * m, m);
+    }
+  }
+  factored_ = true;
+  return true;
+}
+
+// K = L D L^T with L_{s+1,s} = B_s^T D_s^{-1} and D_s^{-1} = P L_s^{-T} Delta^{-1} L_s^{-1} P^T.
+// Forward:  y_s = L_s^{-1} P^T w_s and w_{s+1} = b_{s+1} - Z_s^T y_s (= B_s^T D_s^{-1} w_s).
+// Backward: x_s = P L_s^{-T} (Delta^{-1} y_s - Z_s x_{s+1}) (= D_s^{-1} (w_s - B_s x_{s+1})).
+// Each stage factor is split across the two sweeps, so no D_s^{-1} B_s is ever needed.
+void BlockTridiagonalLdlt::solve(double* rhs, int nrhs) const {
+  assert(factored_);
+  if (dim_ == 0 || nrhs <= 0) return;
+  const int S = num_stages();
+  const int ld = dim_;
+  for (int s = 0; s < S; ++s) {
+    const int n = sizes_[s];
+    if (n == 0) continue;
+    apply_lower_inverse(s, rhs + offsets_[s], ld, nrhs);
+    if (s + 1 < S) {
+      Gemm('T', 'N', sizes_[s + 1], nrhs, n, kMinusOne, z_.data() + b_off_[s], n, rhs + offsets_[s],
+           ld, kOne, rhs + offsets_[s + 1], ld);
+    }
+  }
+  for (int s = S - 1; s >= 0; --s) {
+    const int n = sizes_[s];
+    if (n == 0) continue;
+    apply_delta_inverse(s, rhs + offsets_[s], ld, nrhs);
+    if (s + 1 < S) {
+      Gemm('N', 'N', n, nrhs, sizes_[s + 1], kMinusOne, z_.data() + b_off_[s], n,
+           rhs + offsets_[s + 1], ld, kOne, rhs + offsets_[s], ld);
+    }
+    apply_lower_transpose_inverse(s, rhs + offsets_[s], ld, nrhs);
+  }
+}
+
+void BlockTridiagonalLdlt::multiply(const double* x, double* y, int nrhs) const {
+  if (dim_ == 0 || nrhs <= 0) return;
+  const int S = num_stages();
+  const int ld = dim_;
+  const char side = 'L';
+  const char uplo = 'L';
+  for (int s = 0; s < S; ++s) {
+    const int n = sizes_[s];
+    if (n == 0) continue;
+    // dsymm with uplo 'L' reads only the lower triangle, matching the fill contract.
+    dsymm_(&side, &uplo, &n, &nrhs, &kOne, diagonal_block(s), &n, x + offsets_[s], &ld, &kZero,
+           y + offsets_[s], &ld, 1, 1);
+    if (s + 1 < S) {
+      Gemm('N', 'N', n, nrhs, sizes_[s + 1], kOne, coupling_block(s), n, x + offsets_[s + 1], ld,
+           kOne, y + offsets_[s], ld);
+    }
+    if (s > 0) {
+      Gemm('T', 'N', n, nrhs, sizes_[s - 1], kOne, coupling_block(s - 1), sizes_[s - 1],
+           x + offsets_[s - 1], ld, kOne, y + offsets_[s], ld);
+    }
+  }
+}
+
+double BlockTridiagonalLdlt::residual(const double* x, const double* b, double* r, int nrhs) const {
+  multiply(x, r, nrhs);
+  const std::size_t total = std::size_t(dim_) * std::size_t(std::max(nrhs, 0));
+  double m = 0.0;
+  for (std::size_t i = 0; i < total; ++i) {
+    r[i] = b[i] - r[i];
+    m = std::max(m, std::abs(r[i]));
+  }
+  return m;
+}
+
+double BlockTridiagonalLdlt::solve_refined(const double* b, double* x, double* work, int nrhs,
+                                           int max_steps, double rel_tol) const {
+  const std::size_t total = std::size_t(dim_) * std::size_t(std::max(nrhs, 0));
+  std::copy(b, b + total, x);
+  solve(x, nrhs);
+  const double b_norm = MaxAbs(b, total);
+  for (int step = 0;; ++step) {
+    const double r_norm = residual(x, b, work, nrhs);
+    const double denom = scale_ * MaxAbs(x, total) + b_norm;
+    const double rel = denom > 0.0 ? r_norm / denom : 0.0;
+    if (rel <= rel_tol || step >= max_steps) return rel;
+    solve(work, nrhs);
+    for (std::size_t i = 0; i < total; ++i) x[i] += work[i];
+  }
+}
+
+}  // namespace iceplan::kkt

@@ -1,0 +1,240 @@
+#include "kkt/kkt_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <utility>
+
+namespace iceplan::kkt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The stage of every row of the augmented system, in Ipopt's order [x | s | y_c | y_d]
+// (IpStdAugSystemSolver.cpp). Ipopt's x is the NLP's variables without the fixed ones when
+// they are made parameters (its default), or all of them (relax_bounds); c and d keep the
+// NLP's row order. Empty when `dim` fits neither.
+std::vector<int> augmented_row_stages(const StageMap& map, int dim) {
+  std::vector<int> equality_stages, inequality_stages;
+  for (std::size_t row = 0; row < map.constraint_stage.size(); ++row) {
+    (map.constraint_equality[row] ? equality_stages : inequality_stages)
+        .push_back(map.constraint_stage[row]);
+  }
+  const int rows_besides_x =
+      static_cast<int>(equality_stages.size() + 2 * inequality_stages.size());
+  const int num_variables = static_cast<int>(map.variable_stage.size());
+  const int num_free = num_variables - static_cast<int>(std::count(map.variable_fixed.begin(),
+                                                                   map.variable_fixed.end(), 1));
+  std::vector<int> stages;
+  if (dim == num_free + rows_besides_x) {
+    for (int i = 0; i < num_variables; ++i) {
+      if (!map.variable_fixed[i]) stages.push_back(map.variable_stage[i]);
+    }
+  } else if (dim == num_variables + rows_besides_x) {
+    stages = map.variable_stage;
+  } else {
+    return {};
+  }
+  stages.insert(stages.end(), inequality_stages.begin(), inequality_stages.end());
+  stages.insert(stages.end(), equality_stages.begin(), equality_stages.end());
+  stages.insert(stages.end(), inequality_stages.begin(), inequality_stages.end());
+  return stages;
+}
+
+}  // namespace
+
+KktSolver::KktSolver(KktSolverSettings settings)
+    : settings_(settings), mumps_(new Ipopt::MumpsSolverInterface()) {}
+
+KktSolver::~KktSolver() = default;
+
+void KktSolver::start_solve(StageMap stages, const KktSolverSettings& settings) {
+  stages_ = std::move(stages);
+  settings_ = settings;
+  record_ = KktSolverRecord{};
+  mumps_active_ = settings_.factorization == Factorization::kMumps;
+}
+
+bool KktSolver::InitializeImpl(const Ipopt::OptionsList& options, const std::string& prefix) {
+  // MUMPS reads its own options (mumps_pivtol, ...) as it would inside Ipopt.
+  if (HaveIpData()) return mumps_->Initialize(Jnlst(), IpNLP(), IpData(), IpCq(), options, prefix);
+  return mumps_->ReducedInitialize(Jnlst(), options, prefix);
+}
+
+Ipopt::ESymSolverStatus KktSolver::InitializeStructure(Ipopt::Index dim, Ipopt::Index nonzeros,
+                                                       const Ipopt::Index* ia,
+                                                       const Ipopt::Index* ja) {
+  dim_ = dim;
+  nonzeros_ = nonzeros;
+  ia_ = ia;
+  ja_ = ja;
+  values_.assign(static_cast<std::size_t>(nonzeros), 0.0);
+  mumps_structure_known_ = false;
+  if (mumps_active_) return Ipopt::SYMSOLVER_SUCCESS;
+  std::string why;
+  if (!learn_structure(ia, ja, why)) {
+    mumps_active_ = true;
+    record_.fell_back = true;
+    record_.fallback_reason = why;
+  }
+  return Ipopt::SYMSOLVER_SUCCESS;
+}
+
+bool KktSolver::learn_structure(const Ipopt::Index* ia, const Ipopt::Index* ja, std::string& why) {
+  const std::vector<int> row_stage = augmented_row_stages(stages_, dim_);
+  if (row_stage.empty()) {
+    why = "the augmented system has " + std::to_string(dim_) +
+          " rows, not the NLP's (e.g. Ipopt's extended limited-memory system)";
+    return false;
+  }
+  std::vector<int> sizes(static_cast<std::size_t>(stages_.num_stages), 0);
+  stage_position_.resize(static_cast<std::size_t>(dim_));
+  std::vector<int> local(static_cast<std::size_t>(dim_));
+  for (int row = 0; row < dim_; ++row) local[row] = sizes[row_stage[row]]++;
+  std::vector<int> offset(sizes.size() + 1, 0);
+  for (std::size_t s = 0; s < sizes.size(); ++s) offset[s + 1] = offset[s] + sizes[s];
+  for (int row = 0; row < dim_; ++row) stage_position_[row] = offset[row_stage[row]] + local[row];
+
+  ldlt_ = std::make_unique<BlockTridiagonalLdlt>(sizes);
+  ldlt_->set_pivot_tolerance(settings_.pivot_tolerance);
+  destination_.resize(static_cast<std::size_t>(nonzeros_));
+  for (int k = 0; k < nonzeros_; ++k) {
+    int r = ia[k] - 1;  // Ipopt's triplets are 1-based
+    int c = ja[k] - 1;
+    if (row_stage[r] > row_stage[c] || (row_stage[r] == row_stage[c] && local[r] < local[c])) {
+      std::swap(r, c);
+    }
+    const int sr = row_stage[r];
+    const int sc = row_stage[c];
+    if (sr == sc) {  // lower triangle of the diagonal block: row local[r] >= column local[c]
+      destination_[k] =
+          ldlt_->diagonal_block(sr) + static_cast<std::size_t>(local[c]) * sizes[sr] + local[r];
+    } else if (sc == sr + 1) {  // rows of stage sr, columns of stage sr + 1
+      destination_[k] =
+          ldlt_->coupling_block(sr) + static_cast<std::size_t>(local[c]) * sizes[sr] + local[r];
+    } else {
+      why = "entry (" + std::to_string(r) + ", " + std::to_string(c) + ") couples stages " +
+            std::to_string(sr) + " and " + std::to_string(sc) + ": not block-tridiagonal";
+      return false;
+    }
+  }
+  return true;
+}
+
+double* KktSolver::GetValuesArrayPtr() {
+  if (mumps_active_) {
+    if (!mumps_structure_known_) {
+      mumps_->InitializeStructure(dim_, nonzeros_, ia_, ja_);
+      mumps_structure_known_ = true;
+    }
+    return mumps_->GetValuesArrayPtr();
+  }
+  return values_.data();
+}
+
+bool KktSolver::factor_structured() {
+  const auto start = Clock::now();
+  ldlt_->set_zero();
+  for (int k = 0; k < nonzeros_; ++k) *destination_[k] += values_[k];
+  const bool ok = ldlt_->factor();
+  record_.factor_wall_s += seconds_since(start);
+  ++record_.structured_factorizations;
+  negative_eigenvalues_ = ldlt_->negative_eigenvalues();
+  return ok;
+}
+
+Ipopt::ESymSolverStatus KktSolver::MultiSolve(bool new_matrix, const Ipopt::Index*,
+                                              const Ipopt::Index*, Ipopt::Index nrhs,
+                                              double* rhs_vals, bool check_NegEVals,
+                                              Ipopt::Index numberOfNegEVals) {
+  if (mumps_active_) {
+    return mumps_solve(new_matrix, nrhs, rhs_vals, check_NegEVals, numberOfNegEVals);
+  }
+  if (new_matrix || refactor_pending_) {
+    refactor_pending_ = false;
+    if (!factor_structured()) {
+      ++record_.singular_reports;
+      return Ipopt::SYMSOLVER_SINGULAR;
+    }
+    if (settings_.fail_at_factorization == record_.structured_factorizations) {
+      return fall_back("forced at structured factorization " +
+                           std::to_string(record_.structured_factorizations) + " (test hook)",
+                       nrhs, rhs_vals, check_NegEVals, numberOfNegEVals);
+    }
+  }
+  if (check_NegEVals && negative_eigenvalues_ != numberOfNegEVals) {
+    return Ipopt::SYMSOLVER_WRONG_INERTIA;
+  }
+
+  const auto start = Clock::now();
+  const std::size_t total = static_cast<std::size_t>(dim_) * static_cast<std::size_t>(nrhs);
+  if (rhs_.size() < total) {
+    rhs_.resize(total);
+    solution_.resize(total);
+    work_.resize(total);
+  }
+  for (Ipopt::Index j = 0; j < nrhs; ++j) {
+    const std::size_t column = static_cast<std::size_t>(j) * dim_;
+    for (int row = 0; row < dim_; ++row) {
+      rhs_[column + stage_position_[row]] = rhs_vals[column + row];
+    }
+  }
+  const double residual = ldlt_->solve_refined(rhs_.data(), solution_.data(), work_.data(), nrhs,
+                                               settings_.max_refinement_steps, 1e-14);
+  record_.solve_wall_s += seconds_since(start);
+  if (!(residual <= settings_.residual_tolerance)) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.3g", residual);
+    return fall_back(std::string("relative residual ") + text + " after refinement", nrhs, rhs_vals,
+                     check_NegEVals, numberOfNegEVals);
+  }
+  for (Ipopt::Index j = 0; j < nrhs; ++j) {
+    const std::size_t column = static_cast<std::size_t>(j) * dim_;
+    for (int row = 0; row < dim_; ++row) {
+      rhs_vals[column + row] = solution_[column + stage_position_[row]];
+    }
+  }
+  return Ipopt::SYMSOLVER_SUCCESS;
+}
+
+Ipopt::ESymSolverStatus KktSolver::fall_back(const std::string& reason, Ipopt::Index nrhs,
+                                             double* rhs_vals, bool check_NegEVals,
+                                             Ipopt::Index numberOfNegEVals) {
+  record_.fell_back = true;
+  record_.fallback_reason = reason;
+  record_.fallback_after_factorizations = record_.structured_factorizations;
+  mumps_active_ = true;
+  std::copy(values_.begin(), values_.end(), GetValuesArrayPtr());
+  return mumps_solve(true, nrhs, rhs_vals, check_NegEVals, numberOfNegEVals);
+}
+
+Ipopt::ESymSolverStatus KktSolver::mumps_solve(bool new_matrix, Ipopt::Index nrhs, double* rhs_vals,
+                                               bool check_NegEVals, Ipopt::Index numberOfNegEVals) {
+  if (!mumps_structure_known_) GetValuesArrayPtr();
+  const auto start = Clock::now();
+  const Ipopt::ESymSolverStatus status =
+      mumps_->MultiSolve(new_matrix, ia_, ja_, nrhs, rhs_vals, check_NegEVals, numberOfNegEVals);
+  (new_matrix ? record_.factor_wall_s : record_.solve_wall_s) += seconds_since(start);
+  if (new_matrix) ++record_.mumps_factorizations;
+  return status;
+}
+
+Ipopt::Index KktSolver::NumberOfNegEVals() const {
+  return mumps_active_ ? mumps_->NumberOfNegEVals() : negative_eigenvalues_;
+}
+
+bool KktSolver::IncreaseQuality() {
+  if (mumps_active_) return mumps_->IncreaseQuality();
+  if (!ldlt_->increase_quality()) return false;
+  // Ipopt may re-solve without new values: the stricter factorization is made then.
+  refactor_pending_ = true;
+  return true;
+}
+
+}  // namespace iceplan::kkt

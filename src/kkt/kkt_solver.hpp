@@ -1,0 +1,120 @@
+// The linear solver behind every Ipopt step: the augmented (KKT) system
+//
+//   [ W + D_x + dx I      0        J_c^T    J_d^T ]   x
+//   [      0          D_s + dx I     0       -I   ]   s (slacks of the inequalities)
+//   [     J_c             0       -dc I      0    ]   y_c
+//   [     J_d            -I         0      -dc I  ]   y_d
+//
+// arrives here as triplets from Ipopt's TSymLinearSolver. Ordered by stage (a node's variables
+// and the rows that end at that node, see Layout::constraint_stage), it is block-tridiagonal,
+// and BlockTridiagonalLdlt factors it with no analysis, fill or allocation. MUMPS stays
+// behind the same interface: as the reference (`solver.linear_solver: mumps`), from the start
+// when the system does not have the stage structure (e.g. Ipopt's extended limited-memory
+// system), and for the rest of a solve when a structured factorization is not accurate.
+#pragma once
+
+#include <IpMumpsSolverInterface.hpp>
+#include <IpSparseSymLinearSolverInterface.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kkt/block_tridiagonal_ldlt.hpp"
+
+namespace iceplan::kkt {
+
+// Where the NLP's variables and constraints sit in the stage order.
+struct StageMap {
+  int num_stages = 0;
+  std::vector<int> variable_stage;        // per NLP variable
+  std::vector<char> variable_fixed;       // x_l == x_u: Ipopt removes it (make_parameter)
+  std::vector<int> constraint_stage;      // per NLP constraint row
+  std::vector<char> constraint_equality;  // g_l == g_u: Ipopt's c rows, else d rows
+};
+
+enum class Factorization { kStructured, kMumps };
+
+struct KktSolverSettings {
+  Factorization factorization = Factorization::kStructured;
+  // Relative to the largest entry of the matrix. Ipopt's barrier terms reach 1e10 near active
+  // bounds while legitimate Schur pivots are tiny then, so only a (numerically) exact zero is
+  // singular; inaccuracy is caught by the residual test below instead.
+  double pivot_tolerance = 1e-20;
+  // A structured solve whose relative residual stays above this after refinement hands the
+  // solve to MUMPS (Ipopt's own refinement expects residual ratios of about 1e-10).
+  double residual_tolerance = 1e-10;
+  int max_refinement_steps = 3;
+  // Tests only: treat the structured factorization number N (1-based) as inaccurate.
+  int fail_at_factorization = 0;
+};
+
+// What one Ipopt solve asked of the linear solver, for summary.json and the benchmarks.
+struct KktSolverRecord {
+  int structured_factorizations = 0;
+  int mumps_factorizations = 0;
+  int singular_reports = 0;  // structured factorizations reported singular to Ipopt
+  double factor_wall_s = 0.0;
+  double solve_wall_s = 0.0;
+  bool fell_back = false;
+  int fallback_after_factorizations = 0;  // structured factorizations before the fallback
+  std::string fallback_reason;
+};
+
+class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
+ public:
+  explicit KktSolver(KktSolverSettings settings);
+  ~KktSolver() override;
+
+  const KktSolverRecord& record() const { return record_; }
+  // Called before each Ipopt solve, with the NLP's stages as its bounds make them: a solve
+  // starts with the chosen factorization again, and a fresh record.
+  void start_solve(StageMap stages, const KktSolverSettings& settings);
+
+  bool InitializeImpl(const Ipopt::OptionsList& options, const std::string& prefix) override;
+  Ipopt::ESymSolverStatus InitializeStructure(Ipopt::Index dim, Ipopt::Index nonzeros,
+                                              const Ipopt::Index* ia,
+                                              const Ipopt::Index* ja) override;
+  double* GetValuesArrayPtr() override;
+  Ipopt::ESymSolverStatus MultiSolve(bool new_matrix, const Ipopt::Index* ia,
+                                     const Ipopt::Index* ja, Ipopt::Index nrhs, double* rhs_vals,
+                                     bool check_NegEVals, Ipopt::Index numberOfNegEVals) override;
+  Ipopt::Index NumberOfNegEVals() const override;
+  bool IncreaseQuality() override;
+  bool ProvidesInertia() const override { return true; }
+  EMatrixFormat MatrixFormat() const override { return Triplet_Format; }
+
+ private:
+  // Learns the stage of every row and where each triplet lands; false (with the reason) when
+  // the system is not the NLP's or not block-tridiagonal in stage order.
+  bool learn_structure(const Ipopt::Index* ia, const Ipopt::Index* ja, std::string& why);
+  bool factor_structured();
+  // Hands this and every later system of the solve to MUMPS.
+  Ipopt::ESymSolverStatus fall_back(const std::string& reason, Ipopt::Index nrhs, double* rhs_vals,
+                                    bool check_NegEVals, Ipopt::Index numberOfNegEVals);
+  Ipopt::ESymSolverStatus mumps_solve(bool new_matrix, Ipopt::Index nrhs, double* rhs_vals,
+                                      bool check_NegEVals, Ipopt::Index numberOfNegEVals);
+
+  StageMap stages_;
+  KktSolverSettings settings_;
+  KktSolverRecord record_;
+
+  int dim_ = 0;
+  int nonzeros_ = 0;
+  const Ipopt::Index* ia_ = nullptr;
+  const Ipopt::Index* ja_ = nullptr;
+  std::vector<double> values_;  // Ipopt writes the triplet values here
+
+  std::unique_ptr<BlockTridiagonalLdlt> ldlt_;
+  std::vector<int> stage_position_;   // row of the augmented system -> row in stage order
+  std::vector<double*> destination_;  // triplet -> the block entry it adds into
+  std::vector<double> rhs_, solution_, work_;
+  bool refactor_pending_ = false;  // IncreaseQuality() asks for a stricter factorization
+  int negative_eigenvalues_ = 0;
+
+  Ipopt::SmartPtr<Ipopt::MumpsSolverInterface> mumps_;
+  bool mumps_active_ = false;
+  bool mumps_structure_known_ = false;
+};
+
+}  // namespace iceplan::kkt
