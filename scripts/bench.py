@@ -50,39 +50,70 @@ def solve(cli, scenario, out_dir, extra):
         return json.load(f)
 
 
+def factorizations(summary):
+    ls = summary.get("linear_solver", {})
+    return ls.get("structured_factorizations", 0) + ls.get("mumps_factorizations", 0)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--cli", default=os.path.join(REPO, "build", "iceplan"))
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--rows", default="", help="comma-separated subset, e.g. B2,B9")
+    parser.add_argument("--solvers", default="structured,mumps",
+                        help="linear solvers to compare, interleaved run by run (solver.linear_solver)")
     parser.add_argument("--set", action="append", default=[], help="passed to iceplan solve --set")
     args = parser.parse_args()
     wanted = set(args.rows.split(",")) if args.rows else None
+    solvers = args.solvers.split(",")
     extra = [a for s in args.set for a in ("--set", s)]
 
-    header = ("row", "status", "iter", "objective", "wall ms", "ms/iter", "fn-eval % (Ipopt CPU)",
-              "fn-eval % (wall)", "thesis iter / s", "CasADi iter / ms")
+    header = ("row", "solver", "status", "iter", "objective", "fact/iter", "ms/fact", "ms/iter",
+              "wall ms", "fn-eval % (wall)", "vs " + solvers[-1], "vs CasADi", "fallback")
     print("| " + " | ".join(header) + " |")
     print("|" + "|".join("---" for _ in header) + "|")
+    ratios = {s: [] for s in solvers}
+    casadi_ratios = {s: [] for s in solvers}
     with tempfile.TemporaryDirectory() as tmp:
         for row, stem, thesis_iter, thesis_s in ROWS:
             if wanted and row not in wanted:
                 continue
             scenario = os.path.join(REPO, "scenarios", "thesis", stem + ".yaml")
-            runs = [solve(args.cli, scenario, os.path.join(tmp, "%s_%d" % (row, i)), extra)
-                    for i in range(args.repeat)]
-            wall_ms = statistics.median(r["wall_time_s"] * 1e3 for r in runs)
-            last = runs[-1]
-            cpu_total = last["ipopt_cpu_time_s"] + last["function_evaluation_cpu_time_s"]
-            fn_cpu_share = 100 * last["function_evaluation_cpu_time_s"] / cpu_total if cpu_total else 0
-            fn_wall_share = 100 * statistics.median(
-                r["evaluation_wall_time_s"] / r["wall_time_s"] for r in runs)
-            casadi = CASADI.get(row)
-            print("| %s | %s | %d | %.6g | %.1f | %.3f | %.1f | %.1f | %d / %.3f | %s |" % (
-                row, last["status_message"], last["iterations"], last["objective_value"], wall_ms,
-                wall_ms / max(1, last["iterations"]), fn_cpu_share, fn_wall_share, thesis_iter,
-                thesis_s, "%d / %d" % casadi if casadi else ""))
-            sys.stdout.flush()
+            runs = {s: [] for s in solvers}
+            for i in range(args.repeat):  # interleaved: load drifts hit every solver alike
+                for s in solvers:
+                    out = os.path.join(tmp, "%s_%s_%d" % (row, s, i))
+                    runs[s].append(solve(args.cli, scenario, out,
+                                         extra + ["--set", "solver.linear_solver=" + s]))
+            wall = {s: statistics.median(r["wall_time_s"] * 1e3 for r in runs[s]) for s in solvers}
+            for s in solvers:
+                last = runs[s][-1]
+                it = max(1, last["iterations"])
+                fact = factorizations(last)
+                fact_ms = statistics.median(
+                    1e3 * r["linear_solver"]["factorization_wall_time_s"] / max(1, factorizations(r))
+                    for r in runs[s])
+                fn_wall_share = 100 * statistics.median(
+                    r["evaluation_wall_time_s"] / r["wall_time_s"] for r in runs[s])
+                ratio = wall[s] / wall[solvers[-1]]
+                ratios[s].append(ratio)
+                casadi = CASADI.get(row)
+                vs_casadi = ""
+                if casadi:
+                    casadi_ratios[s].append(wall[s] / casadi[1])
+                    vs_casadi = "%.2f (%d it / %d ms)" % (wall[s] / casadi[1], casadi[0], casadi[1])
+                ls = last.get("linear_solver", {})
+                print("| %s | %s | %s | %d | %.6g | %.2f | %.3f | %.3f | %.1f | %.1f | %.2f | %s | %s |" % (
+                    row, s, last["status_message"], last["iterations"], last["objective_value"],
+                    fact / it, fact_ms, wall[s] / it, wall[s], fn_wall_share, ratio, vs_casadi,
+                    ls.get("fallback_reason", "") if ls.get("fell_back_to_mumps") else ""))
+                sys.stdout.flush()
+    for s in solvers:
+        if ratios[s]:
+            print("%s: geometric mean of wall time vs %s %.3f over %d rows; vs CasADi %s" % (
+                s, solvers[-1], statistics.geometric_mean(ratios[s]), len(ratios[s]),
+                "%.3f over %d rows" % (statistics.geometric_mean(casadi_ratios[s]), len(casadi_ratios[s]))
+                if casadi_ratios[s] else "-"))
 
 
 if __name__ == "__main__":

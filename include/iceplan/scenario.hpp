@@ -94,7 +94,7 @@ struct IpoptOption {
 
 struct SolverSettings {
   HessianMode hessian = HessianMode::kExact;
-  LinearSolverKind linear_solver = LinearSolverKind::kMumps;
+  LinearSolverKind linear_solver = LinearSolverKind::kStructured;
   double tol = 1e-8;
   int max_iter = 3000;
   std::vector<IpoptOption> ipopt;  // in file order; applied after the settings above

@@ -23,7 +23,7 @@ struct SolveSummary {
   int jacobian_nonzeros = 0;
   int hessian_nonzeros = 0;
   // The linear algebra of the solve (src/kkt/): which factorization, how often, how long.
-  std::string linear_solver = "mumps";  // the scenario's choice: structured | mumps
+  std::string linear_solver = "structured";  // the scenario's choice: structured | mumps
   int structured_factorizations = 0;
   int mumps_factorizations = 0;
   double factorization_wall_time_s = 0.0;  // factorizations (and MUMPS's first solve with each)

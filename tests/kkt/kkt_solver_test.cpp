@@ -1,0 +1,351 @@
+// The structured linear solver as Ipopt drives it: KKT systems assembled from the real NLP at
+// random points, in Ipopt's triplet format and row order, against a dense reference; and
+// whole solves with both linear solvers.
+#include "kkt/kkt_solver.hpp"
+
+#include <gtest/gtest.h>
+#include <IpIpoptApplication.hpp>
+
+#include <Eigen/Dense>
+#include <random>
+#include <sstream>
+#include <vector>
+
+#include "iceplan/report.hpp"
+#include "iceplan/solve.hpp"
+#include "nlp/collocation_nlp.hpp"
+#include "nlp/initial_guess.hpp"
+#include "test_scenarios.hpp"
+
+namespace iceplan {
+namespace {
+
+// An augmented system as StdAugSystemSolver builds it for an equality-constrained NLP:
+// rows [x (free variables) | y_c], lower-triangle triplets, 1-based, duplicates allowed.
+struct AugmentedSystem {
+  int dim = 0;
+  int num_constraints = 0;
+  std::vector<int> rows, cols;
+  std::vector<double> values;
+
+  void add(int r, int c, double v) {
+    rows.push_back(r + 1);
+    cols.push_back(c + 1);
+    values.push_back(v);
+  }
+  Eigen::MatrixXd dense() const {
+    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(dim, dim);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const int r = rows[i] - 1;
+      const int c = cols[i] - 1;
+      k(r, c) += values[i];
+      if (r != c) k(c, r) += values[i];
+    }
+    return k;
+  }
+};
+
+struct Regularisation {
+  double delta_x = 1e-4;  // Ipopt's inertia correction on the Hessian block
+  double delta_c = 0.0;   // and on the constraint block
+  bool zero_first_constraint_row = false;
+};
+
+AugmentedSystem assemble(const CollocationNlp& nlp, const Eigen::VectorXd& z,
+                         const Eigen::VectorXd& lambda, std::mt19937& rng,
+                         const Regularisation& reg) {
+  const Layout& layout = nlp.layout();
+  const Sparsity& sparsity = nlp.sparsity();
+  std::vector<int> free_index(layout.num_variables(), -1);
+  int num_free = 0;
+  for (int i = 0; i < layout.num_variables(); ++i) {
+    if (nlp.lower_bounds()[i] != nlp.upper_bounds()[i]) free_index[i] = num_free++;
+  }
+  AugmentedSystem system;
+  system.num_constraints = layout.num_constraints();
+  system.dim = num_free + system.num_constraints;
+
+  std::vector<double> hessian(sparsity.hessian_rows.size());
+  nlp.hessian_values(z.data(), 1.0, lambda.data(), hessian.data());
+  for (std::size_t k = 0; k < hessian.size(); ++k) {
+    const int r = free_index[sparsity.hessian_rows[k]];
+    const int c = free_index[sparsity.hessian_cols[k]];
+    if (r >= 0 && c >= 0) system.add(r, c, hessian[k]);
+  }
+  // The barrier term of the bounded variables, as wide a range as Ipopt's.
+  std::uniform_real_distribution<double> log_barrier(-3.0, 4.0);
+  for (int i = 0; i < num_free; ++i) system.add(i, i, std::pow(10.0, log_barrier(rng)));
+  for (int i = 0; i < num_free; ++i) system.add(i, i, reg.delta_x);
+
+  std::vector<double> jacobian(sparsity.jacobian_rows.size());
+  nlp.jacobian_values(z.data(), jacobian.data());
+  for (std::size_t k = 0; k < jacobian.size(); ++k) {
+    const int row = sparsity.jacobian_rows[k];
+    const int c = free_index[sparsity.jacobian_cols[k]];
+    const double v = reg.zero_first_constraint_row && row == 0 ? 0.0 : jacobian[k];
+    if (c >= 0) system.add(num_free + row, c, v);
+  }
+  for (int row = 0; row < system.num_constraints; ++row) {
+    system.add(num_free + row, num_free + row, -reg.delta_c);
+  }
+  return system;
+}
+
+// A solver as Ipopt holds it, initialised with Ipopt's registered options (MUMPS reads its
+// own when the solver falls back).
+class SolverFixture {
+ public:
+  explicit SolverFixture(const CollocationNlp& nlp, kkt::KktSolverSettings settings = {})
+      : app_(IpoptApplicationFactory()), solver_(new kkt::KktSolver(settings)) {
+    std::istringstream no_options;
+    app_->Options()->SetIntegerValue("print_level", 0);
+    EXPECT_EQ(app_->Initialize(no_options), Ipopt::Solve_Succeeded);
+    EXPECT_TRUE(solver_->ReducedInitialize(*app_->Jnlst(), *app_->Options(), ""));
+    solver_->start_solve(nlp.stage_map(), settings);
+  }
+  kkt::KktSolver& solver() { return *solver_; }
+
+  Ipopt::ESymSolverStatus factor_and_solve(const AugmentedSystem& system, Eigen::VectorXd& rhs,
+                                           int expected_negative) {
+    if (!structure_known_) {
+      EXPECT_EQ(solver_->InitializeStructure(system.dim, static_cast<int>(system.values.size()),
+                                             system.rows.data(), system.cols.data()),
+                Ipopt::SYMSOLVER_SUCCESS);
+      structure_known_ = true;
+    }
+    std::copy(system.values.begin(), system.values.end(), solver_->GetValuesArrayPtr());
+    return solver_->MultiSolve(true, system.rows.data(), system.cols.data(), 1, rhs.data(),
+                               expected_negative >= 0, expected_negative);
+  }
+
+ private:
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
+  Ipopt::SmartPtr<kkt::KktSolver> solver_;
+  bool structure_known_ = false;
+};
+
+struct Shape {
+  int segments;
+  int targets;
+};
+
+class RandomKkt : public ::testing::TestWithParam<Shape> {};
+
+TEST_P(RandomKkt, InertiaIsExactAndSolutionMatchesDenseReference) {
+  const Shape shape = GetParam();
+  const Scenario scenario = testing::small_scenario(
+      shape.targets > 0 ? ObjectiveKind::kUncertainty : ObjectiveKind::kQuadratic, shape.segments,
+      shape.targets);
+  CollocationNlp nlp(scenario);
+  std::mt19937 rng(1234 + shape.segments * 10 + shape.targets);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const Eigen::VectorXd guess = initial_guess(scenario, nlp.layout());
+  int solved = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    Eigen::VectorXd z = guess;
+    for (Eigen::Index i = 0; i < z.size(); ++i) z[i] += 0.5 * noise(rng);
+    Eigen::VectorXd lambda(nlp.layout().num_constraints());
+    for (Eigen::Index i = 0; i < lambda.size(); ++i) lambda[i] = 10.0 * noise(rng);
+    const Regularisation reg{trial % 2 == 0 ? 1e-4 : 1.0, trial % 4 < 2 ? 0.0 : 1e-8};
+    const AugmentedSystem system = assemble(nlp, z, lambda, rng, reg);
+    const Eigen::MatrixXd dense = system.dense();
+    const Eigen::VectorXd eigenvalues =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dense).eigenvalues();
+    const int negative = static_cast<int>((eigenvalues.array() < 0.0).count());
+    ASSERT_GT(eigenvalues.cwiseAbs().minCoeff(), 1e-10 * eigenvalues.cwiseAbs().maxCoeff())
+        << "the reference must be clearly nonsingular";
+
+    Eigen::VectorXd b(system.dim);
+    for (Eigen::Index i = 0; i < b.size(); ++i) b[i] = noise(rng);
+    SolverFixture fixture(nlp);
+    Eigen::VectorXd x = b;
+    // Told the true count, the solver accepts; its own count is the true one.
+    ASSERT_EQ(fixture.factor_and_solve(system, x, negative), Ipopt::SYMSOLVER_SUCCESS);
+    EXPECT_EQ(fixture.solver().NumberOfNegEVals(), negative);
+    EXPECT_FALSE(fixture.solver().record().fell_back) << fixture.solver().record().fallback_reason;
+    const Eigen::VectorXd reference = dense.fullPivLu().solve(b);
+    EXPECT_LT((x - reference).norm(), 1e-8 * (1.0 + reference.norm()));
+    // Told another count, it reports the wrong inertia (Ipopt then regularises).
+    Eigen::VectorXd again = b;
+    EXPECT_EQ(fixture.factor_and_solve(system, again, negative + 1),
+              Ipopt::SYMSOLVER_WRONG_INERTIA);
+    ++solved;
+  }
+  EXPECT_EQ(solved, 8);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shapes, RandomKkt,
+                         ::testing::Values(Shape{1, 0}, Shape{2, 0}, Shape{30, 0}, Shape{1, 1},
+                                           Shape{2, 1}, Shape{30, 1}, Shape{2, 4}, Shape{30, 4}),
+                         [](const ::testing::TestParamInfo<Shape>& param_info) {
+                           return "S" + std::to_string(param_info.param.segments) + "_K" +
+                                  std::to_string(param_info.param.targets);
+                         });
+
+TEST(KktSolver, ZeroConstraintRowIsReportedSingular) {
+  const Scenario scenario = testing::small_scenario(ObjectiveKind::kUncertainty, 4, 1);
+  CollocationNlp nlp(scenario);
+  std::mt19937 rng(7);
+  const Eigen::VectorXd z = initial_guess(scenario, nlp.layout());
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(nlp.layout().num_constraints());
+  Regularisation reg;
+  reg.zero_first_constraint_row = true;  // a defect with no Jacobian and delta_c = 0
+  const AugmentedSystem system = assemble(nlp, z, lambda, rng, reg);
+  SolverFixture fixture(nlp);
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(system.dim);
+  EXPECT_EQ(fixture.factor_and_solve(system, x, nlp.layout().num_constraints()),
+            Ipopt::SYMSOLVER_SINGULAR);
+  EXPECT_EQ(fixture.solver().record().singular_reports, 1);
+  // With delta_c > 0 (what Ipopt does next) the same system is regular again.
+  reg.delta_c = 1e-8;
+  const AugmentedSystem regularised = assemble(nlp, z, lambda, rng, reg);
+  Eigen::VectorXd y = Eigen::VectorXd::Ones(regularised.dim);
+  EXPECT_EQ(fixture.factor_and_solve(regularised, y, nlp.layout().num_constraints()),
+            Ipopt::SYMSOLVER_SUCCESS);
+}
+
+TEST(KktSolver, DuplicatedDefectIsSingularOnceQualityIsRaised) {
+  // Two identical constraint rows: rank-deficient in floating point, not exactly. A stricter
+  // pivot test (Ipopt's IncreaseQuality) must end in "singular", never in a wrong success.
+  const Scenario scenario = testing::small_scenario(ObjectiveKind::kQuadratic, 3, 0);
+  CollocationNlp nlp(scenario);
+  std::mt19937 rng(11);
+  const Eigen::VectorXd z = initial_guess(scenario, nlp.layout());
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Zero(nlp.layout().num_constraints());
+  AugmentedSystem system = assemble(nlp, z, lambda, rng, Regularisation{});
+  // Row 1 of g (segment 0's east defect) := row 0's entries: same stage, same columns.
+  const int first_c = system.dim - system.num_constraints;
+  const std::size_t original = system.values.size();
+  for (std::size_t k = 0; k < original; ++k) {
+    const int r = system.rows[k] - 1;
+    const int c = system.cols[k] - 1;
+    if (r == first_c + 1 && c < first_c) system.values[k] = 0.0;
+    if (r == first_c && c < first_c) system.add(first_c + 1, c, system.values[k]);
+  }
+  kkt::KktSolverSettings settings;
+  SolverFixture fixture(nlp, settings);
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(system.dim);
+  Ipopt::ESymSolverStatus status =
+      fixture.factor_and_solve(system, x, nlp.layout().num_constraints());
+  int raised = 0;
+  while (status != Ipopt::SYMSOLVER_SINGULAR && fixture.solver().IncreaseQuality()) {
+    x.setOnes();
+    status = fixture.factor_and_solve(system, x, nlp.layout().num_constraints());
+    ++raised;
+  }
+  EXPECT_EQ(status, Ipopt::SYMSOLVER_SINGULAR) << "after " << raised << " IncreaseQuality calls";
+}
+
+SolveOptions quiet() {
+  SolveOptions o;
+  o.print_log = false;
+  return o;
+}
+
+Scenario with_solver(Scenario s, LinearSolverKind kind) {
+  s.solver.linear_solver = kind;
+  return s;
+}
+
+void expect_optimal_and_flyable(const Scenario& s, const Solution& solution) {
+  EXPECT_EQ(solution.summary.status, "Solve_Succeeded");
+  EXPECT_LT(solution.summary.max_constraint_violation, 1e-6);
+  EXPECT_LT(evaluate_plan(s, solution).rk4_max_position_deviation_m, 5.0);
+}
+
+class BothSolvers : public ::testing::TestWithParam<int> {};
+
+TEST_P(BothSolvers, ReachOptimalFlyablePlans) {
+  Scenario base;
+  switch (GetParam()) {
+    case 0:
+      base = testing::row_b2();
+      break;
+    case 1:
+      base = testing::row_b9();
+      break;
+    default:
+      base = testing::small_scenario(ObjectiveKind::kUncertainty, 30, 4);
+  }
+  for (LinearSolverKind kind : {LinearSolverKind::kStructured, LinearSolverKind::kMumps}) {
+    const Scenario s = with_solver(base, kind);
+    const Solution solution = solve(s, quiet());
+    SCOPED_TRACE(to_string(kind));
+    expect_optimal_and_flyable(s, solution);
+    EXPECT_EQ(solution.summary.linear_solver, to_string(kind));
+    EXPECT_FALSE(solution.summary.linear_solver_fell_back) << solution.summary.fallback_reason;
+    if (kind == LinearSolverKind::kStructured) {
+      EXPECT_GT(solution.summary.structured_factorizations, solution.summary.iterations);
+      EXPECT_EQ(solution.summary.mumps_factorizations, 0);
+    } else {
+      EXPECT_EQ(solution.summary.structured_factorizations, 0);
+      EXPECT_GT(solution.summary.mumps_factorizations, solution.summary.iterations);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Rows, BothSolvers, ::testing::Values(0, 1, 2),
+                         [](const ::testing::TestParamInfo<int>& param_info) {
+                           return std::string(param_info.param == 0   ? "B2"
+                                              : param_info.param == 1 ? "B9"
+                                                                      : "FourTargets");
+                         });
+
+TEST(KktSolver, WellConditionedTinyProblemGivesTheSameIteratesWithBothSolvers) {
+  Scenario s = testing::small_scenario(ObjectiveKind::kQuadratic, 2, 0);
+  s.targets.push_back(testing::make_target("near", 20.0, 20.0));
+  const Solution structured = solve(with_solver(s, LinearSolverKind::kStructured), quiet());
+  const Solution mumps = solve(with_solver(s, LinearSolverKind::kMumps), quiet());
+  ASSERT_TRUE(structured.summary.solved);
+  ASSERT_TRUE(mumps.summary.solved);
+  EXPECT_EQ(structured.summary.iterations, mumps.summary.iterations);
+  EXPECT_LT((structured.z - mumps.z).cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT(
+      (structured.constraint_multipliers - mumps.constraint_multipliers).cwiseAbs().maxCoeff(),
+      1e-6);
+}
+
+TEST(KktSolver, ForcedFailureFallsBackToMumpsAndKeepsThePlan) {
+  const Scenario s = with_solver(testing::row_b9(), LinearSolverKind::kStructured);
+  SolveOptions options = quiet();
+  options.fail_structured_factorization_at = 5;
+  const Solution solution = solve(s, options);
+  expect_optimal_and_flyable(s, solution);
+  EXPECT_TRUE(solution.summary.linear_solver_fell_back);
+  EXPECT_EQ(solution.summary.fallback_after_factorizations, 5);
+  EXPECT_EQ(solution.summary.structured_factorizations, 5);
+  EXPECT_GT(solution.summary.mumps_factorizations, solution.summary.iterations);
+  EXPECT_NE(solution.summary.fallback_reason.find("test hook"), std::string::npos);
+}
+
+TEST(KktSolver, LimitedMemoryHessianIsSolvedStructured) {
+  Scenario s = with_solver(testing::row_b2(), LinearSolverKind::kStructured);
+  s.solver.hessian = HessianMode::kLimitedMemory;
+  const Solution solution = solve(s, quiet());
+  EXPECT_TRUE(solution.summary.solved) << solution.summary.status;
+  EXPECT_FALSE(solution.summary.linear_solver_fell_back) << solution.summary.fallback_reason;
+  EXPECT_GT(solution.summary.structured_factorizations, 0);
+}
+
+TEST(KktSolver, ExtendedLimitedMemorySystemIsHandedToMumpsWithTheReason) {
+  Scenario s = with_solver(testing::row_b2(), LinearSolverKind::kStructured);
+  s.solver.hessian = HessianMode::kLimitedMemory;
+  s.solver.ipopt.push_back({"limited_memory_aug_solver", std::string("extended")});
+  const Solution solution = solve(s, quiet());
+  EXPECT_TRUE(solution.summary.solved) << solution.summary.status;
+  EXPECT_TRUE(solution.summary.linear_solver_fell_back);
+  EXPECT_EQ(solution.summary.structured_factorizations, 0);
+  EXPECT_NE(solution.summary.fallback_reason.find("rows"), std::string::npos)
+      << solution.summary.fallback_reason;
+}
+
+TEST(KktSolver, RestorationPhaseRunsOnTheStructuredSolver) {
+  Scenario s = with_solver(testing::row_b9(), LinearSolverKind::kStructured);
+  s.solver.ipopt.push_back({"start_with_resto", std::string("yes")});
+  const Solution solution = solve(s, quiet());
+  EXPECT_TRUE(solution.summary.solved) << solution.summary.status;
+  EXPECT_FALSE(solution.summary.linear_solver_fell_back) << solution.summary.fallback_reason;
+}
+
+}  // namespace
+}  // namespace iceplan
