@@ -35,7 +35,13 @@ if(ICEPLAN_WERROR)
 endif()
 
 # One list per pipeline stage, in pipeline order; each folder of src/ is one stage or command.
-set(ICEPLAN_SCENARIO_SOURCES src/errors.cpp src/scenario/scenario.cpp)
+set(ICEPLAN_TEXT_SOURCES src/text.cpp)
+set(ICEPLAN_SCENARIO_SOURCES
+  src/errors.cpp
+  src/scenario/yaml_reader.cpp
+  src/scenario/schema.cpp
+  src/scenario/overrides.cpp
+  src/scenario/scenario.cpp)
 set(ICEPLAN_MODEL_SOURCES src/model/dynamics.cpp src/model/simulate.cpp src/model/report.cpp)
 set(ICEPLAN_NLP_SOURCES
   src/nlp/layout.cpp
@@ -54,6 +60,7 @@ set(ICEPLAN_EXPORT_SOURCES
   src/export/export.cpp)
 
 add_library(iceplan_core STATIC
+  ${ICEPLAN_TEXT_SOURCES}
   ${ICEPLAN_SCENARIO_SOURCES}
   ${ICEPLAN_MODEL_SOURCES}
   ${ICEPLAN_NLP_SOURCES}

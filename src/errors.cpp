@@ -23,12 +23,13 @@ std::string format_scenario_error(const std::string& file, int line, int column,
 }  // namespace
 
 ScenarioError::ScenarioError(std::string file, int line, int column, std::string key,
-                             std::string expected)
+                             std::string expected, Kind kind)
     : std::runtime_error(format_scenario_error(file, line, column, key, expected)),
       file_(std::move(file)),
       line_(line),
       column_(column),
       key_(std::move(key)),
-      expected_(std::move(expected)) {}
+      expected_(std::move(expected)),
+      kind_(kind) {}
 
 }  // namespace iceplan

@@ -11,13 +11,19 @@ namespace iceplan {
 // known (line and column are 0 when the value came from --set or was missing).
 class ScenarioError : public std::runtime_error {
  public:
-  ScenarioError(std::string file, int line, int column, std::string key, std::string expected);
+  // What is wrong: a value, or the key itself, which the schema does not have (a sweep reports
+  // the latter where its axis names the key path, the former where it gives the value).
+  enum class Kind { kBadValue, kUnknownKey };
+
+  ScenarioError(std::string file, int line, int column, std::string key, std::string expected,
+                Kind kind = Kind::kBadValue);
 
   const std::string& file() const { return file_; }
   int line() const { return line_; }      // 1-based; 0 when unknown
   int column() const { return column_; }  // 1-based; 0 when unknown
   const std::string& key() const { return key_; }
   const std::string& expected() const { return expected_; }
+  Kind kind() const { return kind_; }
 
  private:
   std::string file_;
@@ -25,6 +31,7 @@ class ScenarioError : public std::runtime_error {
   int column_;
   std::string key_;
   std::string expected_;
+  Kind kind_;
 };
 
 // Input that is not a scenario: an output directory to read, an export option, ...

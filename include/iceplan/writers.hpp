@@ -1,10 +1,8 @@
-// Output files: CSV and summary.json with round-trip numbers, each written completely or
-// not at all, into directories that iceplan owns.
+// Output files: CSV and summary.json with round-trip numbers (format_number, src/text.hpp), each
+// written completely or not at all, into directories that iceplan owns.
 #pragma once
 
-#include <optional>
 #include <string>
-#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -13,13 +11,6 @@
 #include "iceplan/solution.hpp"
 
 namespace iceplan {
-
-// Shortest text that reads back as the same double ("0.1", "1e-08", "nan").
-std::string format_number(double value);
-
-// The inverse: the whole of `text` as a double (a leading '+' allowed, no white space), or
-// nullopt. Callers trim what their format allows around a number.
-std::optional<double> parse_number(std::string_view text);
 
 // Writes `path` + ".tmp" and renames it into place: the file is complete or untouched. For a
 // single file anywhere (an export's -o FILE); OutputDirectory stages a whole set.

@@ -18,6 +18,7 @@
 #include "iceplan/batch.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/writers.hpp"
+#include "text.hpp"
 
 namespace iceplan::cli {
 namespace {

@@ -9,6 +9,7 @@
 #include "iceplan/solve.hpp"
 #include "iceplan/writers.hpp"
 #include "mpc/mpc_writers.hpp"
+#include "text.hpp"
 
 namespace iceplan::cli {
 namespace {

@@ -7,6 +7,7 @@
 #include "iceplan/report.hpp"
 #include "iceplan/solve.hpp"
 #include "iceplan/writers.hpp"
+#include "text.hpp"
 
 namespace iceplan::cli {
 namespace {

@@ -15,7 +15,7 @@
 #include <utility>
 
 #include "iceplan/errors.hpp"
-#include "iceplan/writers.hpp"
+#include "text.hpp"
 
 namespace iceplan {
 namespace {

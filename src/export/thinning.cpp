@@ -7,7 +7,7 @@
 
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
-#include "iceplan/writers.hpp"
+#include "text.hpp"
 
 namespace iceplan {
 namespace {

@@ -2,8 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "iceplan/writers.hpp"
 #include "output/summary_json.hpp"
+#include "text.hpp"
 
 namespace iceplan {
 namespace {

@@ -1,0 +1,426 @@
+// The scenario schema: the allowed keys of every section, one reader per section, and the
+// spellings of the enums a scenario names. Each reader opens its map with the complete list of
+// allowed keys (so unknown keys are caught before any value is read) and then reads every key
+// with its type, limits and default.
+#include "scenario/schema.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <map>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <tuple>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace iceplan {
+namespace {
+
+// A grid expands into rows * cols targets, each with its own NLP states: a typo such as
+// `rows: 10000` should be a clear error, not an out-of-memory solve.
+constexpr long long kMaxGridTargets = 10000;
+// replan_every_s must be a whole number of segments; decimal inputs like 0.1 are not exact.
+constexpr double kMultipleTolerance = 1e-9;
+
+constexpr Spelling<ObjectiveKind> kObjectiveKinds[] = {
+    {"quadratic", ObjectiveKind::kQuadratic},
+    {"norm", ObjectiveKind::kNorm},
+    {"exponential", ObjectiveKind::kExponential},
+    {"uncertainty", ObjectiveKind::kUncertainty},
+};
+constexpr Spelling<HessianMode> kHessianModes[] = {
+    {"exact", HessianMode::kExact},
+    {"bfgs", HessianMode::kLimitedMemory},
+};
+constexpr Spelling<InitialGuessKind> kInitialGuesses[] = {
+    {"straight", InitialGuessKind::kStraight},
+    {"collocation", InitialGuessKind::kCollocation},
+};
+// planner.targets / planner.wind map onto PlannerModel's flags.
+constexpr Spelling<bool> kPlannerTargetModels[] = {
+    {"stationary", false},
+    {"constant_velocity", true},
+};
+constexpr Spelling<bool> kPlannerWindModels[] = {
+    {"none", false},
+    {"known", true},
+};
+
+template <std::size_t N, std::size_t M>
+constexpr std::array<std::string_view, N + M> concat(const std::array<std::string_view, N>& a,
+                                                     const std::array<std::string_view, M>& b) {
+  std::array<std::string_view, N + M> out{};
+  std::copy(a.begin(), a.end(), out.begin());
+  std::copy(b.begin(), b.end(), out.begin() + N);
+  return out;
+}
+
+constexpr std::array<std::string_view, 13> kTopKeys = {
+    "name",          "horizon", "uav",  "targets", "uncertainty", "objective", "solver",
+    "initial_guess", "output",  "wind", "planner", "geo",         "mpc"};
+constexpr std::array<std::string_view, 2> kHorizonKeys = {"segments", "segment_length_s"};
+constexpr std::array<std::string_view, 2> kUavKeys = {"start", "bounds"};
+constexpr std::array<std::string_view, 4> kStartKeys = {"north_m", "east_m", "speed_mps",
+                                                        "heading_rad"};
+constexpr std::array<std::string_view, 3> kBoundsKeys = {"speed_mps", "accel_mps2", "bank_deg"};
+
+// The `uncertainty:` keys, which every target and grid may also override.
+struct UncertaintyField {
+  std::string_view key;
+  double UncertaintyModel::*member;
+  Limit limit;
+};
+constexpr std::array<UncertaintyField, 5> kUncertaintyFields = {{
+    {"alpha", &UncertaintyModel::alpha, kAnyNumber},
+    {"b", &UncertaintyModel::b, kNonNegative},
+    {"k", &UncertaintyModel::k, kNonNegative},
+    {"gamma", &UncertaintyModel::gamma, kAnyNumber},
+    {"initial", &UncertaintyModel::initial, kNonNegative},
+}};
+constexpr std::array<std::string_view, kUncertaintyFields.size()> kUncertaintyKeys = [] {
+  std::array<std::string_view, kUncertaintyFields.size()> keys{};
+  for (std::size_t i = 0; i < keys.size(); ++i) keys[i] = kUncertaintyFields[i].key;
+  return keys;
+}();
+constexpr auto kPerTargetKeys =
+    concat(std::array<std::string_view, 3>{"drift_north_mps", "drift_east_mps", "exponential_k"},
+           kUncertaintyKeys);
+// "grid" is listed so that a misspelt grid entry gets a suggestion; read_targets() handles it.
+constexpr auto kTargetKeys =
+    concat(std::array<std::string_view, 4>{"name", "north_m", "east_m", "grid"}, kPerTargetKeys);
+constexpr auto kGridKeys =
+    concat(std::array<std::string_view, 6>{"origin_north_m", "origin_east_m", "rows", "cols",
+                                           "spacing_m", "name_prefix"},
+           kPerTargetKeys);
+
+constexpr std::array<std::string_view, 4> kObjectiveKeys = {"kind", "weights", "exponential_k",
+                                                            "weights_by_kind"};
+constexpr std::array<std::string_view, 3> kWeightKeys = {"target", "accel", "bank"};
+constexpr std::array<std::string_view, 4> kSolverKeys = {"hessian", "tol", "max_iter", "ipopt"};
+constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
+constexpr std::array<std::string_view, 2> kPlannerKeys = {"targets", "wind"};
+constexpr std::array<std::string_view, 4> kGeoKeys = {"origin_lat_deg", "origin_lon_deg",
+                                                      "origin_alt_m", "altitude_m"};
+constexpr std::array<std::string_view, 6> kMpcKeys = {
+    "duration_s", "replan_every_s", "target_update_every_s",
+    "warm_start", "max_cpu_time_s", "inject_failures_at_steps"};
+
+double degrees_to_radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+Horizon read_horizon(const Value& value) {
+  const Map map = value.required_map(kHorizonKeys);
+  Horizon horizon;
+  horizon.segments = map["segments"].integer(kPositive);
+  horizon.segment_length_s = map["segment_length_s"].number(kPositive);
+  return horizon;
+}
+
+// [lower, upper] with lower < upper, each end within `each`; nullopt when absent.
+std::optional<std::pair<double, double>> read_interval(const Value& value, const Limit& each) {
+  if (!value.present()) return std::nullopt;
+  const std::string what = "a list [lower, upper] of two numbers" + each.describe();
+  const std::vector<Value> ends = value.list(what);
+  if (ends.size() != 2) {
+    if (!value.node().IsSequence()) value.fail_expected(what);
+    value.fail("expected " + what + ", got a list of " + count_of(ends.size(), "element"));
+  }
+  const double lower = ends[0].number(each);
+  const double upper = ends[1].number(each);
+  if (!(lower < upper)) {
+    value.fail("expected [lower, upper] with lower < upper, got [" + format_number(lower) + ", " +
+               format_number(upper) + "]");
+  }
+  return std::make_pair(lower, upper);
+}
+
+void read_uav(const Value& value, Scenario& scenario) {
+  const Map uav = value.required_map(kUavKeys);
+
+  const Map start = uav["start"].required_map(kStartKeys);
+  scenario.start.north_m = start["north_m"].number();
+  scenario.start.east_m = start["east_m"].number();
+  scenario.start.speed_mps = start["speed_mps"].number();
+  scenario.start.heading_rad = start["heading_rad"].number();
+
+  const Map bounds = uav["bounds"].map(kBoundsKeys);
+  UavBounds& b = scenario.bounds;
+  if (const auto speed = read_interval(bounds["speed_mps"], kPositive)) {
+    std::tie(b.speed_min_mps, b.speed_max_mps) = *speed;
+  }
+  if (const auto accel = read_interval(bounds["accel_mps2"], kAnyNumber)) {
+    std::tie(b.accel_min_mps2, b.accel_max_mps2) = *accel;
+  }
+  // A bank of +-90 degrees is a knife edge: the turn-rate term g tan(phi) / V blows up.
+  if (const auto bank = read_interval(bounds["bank_deg"], open(-90.0, 90.0))) {
+    b.bank_min_rad = degrees_to_radians(bank->first);
+    b.bank_max_rad = degrees_to_radians(bank->second);
+  }
+
+  // The start is node 0 of the NLP, whose speed is bounded: outside the bounds is infeasible.
+  const double speed = scenario.start.speed_mps;
+  if (speed < b.speed_min_mps || speed > b.speed_max_mps) {
+    start["speed_mps"].fail("expected a speed within uav.bounds.speed_mps [" +
+                            format_number(b.speed_min_mps) + ", " + format_number(b.speed_max_mps) +
+                            "], got " + format_number(speed));
+  }
+}
+
+void read_uncertainty_fields(const Map& map, UncertaintyModel& model) {
+  for (const UncertaintyField& field : kUncertaintyFields) {
+    model.*field.member = map[field.key].number_or(model.*field.member, field.limit);
+  }
+}
+
+Weights read_weights(const Value& value) {
+  const Map weights = value.required_map(kWeightKeys);
+  Weights result;
+  result.target = weights["target"].number(kNonNegative);
+  result.accel = weights["accel"].number(kNonNegative);
+  result.bank = weights["bank"].number(kNonNegative);
+  return result;
+}
+
+void read_objective(const Value& value, Scenario& scenario) {
+  const Map map = value.required_map(kObjectiveKeys);
+  scenario.objective.kind = map["kind"].choice(kObjectiveKinds);
+  scenario.objective.weights = read_weights(map["weights"]);
+  const Map by_kind = map["weights_by_kind"].map(spellings(kObjectiveKinds));
+  for (const Spelling<ObjectiveKind>& kind : kObjectiveKinds) {
+    if (by_kind.has(kind.text)) {
+      scenario.objective.weights_by_kind[kind.value] = read_weights(by_kind[kind.text]);
+    }
+  }
+  scenario.exponential_k = map["exponential_k"].number_or(scenario.exponential_k, kPositive);
+}
+
+// The keys a target and a grid share, read over the scenario-wide values in `base`.
+Target read_target_options(const Map& map, const Target& base) {
+  Target target = base;
+  target.drift_north_mps = map["drift_north_mps"].number_or(target.drift_north_mps);
+  target.drift_east_mps = map["drift_east_mps"].number_or(target.drift_east_mps);
+  read_uncertainty_fields(map, target.uncertainty);
+  target.exponential_k = map["exponential_k"].number_or(target.exponential_k, kPositive);
+  return target;
+}
+
+std::vector<Target> read_targets(const Value& value, const Target& base) {
+  std::vector<Target> targets;
+  std::map<std::string, std::string> first_use;  // target name -> key path that defined it
+  auto add = [&](Target target, const Value& where) {
+    const auto [it, inserted] = first_use.emplace(target.name, where.path());
+    if (!inserted) {
+      where.fail("expected unique target names, got " + quote(target.name) + " again (first at " +
+                 it->second + ")");
+    }
+    targets.push_back(std::move(target));
+  };
+
+  for (const Value& entry : value.list("a list of targets")) {
+    const Map map = entry.map(kTargetKeys);
+    if (!map.has("grid")) {
+      const std::string name = map["name"].name();
+      const double north_m = map["north_m"].number();
+      const double east_m = map["east_m"].number();
+      Target target = read_target_options(map, base);
+      target.name = name;
+      target.north_m = north_m;
+      target.east_m = east_m;
+      add(std::move(target), map["name"]);
+      continue;
+    }
+
+    for (const auto& [key, other] : map.entries()) {
+      if (key != "grid") other.fail("unexpected key beside 'grid': a grid's keys go inside grid:");
+    }
+    const Value grid_value = map["grid"];
+    const Map grid = grid_value.required_map(kGridKeys);
+    const double origin_north_m = grid["origin_north_m"].number();
+    const double origin_east_m = grid["origin_east_m"].number();
+    const int rows = grid["rows"].integer(kPositive);
+    const int cols = grid["cols"].integer(kPositive);
+    const double spacing_m = grid["spacing_m"].number(kPositive);
+    const std::string prefix =
+        grid["name_prefix"].present() ? grid["name_prefix"].name(true) : "grid";
+    if (static_cast<long long>(rows) * cols > kMaxGridTargets) {
+      grid_value.fail("expected at most " + std::to_string(kMaxGridTargets) +
+                      " targets (rows * cols), got " + std::to_string(rows) + " * " +
+                      std::to_string(cols));
+    }
+    const Target prototype = read_target_options(grid, base);
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c) {
+        Target target = prototype;
+        target.name = prefix + std::to_string(r) + "_" + std::to_string(c);
+        target.north_m = origin_north_m + r * spacing_m;
+        target.east_m = origin_east_m + c * spacing_m;
+        add(std::move(target), grid_value);
+      }
+    }
+  }
+  return targets;
+}
+
+// Ipopt has string, integer and numeric options; the YAML type says which one is meant.
+std::variant<std::string, int, double> read_ipopt_value(const Value& value) {
+  if (!value.node().IsScalar()) {
+    value.fail_expected("a single option value (a string, an integer or a number)");
+  }
+  const ScalarValue scalar = classify(value.node());
+  switch (scalar.kind) {
+    case ScalarKind::kInt:
+      if (scalar.integer < std::numeric_limits<int>::min() ||
+          scalar.integer > std::numeric_limits<int>::max()) {
+        value.fail_expected("an integer option within the range of int");
+      }
+      return static_cast<int>(scalar.integer);
+    case ScalarKind::kFloat:
+      if (!std::isfinite(scalar.number)) value.fail_expected("a finite number");
+      return scalar.number;
+    case ScalarKind::kBool:  // Ipopt's yes/no options
+      return std::string(scalar.boolean ? "yes" : "no");
+    case ScalarKind::kNull:
+    case ScalarKind::kString:
+      break;
+  }
+  return value.node().Scalar();
+}
+
+SolverSettings read_solver(const Value& value) {
+  const Map map = value.map(kSolverKeys);
+  SolverSettings solver;
+  solver.hessian = map["hessian"].choice_or(solver.hessian, kHessianModes);
+  solver.tol = map["tol"].number_or(solver.tol, kPositive);
+  solver.max_iter = map["max_iter"].integer_or(solver.max_iter, kNonNegative);
+  const Map ipopt = map["ipopt"].free_map("a map of Ipopt option names to values");
+  for (const auto& [name, option] : ipopt.entries()) {
+    solver.ipopt.push_back(IpoptOption{name, read_ipopt_value(option)});
+  }
+  return solver;
+}
+
+Wind read_wind(const Value& value) {
+  const Map map = value.map(kWindKeys);
+  Wind wind;
+  wind.north_mps = map["north_mps"].number_or(wind.north_mps);
+  wind.east_mps = map["east_mps"].number_or(wind.east_mps);
+  return wind;
+}
+
+PlannerModel read_planner(const Value& value) {
+  const Map map = value.map(kPlannerKeys);
+  PlannerModel planner;
+  planner.targets_constant_velocity =
+      map["targets"].choice_or(planner.targets_constant_velocity, kPlannerTargetModels);
+  planner.wind_known = map["wind"].choice_or(planner.wind_known, kPlannerWindModels);
+  return planner;
+}
+
+GeoReference read_geo(const Value& value) {
+  const Map map = value.map(kGeoKeys);
+  GeoReference geo;
+  geo.origin_lat_deg = map["origin_lat_deg"].number(closed(-90.0, 90.0));
+  geo.origin_lon_deg = map["origin_lon_deg"].number(closed(-180.0, 180.0));
+  geo.origin_alt_m = map["origin_alt_m"].number_or(geo.origin_alt_m);
+  geo.altitude_m = map["altitude_m"].number_or(geo.altitude_m);
+  return geo;
+}
+
+MpcSettings read_mpc(const Value& value, const Horizon& horizon) {
+  const Map map = value.map(kMpcKeys);
+  MpcSettings mpc;
+  mpc.duration_s = map["duration_s"].number_or(mpc.duration_s, kPositive);
+  const Value replan = map["replan_every_s"];
+  mpc.replan_every_s = replan.number_or(mpc.replan_every_s, kPositive);
+  mpc.target_update_every_s =
+      map["target_update_every_s"].number_or(mpc.target_update_every_s, kPositive);
+  mpc.warm_start = map["warm_start"].boolean_or(mpc.warm_start);
+  mpc.max_cpu_time_s = map["max_cpu_time_s"].number_or(mpc.max_cpu_time_s, kPositive);
+  for (const Value& step : map["inject_failures_at_steps"].list("a list of solve indices >= 0")) {
+    mpc.inject_failures_at_steps.push_back(step.integer(kNonNegative));
+  }
+
+  // The plant flies whole segments of each plan, and never past its end.
+  const std::string given =
+      format_number(mpc.replan_every_s) + (replan.present() ? "" : " (the default)");
+  const double segment_s = horizon.segment_length_s;
+  const double steps = std::round(mpc.replan_every_s / segment_s);
+  if (steps < 1.0 ||
+      std::abs(mpc.replan_every_s - steps * segment_s) > kMultipleTolerance * mpc.replan_every_s) {
+    replan.fail("expected a multiple of horizon.segment_length_s (" + format_number(segment_s) +
+                " s), got " + given);
+  }
+  const double horizon_s = horizon.segments * segment_s;
+  if (mpc.replan_every_s > horizon_s * (1.0 + kMultipleTolerance)) {
+    replan.fail("expected at most the planning horizon of " + format_number(horizon_s) +
+                " s (horizon.segments * horizon.segment_length_s), got " + given);
+  }
+  return mpc;
+}
+
+}  // namespace
+
+Scenario read_scenario(const Value& root) {
+  const Map top = root.map(kTopKeys);
+  Scenario scenario;
+  scenario.name = top["name"].name();
+  scenario.horizon = read_horizon(top["horizon"]);
+  read_uav(top["uav"], scenario);
+  read_uncertainty_fields(top["uncertainty"].map(kUncertaintyKeys), scenario.uncertainty);
+  read_objective(top["objective"], scenario);
+
+  Target base;
+  base.uncertainty = scenario.uncertainty;
+  base.exponential_k = scenario.exponential_k;
+  const Value targets = top["targets"];
+  scenario.targets = read_targets(targets, base);
+  // Every objective kind measures the UAV against targets: without one there is no problem.
+  if (scenario.targets.empty()) {
+    targets.fail(std::string("expected at least one target (objective.kind ") +
+                 to_string(scenario.objective.kind) + " is defined by distances to targets)");
+  }
+
+  scenario.solver = read_solver(top["solver"]);
+  scenario.initial_guess = top["initial_guess"].choice_or(scenario.initial_guess, kInitialGuesses);
+  scenario.output_dir = top["output"].text_or("out/" + scenario.name, "an output directory path");
+  scenario.wind = read_wind(top["wind"]);
+  scenario.planner = read_planner(top["planner"]);
+  if (top["geo"].present()) scenario.geo = read_geo(top["geo"]);
+  if (top["mpc"].present()) scenario.mpc = read_mpc(top["mpc"], scenario.horizon);
+  return scenario;
+}
+
+Weights thesis_typical_weights(ObjectiveKind kind) {
+  switch (kind) {
+    case ObjectiveKind::kQuadratic:
+      return {10.0, 120.0, 5.0};
+    case ObjectiveKind::kNorm:
+      return {10.0, 100.0, 1.0};
+    case ObjectiveKind::kExponential:
+      return {100.0, 1.0, 1.0};
+    case ObjectiveKind::kUncertainty:
+      break;
+  }
+  return {10.0, 1.0, 0.1};
+}
+
+std::map<ObjectiveKind, Weights> thesis_weights_by_kind() {
+  std::map<ObjectiveKind, Weights> table;
+  for (const Spelling<ObjectiveKind>& kind : kObjectiveKinds) {
+    table[kind.value] = thesis_typical_weights(kind.value);
+  }
+  return table;
+}
+
+const char* to_string(ObjectiveKind kind) { return spelling_of(kObjectiveKinds, kind); }
+const char* to_string(HessianMode mode) { return spelling_of(kHessianModes, mode); }
+const char* to_string(InitialGuessKind kind) { return spelling_of(kInitialGuesses, kind); }
+
+std::span<const Spelling<ObjectiveKind>> objective_kind_spellings() { return kObjectiveKinds; }
+
+}  // namespace iceplan
