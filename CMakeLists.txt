@@ -50,7 +50,7 @@ set(ICEPLAN_NLP_SOURCES
   src/nlp/collocation_nlp.cpp
   src/nlp/initial_guess.cpp
   src/nlp/solve.cpp)
-set(ICEPLAN_OUTPUT_SOURCES src/output/writers.cpp src/output/summary_json.cpp)
+set(ICEPLAN_OUTPUT_SOURCES src/output/csv.cpp src/output/writers.cpp src/output/summary_json.cpp)
 set(ICEPLAN_BATCH_SOURCES src/batch/batch.cpp src/batch/process_pool.cpp)
 set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp)
 set(ICEPLAN_EXPORT_SOURCES

@@ -16,6 +16,7 @@ function(iceplan_add_gtest name)
 endfunction()
 
 iceplan_add_gtest(scenario_test scenario_test.cpp)
+iceplan_add_gtest(csv_test csv_test.cpp)
 iceplan_add_gtest(kernel_test kernel_test.cpp)
 iceplan_add_gtest(nlp_test nlp_test.cpp)
 iceplan_add_gtest(oracle_test oracle_test.cpp)

@@ -22,9 +22,11 @@
 #include <vector>
 
 #include "batch/process_pool.hpp"
+#include "batch/summary_table.hpp"
 #include "cli_runner.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/writers.hpp"
+#include "output/csv.hpp"
 
 namespace iceplan {
 namespace {
@@ -60,7 +62,9 @@ std::string write_file(const fs::path& path, const std::string& text) {
   return path.string();
 }
 
-SummaryTable read_summary(const fs::path& dir) { return parse_csv(read_text(dir / "summary.csv")); }
+SummaryTable read_summary(const fs::path& dir) {
+  return read_csv_file((dir / "summary.csv").string());
+}
 
 // The table without its wall-clock columns.
 SummaryTable without_timing(const SummaryTable& table) {
@@ -699,7 +703,7 @@ TEST(SummaryCsv, QuotesOnlyWhatNeedsIt) {
   table.rows = {{"1", "x,y"}, {"say \"hi\"", ""}};
   const std::string text = to_csv(table);
   EXPECT_EQ(text, "a,b\n1,\"x,y\"\n\"say \"\"hi\"\"\",\n");
-  const SummaryTable back = parse_csv(text);
+  const SummaryTable back = parse_csv(text, "summary.csv");
   EXPECT_EQ(back.columns, table.columns);
   EXPECT_EQ(back.rows, table.rows);
 }

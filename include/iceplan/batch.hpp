@@ -187,25 +187,4 @@ struct MergeOptions {
 };
 BatchResult merge_batches(const std::vector<std::string>& dirs, const MergeOptions& options);
 
-// ---------------------------------------------------------------------------------------------
-// The summary table (exposed for tests and scripts).
-
-// Columns whose values are wall-clock times: the only ones that may differ between two
-// batches of one sweep (e.g. --jobs 1 and --jobs 2).
-bool is_timing_column(const std::string& column);
-
-// The columns every summary has before its axis and per-target columns, and the metric names
-// --sort accepts besides those (axis names and TARGET/metric columns).
-const std::vector<std::string>& summary_metric_columns();
-
-struct SummaryTable {
-  std::vector<std::string> columns;
-  std::vector<std::vector<std::string>> rows;  // by run index; cells "" when not known
-
-  std::optional<std::size_t> column(const std::string& name) const;
-};
-
-std::string to_csv(const SummaryTable& table);
-SummaryTable parse_csv(const std::string& text);
-
 }  // namespace iceplan

@@ -27,6 +27,7 @@
 #include <utility>
 
 #include "batch/process_pool.hpp"
+#include "batch/summary_table.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/exit_codes.hpp"
 #include "iceplan/writers.hpp"
@@ -1332,87 +1333,6 @@ const std::vector<std::string>& summary_metric_columns() {
                                                    "uncertainty_integral_total_s",
                                                    "uncertainty_final_total"};
   return columns;
-}
-
-std::optional<std::size_t> SummaryTable::column(const std::string& name) const {
-  const auto it = std::find(columns.begin(), columns.end(), name);
-  if (it == columns.end()) return std::nullopt;
-  return static_cast<std::size_t>(it - columns.begin());
-}
-
-namespace {
-
-std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
-
-std::string to_csv(const SummaryTable& table) {
-  std::string out;
-  const auto line = [&](const std::vector<std::string>& cells) {
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      if (c > 0) out += ',';
-      out += csv_field(cells[c]);
-    }
-    out += '\n';
-  };
-  line(table.columns);
-  for (const auto& row : table.rows) line(row);
-  return out;
-}
-
-SummaryTable parse_csv(const std::string& text) {
-  std::vector<std::vector<std::string>> lines;
-  std::vector<std::string> row;
-  std::string field;
-  bool quoted = false;
-  bool any = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
-        field += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        field += c;
-      }
-      continue;
-    }
-    any = true;
-    if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      row.push_back(std::move(field));
-      field.clear();
-    } else if (c == '\n') {
-      row.push_back(std::move(field));
-      field.clear();
-      lines.push_back(std::move(row));
-      row.clear();
-      any = false;
-    } else if (c != '\r') {
-      field += c;
-    }
-  }
-  if (any) {
-    row.push_back(std::move(field));
-    lines.push_back(std::move(row));
-  }
-  SummaryTable table;
-  if (lines.empty()) return table;
-  table.columns = std::move(lines.front());
-  table.rows.assign(std::make_move_iterator(lines.begin() + 1),
-                    std::make_move_iterator(lines.end()));
-  return table;
 }
 
 }  // namespace iceplan

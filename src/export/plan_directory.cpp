@@ -9,13 +9,13 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <string_view>
 #include <system_error>
 
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
+#include "output/csv.hpp"
 #include "text.hpp"
 
 namespace iceplan {
@@ -29,25 +29,8 @@ constexpr const char* kInputsFile = "inputs.csv";
 constexpr const char* kUncertaintyFile = "uncertainty.csv";
 constexpr const char* kFlownFile = "flown.csv";
 
-bool parse_number(std::string_view text, double& value) {
-  while (!text.empty() && text.front() == ' ') text.remove_prefix(1);
-  while (!text.empty() && text.back() == ' ') text.remove_suffix(1);
-  const std::optional<double> number = iceplan::parse_number(text);
-  if (number) value = *number;
-  return number.has_value();
-}
-
-std::vector<std::string> split(const std::string& line, char separator) {
-  std::vector<std::string> fields;
-  std::string field;
-  std::istringstream stream(line);
-  while (std::getline(stream, field, separator)) fields.push_back(field);
-  if (!line.empty() && line.back() == separator) fields.emplace_back();
-  return fields;
-}
-
 // A CSV file of iceplan's: a header row, then rows of numbers.
-struct CsvTable {
+struct NumberTable {
   std::string file;  // as named in messages
   std::vector<std::string> columns;
   std::vector<std::vector<double>> rows;
@@ -78,38 +61,27 @@ struct CsvTable {
   }
 };
 
-CsvTable read_csv(const fs::path& path) {
-  CsvTable table;
+NumberTable read_number_table(const fs::path& path) {
+  const CsvTable text = read_csv_file(path.string());
+  NumberTable table;
   table.file = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read '" + table.file + "'");
-  std::string line;
-  if (!std::getline(in, line) || line.empty() || line == "\r") {
+  if (text.columns.empty()) {
     throw InputError(table.file + " is empty: the output directory is partial; solve again");
   }
-  if (line.back() == '\r') line.pop_back();
-  table.columns = split(line, ',');
-  int line_number = 1;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const std::vector<std::string> fields = split(line, ',');
-    if (fields.size() != table.columns.size()) {
-      throw InputError(table.file + ":" + std::to_string(line_number) + ": " +
-                       std::to_string(fields.size()) + " fields, the header has " +
-                       std::to_string(table.columns.size()) +
-                       ": the file is truncated or not iceplan's");
-    }
+  table.columns = text.columns;
+  table.lines = text.lines;
+  for (std::size_t r = 0; r < text.rows.size(); ++r) {
+    const std::vector<std::string>& fields = text.rows[r];
     std::vector<double> row(fields.size());
     for (std::size_t c = 0; c < fields.size(); ++c) {
-      if (!parse_number(fields[c], row[c])) {
-        throw InputError(table.file + ":" + std::to_string(line_number) + ": column '" +
+      const std::optional<double> number = parse_number(trim(fields[c]));
+      if (!number) {
+        throw InputError(table.file + ":" + std::to_string(text.lines[r]) + ": column '" +
                          table.columns[c] + "': expected a number, got '" + fields[c] + "'");
       }
+      row[c] = *number;
     }
     table.rows.push_back(std::move(row));
-    table.lines.push_back(line_number);
   }
   if (table.rows.size() < 2) {
     throw InputError(table.file + ": " + std::to_string(table.rows.size()) +
@@ -118,7 +90,7 @@ CsvTable read_csv(const fs::path& path) {
   return table;
 }
 
-std::vector<PlanNode> read_nodes(const CsvTable& table) {
+std::vector<PlanNode> read_nodes(const NumberTable& table) {
   const std::size_t t = table.column("t_s");
   const std::size_t north = table.column("north_m");
   const std::size_t east = table.column("east_m");
@@ -136,7 +108,7 @@ std::vector<PlanNode> read_nodes(const CsvTable& table) {
 }
 
 // Adds every column of `table` except those in `skip` as extras of the plan's nodes.
-void add_extras(ExportPlan& plan, const CsvTable& table, const std::vector<std::string>& skip) {
+void add_extras(ExportPlan& plan, const NumberTable& table, const std::vector<std::string>& skip) {
   for (std::size_t c = 0; c < table.columns.size(); ++c) {
     if (std::find(skip.begin(), skip.end(), table.columns[c]) != skip.end()) continue;
     plan.extra_columns.push_back(table.columns[c]);
@@ -146,7 +118,7 @@ void add_extras(ExportPlan& plan, const CsvTable& table, const std::vector<std::
 }
 
 // inputs.csv and uncertainty.csv hold one row per node of waypoints.csv, in the same order.
-void require_same_nodes(const CsvTable& sibling, const CsvTable& waypoints) {
+void require_same_nodes(const NumberTable& sibling, const NumberTable& waypoints) {
   if (sibling.rows.size() != waypoints.rows.size()) {
     throw InputError(sibling.file + " has " + std::to_string(sibling.rows.size()) + " rows but " +
                      waypoints.file + " has " + std::to_string(waypoints.rows.size()) +
@@ -251,19 +223,19 @@ ExportPlan read_plan_directory(const std::string& directory) {
 
   if (has_waypoints) {
     plan.path_file = kWaypointsFile;
-    const CsvTable waypoints = read_csv(dir / kWaypointsFile);
+    const NumberTable waypoints = read_number_table(dir / kWaypointsFile);
     waypoints.column("node");
     plan.nodes = read_nodes(waypoints);
     add_extras(plan, waypoints, {"node", "t_s", "north_m", "east_m", "speed_mps", "heading_rad"});
     for (const char* sibling_file : {kInputsFile, kUncertaintyFile}) {
       if (!fs::exists(dir / sibling_file, ec)) continue;
-      const CsvTable sibling = read_csv(dir / sibling_file);
+      const NumberTable sibling = read_number_table(dir / sibling_file);
       require_same_nodes(sibling, waypoints);
       add_extras(plan, sibling, {"node", "t_s"});
     }
   } else {
     plan.path_file = kFlownFile;
-    const CsvTable flown = read_csv(dir / kFlownFile);
+    const NumberTable flown = read_number_table(dir / kFlownFile);
     plan.nodes = read_nodes(flown);
     add_extras(plan, flown, {"t_s", "north_m", "east_m", "speed_mps", "heading_rad"});
   }

@@ -3,9 +3,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <system_error>
+#include <vector>
 
 #include "iceplan/errors.hpp"
+#include "output/csv.hpp"
 #include "output/summary_json.hpp"
 #include "text.hpp"
 
@@ -99,15 +102,12 @@ void OutputDirectory::write_files(
 
 namespace {
 
+// A row of numbers, after the node's index when it has one.
 std::string csv_row(std::initializer_list<double> values, int node = -1) {
-  std::string row;
-  if (node >= 0) row = std::to_string(node);
-  for (double v : values) {
-    if (!row.empty()) row += ',';
-    row += format_number(v);
-  }
-  row += '\n';
-  return row;
+  std::vector<std::string> cells;
+  if (node >= 0) cells.push_back(std::to_string(node));
+  for (const double v : values) cells.push_back(format_number(v));
+  return csv_line(cells);
 }
 
 nlohmann::json summary_json(const Scenario& scenario, const Solution& solution,
@@ -155,14 +155,14 @@ std::vector<std::pair<std::string, std::string>> solve_output_files(const Scenar
   files.emplace_back("inputs.csv", std::move(inputs));
   const int num_modelled = static_cast<int>(solution.states.cols()) - state::kNumUav;
   if (num_modelled > 0) {
-    std::string u = "node,t_s";
-    for (int t = 0; t < num_modelled; ++t) u += ",U_" + scenario.targets[t].name;
-    u += '\n';
+    std::vector<std::string> header = {"node", "t_s"};
+    for (int t = 0; t < num_modelled; ++t) header.push_back("U_" + scenario.targets[t].name);
+    std::string u = csv_line(header);
     for (int j = 0; j < solution.num_nodes(); ++j) {
-      u += std::to_string(j) + ',' + format_number(solution.time_s(j));
+      std::vector<std::string> cells = {std::to_string(j), format_number(solution.time_s(j))};
       for (int t = 0; t < num_modelled; ++t)
-        u += ',' + format_number(solution.states(j, state::uncertainty(t)));
-      u += '\n';
+        cells.push_back(format_number(solution.states(j, state::uncertainty(t))));
+      u += csv_line(cells);
     }
     files.emplace_back("uncertainty.csv", std::move(u));
   }
