@@ -51,7 +51,12 @@ set(ICEPLAN_NLP_SOURCES
   src/nlp/initial_guess.cpp
   src/nlp/solve.cpp)
 set(ICEPLAN_OUTPUT_SOURCES src/output/csv.cpp src/output/writers.cpp src/output/summary_json.cpp)
-set(ICEPLAN_BATCH_SOURCES src/batch/batch.cpp src/batch/process_pool.cpp)
+set(ICEPLAN_BATCH_SOURCES
+  src/batch/sweep_file.cpp
+  src/batch/sweep_runs.cpp
+  src/batch/process_pool.cpp
+  src/batch/summary_table.cpp
+  src/batch/batch.cpp)
 set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp)
 set(ICEPLAN_EXPORT_SOURCES
   src/export/geo.cpp

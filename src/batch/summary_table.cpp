@@ -1,0 +1,394 @@
+#include "batch/summary_table.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "batch/process_pool.hpp"
+#include "iceplan/batch.hpp"
+#include "iceplan/errors.hpp"
+#include "text.hpp"
+
+namespace iceplan {
+namespace {
+
+using nlohmann::json;
+
+const std::vector<std::string>& head_columns() {
+  static const std::vector<std::string> columns = {"run", "run_dir"};
+  return columns;
+}
+
+const std::vector<std::string>& target_metrics() {
+  static const std::vector<std::string> metrics = {"min_distance_m", "min_distance_t_s",
+                                                   "overflights", "uncertainty_integral_s",
+                                                   "uncertainty_final"};
+  return metrics;
+}
+
+const std::set<std::string>& timing_columns() {
+  static const std::set<std::string> columns = {"solve_wall_ms", "run_wall_ms", "overhead_ms"};
+  return columns;
+}
+
+bool is_solved(const LoadedRun& run) {
+  return run.record.value("outcome", std::string()) == to_string(RunOutcome::kSolved);
+}
+
+std::optional<double> number_of(const json& object, const char* key) {
+  if (!object.is_object() || !object.contains(key) || !object[key].is_number()) return std::nullopt;
+  return object[key].get<double>();
+}
+
+std::string number_cell(std::optional<double> value) { return value ? format_number(*value) : ""; }
+
+// Wall times to the microsecond: finer digits are noise.
+std::string milliseconds_cell(double ms) { return format_number(std::round(ms * 1000.0) / 1000.0); }
+
+std::map<std::string, std::string> row_cells(const LoadedRun& run) {
+  std::map<std::string, std::string> cells;
+  const json& r = run.record;
+  cells["run"] = cell(field(r, "index"));
+  cells["run_dir"] = cell(field(r, "name"));
+  cells["objective"] = cell(field(r, "objective"));
+  cells["weight_target"] = cell(field(field(r, "weights"), "target"));
+  cells["weight_accel"] = cell(field(field(r, "weights"), "accel"));
+  cells["weight_bank"] = cell(field(field(r, "weights"), "bank"));
+  cells["hessian"] = cell(field(r, "hessian"));
+  cells["horizon_segments"] = cell(field(r, "segments"));
+  cells["horizon_segment_length_s"] = cell(field(r, "segment_length_s"));
+  cells["num_targets"] = std::to_string(r.value("targets", json::array()).size());
+  cells["outcome"] = cell(field(r, "outcome"));
+  const int signal = r.value("signal", 0);
+  const bool started = r.value("start_error", std::string()).empty();
+  cells["exit_code"] = signal == 0 && started ? cell(field(r, "exit_code")) : "";
+  cells["signal"] = signal != 0 ? signal_name(signal) : "";
+  const std::optional<double> run_ms = number_of(r, "wall_ms");
+  cells["run_wall_ms"] = run_ms ? milliseconds_cell(*run_ms) : "";
+  if (!run.summary) return cells;
+
+  const json& s = *run.summary;
+  cells["status"] = cell(s.value("status", json()));
+  cells["iterations"] = cell(s.value("iterations", json()));
+  cells["objective_value"] = cell(s.value("objective_value", json()));
+  cells["max_constraint_violation"] = cell(s.value("max_constraint_violation", json()));
+  const std::optional<double> solve_s = number_of(s, "wall_time_s");
+  if (solve_s) cells["solve_wall_ms"] = milliseconds_cell(*solve_s * 1000.0);
+  if (solve_s && run_ms) cells["overhead_ms"] = milliseconds_cell(*run_ms - *solve_s * 1000.0);
+  for (const char* key : {"rk4_max_position_deviation_m", "accel_effort_m2ps4", "bank_effort_rad2",
+                          "path_length_m", "overflight_radius_m"}) {
+    cells[key] = cell(s.value(key, json()));
+  }
+  const json targets = s.value("targets", json::array());
+  int overflown = 0;
+  long long overflights = 0;
+  double worst = -1.0;
+  double distance_sum = 0.0;
+  double integral_sum = 0.0;
+  double final_sum = 0.0;
+  bool distances = !targets.empty();
+  bool uncertainties = !targets.empty();
+  for (const json& t : targets) {
+    const std::string name = t.value("name", std::string());
+    const std::optional<double> distance = number_of(t, "min_distance_m");
+    const std::optional<double> integral = number_of(t, "uncertainty_integral");
+    const std::optional<double> final_value = number_of(t, "uncertainty_final");
+    const int passes = t.value("overflights", 0);
+    cells[name + "/min_distance_m"] = number_cell(distance);
+    cells[name + "/min_distance_t_s"] = number_cell(number_of(t, "min_distance_t_s"));
+    cells[name + "/overflights"] = std::to_string(passes);
+    cells[name + "/uncertainty_integral_s"] = number_cell(integral);
+    cells[name + "/uncertainty_final"] = number_cell(final_value);
+    overflights += passes;
+    if (passes > 0) ++overflown;
+    if (distance) {
+      worst = std::max(worst, *distance);
+      distance_sum += *distance;
+    } else {
+      distances = false;
+    }
+    if (integral && final_value) {
+      integral_sum += *integral;
+      final_sum += *final_value;
+    } else {
+      uncertainties = false;
+    }
+  }
+  cells["targets_overflown"] = std::to_string(overflown);
+  cells["overflights_total"] = std::to_string(overflights);
+  if (distances) {
+    cells["min_distance_worst_m"] = format_number(worst);
+    cells["min_distance_mean_m"] =
+        format_number(distance_sum / static_cast<double>(targets.size()));
+  }
+  if (uncertainties) {
+    cells["uncertainty_integral_total_s"] = format_number(integral_sum);
+    cells["uncertainty_final_total"] = format_number(final_sum);
+  }
+  return cells;
+}
+
+// `metric` or `metric:asc` ascending; `metric:desc` or `-metric` descending.
+struct SortKey {
+  std::string column;
+  bool descending = false;
+};
+
+SortKey parse_sort(const std::string& text) {
+  SortKey key;
+  key.column = text.empty() ? "run" : text;
+  for (const std::string suffix : {":desc", ":asc"}) {
+    if (key.column.size() > suffix.size() &&
+        key.column.compare(key.column.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      key.descending = suffix == ":desc";
+      key.column.erase(key.column.size() - suffix.size());
+      return key;
+    }
+  }
+  if (key.column.size() > 1 && key.column[0] == '-') {
+    key.descending = true;
+    key.column.erase(0, 1);
+  }
+  return key;
+}
+
+std::vector<std::size_t> sorted_rows(const SummaryTable& table, const SortKey& key) {
+  std::vector<std::size_t> order(table.rows.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  const std::optional<std::size_t> column = table.column(key.column);
+  if (!column) return order;
+  const auto less = [&](std::size_t a, std::size_t b) {
+    const std::string& x = table.rows[a][*column];
+    const std::string& y = table.rows[b][*column];
+    if (x.empty() != y.empty()) return y.empty();  // empty cells last, either direction
+    if (x.empty()) return false;
+    const std::optional<double> nx = parse_number(x);
+    const std::optional<double> ny = parse_number(y);
+    if (nx && ny) return key.descending ? *nx > *ny : *nx < *ny;
+    return key.descending ? x > y : x < y;
+  };
+  std::stable_sort(order.begin(), order.end(), less);
+  return order;
+}
+
+std::string markdown_cell(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
+  }
+  return out;
+}
+
+// A measured value to six significant digits, for the eye (summary.csv has it exactly).
+std::string rounded(const std::string& text) {
+  if (text.find_first_of(".eE") == std::string::npos) return text;  // integers and words
+  const std::optional<double> value = parse_number(text);
+  if (!value || !std::isfinite(*value)) return text;
+  return fmt::format("{:.6g}", *value);
+}
+
+}  // namespace
+
+std::size_t count_solved(const std::vector<LoadedRun>& runs) {
+  return static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), is_solved));
+}
+
+// obj[key] without inserting or asserting: null when obj is not an object or lacks the key.
+const json& field(const json& obj, const char* key) {
+  static const json null_value;
+  if (!obj.is_object()) return null_value;
+  const auto it = obj.find(key);
+  return it == obj.end() ? null_value : *it;
+}
+
+std::string cell(const json& value) {
+  if (value.is_null()) return "";
+  if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
+  if (value.is_number_integer()) return std::to_string(value.get<long long>());
+  if (value.is_number_unsigned()) return std::to_string(value.get<unsigned long long>());
+  if (value.is_number()) return format_number(value.get<double>());
+  if (value.is_string()) return value.get<std::string>();
+  return value.dump();
+}
+
+std::vector<std::string> table_columns(const std::vector<std::string>& axis_names,
+                                       const std::vector<const json*>& records) {
+  std::vector<std::string> columns = head_columns();
+  columns.insert(columns.end(), axis_names.begin(), axis_names.end());
+  const std::vector<std::string>& metrics = summary_metric_columns();
+  columns.insert(columns.end(), metrics.begin() + 2, metrics.end());  // after run, run_dir
+  std::vector<std::string> targets;
+  for (const json* record : records) {
+    for (const json& name : record->value("targets", json::array())) {
+      const std::string text = name.get<std::string>();
+      if (std::find(targets.begin(), targets.end(), text) == targets.end()) targets.push_back(text);
+    }
+  }
+  for (const std::string& target : targets) {
+    for (const std::string& metric : target_metrics()) columns.push_back(target + "/" + metric);
+  }
+  return columns;
+}
+
+SummaryTable build_table(const std::vector<std::string>& axis_names,
+                         const std::vector<LoadedRun>& runs) {
+  std::vector<const json*> records;
+  for (const LoadedRun& run : runs) records.push_back(&run.record);
+  SummaryTable table;
+  table.columns = table_columns(axis_names, records);
+  for (const LoadedRun& run : runs) {
+    std::map<std::string, std::string> cells = row_cells(run);
+    const json labels = run.record.value("labels", json::array());
+    for (std::size_t a = 0; a < axis_names.size() && a < labels.size(); ++a) {
+      cells[axis_names[a]] = cell(labels[a]);
+    }
+    std::vector<std::string> row;
+    for (const std::string& column : table.columns) {
+      const auto it = cells.find(column);
+      row.push_back(it == cells.end() ? "" : it->second);
+    }
+    table.rows.push_back(std::move(row));
+  }
+  return table;
+}
+
+void check_sort(const std::string& sort_metric, const std::vector<std::string>& columns) {
+  const SortKey key = parse_sort(sort_metric);
+  if (std::find(columns.begin(), columns.end(), key.column) == columns.end()) {
+    throw InputError("--sort " + quote(sort_metric) +
+                     ": no such column; expected one of: " + join(columns, ", "));
+  }
+}
+
+std::vector<std::string> axis_names_of(const json& manifest) {
+  std::vector<std::string> names;
+  for (const json& axis : manifest.value("axes", json::array())) {
+    names.push_back(axis.value("name", std::string()));
+  }
+  return names;
+}
+
+std::string to_markdown(const SummaryTable& table, const json& manifest,
+                        const std::vector<LoadedRun>& runs, const std::string& sort_metric) {
+  const SortKey key = parse_sort(sort_metric);
+  // Axis labels name the run folders: as written. Everything after them is rounded.
+  std::vector<bool> round(table.columns.size(), false);
+  const std::vector<std::string> axes = axis_names_of(manifest);
+  for (std::size_t c = 0; c < table.columns.size(); ++c) {
+    const std::string& name = table.columns[c];
+    round[c] =
+        std::find(head_columns().begin(), head_columns().end(), name) == head_columns().end() &&
+        std::find(axes.begin(), axes.end(), name) == axes.end();
+  }
+  std::ostringstream md;
+  const std::size_t solved = count_solved(runs);
+  md << "# iceplan batch: " << manifest.value("sweep", std::string()) << "\n\n";
+  md << "Base scenario `" << manifest.value("base", std::string()) << "`; " << runs.size()
+     << " runs, " << solved << " solved, " << runs.size() - solved << " not; sorted by `"
+     << key.column << "`" << (key.descending ? " (descending)" : "") << ". Overflights within "
+     << format_number(manifest.value("overflight_radius_m", 0.0))
+     << " m. Numbers to 6 significant digits (summary.csv has them exactly); columns: "
+        "docs/outputs.md, \"iceplan batch\".\n\n";
+  md << "| " << join(table.columns, " | ") << " |\n|";
+  for (std::size_t c = 0; c < table.columns.size(); ++c) md << "---|";
+  md << "\n";
+  for (const std::size_t r : sorted_rows(table, key)) {
+    std::vector<std::string> cells;
+    for (std::size_t c = 0; c < table.rows[r].size(); ++c) {
+      const std::string& text = table.rows[r][c];
+      cells.push_back(markdown_cell(round[c] ? rounded(text) : text));
+    }
+    md << "| " << join(cells, " | ") << " |\n";
+  }
+  bool heading = false;
+  for (const LoadedRun& run : runs) {
+    const json& r = run.record;
+    if (is_solved(run)) continue;
+    if (!heading) md << "\n## Runs that did not solve\n";
+    heading = true;
+    md << "\n### run " << r.value("index", 0) << ": `" << r.value("name", std::string())
+       << "`: " << r.value("outcome", std::string());
+    if (const int signal = r.value("signal", 0); signal != 0) {
+      md << " (" << signal_name(signal) << ")";
+    } else if (const std::string error = r.value("start_error", std::string()); !error.empty()) {
+      md << " (" << error << ")";
+    } else {
+      md << " (exit code " << r.value("exit_code", -1);
+      if (run.summary) md << ", " << run.summary->value("status", std::string());
+      md << ")";
+    }
+    const std::string tail = r.value("stderr_tail", std::string());
+    if (tail.empty()) {
+      md << "\n\nIts stderr is empty; `" << r.value("name", std::string())
+         << "/stdout.txt` has iceplan solve's report.\n";
+      continue;
+    }
+    md << "\n\nThe end of its stderr:\n\n```\n"
+       << tail << (tail.back() == '\n' ? "" : "\n") << "```\n";
+  }
+  return md.str();
+}
+
+void check_sort_metric(const Sweep& sweep, const std::vector<SweepRun>& runs,
+                       const std::string& metric) {
+  std::vector<json> records;
+  for (const SweepRun& run : runs) records.push_back({{"targets", run.target_names}});
+  std::vector<const json*> pointers;
+  for (const json& record : records) pointers.push_back(&record);
+  std::vector<std::string> axis_names;
+  for (const Axis& axis : sweep.axes) axis_names.push_back(axis.name);
+  check_sort(metric.empty() ? sweep.sort_metric : metric, table_columns(axis_names, pointers));
+}
+
+bool is_timing_column(const std::string& column) { return timing_columns().count(column) > 0; }
+
+const std::vector<std::string>& summary_metric_columns() {
+  static const std::vector<std::string> columns = {"run",
+                                                   "run_dir",
+                                                   "objective",
+                                                   "weight_target",
+                                                   "weight_accel",
+                                                   "weight_bank",
+                                                   "hessian",
+                                                   "horizon_segments",
+                                                   "horizon_segment_length_s",
+                                                   "num_targets",
+                                                   "outcome",
+                                                   "exit_code",
+                                                   "signal",
+                                                   "status",
+                                                   "iterations",
+                                                   "objective_value",
+                                                   "max_constraint_violation",
+                                                   "solve_wall_ms",
+                                                   "run_wall_ms",
+                                                   "overhead_ms",
+                                                   "rk4_max_position_deviation_m",
+                                                   "accel_effort_m2ps4",
+                                                   "bank_effort_rad2",
+                                                   "path_length_m",
+                                                   "overflight_radius_m",
+                                                   "targets_overflown",
+                                                   "overflights_total",
+                                                   "min_distance_worst_m",
+                                                   "min_distance_mean_m",
+                                                   "uncertainty_integral_total_s",
+                                                   "uncertainty_final_total"};
+  return columns;
+}
+
+}  // namespace iceplan
