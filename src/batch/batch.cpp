@@ -23,6 +23,7 @@
 #include "iceplan/errors.hpp"
 #include "iceplan/exit_codes.hpp"
 #include "iceplan/writers.hpp"
+#include "spelling.hpp"
 #include "text.hpp"
 
 namespace iceplan {
@@ -36,6 +37,14 @@ constexpr const char* kManifestFile = "batch.json";
 constexpr const char* kSummaryCsvFile = "summary.csv";
 constexpr const char* kSummaryMdFile = "summary.md";
 constexpr const char* kRunRecordFile = "run.json";
+
+constexpr Spelling<RunOutcome> kRunOutcomes[] = {
+    {"solved", RunOutcome::kSolved},
+    {"failed", RunOutcome::kFailed},
+    {"error", RunOutcome::kError},
+    {"crashed", RunOutcome::kCrashed},
+    {"interrupted", RunOutcome::kInterrupted},
+};
 
 // ---------------------------------------------------------------------------------------------
 // Records on disk.
@@ -217,21 +226,7 @@ std::vector<std::string> solve_arguments(const Sweep& sweep, const SweepRun& run
   return args;
 }
 
-const char* to_string(RunOutcome outcome) {
-  switch (outcome) {
-    case RunOutcome::kSolved:
-      return "solved";
-    case RunOutcome::kFailed:
-      return "failed";
-    case RunOutcome::kError:
-      return "error";
-    case RunOutcome::kCrashed:
-      return "crashed";
-    case RunOutcome::kInterrupted:
-      return "interrupted";
-  }
-  return "error";
-}
+const char* to_string(RunOutcome outcome) { return spelling_of(kRunOutcomes, outcome); }
 
 BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
                       const BatchOptions& options,

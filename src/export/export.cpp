@@ -10,17 +10,33 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <utility>
 
 #include "iceplan/errors.hpp"
+#include "spelling.hpp"
 #include "text.hpp"
 
 namespace iceplan {
 namespace {
 
 constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
+
+// --format's spelling of each format (a spelling table, spelling.hpp) and the file it writes
+// by default.
+struct ExportFormatSpelling {
+  const char* text;
+  ExportFormat value;
+  const char* file_name;
+};
+constexpr ExportFormatSpelling kExportFormats[] = {
+    {"qgc", ExportFormat::kQgcPlan, "mission.plan"},
+    {"wpl", ExportFormat::kWaypointFile, "mission.waypoints"},
+    {"geojson", ExportFormat::kGeoJson, "mission.geojson"},
+    {"kml", ExportFormat::kKml, "mission.kml"},
+};
 
 // The planner's north/east is a horizontal frame and its altitude a separate constant, so
 // every horizontal position (the UAV's and the targets') comes from the tangent plane through
@@ -377,10 +393,7 @@ std::string kml_text(const GeoMission& mission) {
 }
 
 ExportFormat parse_export_format(const std::string& name) {
-  if (name == "qgc") return ExportFormat::kQgcPlan;
-  if (name == "wpl") return ExportFormat::kWaypointFile;
-  if (name == "geojson") return ExportFormat::kGeoJson;
-  if (name == "kml") return ExportFormat::kKml;
+  if (const std::optional<ExportFormat> format = value_of(kExportFormats, name)) return *format;
   throw InputError(
       "--format: expected qgc (QGroundControl .plan), wpl (QGC WPL 110 waypoints), "
       "geojson or kml, got '" +
@@ -388,15 +401,8 @@ ExportFormat parse_export_format(const std::string& name) {
 }
 
 const char* default_export_file_name(ExportFormat format) {
-  switch (format) {
-    case ExportFormat::kQgcPlan:
-      return "mission.plan";
-    case ExportFormat::kWaypointFile:
-      return "mission.waypoints";
-    case ExportFormat::kGeoJson:
-      return "mission.geojson";
-    case ExportFormat::kKml:
-      return "mission.kml";
+  for (const ExportFormatSpelling& entry : kExportFormats) {
+    if (entry.value == format) return entry.file_name;
   }
   return "mission";
 }

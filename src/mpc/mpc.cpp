@@ -12,20 +12,21 @@
 #include "iceplan/simulate.hpp"
 #include "iceplan/solve.hpp"
 #include "mpc/warm_start.hpp"
+#include "spelling.hpp"
 
 namespace iceplan {
 
-const char* to_string(Fallback fallback) {
-  switch (fallback) {
-    case Fallback::kNone:
-      return "none";
-    case Fallback::kPreviousPlan:
-      return "previous_plan";
-    case Fallback::kStraightLevel:
-      return "straight_level";
-  }
-  return "none";
-}
+namespace {
+
+constexpr Spelling<Fallback> kFallbacks[] = {
+    {"none", Fallback::kNone},
+    {"previous_plan", Fallback::kPreviousPlan},
+    {"straight_level", Fallback::kStraightLevel},
+};
+
+}  // namespace
+
+const char* to_string(Fallback fallback) { return spelling_of(kFallbacks, fallback); }
 
 double percentile(std::vector<double> values, double p) {
   if (values.empty()) return 0.0;
