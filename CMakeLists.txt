@@ -42,7 +42,13 @@ if(ICEPLAN_WERROR)
 endif()
 
 # One list per pipeline stage, in pipeline order; each folder of src/ is one stage or command.
-set(ICEPLAN_SCENARIO_SOURCES src/errors.cpp src/scenario/scenario.cpp)
+set(ICEPLAN_TEXT_SOURCES src/text.cpp)
+set(ICEPLAN_SCENARIO_SOURCES
+  src/errors.cpp
+  src/scenario/yaml_reader.cpp
+  src/scenario/schema.cpp
+  src/scenario/overrides.cpp
+  src/scenario/scenario.cpp)
 set(ICEPLAN_MODEL_SOURCES src/model/dynamics.cpp src/model/simulate.cpp src/model/report.cpp)
 set(ICEPLAN_KKT_SOURCES src/kkt/block_tridiagonal_ldlt.cpp src/kkt/kkt_solver.cpp)
 set(ICEPLAN_NLP_SOURCES
@@ -52,8 +58,13 @@ set(ICEPLAN_NLP_SOURCES
   src/nlp/collocation_nlp.cpp
   src/nlp/initial_guess.cpp
   src/nlp/solve.cpp)
-set(ICEPLAN_OUTPUT_SOURCES src/output/writers.cpp src/output/summary_json.cpp)
-set(ICEPLAN_BATCH_SOURCES src/batch/batch.cpp src/batch/process_pool.cpp)
+set(ICEPLAN_OUTPUT_SOURCES src/output/csv.cpp src/output/writers.cpp src/output/summary_json.cpp)
+set(ICEPLAN_BATCH_SOURCES
+  src/batch/sweep_file.cpp
+  src/batch/sweep_runs.cpp
+  src/batch/process_pool.cpp
+  src/batch/summary_table.cpp
+  src/batch/batch.cpp)
 set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp)
 set(ICEPLAN_EXPORT_SOURCES
   src/export/geo.cpp
@@ -62,6 +73,7 @@ set(ICEPLAN_EXPORT_SOURCES
   src/export/export.cpp)
 
 add_library(iceplan_core STATIC
+  ${ICEPLAN_TEXT_SOURCES}
   ${ICEPLAN_SCENARIO_SOURCES}
   ${ICEPLAN_MODEL_SOURCES}
   ${ICEPLAN_KKT_SOURCES}

@@ -17,6 +17,7 @@ function(iceplan_add_gtest name)
 endfunction()
 
 iceplan_add_gtest(scenario_test scenario_test.cpp)
+iceplan_add_gtest(csv_test csv_test.cpp)
 iceplan_add_gtest(kernel_test kernel_test.cpp)
 iceplan_add_gtest(block_tridiagonal_ldlt_test kkt/block_tridiagonal_ldlt_test.cpp)
 iceplan_add_gtest(kkt_solver_test kkt/kkt_solver_test.cpp)

@@ -1,35 +1,19 @@
 #include "iceplan/writers.hpp"
 
-#include <charconv>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <system_error>
+#include <vector>
 
 #include "iceplan/errors.hpp"
+#include "output/csv.hpp"
 #include "output/summary_json.hpp"
+#include "text.hpp"
 
 namespace iceplan {
 namespace fs = std::filesystem;
-
-std::string format_number(double value) {
-  if (std::isnan(value)) return "nan";
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
-std::optional<double> parse_number(std::string_view text) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);  // from_chars takes no '+'
-  double value = 0.0;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) {
-    return std::nullopt;
-  }
-  return value;
-}
 
 namespace {
 
@@ -118,15 +102,12 @@ void OutputDirectory::write_files(
 
 namespace {
 
+// A row of numbers, after the node's index when it has one.
 std::string csv_row(std::initializer_list<double> values, int node = -1) {
-  std::string row;
-  if (node >= 0) row = std::to_string(node);
-  for (double v : values) {
-    if (!row.empty()) row += ',';
-    row += format_number(v);
-  }
-  row += '\n';
-  return row;
+  std::vector<std::string> cells;
+  if (node >= 0) cells.push_back(std::to_string(node));
+  for (const double v : values) cells.push_back(format_number(v));
+  return csv_line(cells);
 }
 
 nlohmann::json summary_json(const Scenario& scenario, const Solution& solution,
@@ -182,14 +163,14 @@ std::vector<std::pair<std::string, std::string>> solve_output_files(const Scenar
   files.emplace_back("inputs.csv", std::move(inputs));
   const int num_modelled = static_cast<int>(solution.states.cols()) - state::kNumUav;
   if (num_modelled > 0) {
-    std::string u = "node,t_s";
-    for (int t = 0; t < num_modelled; ++t) u += ",U_" + scenario.targets[t].name;
-    u += '\n';
+    std::vector<std::string> header = {"node", "t_s"};
+    for (int t = 0; t < num_modelled; ++t) header.push_back("U_" + scenario.targets[t].name);
+    std::string u = csv_line(header);
     for (int j = 0; j < solution.num_nodes(); ++j) {
-      u += std::to_string(j) + ',' + format_number(solution.time_s(j));
+      std::vector<std::string> cells = {std::to_string(j), format_number(solution.time_s(j))};
       for (int t = 0; t < num_modelled; ++t)
-        u += ',' + format_number(solution.states(j, state::uncertainty(t)));
-      u += '\n';
+        cells.push_back(format_number(solution.states(j, state::uncertainty(t))));
+      u += csv_line(cells);
     }
     files.emplace_back("uncertainty.csv", std::move(u));
   }
