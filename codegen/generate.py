@@ -7,8 +7,10 @@
     python3 codegen/generate.py --out DIR    write into DIR instead
 
 Each kernel becomes a struct that carries its own dimensions and sparsity (constexpr
-row/column arrays) and three straight-line functions from sympy.cse: the outputs, the
-Jacobian's structural nonzeros, and the lower triangle of sum_i lambda_i Hess(output_i).
+row/column arrays), the names of its local and parameter tuples' entries (kLocal<name>,
+kParam<name>) and three straight-line functions from sympy.cse: the outputs, the Jacobian's
+structural nonzeros, and the lower triangle of sum_i lambda_i Hess(output_i). kernel_list.hpp
+lists every kernel by kind (defect, objective term) for code that iterates over them.
 """
 
 import argparse
@@ -25,6 +27,11 @@ import model  # noqa: E402
 
 REPO_ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DEFAULT_OUT = os.path.join(REPO_ROOT, "src", "nlp", "generated")
+KERNEL_LIST_STEM = "kernel_list"
+BANNER = [
+    "// GENERATED FILE - DO NOT EDIT. From codegen/model.py by codegen/generate.py.",
+    "// Regenerate: cmake --build build --target codegen    Verify: ctest -R codegen_up_to_date",
+]
 
 
 class KernelPrinter(CXX11CodePrinter):
@@ -91,7 +98,28 @@ def _int_array(values):
     return "{" + ", ".join(str(v) for v in values) + "}"
 
 
+def _constant_names(symbols, prefix, kernel):
+    """`static constexpr int kLocalNorth0 = 0;` lines: each tuple entry by its model name."""
+    names = []
+    for symbol in symbols:
+        stem = model.CONSTANT_NAMES.get(str(symbol))
+        if stem is None:
+            raise SystemExit("%s: symbol %s has no entry in model.CONSTANT_NAMES" % (kernel.name, symbol))
+        names.append(prefix + stem)
+    if len(set(names)) != len(names):
+        raise SystemExit("%s: two %s entries share a name: %s" % (kernel.name, prefix, names))
+    return ["  static constexpr int %s = %d;" % (name, i) for i, name in enumerate(names)]
+
+
+def _check_kind(kernel):
+    if kernel.kind not in (model.DEFECT, model.OBJECTIVE):
+        raise SystemExit("%s: kind %r is neither defect nor objective" % (kernel.name, kernel.kind))
+    if kernel.kind == model.OBJECTIVE and len(kernel.outputs) != 1:
+        raise SystemExit("%s: an objective term has one output, not %d" % (kernel.name, len(kernel.outputs)))
+
+
 def _emit_kernel(kernel, printer):
+    _check_kind(kernel)
     jac_entries, multipliers, hess_entries = _derive(kernel)
     subs = {v: sp.Symbol("z[%d]" % i) for i, v in enumerate(kernel.variables)}
     subs.update({p: sp.Symbol("p[%d]" % i) for i, p in enumerate(kernel.parameters)})
@@ -114,6 +142,9 @@ def _emit_kernel(kernel, printer):
     out.append("  static constexpr std::array<int, kJacNnz> kJacCol%s;" % _int_array(e[1] for e in jac_entries))
     out.append("  static constexpr std::array<int, kHessNnz> kHessRow%s;" % _int_array(e[0] for e in hess_entries))
     out.append("  static constexpr std::array<int, kHessNnz> kHessCol%s;" % _int_array(e[1] for e in hess_entries))
+    out.append("  // Entries by name: z[kLocal...], p[kParam...].")
+    out.extend(_constant_names(kernel.variables, "kLocal", kernel))
+    out.extend(_constant_names(kernel.parameters, "kParam", kernel))
     out.append("  static void eval(const double* z, const double* p, double* out);")
     out.append("  static void eval_jac(const double* z, const double* p, double* jac_nz);")
     out.append("  static void eval_hess(const double* z, const double* p, const double* lambda, double* hess_nz);")
@@ -143,9 +174,7 @@ def _emit_kernel(kernel, printer):
 
 def render_header(stem, kernels):
     printer = KernelPrinter()
-    lines = [
-        "// GENERATED FILE - DO NOT EDIT. From codegen/model.py by codegen/generate.py.",
-        "// Regenerate: cmake --build build --target codegen    Verify: ctest -R codegen_up_to_date",
+    lines = BANNER + [
         "#pragma once",
         "",
         "#include <array>",
@@ -160,17 +189,50 @@ def render_header(stem, kernels):
     return "\n".join(lines) + "\n"
 
 
+def render_kernel_list(groups):
+    """kernel_list.hpp: every kernel as a type list, whole and by kind."""
+    kernels = [kernel for _, group in groups for kernel in group]
+
+    def type_list(kind=None):
+        names = [k.name for k in kernels if kind is None or k.kind == kind]
+        return "KernelList<%s>" % ", ".join(names)
+
+    lines = BANNER + ["#pragma once", ""]
+    lines += ['#include "nlp/generated/%s.hpp"' % stem for stem, _ in groups]
+    lines += [
+        "",
+        "namespace iceplan::generated {",
+        "",
+        "// Kernel types to iterate over at compile time (fold expressions, typed tests).",
+        "template <class... Kernels>",
+        "struct KernelList {};",
+        "",
+        "// Every kernel of codegen/model.py.",
+        "using AllKernels = %s;" % type_list(),
+        "// Kernels whose rows are constraints g = 0 of one segment.",
+        "using DefectKernels = %s;" % type_list(model.DEFECT),
+        "// Kernels of one row: a term summed into the objective.",
+        "using ObjectiveKernels = %s;" % type_list(model.OBJECTIVE),
+        "",
+        "}  // namespace iceplan::generated",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def _write(path, text):
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+    return path
+
+
 def write_all(out_dir):
     os.makedirs(out_dir, exist_ok=True)
-    written = []
-    for stem, kernels in model.all_kernels():
-        path = os.path.join(out_dir, stem + ".hpp")
-        text = render_header(stem, kernels)
-        tmp = path + ".tmp"
-        with open(tmp, "w") as f:
-            f.write(text)
-        os.replace(tmp, path)
-        written.append(path)
+    groups = model.all_kernels()
+    written = [_write(os.path.join(out_dir, stem + ".hpp"), render_header(stem, kernels))
+               for stem, kernels in groups]
+    written.append(_write(os.path.join(out_dir, KERNEL_LIST_STEM + ".hpp"), render_kernel_list(groups)))
     return written
 
 

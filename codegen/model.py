@@ -14,13 +14,33 @@ import sympy as sp
 GRAVITY_MPS2 = sp.Float(9.81)
 
 
+DEFECT = "defect"  # rows are constraints g = 0 of one segment
+OBJECTIVE = "objective"  # one row: a term summed into the objective
+
+
 @dataclass
 class Kernel:
     name: str
     doc: str
+    kind: str  # DEFECT | OBJECTIVE
     variables: List[sp.Symbol]  # the local tuple z, in order
     parameters: List[sp.Symbol]  # the parameter tuple p, in order
     outputs: List[sp.Expr]  # one per row
+
+
+# The name C++ gives each symbol of a local or parameter tuple: generated code indexes z by
+# kLocal<name> and p by kParam<name>, so hand-written code never counts positions.
+CONSTANT_NAMES = {
+    "N0": "North0", "E0": "East0", "V0": "Speed0", "psi0": "Heading0", "a0": "Accel0",
+    "phi0": "Bank0", "N1": "North1", "E1": "East1", "V1": "Speed1", "psi1": "Heading1",
+    "a1": "Accel1", "phi1": "Bank1", "U0": "Uncertainty0", "U1": "Uncertainty1",
+    "N": "North", "E": "East", "U": "Uncertainty", "a": "Accel", "phi": "Bank",
+    "T": "SegmentLength", "wind_N": "WindNorth", "wind_E": "WindEast",
+    "TN0": "TargetNorth0", "TE0": "TargetEast0", "TNc": "TargetNorthMid", "TEc": "TargetEastMid",
+    "TN1": "TargetNorth1", "TE1": "TargetEast1", "TN": "TargetNorth", "TE": "TargetEast",
+    "alpha": "Alpha", "b": "B", "k": "K", "gamma": "Gamma", "eps": "Smoothing",
+    "weight": "Weight", "weight_accel": "WeightAccel", "weight_bank": "WeightBank",
+}
 
 
 def _symbols(names):
@@ -71,6 +91,7 @@ def uav_defect() -> Kernel:
     return Kernel(
         name="UavDefect",
         doc="Hermite-Simpson defect of the UAV kinematics over one segment (rows: N, E, V, psi).",
+        kind=DEFECT,
         variables=[N0, E0, V0, psi0, a0, phi0, N1, E1, V1, psi1, a1, phi1],
         parameters=[T, wN, wE],
         outputs=defect,
@@ -99,6 +120,7 @@ def uncertainty_defect() -> Kernel:
         doc=("Hermite-Simpson defect of one target's information uncertainty over one segment. "
              "Target position at node 0, the collocation point and node 1 are parameters, so a "
              "drifting target needs no new derivation."),
+        kind=DEFECT,
         variables=[N0, E0, V0, psi0, a0, phi0, N1, E1, V1, psi1, a1, phi1, U0, U1],
         parameters=[T, wN, wE, tn0, te0, tnc, tec, tn1, te1, alpha, b, k, gamma, eps],
         outputs=[fu_c - udot_c],
@@ -109,36 +131,36 @@ def quadratic_distance() -> Kernel:
     N, E = _symbols("N E")
     tn, te, w = _symbols("TN TE weight")
     return Kernel("QuadraticDistance", "Objective term w ((N - TN)^2 + (E - TE)^2) at one node.",
-                  [N, E], [tn, te, w], [w * ((N - tn) ** 2 + (E - te) ** 2)])
+                  OBJECTIVE, [N, E], [tn, te, w], [w * ((N - tn) ** 2 + (E - te) ** 2)])
 
 
 def norm_distance() -> Kernel:
     N, E = _symbols("N E")
     tn, te, eps, w = _symbols("TN TE eps weight")
     return Kernel("NormDistance", "Objective term w rho at one node, rho smoothed by eps.",
-                  [N, E], [tn, te, eps, w], [w * smoothed_distance(N, E, tn, te, eps)])
+                  OBJECTIVE, [N, E], [tn, te, eps, w], [w * smoothed_distance(N, E, tn, te, eps)])
 
 
 def exponential_distance() -> Kernel:
     N, E = _symbols("N E")
     tn, te, eps, k, w = _symbols("TN TE eps k weight")
     return Kernel("ExponentialDistance", "Objective term -w exp(-k rho) at one node.",
-                  [N, E], [tn, te, eps, k, w],
+                  OBJECTIVE, [N, E], [tn, te, eps, k, w],
                   [-w * sp.exp(-k * smoothed_distance(N, E, tn, te, eps))])
 
 
 def uncertainty_level() -> Kernel:
     (U,) = _symbols("U")
     (w,) = _symbols("weight")
-    return Kernel("UncertaintyLevel", "Objective term w U of one target at one node.", [U], [w],
-                  [w * U])
+    return Kernel("UncertaintyLevel", "Objective term w U of one target at one node.", OBJECTIVE,
+                  [U], [w], [w * U])
 
 
 def input_effort() -> Kernel:
     a, phi = _symbols("a phi")
     wa, wr = _symbols("weight_accel weight_bank")
-    return Kernel("InputEffort", "Objective term W_a a^2 + W_r phi^2 at one node.", [a, phi],
-                  [wa, wr], [wa * a**2 + wr * phi**2])
+    return Kernel("InputEffort", "Objective term W_a a^2 + W_r phi^2 at one node.", OBJECTIVE,
+                  [a, phi], [wa, wr], [wa * a**2 + wr * phi**2])
 
 
 def all_kernels():

@@ -10,9 +10,8 @@
 #include <vector>
 
 #include "finite_difference.hpp"
-#include "nlp/generated/objective_terms.hpp"
-#include "nlp/generated/uav_defect.hpp"
-#include "nlp/generated/uncertainty_defect.hpp"
+#include "iceplan/dynamics.hpp"
+#include "nlp/generated/kernel_list.hpp"
 #include "nlp/kernel.hpp"
 
 namespace iceplan {
@@ -35,13 +34,27 @@ struct Sampler {
   }
 };
 
-void sample_uav_node(Sampler& s, double* node) {
-  node[0] = s.uniform(-50, 250);     // N
-  node[1] = s.uniform(-50, 250);     // E
-  node[2] = s.uniform(11.2, 26.8);   // V
-  node[3] = s.uniform(-3.2, 3.2);    // psi
-  node[4] = s.uniform(-3, 3);        // a
-  node[5] = s.uniform(-0.52, 0.52);  // phi
+double sample_uav_entry(Sampler& s, const UavLocal& entry) {
+  if (entry.is_input) {
+    return entry.index == input::kAccel ? s.uniform(-3, 3) : s.uniform(-0.52, 0.52);
+  }
+  switch (entry.index) {
+    case state::kSpeed:
+      return s.uniform(11.2, 26.8);
+    case state::kHeading:
+      return s.uniform(-3.2, 3.2);
+    default:  // north, east
+      return s.uniform(-50, 250);
+  }
+}
+
+// The two nodes' UAV entries, the segment length and the wind of a segment kernel.
+template <class K>
+void sample_segment(Sampler& s, double* z, double* p) {
+  for (const UavLocal& entry : segment_uav_locals<K>()) z[entry.local] = sample_uav_entry(s, entry);
+  p[K::kParamSegmentLength] = s.uniform(0.3, 5.0);
+  p[K::kParamWindNorth] = s.uniform(-8, 8);
+  p[K::kParamWindEast] = s.uniform(-8, 8);
 }
 
 template <class K>
@@ -50,67 +63,86 @@ struct Case;
 template <>
 struct Case<generated::UavDefect> {
   static void sample(Sampler& s, double* z, double* p) {
-    sample_uav_node(s, z);
-    sample_uav_node(s, z + 6);
-    p[0] = s.uniform(0.3, 5.0);  // T
-    p[1] = s.uniform(-8, 8);     // wind
-    p[2] = s.uniform(-8, 8);
+    sample_segment<generated::UavDefect>(s, z, p);
   }
 };
 
 template <>
 struct Case<generated::UncertaintyDefect> {
+  using K = generated::UncertaintyDefect;
   static void sample(Sampler& s, double* z, double* p) {
-    Case<generated::UavDefect>::sample(s, z, p);
-    z[12] = s.uniform(0, 200);                              // U0
-    z[13] = s.uniform(0, 200);                              // U1
-    for (int i = 3; i < 9; ++i) p[i] = s.uniform(50, 200);  // target positions
-    p[9] = s.uniform(-0.1, 0.1);                            // alpha
-    p[10] = s.uniform(1, 6);                                // b
-    p[11] = s.uniform(0.005, 0.06);                         // k
-    p[12] = s.uniform(50, 150);                             // gamma
-    p[13] = 0.01;                                           // eps
+    sample_segment<K>(s, z, p);
+    z[K::kLocalUncertainty0] = s.uniform(0, 200);
+    z[K::kLocalUncertainty1] = s.uniform(0, 200);
+    for (int target_position :
+         {K::kParamTargetNorth0, K::kParamTargetEast0, K::kParamTargetNorthMid,
+          K::kParamTargetEastMid, K::kParamTargetNorth1, K::kParamTargetEast1}) {
+      p[target_position] = s.uniform(50, 200);
+    }
+    p[K::kParamAlpha] = s.uniform(-0.1, 0.1);
+    p[K::kParamB] = s.uniform(1, 6);
+    p[K::kParamK] = s.uniform(0.005, 0.06);
+    p[K::kParamGamma] = s.uniform(50, 150);
+    p[K::kParamSmoothing] = 0.01;
   }
 };
 
+// The UAV's and the target's positions of a distance term.
+template <class K>
+void sample_positions(Sampler& s, double* z, double* p) {
+  z[K::kLocalNorth] = s.uniform(-50, 250);
+  z[K::kLocalEast] = s.uniform(-50, 250);
+  p[K::kParamTargetNorth] = s.uniform(50, 200);
+  p[K::kParamTargetEast] = s.uniform(50, 200);
+}
+
 template <>
 struct Case<generated::QuadraticDistance> {
+  using K = generated::QuadraticDistance;
   static void sample(Sampler& s, double* z, double* p) {
-    z[0] = s.uniform(-50, 250), z[1] = s.uniform(-50, 250);
-    p[0] = s.uniform(50, 200), p[1] = s.uniform(50, 200), p[2] = s.uniform(0.1, 100);
+    sample_positions<K>(s, z, p);
+    p[K::kParamWeight] = s.uniform(0.1, 100);
   }
 };
 
 template <>
 struct Case<generated::NormDistance> {
+  using K = generated::NormDistance;
   static void sample(Sampler& s, double* z, double* p) {
-    z[0] = s.uniform(-50, 250), z[1] = s.uniform(-50, 250);
-    p[0] = s.uniform(50, 200), p[1] = s.uniform(50, 200), p[2] = 0.01, p[3] = s.uniform(0.1, 100);
+    sample_positions<K>(s, z, p);
+    p[K::kParamSmoothing] = 0.01;
+    p[K::kParamWeight] = s.uniform(0.1, 100);
   }
 };
 
 template <>
 struct Case<generated::ExponentialDistance> {
+  using K = generated::ExponentialDistance;
   static void sample(Sampler& s, double* z, double* p) {
-    z[0] = s.uniform(-50, 250), z[1] = s.uniform(-50, 250);
-    p[0] = s.uniform(50, 200), p[1] = s.uniform(50, 200), p[2] = 0.01;
-    p[3] = s.uniform(0.005, 0.05), p[4] = s.uniform(0.1, 100);
+    sample_positions<K>(s, z, p);
+    p[K::kParamSmoothing] = 0.01;
+    p[K::kParamK] = s.uniform(0.005, 0.05);
+    p[K::kParamWeight] = s.uniform(0.1, 100);
   }
 };
 
 template <>
 struct Case<generated::UncertaintyLevel> {
+  using K = generated::UncertaintyLevel;
   static void sample(Sampler& s, double* z, double* p) {
-    z[0] = s.uniform(0, 200);
-    p[0] = s.uniform(0.1, 100);
+    z[K::kLocalUncertainty] = s.uniform(0, 200);
+    p[K::kParamWeight] = s.uniform(0.1, 100);
   }
 };
 
 template <>
 struct Case<generated::InputEffort> {
+  using K = generated::InputEffort;
   static void sample(Sampler& s, double* z, double* p) {
-    z[0] = s.uniform(-3, 3), z[1] = s.uniform(-0.52, 0.52);
-    p[0] = s.uniform(0.1, 120), p[1] = s.uniform(0.1, 10);
+    z[K::kLocalAccel] = s.uniform(-3, 3);
+    z[K::kLocalBank] = s.uniform(-0.52, 0.52);
+    p[K::kParamWeightAccel] = s.uniform(0.1, 120);
+    p[K::kParamWeightBank] = s.uniform(0.1, 10);
   }
 };
 
@@ -168,10 +200,14 @@ class KernelTest : public ::testing::Test {
   }
 };
 
-using AllKernels = ::testing::Types<generated::UavDefect, generated::UncertaintyDefect,
-                                    generated::QuadraticDistance, generated::NormDistance,
-                                    generated::ExponentialDistance, generated::UncertaintyLevel,
-                                    generated::InputEffort>;
+// Every kernel the generator lists: a new kernel without a Case does not compile.
+template <class List>
+struct AsTestTypes;
+template <class... K>
+struct AsTestTypes<generated::KernelList<K...>> {
+  using type = ::testing::Types<K...>;
+};
+using AllKernels = AsTestTypes<generated::AllKernels>::type;
 TYPED_TEST_SUITE(KernelTest, AllKernels);
 
 TYPED_TEST(KernelTest, DerivativesMatchFiniteDifferencesAtRandomPoints) {
@@ -191,23 +227,28 @@ TYPED_TEST(KernelTest, DerivativesMatchAtEdgeCases) {
   Sampler sampler;
   std::vector<double> z(K::kNumVars), p(K::kNumParams), lambda(K::kNumRows, 1.0);
   Case<K>::sample(sampler, z.data(), p.data());
-  if constexpr (K::kNumVars >= 12) {
+  constexpr bool kSegment = requires { K::kLocalHeading1; };
+  constexpr bool kSegmentTarget = requires { K::kParamTargetNorthMid; };
+  constexpr bool kNodeTarget = requires { K::kParamTargetNorth; };
+  if constexpr (kSegment) {
     // Level flight due north: psi = 0, phi = 0 at both nodes.
-    z[3] = z[9] = 0.0;
-    z[5] = z[11] = 0.0;
+    z[K::kLocalHeading0] = z[K::kLocalHeading1] = 0.0;
+    z[K::kLocalBank0] = z[K::kLocalBank1] = 0.0;
   }
-  if constexpr (K::kNumVars == 14) {
+  if constexpr (kSegmentTarget) {
     // Target directly overhead at both nodes and the collocation point.
-    p[3] = p[5] = p[7] = z[0];
-    p[4] = p[6] = p[8] = z[1];
-    z[6] = z[0], z[7] = z[1];
+    p[K::kParamTargetNorth0] = p[K::kParamTargetNorthMid] = p[K::kParamTargetNorth1] =
+        z[K::kLocalNorth0];
+    p[K::kParamTargetEast0] = p[K::kParamTargetEastMid] = p[K::kParamTargetEast1] =
+        z[K::kLocalEast0];
+    z[K::kLocalNorth1] = z[K::kLocalNorth0], z[K::kLocalEast1] = z[K::kLocalEast0];
   }
-  if constexpr (K::kNumVars == 2 && K::kNumParams >= 3) {
+  if constexpr (kNodeTarget) {
     // The UAV exactly over the target: only the eps smoothing keeps the Hessian finite.
-    z[0] = p[0], z[1] = p[1];
+    z[K::kLocalNorth] = p[K::kParamTargetNorth], z[K::kLocalEast] = p[K::kParamTargetEast];
   }
   // Over a target the curvature lives on the scale of eps = 1 cm: step well below it.
-  constexpr bool kOverTarget = K::kNumVars == 14 || (K::kNumVars == 2 && K::kNumParams >= 3);
+  constexpr bool kOverTarget = kSegmentTarget || kNodeTarget;
   const double step = kOverTarget ? 1e-8 : testing::kFirstDerivativeStep;
   EXPECT_GT(this->check_point(z, p, lambda, step), 0);
 }
@@ -228,11 +269,15 @@ TYPED_TEST(KernelTest, SparsityPatternHasNoDuplicates) {
 
 TEST(UncertaintyDefectPattern, DependsOnPositionsSpeedsHeadingsAndItsOwnUncertainty) {
   // The collocation point's N_c, E_c involve V and psi but neither a nor phi, so the
-  // uncertainty defect has no Jacobian entries in the input columns (4, 5, 10, 11).
-  std::array<bool, 14> used{};
-  for (int c : generated::UncertaintyDefect::kJacCol) used[c] = true;
-  const std::array<bool, 14> expected{true, true, true, true,  false, false, true,
-                                      true, true, true, false, false, true,  true};
+  // uncertainty defect has no Jacobian entries in the input columns.
+  using K = generated::UncertaintyDefect;
+  std::array<bool, K::kNumVars> used{};
+  for (int c : K::kJacCol) used[c] = true;
+  std::array<bool, K::kNumVars> expected{};
+  expected.fill(true);
+  for (int input : {K::kLocalAccel0, K::kLocalBank0, K::kLocalAccel1, K::kLocalBank1}) {
+    expected[input] = false;
+  }
   EXPECT_EQ(used, expected);
 }
 

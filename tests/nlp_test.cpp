@@ -5,9 +5,11 @@
 
 #include <random>
 #include <set>
+#include <string>
 #include <utility>
 
 #include "finite_difference.hpp"
+#include "nlp/blocks.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
 #include "test_scenarios.hpp"
@@ -169,6 +171,53 @@ TEST(Layout, NodeMajorIndicesAndSegmentRows) {
   EXPECT_EQ(locals[13], 18 + 6);  // U_2 of node 2
 }
 
+TEST(Layout, SegmentLocalsAreEveryEntryOfBothNodesOnce) {
+  const Layout l(5, 3);
+  const auto locals = l.target_locals(1, 2);
+  std::set<int> expected;
+  for (int node = 1; node <= 2; ++node) {
+    for (int i = 0; i < Layout::kNumUavStates; ++i) expected.insert(l.state(node, i));
+    for (int i = 0; i < Layout::kNumInputs; ++i) expected.insert(l.input(node, i));
+    expected.insert(l.uncertainty(node, 2));
+  }
+  EXPECT_EQ(std::set<int>(locals.begin(), locals.end()), expected);
+  EXPECT_EQ(locals.size(), expected.size());
+  const auto uav = l.uav_locals(1);
+  for (const UavLocal& entry : segment_uav_locals<generated::UavDefect>()) {
+    EXPECT_EQ(uav[entry.local], locals[entry.local]);
+  }
+}
+
+// Names every kernel the traversal hands out, by the kind it is handed out as.
+struct KernelNames {
+  std::set<std::string> constraints, objectives;
+  template <Kernel K>
+  void constraint(const Locals<K>&, const double*, int) {
+    constraints.insert(K::kName);
+  }
+  template <Kernel K>
+  void objective(const Locals<K>&, const double*) {
+    objectives.insert(K::kName);
+  }
+};
+
+template <class... K>
+std::set<std::string> names_of(generated::KernelList<K...>) {
+  return {K::kName...};
+}
+
+TEST(Blocks, TheTraversalUsesEveryGeneratedKernelAsItsKind) {
+  KernelNames seen;
+  for (ObjectiveKind kind : {ObjectiveKind::kQuadratic, ObjectiveKind::kNorm,
+                             ObjectiveKind::kExponential, ObjectiveKind::kUncertainty}) {
+    const Scenario s = testing::small_scenario(kind, 2, 1);
+    const Layout layout(s.horizon.segments, s.num_modelled_targets());
+    for_each_block(layout, KernelParameters(s, layout), seen);
+  }
+  EXPECT_EQ(seen.constraints, names_of(generated::DefectKernels{}));
+  EXPECT_EQ(seen.objectives, names_of(generated::ObjectiveKernels{}));
+}
+
 }  // namespace
 }  // namespace iceplan
 
@@ -201,25 +250,30 @@ TEST(KernelParameters, DriftingTargetPositionsAreP0PlusVtAtNodesAndCollocationPo
   const Target& t = s.targets[1];
   for (int seg = 0; seg < 5; ++seg) {
     const double t0 = seg * 2.0, tc = t0 + 1.0, t1 = t0 + 2.0;
-    const double* p = params.target(seg, 1);  // [T wN wE TN0 TE0 TNc TEc TN1 TE1 ...]
-    EXPECT_DOUBLE_EQ(p[3], t.north_m + 1.5 * t0);
-    EXPECT_DOUBLE_EQ(p[4], t.east_m - 0.5 * t0);
-    EXPECT_DOUBLE_EQ(p[5], t.north_m + 1.5 * tc);
-    EXPECT_DOUBLE_EQ(p[6], t.east_m - 0.5 * tc);
-    EXPECT_DOUBLE_EQ(p[7], t.north_m + 1.5 * t1);
-    EXPECT_DOUBLE_EQ(p[8], t.east_m - 0.5 * t1);
+    const double* p = params.target(seg, 1);
+    using K = generated::UncertaintyDefect;
+    EXPECT_DOUBLE_EQ(p[K::kParamTargetNorth0], t.north_m + 1.5 * t0);
+    EXPECT_DOUBLE_EQ(p[K::kParamTargetEast0], t.east_m - 0.5 * t0);
+    EXPECT_DOUBLE_EQ(p[K::kParamTargetNorthMid], t.north_m + 1.5 * tc);
+    EXPECT_DOUBLE_EQ(p[K::kParamTargetEastMid], t.east_m - 0.5 * tc);
+    EXPECT_DOUBLE_EQ(p[K::kParamTargetNorth1], t.north_m + 1.5 * t1);
+    EXPECT_DOUBLE_EQ(p[K::kParamTargetEast1], t.east_m - 0.5 * t1);
   }
   // Stationary in the planner's model unless it says constant_velocity.
   s.planner.targets_constant_velocity = false;
   const KernelParameters stationary(s, layout);
-  EXPECT_DOUBLE_EQ(stationary.target(4, 1)[7], t.north_m);
+  EXPECT_DOUBLE_EQ(stationary.target(4, 1)[generated::UncertaintyDefect::kParamTargetNorth1],
+                   t.north_m);
   // The distance objectives see the node-time position too.
   Scenario q = s;
   q.objective.kind = ObjectiveKind::kQuadratic;
   q.planner.targets_constant_velocity = true;
   const KernelParameters distance(q, Layout(5, 0));
-  EXPECT_DOUBLE_EQ(distance.distance_term(3, 1)[0], t.north_m + 1.5 * 6.0);
-  EXPECT_DOUBLE_EQ(distance.distance_term(3, 1)[1], t.east_m - 0.5 * 6.0);
+  using generated::QuadraticDistance;
+  EXPECT_DOUBLE_EQ(distance.distance_term(3, 1)[QuadraticDistance::kParamTargetNorth],
+                   t.north_m + 1.5 * 6.0);
+  EXPECT_DOUBLE_EQ(distance.distance_term(3, 1)[QuadraticDistance::kParamTargetEast],
+                   t.east_m - 0.5 * 6.0);
 }
 
 }  // namespace

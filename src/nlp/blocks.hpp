@@ -3,28 +3,40 @@
 // and each value pass are visitors of it, so they cannot disagree on order or placement.
 //
 // A visitor provides
-//   template <Kernel K> void constraint(const Locals<K>& locals, const double* params, int
-//   first_row); template <Kernel K> void objective(const Locals<K>& locals, const double* params);
+//   template <Kernel K> void constraint(const Locals<K>& locals, const double* params,
+//                                       int first_row);  // K a DefectKernel
+//   template <Kernel K> void objective(const Locals<K>& locals, const double* params);
+//                                       // K an ObjectiveKernel
 #pragma once
 
-#include "nlp/generated/objective_terms.hpp"
-#include "nlp/generated/uav_defect.hpp"
-#include "nlp/generated/uncertainty_defect.hpp"
 #include "nlp/kernel.hpp"
 #include "nlp/kernel_params.hpp"
 #include "nlp/layout.hpp"
 
 namespace iceplan {
 
+// The traversal hands a kernel to a visitor only as the kind the generator lists it as, so a
+// defect is never summed into the objective nor a term placed in g.
+template <DefectKernel K, class Visitor>
+void visit_constraint(Visitor& visit, const Locals<K>& locals, const double* params,
+                      int first_row) {
+  visit.template constraint<K>(locals, params, first_row);
+}
+
+template <ObjectiveKernel K, class Visitor>
+void visit_objective(Visitor& visit, const Locals<K>& locals, const double* params) {
+  visit.template objective<K>(locals, params);
+}
+
 template <class Visitor>
 void for_each_constraint_block(const Layout& layout, const KernelParameters& params,
                                Visitor& visit) {
   for (int s = 0; s < layout.num_segments(); ++s) {
-    visit.template constraint<generated::UavDefect>(layout.uav_locals(s), params.uav(s),
-                                                    layout.uav_rows(s));
+    visit_constraint<generated::UavDefect>(visit, layout.uav_locals(s), params.uav(s),
+                                           layout.uav_rows(s));
     for (int t = 0; t < layout.num_modelled_targets(); ++t) {
-      visit.template constraint<generated::UncertaintyDefect>(
-          layout.target_locals(s, t), params.target(s, t), layout.target_row(s, t));
+      visit_constraint<generated::UncertaintyDefect>(visit, layout.target_locals(s, t),
+                                                     params.target(s, t), layout.target_row(s, t));
     }
   }
 }
@@ -35,24 +47,27 @@ void for_each_objective_term(const Layout& layout, const KernelParameters& param
     for (int t = 0; t < params.num_objective_targets(); ++t) {
       switch (params.objective_kind()) {
         case ObjectiveKind::kQuadratic:
-          visit.template objective<generated::QuadraticDistance>(layout.position_locals(j),
-                                                                 params.distance_term(j, t));
+          visit_objective<generated::QuadraticDistance>(
+              visit, layout.position_locals<generated::QuadraticDistance>(j),
+              params.distance_term(j, t));
           break;
         case ObjectiveKind::kNorm:
-          visit.template objective<generated::NormDistance>(layout.position_locals(j),
-                                                            params.distance_term(j, t));
+          visit_objective<generated::NormDistance>(
+              visit, layout.position_locals<generated::NormDistance>(j),
+              params.distance_term(j, t));
           break;
         case ObjectiveKind::kExponential:
-          visit.template objective<generated::ExponentialDistance>(layout.position_locals(j),
-                                                                   params.distance_term(j, t));
+          visit_objective<generated::ExponentialDistance>(
+              visit, layout.position_locals<generated::ExponentialDistance>(j),
+              params.distance_term(j, t));
           break;
         case ObjectiveKind::kUncertainty:
-          visit.template objective<generated::UncertaintyLevel>(layout.uncertainty_locals(j, t),
-                                                                params.uncertainty_term());
+          visit_objective<generated::UncertaintyLevel>(visit, layout.uncertainty_locals(j, t),
+                                                       params.uncertainty_term());
           break;
       }
     }
-    visit.template objective<generated::InputEffort>(layout.input_locals(j), params.input_effort());
+    visit_objective<generated::InputEffort>(visit, layout.input_locals(j), params.input_effort());
   }
 }
 

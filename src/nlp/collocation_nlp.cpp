@@ -32,6 +32,12 @@ class ScopedTimer {
   Clock::time_point start_;
 };
 
+// Hessian nonzeros of the kernel with the most: one scratch buffer serves every block.
+template <class... K>
+constexpr int largest_hessian(generated::KernelList<K...>) {
+  return std::max({K::kHessNnz...});
+}
+
 struct ObjectiveValue {
   const double* z;
   double value = 0.0;
@@ -120,11 +126,7 @@ CollocationNlp::CollocationNlp(const Scenario& scenario)
       sparsity_(build_sparsity(layout_, params_)),
       z_lower_(layout_.num_variables()),
       z_upper_(layout_.num_variables()),
-      hessian_scratch_(static_cast<std::size_t>(
-          std::max({generated::UavDefect::kHessNnz, generated::UncertaintyDefect::kHessNnz,
-                    generated::QuadraticDistance::kHessNnz, generated::NormDistance::kHessNnz,
-                    generated::ExponentialDistance::kHessNnz, generated::UncertaintyLevel::kHessNnz,
-                    generated::InputEffort::kHessNnz}))) {
+      hessian_scratch_(static_cast<std::size_t>(largest_hessian(generated::AllKernels{}))) {
   set_bounds(scenario);
 }
 

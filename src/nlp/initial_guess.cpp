@@ -1,11 +1,11 @@
 #include "nlp/initial_guess.hpp"
 
 #include <Eigen/Dense>
+#include <array>
 #include <cmath>
 
 #include "iceplan/dynamics.hpp"
-#include "nlp/generated/uav_defect.hpp"
-#include "nlp/generated/uncertainty_defect.hpp"
+#include "nlp/kernel.hpp"
 #include "nlp/kernel_params.hpp"
 
 namespace iceplan {
@@ -20,6 +20,26 @@ void set_node_states(const Layout& layout, int node, const Eigen::VectorXd& x, E
   for (int i = 0; i < layout.num_states(); ++i) z[layout.state(node, i)] = x[i];
 }
 
+// Kernel K's local tuple for nodes s (x0) and s+1 (x1) with zero inputs.
+template <class K>
+std::array<double, K::kNumVars> zero_input_locals(const Eigen::VectorXd& x0,
+                                                  const Eigen::VectorXd& x1) {
+  std::array<double, K::kNumVars> local{};
+  for (const UavLocal& entry : segment_uav_locals<K>()) {
+    if (!entry.is_input) local[entry.local] = (entry.node == 0 ? x0 : x1)[entry.index];
+  }
+  return local;
+}
+
+// The UAV state of node s+1 (model order) that entry `local` of K's tuple is, or -1.
+template <class K>
+int node1_uav_state(int local) {
+  for (const UavLocal& entry : segment_uav_locals<K>()) {
+    if (entry.local == local && entry.node == 1 && !entry.is_input) return entry.index;
+  }
+  return -1;
+}
+
 // The Hermite-Simpson defect of segment s with zero inputs, as a function of node s+1's
 // states, and its Jacobian with respect to them, from the generated kernels.
 struct SegmentDefect {
@@ -27,37 +47,34 @@ struct SegmentDefect {
   const KernelParameters& params;
   int segment;
 
-  // locals: [N0 E0 V0 psi0 a0 phi0 | N1 E1 V1 psi1 a1 phi1 | U0 U1]
   void evaluate(const Eigen::VectorXd& x0, const Eigen::VectorXd& x1, Eigen::VectorXd& d,
                 Eigen::MatrixXd& jac) const {
-    const int n = layout.num_states();
-    double local[Layout::kTargetLocals] = {};
-    for (int i = 0; i < Layout::kNumUavStates; ++i) {
-      local[i] = x0[i];
-      local[6 + i] = x1[i];
-    }
-    d.resize(n);
-    jac.setZero(n, n);
     using generated::UavDefect;
     using generated::UncertaintyDefect;
+    const int n = layout.num_states();
+    d.resize(n);
+    jac.setZero(n, n);
+    const auto uav_local = zero_input_locals<UavDefect>(x0, x1);
     double uav_jac[UavDefect::kJacNnz];
-    UavDefect::eval(local, params.uav(segment), d.data());
-    UavDefect::eval_jac(local, params.uav(segment), uav_jac);
+    UavDefect::eval(uav_local.data(), params.uav(segment), d.data());
+    UavDefect::eval_jac(uav_local.data(), params.uav(segment), uav_jac);
     for (int k = 0; k < UavDefect::kJacNnz; ++k) {
-      const int col = UavDefect::kJacCol[k] - 6;  // node s+1 states are locals 6..9
-      if (col >= 0 && col < Layout::kNumUavStates) jac(UavDefect::kJacRow[k], col) = uav_jac[k];
+      const int col = node1_uav_state<UavDefect>(UavDefect::kJacCol[k]);
+      if (col >= 0) jac(UavDefect::kJacRow[k], col) = uav_jac[k];
     }
+    auto target_local = zero_input_locals<UncertaintyDefect>(x0, x1);
     for (int t = 0; t < layout.num_modelled_targets(); ++t) {
       const int row = Layout::kNumUavStates + t;
-      local[12] = x0[row];
-      local[13] = x1[row];
+      target_local[UncertaintyDefect::kLocalUncertainty0] = x0[row];
+      target_local[UncertaintyDefect::kLocalUncertainty1] = x1[row];
       double target_jac[UncertaintyDefect::kJacNnz];
-      UncertaintyDefect::eval(local, params.target(segment, t), &d[row]);
-      UncertaintyDefect::eval_jac(local, params.target(segment, t), target_jac);
+      UncertaintyDefect::eval(target_local.data(), params.target(segment, t), &d[row]);
+      UncertaintyDefect::eval_jac(target_local.data(), params.target(segment, t), target_jac);
       for (int k = 0; k < UncertaintyDefect::kJacNnz; ++k) {
-        const int c = UncertaintyDefect::kJacCol[k];
-        if (c >= 6 && c < 6 + Layout::kNumUavStates) jac(row, c - 6) = target_jac[k];
-        if (c == 13) jac(row, row) = target_jac[k];
+        const int local = UncertaintyDefect::kJacCol[k];
+        const int col = node1_uav_state<UncertaintyDefect>(local);
+        if (col >= 0) jac(row, col) = target_jac[k];
+        if (local == UncertaintyDefect::kLocalUncertainty1) jac(row, row) = target_jac[k];
       }
     }
   }

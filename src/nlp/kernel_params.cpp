@@ -23,13 +23,20 @@ void KernelParameters::assign(const Scenario& scenario) {
       scenario.objective.kind != objective_kind_) {
     throw std::invalid_argument("KernelParameters::assign: the scenario changed shape");
   }
+  using generated::ExponentialDistance;
+  using generated::InputEffort;
+  using generated::NormDistance;
+  using generated::QuadraticDistance;
+  using generated::UavDefect;
+  using generated::UncertaintyDefect;
+  using generated::UncertaintyLevel;
   const double T = scenario.horizon.segment_length_s;
   const Wind wind = scenario.planner.wind_known ? scenario.wind : Wind{};
   for (int s = 0; s < num_segments_; ++s) {
     double* p = &uav_[s * kUavStride];
-    p[0] = T;
-    p[1] = wind.north_mps;
-    p[2] = wind.east_mps;
+    p[UavDefect::kParamSegmentLength] = T;
+    p[UavDefect::kParamWindNorth] = wind.north_mps;
+    p[UavDefect::kParamWindEast] = wind.east_mps;
   }
   // Target positions as the planner believes them, at node and collocation times.
   const std::vector<TargetMotion> beliefs = planner_targets(scenario);
@@ -38,22 +45,20 @@ void KernelParameters::assign(const Scenario& scenario) {
     for (int t = 0; t < num_modelled_targets_; ++t) {
       const TargetMotion& b = beliefs[t];
       double* p = &target_[(s * num_modelled_targets_ + t) * kTargetStride];
-      // [T wind_N wind_E TN0 TE0 TNc TEc TN1 TE1 alpha b k gamma eps]
-      const double values[kTargetStride] = {T,
-                                            wind.north_mps,
-                                            wind.east_mps,
-                                            b.north_at(t0),
-                                            b.east_at(t0),
-                                            b.north_at(tc),
-                                            b.east_at(tc),
-                                            b.north_at(t1),
-                                            b.east_at(t1),
-                                            b.uncertainty.alpha,
-                                            b.uncertainty.b,
-                                            b.uncertainty.k,
-                                            b.uncertainty.gamma,
-                                            kDistanceSmoothing_m};
-      for (int i = 0; i < kTargetStride; ++i) p[i] = values[i];
+      p[UncertaintyDefect::kParamSegmentLength] = T;
+      p[UncertaintyDefect::kParamWindNorth] = wind.north_mps;
+      p[UncertaintyDefect::kParamWindEast] = wind.east_mps;
+      p[UncertaintyDefect::kParamTargetNorth0] = b.north_at(t0);
+      p[UncertaintyDefect::kParamTargetEast0] = b.east_at(t0);
+      p[UncertaintyDefect::kParamTargetNorthMid] = b.north_at(tc);
+      p[UncertaintyDefect::kParamTargetEastMid] = b.east_at(tc);
+      p[UncertaintyDefect::kParamTargetNorth1] = b.north_at(t1);
+      p[UncertaintyDefect::kParamTargetEast1] = b.east_at(t1);
+      p[UncertaintyDefect::kParamAlpha] = b.uncertainty.alpha;
+      p[UncertaintyDefect::kParamB] = b.uncertainty.b;
+      p[UncertaintyDefect::kParamK] = b.uncertainty.k;
+      p[UncertaintyDefect::kParamGamma] = b.uncertainty.gamma;
+      p[UncertaintyDefect::kParamSmoothing] = kDistanceSmoothing_m;
     }
   }
   const Weights& w = scenario.objective.weights;
@@ -62,29 +67,33 @@ void KernelParameters::assign(const Scenario& scenario) {
       const TargetMotion& b = beliefs[t];
       double* p = &distance_[(j * num_objective_targets_ + t) * kDistanceStride];
       const double tj = j * T;
-      // Quadratic: [TN TE w]; norm: [TN TE eps w]; exponential: [TN TE eps k w].
-      p[0] = b.north_at(tj);
-      p[1] = b.east_at(tj);
       switch (objective_kind_) {
         case ObjectiveKind::kQuadratic:
-          p[2] = w.target;
+          p[QuadraticDistance::kParamTargetNorth] = b.north_at(tj);
+          p[QuadraticDistance::kParamTargetEast] = b.east_at(tj);
+          p[QuadraticDistance::kParamWeight] = w.target;
           break;
         case ObjectiveKind::kNorm:
-          p[2] = kDistanceSmoothing_m;
-          p[3] = w.target;
+          p[NormDistance::kParamTargetNorth] = b.north_at(tj);
+          p[NormDistance::kParamTargetEast] = b.east_at(tj);
+          p[NormDistance::kParamSmoothing] = kDistanceSmoothing_m;
+          p[NormDistance::kParamWeight] = w.target;
           break;
         case ObjectiveKind::kExponential:
-          p[2] = kDistanceSmoothing_m;
-          p[3] = scenario.targets[t].exponential_k;
-          p[4] = w.target;
+          p[ExponentialDistance::kParamTargetNorth] = b.north_at(tj);
+          p[ExponentialDistance::kParamTargetEast] = b.east_at(tj);
+          p[ExponentialDistance::kParamSmoothing] = kDistanceSmoothing_m;
+          p[ExponentialDistance::kParamK] = scenario.targets[t].exponential_k;
+          p[ExponentialDistance::kParamWeight] = w.target;
           break;
         case ObjectiveKind::kUncertainty:
           break;
       }
     }
   }
-  uncertainty_weight_ = w.target;
-  effort_ = {w.accel, w.bank};
+  uncertainty_level_[UncertaintyLevel::kParamWeight] = w.target;
+  effort_[InputEffort::kParamWeightAccel] = w.accel;
+  effort_[InputEffort::kParamWeightBank] = w.bank;
 }
 
 }  // namespace iceplan

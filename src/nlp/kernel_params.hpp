@@ -3,21 +3,23 @@
 // Layout; assign() refreshes the values (online planning) without reallocating.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <vector>
 
 #include "iceplan/dynamics.hpp"
 #include "iceplan/scenario.hpp"
-#include "nlp/generated/objective_terms.hpp"
-#include "nlp/generated/uav_defect.hpp"
-#include "nlp/generated/uncertainty_defect.hpp"
+#include "nlp/generated/kernel_list.hpp"
 #include "nlp/layout.hpp"
 
 namespace iceplan {
 
 class KernelParameters {
  public:
-  // Widest distance-term parameter tuple (ExponentialDistance); narrower kinds use a prefix.
-  static constexpr int kDistanceStride = generated::ExponentialDistance::kNumParams;
+  // Room for the widest distance-term parameter tuple: one stride serves every kind.
+  static constexpr int kDistanceStride =
+      std::max({generated::QuadraticDistance::kNumParams, generated::NormDistance::kNumParams,
+                generated::ExponentialDistance::kNumParams});
 
   KernelParameters(const Scenario& scenario, const Layout& layout);
 
@@ -35,7 +37,7 @@ class KernelParameters {
   const double* distance_term(int node, int target) const {
     return &distance_[(node * num_objective_targets_ + target) * kDistanceStride];
   }
-  const double* uncertainty_term() const { return &uncertainty_weight_; }
+  const double* uncertainty_term() const { return uncertainty_level_.data(); }
   const double* input_effort() const { return effort_.data(); }
 
  private:
@@ -49,7 +51,7 @@ class KernelParameters {
   std::vector<double> uav_;
   std::vector<double> target_;
   std::vector<double> distance_;
-  double uncertainty_weight_ = 0.0;
+  std::array<double, generated::UncertaintyLevel::kNumParams> uncertainty_level_{};
   std::array<double, generated::InputEffort::kNumParams> effort_{};
 };
 

@@ -10,23 +10,31 @@ Layout::Layout(int num_segments, int num_modelled_targets)
   if (num_modelled_targets < 0) throw std::invalid_argument("Layout: negative target count");
 }
 
-std::array<int, Layout::kUavLocals> Layout::uav_locals(int segment) const {
-  std::array<int, kUavLocals> locals{};
-  for (int node = 0; node < 2; ++node) {
-    const int base = node * (kNumUavStates + kNumInputs);
-    for (int i = 0; i < kNumUavStates; ++i) locals[base + i] = state(segment + node, i);
-    for (int i = 0; i < kNumInputs; ++i)
-      locals[base + kNumUavStates + i] = input(segment + node, i);
+namespace {
+
+// Nodes s and s+1's UAV states and inputs, in the places kernel K names.
+template <class K>
+Locals<K> segment_locals(const Layout& layout, int segment) {
+  Locals<K> locals{};
+  for (const UavLocal& entry : segment_uav_locals<K>()) {
+    const int node = segment + entry.node;
+    locals[entry.local] =
+        entry.is_input ? layout.input(node, entry.index) : layout.state(node, entry.index);
   }
   return locals;
 }
 
-std::array<int, Layout::kTargetLocals> Layout::target_locals(int segment, int target) const {
-  std::array<int, kTargetLocals> locals{};
-  const auto uav = uav_locals(segment);
-  for (int i = 0; i < kUavLocals; ++i) locals[i] = uav[i];
-  locals[kUavLocals] = uncertainty(segment, target);
-  locals[kUavLocals + 1] = uncertainty(segment + 1, target);
+}  // namespace
+
+Locals<generated::UavDefect> Layout::uav_locals(int segment) const {
+  return segment_locals<generated::UavDefect>(*this, segment);
+}
+
+Locals<generated::UncertaintyDefect> Layout::target_locals(int segment, int target) const {
+  using generated::UncertaintyDefect;
+  Locals<UncertaintyDefect> locals = segment_locals<UncertaintyDefect>(*this, segment);
+  locals[UncertaintyDefect::kLocalUncertainty0] = uncertainty(segment, target);
+  locals[UncertaintyDefect::kLocalUncertainty1] = uncertainty(segment + 1, target);
   return locals;
 }
 

@@ -9,6 +9,7 @@
 #include <array>
 
 #include "iceplan/dynamics.hpp"
+#include "nlp/kernel.hpp"
 
 namespace iceplan {
 
@@ -16,9 +17,6 @@ class Layout {
  public:
   static constexpr int kNumUavStates = state::kNumUav;
   static constexpr int kNumInputs = input::kCount;
-  // The local tuples the generated kernels take (see src/generated/*.hpp).
-  static constexpr int kUavLocals = 2 * (kNumUavStates + kNumInputs);  // [N0..phi0 | N1..phi1]
-  static constexpr int kTargetLocals = kUavLocals + 2;                 // ... + [U0 U1]
 
   // The model's order (iceplan/dynamics.hpp), named here for indexing z.
   static constexpr int kNorth = state::kNorth;
@@ -55,19 +53,29 @@ class Layout {
     return defect_row(segment, kNumUavStates + target);
   }
 
-  // z indices of the kernels' local tuples for segment s (nodes s and s+1).
-  std::array<int, kUavLocals> uav_locals(int segment) const;
-  std::array<int, kTargetLocals> target_locals(int segment, int target) const;
+  // z indices of the kernels' local tuples for segment s (nodes s and s+1), each entry placed
+  // by the kernel's name for it (src/nlp/generated/).
+  Locals<generated::UavDefect> uav_locals(int segment) const;
+  Locals<generated::UncertaintyDefect> target_locals(int segment, int target) const;
 
   // z indices of the per-node objective terms' local tuples.
-  std::array<int, 2> position_locals(int node) const {
-    return {state(node, kNorth), state(node, kEast)};
+  template <class DistanceTerm>  // QuadraticDistance, NormDistance or ExponentialDistance
+  Locals<DistanceTerm> position_locals(int node) const {
+    Locals<DistanceTerm> locals{};
+    locals[DistanceTerm::kLocalNorth] = state(node, kNorth);
+    locals[DistanceTerm::kLocalEast] = state(node, kEast);
+    return locals;
   }
-  std::array<int, 2> input_locals(int node) const {
-    return {input(node, kAccel), input(node, kBank)};
+  Locals<generated::InputEffort> input_locals(int node) const {
+    Locals<generated::InputEffort> locals{};
+    locals[generated::InputEffort::kLocalAccel] = input(node, kAccel);
+    locals[generated::InputEffort::kLocalBank] = input(node, kBank);
+    return locals;
   }
-  std::array<int, 1> uncertainty_locals(int node, int target) const {
-    return {uncertainty(node, target)};
+  Locals<generated::UncertaintyLevel> uncertainty_locals(int node, int target) const {
+    Locals<generated::UncertaintyLevel> locals{};
+    locals[generated::UncertaintyLevel::kLocalUncertainty] = uncertainty(node, target);
+    return locals;
   }
 
  private:

@@ -21,6 +21,12 @@ struct QuadraticDistance {
   static constexpr std::array<int, kJacNnz> kJacCol{0, 1};
   static constexpr std::array<int, kHessNnz> kHessRow{0, 1};
   static constexpr std::array<int, kHessNnz> kHessCol{0, 1};
+  // Entries by name: z[kLocal...], p[kParam...].
+  static constexpr int kLocalNorth = 0;
+  static constexpr int kLocalEast = 1;
+  static constexpr int kParamTargetNorth = 0;
+  static constexpr int kParamTargetEast = 1;
+  static constexpr int kParamWeight = 2;
   static void eval(const double* z, const double* p, double* out);
   static void eval_jac(const double* z, const double* p, double* jac_nz);
   static void eval_hess(const double* z, const double* p, const double* lambda, double* hess_nz);
@@ -62,6 +68,13 @@ struct NormDistance {
   static constexpr std::array<int, kJacNnz> kJacCol{0, 1};
   static constexpr std::array<int, kHessNnz> kHessRow{0, 1, 1};
   static constexpr std::array<int, kHessNnz> kHessCol{0, 0, 1};
+  // Entries by name: z[kLocal...], p[kParam...].
+  static constexpr int kLocalNorth = 0;
+  static constexpr int kLocalEast = 1;
+  static constexpr int kParamTargetNorth = 0;
+  static constexpr int kParamTargetEast = 1;
+  static constexpr int kParamSmoothing = 2;
+  static constexpr int kParamWeight = 3;
   static void eval(const double* z, const double* p, double* out);
   static void eval_jac(const double* z, const double* p, double* jac_nz);
   static void eval_hess(const double* z, const double* p, const double* lambda, double* hess_nz);
@@ -113,6 +126,14 @@ struct ExponentialDistance {
   static constexpr std::array<int, kJacNnz> kJacCol{0, 1};
   static constexpr std::array<int, kHessNnz> kHessRow{0, 1, 1};
   static constexpr std::array<int, kHessNnz> kHessCol{0, 0, 1};
+  // Entries by name: z[kLocal...], p[kParam...].
+  static constexpr int kLocalNorth = 0;
+  static constexpr int kLocalEast = 1;
+  static constexpr int kParamTargetNorth = 0;
+  static constexpr int kParamTargetEast = 1;
+  static constexpr int kParamSmoothing = 2;
+  static constexpr int kParamK = 3;
+  static constexpr int kParamWeight = 4;
   static void eval(const double* z, const double* p, double* out);
   static void eval_jac(const double* z, const double* p, double* jac_nz);
   static void eval_hess(const double* z, const double* p, const double* lambda, double* hess_nz);
@@ -167,6 +188,9 @@ struct UncertaintyLevel {
   static constexpr std::array<int, kJacNnz> kJacCol{0};
   static constexpr std::array<int, kHessNnz> kHessRow{};
   static constexpr std::array<int, kHessNnz> kHessCol{};
+  // Entries by name: z[kLocal...], p[kParam...].
+  static constexpr int kLocalUncertainty = 0;
+  static constexpr int kParamWeight = 0;
   static void eval(const double* z, const double* p, double* out);
   static void eval_jac(const double* z, const double* p, double* jac_nz);
   static void eval_hess(const double* z, const double* p, const double* lambda, double* hess_nz);
@@ -205,6 +229,11 @@ struct InputEffort {
   static constexpr std::array<int, kJacNnz> kJacCol{0, 1};
   static constexpr std::array<int, kHessNnz> kHessRow{0, 1};
   static constexpr std::array<int, kHessNnz> kHessCol{0, 1};
+  // Entries by name: z[kLocal...], p[kParam...].
+  static constexpr int kLocalAccel = 0;
+  static constexpr int kLocalBank = 1;
+  static constexpr int kParamWeightAccel = 0;
+  static constexpr int kParamWeightBank = 1;
   static void eval(const double* z, const double* p, double* out);
   static void eval_jac(const double* z, const double* p, double* jac_nz);
   static void eval_hess(const double* z, const double* p, const double* lambda, double* hess_nz);

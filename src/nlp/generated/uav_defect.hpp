@@ -21,6 +21,22 @@ struct UavDefect {
   static constexpr std::array<int, kJacNnz> kJacCol{0, 2, 3, 4, 5, 6, 8, 9, 10, 11, 1, 2, 3, 4, 5, 7, 8, 9, 10, 11, 2, 4, 8, 10, 2, 3, 4, 5, 8, 9, 10, 11};
   static constexpr std::array<int, kHessNnz> kHessRow{2, 3, 3, 4, 4, 4, 5, 5, 5, 5, 8, 8, 8, 8, 8, 9, 9, 9, 9, 9, 9, 10, 10, 10, 10, 10, 10, 10, 11, 11, 11, 11, 11, 11, 11, 11};
   static constexpr std::array<int, kHessNnz> kHessCol{2, 2, 3, 2, 3, 4, 2, 3, 4, 5, 2, 3, 4, 5, 8, 2, 3, 4, 5, 8, 9, 2, 3, 4, 5, 8, 9, 10, 2, 3, 4, 5, 8, 9, 10, 11};
+  // Entries by name: z[kLocal...], p[kParam...].
+  static constexpr int kLocalNorth0 = 0;
+  static constexpr int kLocalEast0 = 1;
+  static constexpr int kLocalSpeed0 = 2;
+  static constexpr int kLocalHeading0 = 3;
+  static constexpr int kLocalAccel0 = 4;
+  static constexpr int kLocalBank0 = 5;
+  static constexpr int kLocalNorth1 = 6;
+  static constexpr int kLocalEast1 = 7;
+  static constexpr int kLocalSpeed1 = 8;
+  static constexpr int kLocalHeading1 = 9;
+  static constexpr int kLocalAccel1 = 10;
+  static constexpr int kLocalBank1 = 11;
+  static constexpr int kParamSegmentLength = 0;
+  static constexpr int kParamWindNorth = 1;
+  static constexpr int kParamWindEast = 2;
   static void eval(const double* z, const double* p, double* out);
   static void eval_jac(const double* z, const double* p, double* jac_nz);
   static void eval_hess(const double* z, const double* p, const double* lambda, double* hess_nz);
