@@ -109,6 +109,7 @@ install(TARGETS iceplan_core ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/iceplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(PROGRAMS scripts/figures.py scripts/compare.py scripts/thesis_table.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/iceplan/scripts)
+install(FILES scripts/summary_keys.py DESTINATION ${CMAKE_INSTALL_DATADIR}/iceplan/scripts)
 install(DIRECTORY scenarios/examples scenarios/thesis scenarios/sweeps
         DESTINATION ${CMAKE_INSTALL_DATADIR}/iceplan/scenarios)
 install(FILES README.md docs/outputs.md docs/formulation.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

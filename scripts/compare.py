@@ -31,6 +31,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
+from summary_keys import FILE as SUMMARY_FILE  # noqa: E402
+from summary_keys import Horizon, Start, Summary, Target  # noqa: E402
 
 OBJECTIVE_COLOURS = {
     "quadratic": "tab:blue",
@@ -167,18 +169,18 @@ def read_json(path):
 
 
 def draw_targets(ax, summary, horizon_s):
-    radius = summary.get("overflight_radius_m")
-    for t in summary.get("targets", []):
-        n, e = t["north_m"], t["east_m"]
+    radius = summary.get(Summary.OVERFLIGHT_RADIUS_M)
+    for t in summary.get(Summary.TARGETS, []):
+        n, e = t[Target.NORTH_M], t[Target.EAST_M]
         ax.plot(e, n, "kx", markersize=8, zorder=5)
         if radius:
             ax.add_patch(plt.Circle((e, n), radius, fill=False, color="k", linewidth=0.7,
                                     zorder=5))
-        vn, ve = t.get("drift_north_mps", 0.0), t.get("drift_east_mps", 0.0)
+        vn, ve = t.get(Target.DRIFT_NORTH_MPS, 0.0), t.get(Target.DRIFT_EAST_MPS, 0.0)
         if vn or ve:  # its drift over the horizon
             ax.annotate("", xy=(e + ve * horizon_s, n + vn * horizon_s), xytext=(e, n),
                         arrowprops={"arrowstyle": "->", "color": "k", "linestyle": "--"})
-        ax.annotate(t["name"], (e, n), xytext=(6, 6), textcoords="offset points", fontsize=8)
+        ax.annotate(t[Target.NAME], (e, n), xytext=(6, 6), textcoords="offset points", fontsize=8)
 
 
 def draw_run(ax, run_dir, row, roles):
@@ -228,16 +230,16 @@ def draw_paths(batch_dir, table, roles, out_dir, fmt):
             for _, row in in_panel.iterrows():
                 run_dir = batch_dir / row["run_dir"]
                 draw_run(ax, run_dir, row, roles)
-                summary = read_json(run_dir / "summary.json")
+                summary = read_json(run_dir / SUMMARY_FILE)
                 if summary and not drawn_targets:
-                    horizon = summary["horizon"]
+                    horizon = summary[Summary.HORIZON]
                     draw_targets(ax, summary,
-                                 horizon["segments"] * horizon["segment_length_s"])
-                    start = summary.get("start")
+                                 horizon[Horizon.SEGMENTS] * horizon[Horizon.SEGMENT_LENGTH_S])
+                    start = summary.get(Summary.START)
                     drawn_targets = True
             if start:
-                ax.plot(start["east_m"], start["north_m"], "k^", markersize=8, zorder=6)
-                ax.annotate("start", (start["east_m"], start["north_m"]), xytext=(6, -10),
+                ax.plot(start[Start.EAST_M], start[Start.NORTH_M], "k^", markersize=8, zorder=6)
+                ax.annotate("start", (start[Start.EAST_M], start[Start.NORTH_M]), xytext=(6, -10),
                             textcoords="offset points", fontsize=8)
             title = "\n".join(t for t in (constants(in_panel, roles), panel) if t)
             ax.set_title(title, fontsize=9)

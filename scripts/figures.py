@@ -58,6 +58,8 @@ import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import yaml  # noqa: E402
+from summary_keys import FILE as SUMMARY_FILE  # noqa: E402
+from summary_keys import Mpc, Planner, Summary, Target, Wind  # noqa: E402
 
 SOLVE_KINDS = ("path", "path_vs_sim", "inputs", "states", "uncertainty", "distance")
 MPC_KINDS = ("mpc_path", "mpc_distance", "mpc_solve", "mpc_uncertainty")
@@ -88,18 +90,18 @@ OPTIONAL_TEXT_COLUMNS = {"mpc_log.csv": ["cold_status", "event"]}
 TARGET_COLUMNS = {"flown.csv": ("{}_north_m", "{}_east_m", "U_{}"),
                   "open_loop.csv": ("{}_north_m", "{}_east_m", "U_{}")}
 KIND_FILES = {
-    "path": ["summary.json", "waypoints.csv"],
-    "path_vs_sim": ["summary.json", "waypoints.csv", "simulation.csv"],
-    "inputs": ["summary.json", "inputs.csv"],
-    "states": ["summary.json", "waypoints.csv"],
-    "uncertainty": ["summary.json", "uncertainty.csv"],
-    "distance": ["summary.json", "waypoints.csv"],
-    "mpc_path": ["summary.json", "plans.csv", "flown.csv", "open_loop.csv"],
-    "mpc_distance": ["summary.json", "flown.csv"],
-    "mpc_solve": ["summary.json", "mpc_log.csv"],
-    "mpc_uncertainty": ["summary.json", "flown.csv"],
+    "path": [SUMMARY_FILE, "waypoints.csv"],
+    "path_vs_sim": [SUMMARY_FILE, "waypoints.csv", "simulation.csv"],
+    "inputs": [SUMMARY_FILE, "inputs.csv"],
+    "states": [SUMMARY_FILE, "waypoints.csv"],
+    "uncertainty": [SUMMARY_FILE, "uncertainty.csv"],
+    "distance": [SUMMARY_FILE, "waypoints.csv"],
+    "mpc_path": [SUMMARY_FILE, "plans.csv", "flown.csv", "open_loop.csv"],
+    "mpc_distance": [SUMMARY_FILE, "flown.csv"],
+    "mpc_solve": [SUMMARY_FILE, "mpc_log.csv"],
+    "mpc_uncertainty": [SUMMARY_FILE, "flown.csv"],
 }
-TARGET_FIELDS = ("name", "north_m", "east_m")
+TARGET_FIELDS = (Target.NAME, Target.NORTH_M, Target.EAST_M)
 
 
 class InputError(Exception):
@@ -152,7 +154,7 @@ class OutputDir:
             required += [c for c in df.columns if c.startswith("U_")]
         if name in TARGET_COLUMNS:  # one set per target of summary.json
             for tg in self.targets():
-                required += [pattern.format(tg["name"]) for pattern in TARGET_COLUMNS[name]]
+                required += [pattern.format(tg[Target.NAME]) for pattern in TARGET_COLUMNS[name]]
         text = list(TEXT_COLUMNS.get(name, []))
         for col in required + text:
             if col not in df.columns:
@@ -195,9 +197,9 @@ class OutputDir:
         return self.csv("uncertainty.csv")
 
     def summary(self):
-        if "summary.json" in self._cache:
-            return self._cache["summary.json"]
-        path = self._require("summary.json")
+        if SUMMARY_FILE in self._cache:
+            return self._cache[SUMMARY_FILE]
+        path = self._require(SUMMARY_FILE)
         try:
             with open(path, encoding="utf-8") as f:
                 data = json.load(f)
@@ -205,7 +207,7 @@ class OutputDir:
             raise InputError(f"{path}: invalid JSON: {exc}") from None
         if not isinstance(data, dict):
             raise InputError(f"{path}: expected a JSON object")
-        targets = data.get("targets")
+        targets = data.get(Summary.TARGETS)
         if not isinstance(targets, list):
             raise InputError(f"{path}: missing field targets (a list)")
         for i, t in enumerate(targets):
@@ -214,23 +216,24 @@ class OutputDir:
             for key in TARGET_FIELDS:
                 if key not in t:
                     raise InputError(f"{path}: targets[{i}]: missing field {key}")
-            for key in ("north_m", "east_m", "drift_north_mps", "drift_east_mps"):
+            for key in (Target.NORTH_M, Target.EAST_M, Target.DRIFT_NORTH_MPS,
+                        Target.DRIFT_EAST_MPS):
                 if key in t and not _is_number(t[key]):
                     raise InputError(f"{path}: targets[{i}].{key}: not a number")
-        self._cache["summary.json"] = data
+        self._cache[SUMMARY_FILE] = data
         return data
 
     def scenario_name(self):
-        return str(self.summary().get("scenario") or self.label)
+        return str(self.summary().get(Summary.SCENARIO) or self.label)
 
     def targets(self):
-        return self.summary()["targets"]
+        return self.summary()[Summary.TARGETS]
 
     def validate(self, kinds):
         """Reads every file the kinds need, so a broken directory fails before any drawing."""
         for kind in kinds:
             for name in KIND_FILES[kind]:
-                if name == "summary.json":
+                if name == SUMMARY_FILE:
                     self.summary()
                 elif name == "inputs.csv":
                     self.inputs()
@@ -244,9 +247,9 @@ def _is_number(x):
 
 def target_track(target, t):
     """True target position at times t: p0 + v t (docs/outputs.md)."""
-    vn = float(target.get("drift_north_mps", 0.0) or 0.0)
-    ve = float(target.get("drift_east_mps", 0.0) or 0.0)
-    return float(target["north_m"]) + vn * t, float(target["east_m"]) + ve * t
+    vn = float(target.get(Target.DRIFT_NORTH_MPS, 0.0) or 0.0)
+    ve = float(target.get(Target.DRIFT_EAST_MPS, 0.0) or 0.0)
+    return float(target[Target.NORTH_M]) + vn * t, float(target[Target.EAST_M]) + ve * t
 
 
 def target_distances(od):
@@ -256,13 +259,13 @@ def target_distances(od):
     out = {}
     for tg in od.targets():
         tn, te = target_track(tg, t)
-        out[str(tg["name"])] = np.hypot(wp["north_m"].to_numpy() - tn, wp["east_m"].to_numpy() - te)
+        out[str(tg[Target.NAME])] = np.hypot(wp["north_m"].to_numpy() - tn, wp["east_m"].to_numpy() - te)
     return out
 
 
 def rk4_deviation_m(od):
     """The summary's RK4 deviation, else the largest node-time deviation computed here."""
-    value = od.summary().get("rk4_max_position_deviation_m")
+    value = od.summary().get(Summary.RK4_MAX_POSITION_DEVIATION_M)
     if _is_number(value):
         return float(value)
     wp, sim = od.waypoints(), od.simulation()
@@ -283,9 +286,10 @@ def _title(fig, od, caption):
 def _draw_targets(ax, od, t_end):
     drift_labelled = False
     for i, tg in enumerate(od.targets()):
-        name = str(tg["name"])
+        name = str(tg[Target.NAME])
         n0, e0 = target_track(tg, 0.0)
-        drifting = (tg.get("drift_north_mps") or 0.0) != 0.0 or (tg.get("drift_east_mps") or 0.0) != 0.0
+        drifting = ((tg.get(Target.DRIFT_NORTH_MPS) or 0.0) != 0.0
+                    or (tg.get(Target.DRIFT_EAST_MPS) or 0.0) != 0.0)
         if drifting:
             tt = np.linspace(0.0, t_end, 50)
             tn, te = target_track(tg, tt)
@@ -430,7 +434,7 @@ def _first_plan(od):
 
 
 def _mpc_settings(od):
-    mpc = od.summary().get("mpc")
+    mpc = od.summary().get(Summary.MPC)
     return mpc if isinstance(mpc, dict) else {}
 
 
@@ -442,7 +446,7 @@ def _flown_track(od, name, df=None):
 def _report_times(od, t_end):
     """Times the planner heard the targets (every mpc.target_update_every_s from 0, before the
     flight ends; src/mpc/mpc.cpp), or []."""
-    every = _mpc_settings(od).get("target_update_every_s")
+    every = _mpc_settings(od).get(Mpc.TARGET_UPDATE_EVERY_S)
     if not _is_number(every) or every <= 0:
         return np.array([])
     times = np.arange(0.0, t_end + 1e-9, float(every))
@@ -456,13 +460,14 @@ _COMPASS = ("north", "north-northeast", "northeast", "east-northeast", "east", "
 
 def _wind_text(summary):
     """'wind 5 m/s from the north' (the direction it blows from), or None in still air."""
-    wind = summary.get("wind") or {}
-    wn, we = float(wind.get("north_mps", 0.0) or 0.0), float(wind.get("east_mps", 0.0) or 0.0)
+    wind = summary.get(Summary.WIND) or {}
+    wn = float(wind.get(Wind.NORTH_MPS, 0.0) or 0.0)
+    we = float(wind.get(Wind.EAST_MPS, 0.0) or 0.0)
     if not (wn or we):
         return None
     bearing_from = math.degrees(math.atan2(-we, -wn)) % 360.0
     text = f"wind {math.hypot(wn, we):g} m/s from the {_COMPASS[int(round(bearing_from / 22.5)) % 16]}"
-    if (summary.get("planner") or {}).get("wind") == "none":
+    if (summary.get(Summary.PLANNER) or {}).get(Planner.WIND) == "none":
         text += ", unknown to the planner"
     return text
 
@@ -517,7 +522,7 @@ def plot_mpc_path(od, caption):
     reports = _report_times(od, t_end)
     tracked_labelled = reported_labelled = False
     for i, tg in enumerate(od.targets()):
-        name = str(tg["name"])
+        name = str(tg[Target.NAME])
         tn, te = _flown_track(od, name, flown)
         if _is_drifting(tn, te):
             ax.plot(te, tn, "-", color="tab:red", lw=1.2, alpha=0.8, zorder=3,
@@ -527,7 +532,7 @@ def plot_mpc_path(od, caption):
             if 1 < len(reports) <= 60:
                 rn = np.interp(reports, flown["t_s"], tn)
                 re_ = np.interp(reports, flown["t_s"], te)
-                every = _mpc_settings(od).get("target_update_every_s")
+                every = _mpc_settings(od).get(Mpc.TARGET_UPDATE_EVERY_S)
                 few = len(reports) <= 6
                 ax.plot(re_, rn, "o" if few else ".", color="tab:red", ms=4 if few else 3.5,
                         ls="none", zorder=5,
@@ -563,7 +568,7 @@ def plot_mpc_distance(od, caption):
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     top = 0.0
     for i, tg in enumerate(od.targets()):
-        name, c = str(tg["name"]), colours[i % len(colours)]
+        name, c = str(tg[Target.NAME]), colours[i % len(colours)]
         tn, te = _flown_track(od, name, flown)
         d = np.hypot(n - tn, e - te)
         j = int(np.argmin(d))
@@ -621,13 +626,13 @@ def plot_mpc_solve(od, caption):
                 ax.axvspan(s - 0.5, s + 0.5, color="red", alpha=0.08, lw=0)
         ax.set_ylim(bottom=0.0)
         ax.grid(True, alpha=0.3)
-    budget = _mpc_settings(od).get("max_cpu_time_s")
+    budget = _mpc_settings(od).get(Mpc.MAX_CPU_TIME_S)
     if _is_number(budget) and budget > 0:
         ax1.axhline(1000.0 * budget, color="black", ls=":", lw=1.0,
                     label=f"CPU budget per solve ({1000.0 * budget:g} ms)")
     ax1.set_ylabel("solve wall time (ms)")
     ax2.set_ylabel("Ipopt iterations")
-    every = _mpc_settings(od).get("replan_every_s")
+    every = _mpc_settings(od).get(Mpc.REPLAN_EVERY_S)
     ax2.set_xlabel("MPC step" + (f" (re-plan every {every:g} s)" if _is_number(every) else ""))
     ax2.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
     ax2.set_xlim(step.min() - 0.6, step.max() + 0.6)
@@ -637,7 +642,7 @@ def plot_mpc_solve(od, caption):
     handles, labels = ax1.get_legend_handles_labels()
     s = od.summary()
     n_bad = int(bad.sum())
-    tally = (f"{s.get('steps', len(log))} steps, {s.get('failures', n_bad)} failed, "
+    tally = (f"{s.get(Summary.STEPS, len(log))} steps, {s.get(Summary.FAILURES, n_bad)} failed, "
              f"{n_bad} fallback{'' if n_bad == 1 else 's'} flown")
     ax2.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2,
                fontsize=8, frameon=False, title=tally, title_fontsize=8)
@@ -652,7 +657,7 @@ def plot_mpc_uncertainty(od, caption):
     fig, ax = plt.subplots(figsize=(7.0, 4.6))
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for i, tg in enumerate(od.targets()):
-        name, c = str(tg["name"]), colours[i % len(colours)]
+        name, c = str(tg[Target.NAME]), colours[i % len(colours)]
         ax.plot(flown["t_s"], flown[f"U_{name}"], "-", color=c, lw=1.6, label=f"{name}, flown")
         if first is not None and f"U_{name}" in first.columns:
             ax.plot(first["t_s"], first[f"U_{name}"], "--o", color=c, lw=1.0, ms=3, mfc="white",
@@ -852,7 +857,7 @@ def run_dirs(args):
             if is_mpc_dir(od):
                 these = list(MPC_KINDS)
                 try:
-                    objective = od.summary().get("objective")
+                    objective = od.summary().get(Summary.OBJECTIVE)
                 except InputError as exc:
                     errors.append(str(exc))
                     continue

@@ -51,8 +51,16 @@ add_test(NAME figures_from_mpc_output
          COMMAND ${CMAKE_SOURCE_DIR}/tests/figures/test_figures_mpc.sh ${CMAKE_BINARY_DIR}/test-out/mpc_small)
 set_tests_properties(figures_from_mpc_output PROPERTIES FIXTURES_REQUIRED flown_mpc_small
                      ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
+# The summary.json keys the scripts read (scripts/summary_keys.py) are ones iceplan writes.
+add_test(NAME summary_keys_are_written
+         COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_summary_keys.py
+                 ${CMAKE_BINARY_DIR}/test-out/b09 ${CMAKE_BINARY_DIR}/test-out/mpc_small)
+set_tests_properties(summary_keys_are_written PROPERTIES
+                     FIXTURES_REQUIRED "solved_b09;flown_mpc_small")
 iceplan_add_gtest(report_test report_test.cpp)
 iceplan_add_gtest(initial_guess_test initial_guess_test.cpp)
+iceplan_add_gtest(summary_json_test summary_json_test.cpp)
+target_link_libraries(summary_json_test PRIVATE nlohmann_json::nlohmann_json)
 iceplan_add_gtest(export_test export_test.cpp)
 target_link_libraries(export_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(export_test iceplan)

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -17,13 +16,13 @@
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
 #include "iceplan/writers.hpp"
+#include "output/summary_json.hpp"
 
 namespace iceplan {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kSummaryFile = "summary.json";
 constexpr const char* kWaypointsFile = "waypoints.csv";
 constexpr const char* kInputsFile = "inputs.csv";
 constexpr const char* kUncertaintyFile = "uncertainty.csv";
@@ -164,67 +163,14 @@ void require_same_nodes(const CsvTable& sibling, const CsvTable& waypoints) {
   }
 }
 
-double number_at(const nlohmann::json& object, const char* key, const std::string& where) {
-  const auto it = object.find(key);
-  if (it == object.end() || !it->is_number()) {
-    throw InputError(where + "." + key + ": expected a number" +
-                     (it == object.end() ? std::string(", it is missing") : ", got " + it->dump()));
+// summary.json's scenario name (else the directory's), targets and geo-reference.
+void add_summary(const fs::path& path, ExportPlan& plan) {
+  const SummaryFile summary = read_summary(path.string());
+  plan.scenario = summary.scenario.value_or(fs::path(plan.directory).filename().string());
+  for (const SummaryTarget& t : summary.targets) {
+    plan.targets.push_back({t.name, t.north_m, t.east_m, t.drift_north_mps, t.drift_east_mps});
   }
-  return it->get<double>();
-}
-
-double number_or(const nlohmann::json& object, const char* key, double fallback,
-                 const std::string& where) {
-  return object.contains(key) ? number_at(object, key, where) : fallback;
-}
-
-void read_summary(const fs::path& path, ExportPlan& plan) {
-  const std::string file = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError("'" + file +
-                     "' is missing: the output directory is partial or not iceplan's "
-                     "(iceplan solve and iceplan mpc write it)");
-  }
-  nlohmann::json summary;
-  try {
-    summary = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(file + ": not valid JSON (" + e.what() + ")");
-  }
-  if (!summary.is_object()) throw InputError(file + ": expected a JSON object");
-
-  plan.scenario = fs::path(plan.directory).filename().string();
-  if (const auto it = summary.find("scenario"); it != summary.end() && it->is_string()) {
-    plan.scenario = it->get<std::string>();
-  }
-  if (const auto it = summary.find("targets"); it != summary.end()) {
-    if (!it->is_array()) throw InputError(file + ": targets: expected an array");
-    for (std::size_t i = 0; i < it->size(); ++i) {
-      const nlohmann::json& entry = (*it)[i];
-      const std::string where = file + ": targets[" + std::to_string(i) + "]";
-      if (!entry.is_object() || !entry.contains("name") || !entry["name"].is_string()) {
-        throw InputError(where + ": expected an object with a name");
-      }
-      ExportTarget target;
-      target.name = entry["name"].get<std::string>();
-      target.north_m = number_at(entry, "north_m", where);
-      target.east_m = number_at(entry, "east_m", where);
-      target.drift_north_mps = number_or(entry, "drift_north_mps", 0.0, where);
-      target.drift_east_mps = number_or(entry, "drift_east_mps", 0.0, where);
-      plan.targets.push_back(std::move(target));
-    }
-  }
-  if (const auto it = summary.find("geo"); it != summary.end() && !it->is_null()) {
-    const std::string where = file + ": geo";
-    if (!it->is_object()) throw InputError(where + ": expected an object");
-    GeoReference geo;
-    geo.origin_lat_deg = number_at(*it, "origin_lat_deg", where);
-    geo.origin_lon_deg = number_at(*it, "origin_lon_deg", where);
-    geo.origin_alt_m = number_or(*it, "origin_alt_m", geo.origin_alt_m, where);
-    geo.altitude_m = number_or(*it, "altitude_m", geo.altitude_m, where);
-    plan.geo = geo;
-  }
+  plan.geo = summary.geo;
 }
 
 }  // namespace
@@ -247,7 +193,7 @@ ExportPlan read_plan_directory(const std::string& directory) {
                      " (written by iceplan solve) nor " + kFlownFile +
                      " (written by iceplan mpc): give a plan's output directory");
   }
-  read_summary(dir / kSummaryFile, plan);
+  add_summary(dir / kSummaryFileName, plan);
 
   if (has_waypoints) {
     plan.path_file = kWaypointsFile;

@@ -79,47 +79,48 @@ std::string log_csv(const MpcResult& result, bool with_cold) {
 }
 
 nlohmann::json summary_json(const Scenario& scenario, const MpcResult& result) {
+  namespace key = summary_key;
   const MpcSummary& s = result.summary;
   const MpcSettings& mpc = *scenario.mpc;
   double solve_s = 0.0;
   for (const MpcStep& step : result.log) solve_s += 1e-3 * step.solve_wall_ms;
-  nlohmann::json j = scenario_summary_json(scenario);
-  j["command"] = "mpc";
-  j["mpc"] = {{"duration_s", mpc.duration_s},
-              {"replan_every_s", mpc.replan_every_s},
-              {"target_update_every_s", mpc.target_update_every_s},
-              {"warm_start", mpc.warm_start},
-              {"max_cpu_time_s", mpc.max_cpu_time_s},
-              {"inject_failures_at_steps", mpc.inject_failures_at_steps}};
+  nlohmann::json j = shared_summary_json(
+      scenario, {s.overflight_radius_m, s.path_length_m, s.accel_effort, s.bank_effort, s.targets});
+  j[key::kCommand] = "mpc";
+  j[key::kMpc] = {{key::mpc::kDuration_s, mpc.duration_s},
+                  {key::mpc::kReplanEvery_s, mpc.replan_every_s},
+                  {key::mpc::kTargetUpdateEvery_s, mpc.target_update_every_s},
+                  {key::mpc::kWarmStart, mpc.warm_start},
+                  {key::mpc::kMaxCpuTime_s, mpc.max_cpu_time_s},
+                  {key::mpc::kInjectFailuresAtSteps, mpc.inject_failures_at_steps}};
   // The flight always completes; "solved" says whether every step had its own plan.
-  j["status"] = "Flight_Completed";
-  j["solved"] = s.failed_steps == 0;
-  j["steps"] = s.steps;
-  j["flown_duration_s"] = s.duration_s;
-  j["failures"] = s.failed_steps;
-  j["failed_attempts"] = s.failed_attempts;
-  j["retries"] = s.retries;
-  j["fallbacks"] = {{"previous_plan", s.fallbacks_previous_plan},
-                    {"straight_level", s.fallbacks_straight_level},
-                    {"total", s.fallbacks_previous_plan + s.fallbacks_straight_level}};
-  j["warm_steps"] = s.warm_steps;
-  j["solve_time_ms"] = {
-      {"median", s.solve_ms_median}, {"p95", s.solve_ms_p95}, {"max", s.solve_ms_max}};
-  j["iterations_median"] = s.iterations_median;
-  j["iterations"] = s.total_iterations;  // summed over the flight
-  j["wall_time_s"] = solve_s;            // solve wall time summed over the flight
-  j["overflight_radius_m"] = s.overflight_radius_m;
-  j["path_length_m"] = s.path_length_m;
-  j["accel_effort_m2ps4"] = s.accel_effort;
-  j["bank_effort_rad2"] = s.bank_effort;
-  add_targets_and_world_json(j, scenario, s.targets);
+  j[key::kStatus] = "Flight_Completed";
+  j[key::kSolved] = s.failed_steps == 0;
+  j[key::kSteps] = s.steps;
+  j[key::kFlownDuration_s] = s.duration_s;
+  j[key::kFailures] = s.failed_steps;
+  j[key::kFailedAttempts] = s.failed_attempts;
+  j[key::kRetries] = s.retries;
+  j[key::kFallbacks] = {
+      {key::fallbacks::kPreviousPlan, s.fallbacks_previous_plan},
+      {key::fallbacks::kStraightLevel, s.fallbacks_straight_level},
+      {key::fallbacks::kTotal, s.fallbacks_previous_plan + s.fallbacks_straight_level}};
+  j[key::kWarmSteps] = s.warm_steps;
+  j[key::kSolveTime_ms] = {{key::solve_time::kMedian, s.solve_ms_median},
+                           {key::solve_time::kP95, s.solve_ms_p95},
+                           {key::solve_time::kMax, s.solve_ms_max}};
+  j[key::kIterationsMedian] = s.iterations_median;
+  j[key::kIterations] = s.total_iterations;  // summed over the flight
+  j[key::kWallTime_s] = solve_s;             // solve wall time summed over the flight
   nlohmann::json events = nlohmann::json::array();
   for (const MpcStep& step : result.log) {
     if (!step.event.empty()) {
-      events.push_back({{"step", step.step}, {"t_s", step.t_s}, {"event", step.event}});
+      events.push_back({{key::event::kStep, step.step},
+                        {key::event::kTime_s, step.t_s},
+                        {key::event::kEvent, step.event}});
     }
   }
-  j["events"] = events;
+  j[key::kEvents] = events;
   return j;
 }
 
@@ -133,7 +134,7 @@ std::vector<std::pair<std::string, std::string>> mpc_output_files(const Scenario
           {"open_loop.csv", path_csv(scenario, result.open_loop)},
           {"plans.csv", plans_csv(scenario, result)},
           {"mpc_log.csv", log_csv(result, with_cold)},
-          {"summary.json", summary_json(scenario, result).dump(2) + "\n"}};
+          {kSummaryFileName, summary_json(scenario, result).dump(2) + "\n"}};
 }
 
 }  // namespace iceplan

@@ -1,54 +1,241 @@
 #include "output/summary_json.hpp"
 
+#include <fstream>
+#include <utility>
+
+#include "iceplan/errors.hpp"
+
 namespace iceplan {
 
-nlohmann::json scenario_summary_json(const Scenario& scenario) {
-  nlohmann::json j;
-  j["iceplan_version"] = ICEPLAN_VERSION;
-  j["scenario"] = scenario.name;
-  j["scenario_file"] = scenario.source_path;
-  j["objective"] = to_string(scenario.objective.kind);
-  j["weights"] = {{"target", scenario.objective.weights.target},
-                  {"accel", scenario.objective.weights.accel},
-                  {"bank", scenario.objective.weights.bank}};
-  j["hessian"] = to_string(scenario.solver.hessian);
-  j["horizon"] = {{"segments", scenario.horizon.segments},
-                  {"segment_length_s", scenario.horizon.segment_length_s}};
-  j["start"] = {{"north_m", scenario.start.north_m},
-                {"east_m", scenario.start.east_m},
-                {"speed_mps", scenario.start.speed_mps},
-                {"heading_rad", scenario.start.heading_rad}};
-  return j;
-}
+namespace key = summary_key;
 
-void add_targets_and_world_json(nlohmann::json& j, const Scenario& scenario,
-                                const std::vector<TargetReport>& reports) {
+nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardstick& yardstick) {
+  nlohmann::json j;
+  j[key::kIceplanVersion] = ICEPLAN_VERSION;
+  j[key::kScenario] = scenario.name;
+  j[key::kScenarioFile] = scenario.source_path;
+  j[key::kObjective] = to_string(scenario.objective.kind);
+  j[key::kWeights] = {{key::weights::kTarget, scenario.objective.weights.target},
+                      {key::weights::kAccel, scenario.objective.weights.accel},
+                      {key::weights::kBank, scenario.objective.weights.bank}};
+  j[key::kHessian] = to_string(scenario.solver.hessian);
+  j[key::kHorizon] = {{key::horizon::kSegments, scenario.horizon.segments},
+                      {key::horizon::kSegmentLength_s, scenario.horizon.segment_length_s}};
+  j[key::kStart] = {{key::start::kNorth_m, scenario.start.north_m},
+                    {key::start::kEast_m, scenario.start.east_m},
+                    {key::start::kSpeed_mps, scenario.start.speed_mps},
+                    {key::start::kHeading_rad, scenario.start.heading_rad}};
+
+  j[key::kOverflightRadius_m] = yardstick.overflight_radius_m;
+  j[key::kPathLength_m] = yardstick.path_length_m;
+  j[key::kAccelEffort_m2ps4] = yardstick.accel_effort;
+  j[key::kBankEffort_rad2] = yardstick.bank_effort;
   nlohmann::json targets = nlohmann::json::array();
   for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
     const Target& target = scenario.targets[t];
-    const TargetReport& r = reports[t];
-    targets.push_back({{"name", target.name},
-                       {"north_m", target.north_m},
-                       {"east_m", target.east_m},
-                       {"drift_north_mps", target.drift_north_mps},
-                       {"drift_east_mps", target.drift_east_mps},
-                       {"min_distance_m", r.min_distance_m},
-                       {"min_distance_t_s", r.min_distance_t_s},
-                       {"overflights", r.overflights},
-                       {"uncertainty_integral", r.uncertainty_integral},
-                       {"uncertainty_final", r.uncertainty_final}});
+    const TargetReport& r = yardstick.targets[t];
+    targets.push_back({{key::target::kName, target.name},
+                       {key::target::kNorth_m, target.north_m},
+                       {key::target::kEast_m, target.east_m},
+                       {key::target::kDriftNorth_mps, target.drift_north_mps},
+                       {key::target::kDriftEast_mps, target.drift_east_mps},
+                       {key::target::kMinDistance_m, r.min_distance_m},
+                       {key::target::kMinDistanceTime_s, r.min_distance_t_s},
+                       {key::target::kOverflights, r.overflights},
+                       {key::target::kUncertaintyIntegral, r.uncertainty_integral},
+                       {key::target::kUncertaintyFinal, r.uncertainty_final}});
   }
-  j["targets"] = targets;
-  j["wind"] = {{"north_mps", scenario.wind.north_mps}, {"east_mps", scenario.wind.east_mps}};
-  j["planner"] = {
-      {"targets", scenario.planner.targets_constant_velocity ? "constant_velocity" : "stationary"},
-      {"wind", scenario.planner.wind_known ? "known" : "none"}};
+  j[key::kTargets] = targets;
+
+  j[key::kWind] = {{key::wind::kNorth_mps, scenario.wind.north_mps},
+                   {key::wind::kEast_mps, scenario.wind.east_mps}};
+  j[key::kPlanner] = {
+      {key::planner::kTargets,
+       scenario.planner.targets_constant_velocity ? "constant_velocity" : "stationary"},
+      {key::planner::kWind, scenario.planner.wind_known ? "known" : "none"}};
   if (scenario.geo) {
-    j["geo"] = {{"origin_lat_deg", scenario.geo->origin_lat_deg},
-                {"origin_lon_deg", scenario.geo->origin_lon_deg},
-                {"origin_alt_m", scenario.geo->origin_alt_m},
-                {"altitude_m", scenario.geo->altitude_m}};
+    j[key::kGeo] = {{key::geo::kOriginLat_deg, scenario.geo->origin_lat_deg},
+                    {key::geo::kOriginLon_deg, scenario.geo->origin_lon_deg},
+                    {key::geo::kOriginAlt_m, scenario.geo->origin_alt_m},
+                    {key::geo::kAltitude_m, scenario.geo->altitude_m}};
   }
+  return j;
+}
+
+nlohmann::json solve_summary_json(const Scenario& scenario, const Solution& solution,
+                                  const PlanReport& report) {
+  const SolveSummary& s = solution.summary;
+  nlohmann::json j =
+      shared_summary_json(scenario, {report.overflight_radius_m, report.path_length_m,
+                                     report.accel_effort, report.bank_effort, report.targets});
+  j[key::kInitialGuess] = to_string(scenario.initial_guess);
+  j[key::kStatus] = s.status;
+  j[key::kStatusMessage] = s.status_message;
+  j[key::kSolved] = s.solved;
+  j[key::kIterations] = s.iterations;
+  j[key::kObjectiveValue] = s.objective_value;
+  j[key::kMaxConstraintViolation] = s.max_constraint_violation;
+  j[key::kWallTime_s] = s.wall_time_s;
+  j[key::kIpoptCpuTime_s] = s.ipopt_cpu_time_s;
+  j[key::kFunctionEvaluationCpuTime_s] = s.function_evaluation_cpu_time_s;
+  j[key::kEvaluationWallTime_s] = s.evaluation_wall_time_s;
+  j[key::kNumVariables] = s.num_variables;
+  j[key::kNumConstraints] = s.num_constraints;
+  j[key::kJacobianNonzeros] = s.jacobian_nonzeros;
+  j[key::kHessianNonzeros] = s.hessian_nonzeros;
+  j[key::kRk4MaxPositionDeviation_m] = report.rk4_max_position_deviation_m;
+  return j;
+}
+
+namespace {
+
+// Typed access to one summary.json, every error naming the file and the key's path; `where`
+// is the path of `object` inside the file ("" at the top, "targets[0]", "geo").
+class SummaryReader {
+ public:
+  explicit SummaryReader(std::string file) : file_(std::move(file)) {}
+
+  // Absent and null alike: the writer turns NaN and infinities into null.
+  const nlohmann::json* member(const nlohmann::json& object, const char* name) const {
+    const auto it = object.find(name);
+    return it == object.end() || it->is_null() ? nullptr : &*it;
+  }
+
+  std::optional<double> number(const nlohmann::json& object, const char* name,
+                               const std::string& where) const {
+    const nlohmann::json* value = member(object, name);
+    if (value == nullptr) return std::nullopt;
+    if (!value->is_number()) throw wrong(where, name, "a number", *value);
+    return value->get<double>();
+  }
+
+  double required_number(const nlohmann::json& object, const char* name,
+                         const std::string& where) const {
+    const auto it = object.find(name);
+    if (it == object.end()) throw missing(where, name, "a number");
+    if (!it->is_number()) throw wrong(where, name, "a number", *it);
+    return it->get<double>();
+  }
+
+  std::optional<long long> integer(const nlohmann::json& object, const char* name,
+                                   const std::string& where) const {
+    const nlohmann::json* value = member(object, name);
+    if (value == nullptr) return std::nullopt;
+    if (!value->is_number_integer()) throw wrong(where, name, "an integer", *value);
+    return value->get<long long>();
+  }
+
+  std::optional<std::string> text(const nlohmann::json& object, const char* name,
+                                  const std::string& where) const {
+    const nlohmann::json* value = member(object, name);
+    if (value == nullptr) return std::nullopt;
+    if (!value->is_string()) throw wrong(where, name, "a string", *value);
+    return value->get<std::string>();
+  }
+
+  std::optional<bool> flag(const nlohmann::json& object, const char* name,
+                           const std::string& where) const {
+    const nlohmann::json* value = member(object, name);
+    if (value == nullptr) return std::nullopt;
+    if (!value->is_boolean()) throw wrong(where, name, "true or false", *value);
+    return value->get<bool>();
+  }
+
+  InputError error(const std::string& where, const std::string& what) const {
+    return InputError(file_ + ": " + (where.empty() ? "" : where + ": ") + what);
+  }
+
+ private:
+  static std::string path(const std::string& where, const char* name) {
+    return where.empty() ? name : where + "." + name;
+  }
+  InputError missing(const std::string& where, const char* name, const char* expected) const {
+    return InputError(file_ + ": " + path(where, name) + ": expected " + expected +
+                      ", it is missing");
+  }
+  InputError wrong(const std::string& where, const char* name, const char* expected,
+                   const nlohmann::json& got) const {
+    return InputError(file_ + ": " + path(where, name) + ": expected " + expected + ", got " +
+                      got.dump());
+  }
+
+  std::string file_;
+};
+
+SummaryTarget read_target(const SummaryReader& in, const nlohmann::json& entry,
+                          const std::string& where) {
+  const nlohmann::json* name = entry.is_object() ? in.member(entry, key::target::kName) : nullptr;
+  if (name == nullptr || !name->is_string()) {
+    throw in.error(where, "expected an object with a name");
+  }
+  SummaryTarget t;
+  t.name = name->get<std::string>();
+  t.north_m = in.required_number(entry, key::target::kNorth_m, where);
+  t.east_m = in.required_number(entry, key::target::kEast_m, where);
+  t.drift_north_mps = in.number(entry, key::target::kDriftNorth_mps, where).value_or(0.0);
+  t.drift_east_mps = in.number(entry, key::target::kDriftEast_mps, where).value_or(0.0);
+  t.min_distance_m = in.number(entry, key::target::kMinDistance_m, where);
+  t.min_distance_t_s = in.number(entry, key::target::kMinDistanceTime_s, where);
+  t.overflights = in.integer(entry, key::target::kOverflights, where);
+  t.uncertainty_integral = in.number(entry, key::target::kUncertaintyIntegral, where);
+  t.uncertainty_final = in.number(entry, key::target::kUncertaintyFinal, where);
+  return t;
+}
+
+GeoReference read_geo(const SummaryReader& in, const nlohmann::json& object) {
+  const std::string where = key::kGeo;
+  if (!object.is_object()) throw in.error(where, "expected an object");
+  GeoReference geo;
+  geo.origin_lat_deg = in.required_number(object, key::geo::kOriginLat_deg, where);
+  geo.origin_lon_deg = in.required_number(object, key::geo::kOriginLon_deg, where);
+  geo.origin_alt_m = in.number(object, key::geo::kOriginAlt_m, where).value_or(geo.origin_alt_m);
+  geo.altitude_m = in.number(object, key::geo::kAltitude_m, where).value_or(geo.altitude_m);
+  return geo;
+}
+
+}  // namespace
+
+SummaryFile read_summary(const std::string& path) {
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream) {
+    throw InputError("'" + path +
+                     "' is missing: the output directory is partial or not iceplan's "
+                     "(iceplan solve and iceplan mpc write it)");
+  }
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(stream);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(path + ": not valid JSON (" + e.what() + ")");
+  }
+  if (!j.is_object()) throw InputError(path + ": expected a JSON object");
+
+  const SummaryReader in(path);
+  const std::string top;
+  SummaryFile s;
+  s.path = path;
+  s.command = in.text(j, key::kCommand, top);
+  s.scenario = in.text(j, key::kScenario, top);
+  s.status = in.text(j, key::kStatus, top);
+  s.solved = in.flag(j, key::kSolved, top);
+  s.iterations = in.integer(j, key::kIterations, top);
+  s.objective_value = in.number(j, key::kObjectiveValue, top);
+  s.max_constraint_violation = in.number(j, key::kMaxConstraintViolation, top);
+  s.wall_time_s = in.number(j, key::kWallTime_s, top);
+  s.rk4_max_position_deviation_m = in.number(j, key::kRk4MaxPositionDeviation_m, top);
+  s.accel_effort_m2ps4 = in.number(j, key::kAccelEffort_m2ps4, top);
+  s.bank_effort_rad2 = in.number(j, key::kBankEffort_rad2, top);
+  s.path_length_m = in.number(j, key::kPathLength_m, top);
+  s.overflight_radius_m = in.number(j, key::kOverflightRadius_m, top);
+  if (const nlohmann::json* targets = in.member(j, key::kTargets)) {
+    if (!targets->is_array()) throw in.error(key::kTargets, "expected an array");
+    for (std::size_t i = 0; i < targets->size(); ++i) {
+      s.targets.push_back(read_target(in, (*targets)[i],
+                                      std::string(key::kTargets) + "[" + std::to_string(i) + "]"));
+    }
+  }
+  if (const nlohmann::json* geo = in.member(j, key::kGeo)) s.geo = read_geo(in, *geo);
+  return s;
 }
 
 }  // namespace iceplan

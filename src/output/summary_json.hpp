@@ -1,23 +1,197 @@
-// The parts of summary.json that `iceplan solve` and `iceplan mpc` share (docs/outputs.md):
-// what was planned (scenario, objective, horizon, start), the yardstick per target, and the
-// world the plan was made for (wind, planner assumptions, geo-reference). One writer, so the
-// two files cannot drift apart and tools read both with the same code.
+// summary.json of `iceplan solve` and `iceplan mpc` (docs/outputs.md), owned here: its key
+// names, the one writer of each part both commands share (what was planned, the yardstick per
+// target, the world the plan was made for) and of solve's own part, and the one typed reader.
+// mpc's own part (mpc/mpc_writers.cpp) writes through the same key names.
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
+#include "iceplan/solution.hpp"
 
 namespace iceplan {
 
-// iceplan_version, scenario, scenario_file, objective, weights, hessian, horizon, start.
-nlohmann::json scenario_summary_json(const Scenario& scenario);
+inline constexpr const char* kSummaryFileName = "summary.json";
 
-// Adds targets (each target's position and drift with its yardstick values), wind, planner
-// and, when the scenario is geo-referenced, geo.
-void add_targets_and_world_json(nlohmann::json& summary, const Scenario& scenario,
-                                const std::vector<TargetReport>& targets);
+namespace summary_key {
+
+// Written by both commands.
+inline constexpr const char* kIceplanVersion = "iceplan_version";
+inline constexpr const char* kScenario = "scenario";
+inline constexpr const char* kScenarioFile = "scenario_file";
+inline constexpr const char* kObjective = "objective";
+inline constexpr const char* kWeights = "weights";
+inline constexpr const char* kHessian = "hessian";
+inline constexpr const char* kHorizon = "horizon";
+inline constexpr const char* kStart = "start";
+inline constexpr const char* kStatus = "status";
+inline constexpr const char* kSolved = "solved";
+inline constexpr const char* kIterations = "iterations";
+inline constexpr const char* kWallTime_s = "wall_time_s";
+inline constexpr const char* kOverflightRadius_m = "overflight_radius_m";
+inline constexpr const char* kPathLength_m = "path_length_m";
+inline constexpr const char* kAccelEffort_m2ps4 = "accel_effort_m2ps4";
+inline constexpr const char* kBankEffort_rad2 = "bank_effort_rad2";
+inline constexpr const char* kTargets = "targets";
+inline constexpr const char* kWind = "wind";
+inline constexpr const char* kPlanner = "planner";
+inline constexpr const char* kGeo = "geo";  // only for a geo-referenced scenario
+
+// Written by iceplan solve only.
+inline constexpr const char* kInitialGuess = "initial_guess";
+inline constexpr const char* kStatusMessage = "status_message";
+inline constexpr const char* kObjectiveValue = "objective_value";
+inline constexpr const char* kMaxConstraintViolation = "max_constraint_violation";
+inline constexpr const char* kIpoptCpuTime_s = "ipopt_cpu_time_s";
+inline constexpr const char* kFunctionEvaluationCpuTime_s = "function_evaluation_cpu_time_s";
+inline constexpr const char* kEvaluationWallTime_s = "evaluation_wall_time_s";
+inline constexpr const char* kNumVariables = "num_variables";
+inline constexpr const char* kNumConstraints = "num_constraints";
+inline constexpr const char* kJacobianNonzeros = "jacobian_nonzeros";
+inline constexpr const char* kHessianNonzeros = "hessian_nonzeros";
+inline constexpr const char* kRk4MaxPositionDeviation_m = "rk4_max_position_deviation_m";
+
+// Written by iceplan mpc only.
+inline constexpr const char* kCommand = "command";
+inline constexpr const char* kMpc = "mpc";
+inline constexpr const char* kSteps = "steps";
+inline constexpr const char* kFlownDuration_s = "flown_duration_s";
+inline constexpr const char* kFailures = "failures";
+inline constexpr const char* kFailedAttempts = "failed_attempts";
+inline constexpr const char* kRetries = "retries";
+inline constexpr const char* kFallbacks = "fallbacks";
+inline constexpr const char* kWarmSteps = "warm_steps";
+inline constexpr const char* kSolveTime_ms = "solve_time_ms";
+inline constexpr const char* kIterationsMedian = "iterations_median";
+inline constexpr const char* kEvents = "events";
+
+// Inside the objects above.
+namespace weights {
+inline constexpr const char* kTarget = "target";
+inline constexpr const char* kAccel = "accel";
+inline constexpr const char* kBank = "bank";
+}  // namespace weights
+namespace horizon {
+inline constexpr const char* kSegments = "segments";
+inline constexpr const char* kSegmentLength_s = "segment_length_s";
+}  // namespace horizon
+namespace start {
+inline constexpr const char* kNorth_m = "north_m";
+inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kSpeed_mps = "speed_mps";
+inline constexpr const char* kHeading_rad = "heading_rad";
+}  // namespace start
+namespace target {  // an entry of targets
+inline constexpr const char* kName = "name";
+inline constexpr const char* kNorth_m = "north_m";
+inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kDriftNorth_mps = "drift_north_mps";
+inline constexpr const char* kDriftEast_mps = "drift_east_mps";
+inline constexpr const char* kMinDistance_m = "min_distance_m";
+inline constexpr const char* kMinDistanceTime_s = "min_distance_t_s";
+inline constexpr const char* kOverflights = "overflights";
+inline constexpr const char* kUncertaintyIntegral = "uncertainty_integral";
+inline constexpr const char* kUncertaintyFinal = "uncertainty_final";
+}  // namespace target
+namespace wind {
+inline constexpr const char* kNorth_mps = "north_mps";
+inline constexpr const char* kEast_mps = "east_mps";
+}  // namespace wind
+namespace planner {
+inline constexpr const char* kTargets = "targets";
+inline constexpr const char* kWind = "wind";
+}  // namespace planner
+namespace geo {
+inline constexpr const char* kOriginLat_deg = "origin_lat_deg";
+inline constexpr const char* kOriginLon_deg = "origin_lon_deg";
+inline constexpr const char* kOriginAlt_m = "origin_alt_m";
+inline constexpr const char* kAltitude_m = "altitude_m";
+}  // namespace geo
+namespace mpc {
+inline constexpr const char* kDuration_s = "duration_s";
+inline constexpr const char* kReplanEvery_s = "replan_every_s";
+inline constexpr const char* kTargetUpdateEvery_s = "target_update_every_s";
+inline constexpr const char* kWarmStart = "warm_start";
+inline constexpr const char* kMaxCpuTime_s = "max_cpu_time_s";
+inline constexpr const char* kInjectFailuresAtSteps = "inject_failures_at_steps";
+}  // namespace mpc
+namespace fallbacks {
+inline constexpr const char* kPreviousPlan = "previous_plan";
+inline constexpr const char* kStraightLevel = "straight_level";
+inline constexpr const char* kTotal = "total";
+}  // namespace fallbacks
+namespace solve_time {  // solve_time_ms
+inline constexpr const char* kMedian = "median";
+inline constexpr const char* kP95 = "p95";
+inline constexpr const char* kMax = "max";
+}  // namespace solve_time
+namespace event {  // an entry of events
+inline constexpr const char* kStep = "step";
+inline constexpr const char* kTime_s = "t_s";
+inline constexpr const char* kEvent = "event";
+}  // namespace event
+
+}  // namespace summary_key
+
+// The yardstick of a plan or a flight, scored the same way for both commands.
+struct SummaryYardstick {
+  double overflight_radius_m;
+  double path_length_m;
+  double accel_effort;                       // sum of a^2 at the node times
+  double bank_effort;                        // sum of phi^2 at the node times
+  const std::vector<TargetReport>& targets;  // one per target of the scenario, in its order
+};
+
+// The part both commands write: iceplan_version, scenario, scenario_file, objective, weights,
+// hessian, horizon, start; overflight_radius_m, path_length_m, the two efforts and targets
+// (each target's position and drift with its yardstick values); wind, planner and, when the
+// scenario is geo-referenced, geo.
+nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardstick& yardstick);
+
+// The whole summary.json of iceplan solve: the shared part and the solve's own.
+nlohmann::json solve_summary_json(const Scenario& scenario, const Solution& solution,
+                                  const PlanReport& report);
+
+// What readers of summary.json use, typed. An absent key, or a null (what the writer makes
+// of NaN and infinities), is an empty optional; a key of the wrong type is an InputError
+// naming the file and the key.
+struct SummaryTarget {
+  std::string name;
+  double north_m = 0.0;
+  double east_m = 0.0;
+  double drift_north_mps = 0.0;  // 0 when absent
+  double drift_east_mps = 0.0;
+  std::optional<double> min_distance_m;
+  std::optional<double> min_distance_t_s;
+  std::optional<long long> overflights;
+  std::optional<double> uncertainty_integral;
+  std::optional<double> uncertainty_final;
+};
+
+struct SummaryFile {
+  std::string path;
+  std::optional<std::string> command;  // "mpc"; absent for iceplan solve
+  std::optional<std::string> scenario;
+  std::optional<std::string> status;
+  std::optional<bool> solved;
+  std::optional<long long> iterations;
+  std::optional<double> objective_value;
+  std::optional<double> max_constraint_violation;
+  std::optional<double> wall_time_s;
+  std::optional<double> rk4_max_position_deviation_m;
+  std::optional<double> accel_effort_m2ps4;
+  std::optional<double> bank_effort_rad2;
+  std::optional<double> path_length_m;
+  std::optional<double> overflight_radius_m;
+  std::vector<SummaryTarget> targets;  // empty when absent; each entry has name, north_m, east_m
+  std::optional<GeoReference> geo;     // origin_lat_deg and origin_lon_deg required in it
+};
+
+// Reads `path`; InputError when it is missing, not a JSON object, or has a key of the wrong type.
+SummaryFile read_summary(const std::string& path);
 
 }  // namespace iceplan

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <system_error>
 
 #include "iceplan/errors.hpp"
@@ -129,34 +128,6 @@ std::string csv_row(std::initializer_list<double> values, int node = -1) {
   return row;
 }
 
-nlohmann::json summary_json(const Scenario& scenario, const Solution& solution,
-                            const PlanReport& report) {
-  const SolveSummary& s = solution.summary;
-  nlohmann::json j = scenario_summary_json(scenario);
-  j["initial_guess"] = to_string(scenario.initial_guess);
-  j["status"] = s.status;
-  j["status_message"] = s.status_message;
-  j["solved"] = s.solved;
-  j["iterations"] = s.iterations;
-  j["objective_value"] = s.objective_value;
-  j["max_constraint_violation"] = s.max_constraint_violation;
-  j["wall_time_s"] = s.wall_time_s;
-  j["ipopt_cpu_time_s"] = s.ipopt_cpu_time_s;
-  j["function_evaluation_cpu_time_s"] = s.function_evaluation_cpu_time_s;
-  j["evaluation_wall_time_s"] = s.evaluation_wall_time_s;
-  j["num_variables"] = s.num_variables;
-  j["num_constraints"] = s.num_constraints;
-  j["jacobian_nonzeros"] = s.jacobian_nonzeros;
-  j["hessian_nonzeros"] = s.hessian_nonzeros;
-  j["rk4_max_position_deviation_m"] = report.rk4_max_position_deviation_m;
-  j["overflight_radius_m"] = report.overflight_radius_m;
-  j["accel_effort_m2ps4"] = report.accel_effort;
-  j["bank_effort_rad2"] = report.bank_effort;
-  j["path_length_m"] = report.path_length_m;
-  add_targets_and_world_json(j, scenario, report.targets);
-  return j;
-}
-
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> solve_output_files(const Scenario& scenario,
@@ -192,7 +163,8 @@ std::vector<std::pair<std::string, std::string>> solve_output_files(const Scenar
     sim += csv_row({trajectory.t_s[k], x[0], x[1], x[2], x[3]});
   }
   files.emplace_back("simulation.csv", std::move(sim));
-  files.emplace_back("summary.json", summary_json(scenario, solution, report).dump(2) + "\n");
+  files.emplace_back(kSummaryFileName,
+                     solve_summary_json(scenario, solution, report).dump(2) + "\n");
   return files;
 }
 

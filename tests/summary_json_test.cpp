@@ -1,0 +1,139 @@
+// summary.json's one writer against its one reader: what iceplan solve writes reads back
+// typed, with every field the readers (export, batch) use; and a malformed file is an
+// InputError naming the file and the key.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "iceplan/errors.hpp"
+#include "output/summary_json.hpp"
+#include "test_scenarios.hpp"
+
+namespace iceplan {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string write_summary(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "iceplan_test_summary_json";
+  fs::create_directories(dir);
+  const fs::path path = dir / (name + ".json");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+// Expects read_summary to throw InputError whose message contains every one of `parts`.
+void expect_input_error(const std::string& path, const std::vector<std::string>& parts) {
+  try {
+    read_summary(path);
+    ADD_FAILURE() << "no InputError for " << path;
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    for (const std::string& part : parts) {
+      EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
+    }
+  }
+}
+
+TEST(SummaryJson, WhatSolveWritesReadsBackTyped) {
+  Scenario scenario = testing::small_scenario(ObjectiveKind::kQuadratic, 3, 2);
+  scenario.name = "round-trip";
+  scenario.targets[1].drift_north_mps = 0.5;
+  scenario.geo = GeoReference{75.0, -40.0, 12.0, 150.0};
+  Solution solution;
+  solution.summary.status = "Solve_Succeeded";
+  solution.summary.solved = true;
+  solution.summary.iterations = 42;
+  solution.summary.objective_value = std::numeric_limits<double>::quiet_NaN();  // written null
+  solution.summary.max_constraint_violation = 1e-12;
+  solution.summary.wall_time_s = 0.25;
+  PlanReport report;
+  report.rk4_max_position_deviation_m = 0.1;
+  report.overflight_radius_m = 7.5;
+  report.accel_effort = 3.0;
+  report.bank_effort = 0.5;
+  report.path_length_m = 300.0;
+  report.targets.resize(2);
+  report.targets[0] = {"t0", 1.5, 4.0, 2, 900.0, 20.0};
+  report.targets[1] = {"t1", 8.0, 6.0, 0, 1200.0, 60.0};
+  const std::string path =
+      write_summary("solve", solve_summary_json(scenario, solution, report).dump(2));
+
+  const SummaryFile s = read_summary(path);
+  EXPECT_EQ(s.path, path);
+  EXPECT_FALSE(s.command.has_value());
+  EXPECT_EQ(s.scenario, "round-trip");
+  EXPECT_EQ(s.status, "Solve_Succeeded");
+  EXPECT_EQ(s.solved, true);
+  EXPECT_EQ(s.iterations, 42);
+  EXPECT_FALSE(s.objective_value.has_value());
+  EXPECT_EQ(s.max_constraint_violation, 1e-12);
+  EXPECT_EQ(s.wall_time_s, 0.25);
+  EXPECT_EQ(s.rk4_max_position_deviation_m, 0.1);
+  EXPECT_EQ(s.overflight_radius_m, 7.5);
+  EXPECT_EQ(s.accel_effort_m2ps4, 3.0);
+  EXPECT_EQ(s.bank_effort_rad2, 0.5);
+  EXPECT_EQ(s.path_length_m, 300.0);
+  ASSERT_EQ(s.targets.size(), 2u);
+  EXPECT_EQ(s.targets[1].name, scenario.targets[1].name);
+  EXPECT_EQ(s.targets[1].north_m, scenario.targets[1].north_m);
+  EXPECT_EQ(s.targets[1].east_m, scenario.targets[1].east_m);
+  EXPECT_EQ(s.targets[1].drift_north_mps, 0.5);
+  EXPECT_EQ(s.targets[1].drift_east_mps, 0.0);
+  EXPECT_EQ(s.targets[0].min_distance_m, 1.5);
+  EXPECT_EQ(s.targets[0].min_distance_t_s, 4.0);
+  EXPECT_EQ(s.targets[0].overflights, 2);
+  EXPECT_EQ(s.targets[0].uncertainty_integral, 900.0);
+  EXPECT_EQ(s.targets[0].uncertainty_final, 20.0);
+  ASSERT_TRUE(s.geo.has_value());
+  EXPECT_EQ(s.geo->origin_lat_deg, 75.0);
+  EXPECT_EQ(s.geo->origin_lon_deg, -40.0);
+  EXPECT_EQ(s.geo->origin_alt_m, 12.0);
+  EXPECT_EQ(s.geo->altitude_m, 150.0);
+}
+
+TEST(SummaryJson, AbsentKeysAreEmptyAndDefaultsApply) {
+  const SummaryFile s = read_summary(write_summary(
+      "sparse", R"({"command": "mpc", "targets": [{"name": "a", "north_m": 1, "east_m": 2}],
+                    "geo": {"origin_lat_deg": 70, "origin_lon_deg": 10}})"));
+  EXPECT_EQ(s.command, "mpc");
+  EXPECT_FALSE(s.scenario.has_value());
+  EXPECT_FALSE(s.status.has_value());
+  EXPECT_FALSE(s.iterations.has_value());
+  ASSERT_EQ(s.targets.size(), 1u);
+  EXPECT_EQ(s.targets[0].drift_east_mps, 0.0);
+  EXPECT_FALSE(s.targets[0].overflights.has_value());
+  ASSERT_TRUE(s.geo.has_value());
+  EXPECT_EQ(s.geo->altitude_m, GeoReference{}.altitude_m);
+}
+
+TEST(SummaryJson, MalformedFilesNameTheFileAndTheKey) {
+  expect_input_error("/nonexistent/summary.json", {"/nonexistent/summary.json", "missing"});
+  const std::string cut = write_summary("cut", R"({"scenario": )");
+  expect_input_error(cut, {cut, "not valid JSON"});
+  const std::string array = write_summary("array", "[]");
+  expect_input_error(array, {array, "expected a JSON object"});
+  const std::string solved = write_summary("solved", R"({"solved": "yes"})");
+  expect_input_error(solved, {solved, "solved: expected true or false, got \"yes\""});
+  const std::string iterations = write_summary("iterations", R"({"iterations": 1.5})");
+  expect_input_error(iterations, {iterations, "iterations: expected an integer"});
+  const std::string effort = write_summary("effort", R"({"accel_effort_m2ps4": "big"})");
+  expect_input_error(effort, {effort, "accel_effort_m2ps4: expected a number"});
+  const std::string targets = write_summary("targets", R"({"targets": {}})");
+  expect_input_error(targets, {targets, "targets: expected an array"});
+  const std::string unnamed = write_summary("unnamed", R"({"targets": [{"north_m": 1}]})");
+  expect_input_error(unnamed, {unnamed, "targets[0]: expected an object with a name"});
+  const std::string position = write_summary(
+      "position", R"({"targets": [{"name": "a", "north_m": 1, "east_m": 2}, {"name": "b"}]})");
+  expect_input_error(position, {position, "targets[1].north_m: expected a number, it is missing"});
+  const std::string geo = write_summary("geo", R"({"geo": {"origin_lat_deg": 70}})");
+  expect_input_error(geo, {geo, "geo.origin_lon_deg: expected a number, it is missing"});
+}
+
+}  // namespace
+}  // namespace iceplan
