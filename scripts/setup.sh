@@ -25,6 +25,9 @@ fi
 
 build_type="${ICEPLAN_BUILD_TYPE:-Release}"
 if [ ! -f build/CMakeCache.txt ]; then
-  cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" >&2
+  launcher=()
+  # ccache, where a developer installed it, makes rebuilds cheap; CI's fresh machine has none.
+  if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
+  cmake -S . -B build -DCMAKE_BUILD_TYPE="$build_type" "${launcher[@]}" >&2
 fi
 cmake --build build -j "$(nproc)" >&2

@@ -1,0 +1,132 @@
+#!/usr/bin/env python3
+"""Iterations as distributions: every reference row from N perturbed starts per candidate setting.
+
+The NLP is rounding-sensitive (docs/formulation.md): a 1e-15 relative change of the start can
+double Ipopt's iteration count or change the local optimum, so one run per row says little.
+Each start here perturbs the UAV's start speed and heading by a seeded relative noise
+(default 1e-12), which moves the straight-flight initial point by as much, through `--set`.
+Per row and candidate the table gives the median and range of iterations, of KKT
+factorizations and of the objective, how many runs reached Optimal, and the median number of
+targets overflown (within the overflight radius) by the re-simulated plan.
+
+    scripts/bench_iterations.py [--starts 20] [--rows B2,B9] [--jobs 2]
+        [--candidate NAME=key=value,key=value ...]
+
+Candidates default to Ipopt's defaults and mu_strategy adaptive with each of its oracles.
+Timing does not enter the decision; this prints counts and objectives only.
+"""
+
+import argparse
+import concurrent.futures
+import json
+import os
+import random
+import statistics
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from bench import REPO, ROWS  # noqa: E402  (the one list of reference rows)
+
+DEFAULT_CANDIDATES = [
+    ("defaults", []),
+    ("adaptive/quality-function", ["solver.ipopt.mu_strategy=adaptive",
+                                   "solver.ipopt.mu_oracle=quality-function"]),
+    ("adaptive/loqo", ["solver.ipopt.mu_strategy=adaptive", "solver.ipopt.mu_oracle=loqo"]),
+    ("adaptive/probing", ["solver.ipopt.mu_strategy=adaptive", "solver.ipopt.mu_oracle=probing"]),
+]
+
+
+def start_of(scenario_path):
+    """The start speed and heading of a scenario file (via iceplan's own view of it)."""
+    import yaml  # python3-yaml, installed by scripts/setup.sh
+    with open(scenario_path) as f:
+        start = yaml.safe_load(f)["uav"]["start"]
+    return float(start["speed_mps"]), float(start["heading_rad"])
+
+
+def run(cli, scenario, out_dir, sets):
+    cmd = [cli, "solve", scenario, "--quiet", "--out", out_dir]
+    for s in sets:
+        cmd += ["--set", s]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode not in (0, 3):
+        return None
+    with open(os.path.join(out_dir, "summary.json")) as f:
+        return json.load(f)
+
+
+def spread(values, fmt):
+    if not values:
+        return "-"
+    return (fmt + " [" + fmt + ", " + fmt + "]") % (statistics.median(values), min(values),
+                                                    max(values))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--cli", default=os.path.join(REPO, "build", "iceplan"))
+    parser.add_argument("--starts", type=int, default=20)
+    parser.add_argument("--noise", type=float, default=1e-12, help="relative start perturbation")
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--rows", default="")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--candidate", action="append", default=[],
+                        help="NAME=key=value,key=value (repeatable); replaces the defaults")
+    args = parser.parse_args()
+    candidates = DEFAULT_CANDIDATES
+    if args.candidate:
+        candidates = []
+        for c in args.candidate:
+            name, _, sets = c.partition("=")
+            candidates.append((name, [s for s in sets.split(",") if s]))
+    wanted = set(args.rows.split(",")) if args.rows else None
+
+    header = ("row", "candidate", "optimal", "iterations med [min, max]",
+              "factorizations med [min, max]", "objective med [min, max]", "overflown targets")
+    print("| " + " | ".join(header) + " |")
+    print("|" + "|".join("---" for _ in header) + "|")
+    totals = {name: [] for name, _ in candidates}
+    with tempfile.TemporaryDirectory() as tmp, \
+            concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        for row, stem, _, _ in ROWS:
+            if wanted and row not in wanted:
+                continue
+            scenario = os.path.join(REPO, "scenarios", "thesis", stem + ".yaml")
+            speed, heading = start_of(scenario)
+            rng = random.Random("%s-%d" % (row, args.seed))
+            starts = [(speed * (1 + args.noise * rng.uniform(-1, 1)),
+                       heading * (1 + args.noise * rng.uniform(-1, 1))) for _ in range(args.starts)]
+            for name, sets in candidates:
+                futures = []
+                for i, (v, psi) in enumerate(starts):
+                    perturbed = sets + ["uav.start.speed_mps=%.17g" % v,
+                                        "uav.start.heading_rad=%.17g" % psi]
+                    out = os.path.join(tmp, "%s_%s_%d" % (row, name.replace("/", "_"), i))
+                    futures.append(pool.submit(run, args.cli, scenario, out, perturbed))
+                runs = [f.result() for f in futures]
+                done = [r for r in runs if r is not None]
+                optimal = sum(1 for r in done if r["status"] == "Solve_Succeeded")
+                iterations = [r["iterations"] for r in done]
+                totals[name] += iterations
+                factorizations = [r.get("linear_solver", {}).get("structured_factorizations", 0) +
+                                  r.get("linear_solver", {}).get("mumps_factorizations", 0)
+                                  for r in done]
+                objectives = [r["objective_value"] for r in done]
+                overflown = [sum(1 for t in r["targets"] if t["overflights"] > 0) for r in done]
+                print("| %s | %s | %d/%d | %s | %s | %s | %s |" % (
+                    row, name, optimal, len(runs), spread(iterations, "%d"),
+                    spread(factorizations, "%d"), spread(objectives, "%.4g"),
+                    "%g of %d" % (statistics.median(overflown), len(done[0]["targets"]))
+                    if done else "-"))
+                sys.stdout.flush()
+    for name, its in totals.items():
+        if its:
+            print("%s: total iterations %d, median per run %g" % (name, sum(its),
+                                                                  statistics.median(its)))
+
+
+if __name__ == "__main__":
+    main()
