@@ -231,7 +231,12 @@ Ipopt::Index KktSolver::NumberOfNegEVals() const {
 
 bool KktSolver::IncreaseQuality() {
   if (mumps_active_) return mumps_->IncreaseQuality();
-  if (!ldlt_->increase_quality()) return false;
+  constexpr double kFirstStrictTolerance = 1e-16;
+  if (ldlt_->pivot_tolerance() < kFirstStrictTolerance) {
+    ldlt_->set_pivot_tolerance(kFirstStrictTolerance);
+  } else if (!ldlt_->increase_quality()) {
+    return false;
+  }
   // Ipopt may re-solve without new values: the stricter factorization is made then.
   refactor_pending_ = true;
   return true;

@@ -21,26 +21,19 @@
 #include <vector>
 
 #include "kkt/block_tridiagonal_ldlt.hpp"
+#include "kkt/stage_map.hpp"
 
 namespace iceplan::kkt {
-
-// Where the NLP's variables and constraints sit in the stage order.
-struct StageMap {
-  int num_stages = 0;
-  std::vector<int> variable_stage;        // per NLP variable
-  std::vector<char> variable_fixed;       // x_l == x_u: Ipopt removes it (make_parameter)
-  std::vector<int> constraint_stage;      // per NLP constraint row
-  std::vector<char> constraint_equality;  // g_l == g_u: Ipopt's c rows, else d rows
-};
 
 enum class Factorization { kStructured, kMumps };
 
 struct KktSolverSettings {
   Factorization factorization = Factorization::kStructured;
-  // Relative to the largest entry of the matrix. Ipopt's barrier terms reach 1e10 near active
-  // bounds while legitimate Schur pivots are tiny then, so only a (numerically) exact zero is
-  // singular; inaccuracy is caught by the residual test below instead.
-  double pivot_tolerance = 1e-20;
+  // Relative to the largest entry of the matrix. Ipopt's barrier terms reach 1e10 and more
+  // near active bounds, so any fixed relative threshold calls legitimate pivots singular there
+  // (measured: B12 then ends "acceptable" after a failed step): only an exact zero is singular
+  // at first, inaccuracy is caught by the residual test below, and IncreaseQuality() raises it.
+  double pivot_tolerance = 0.0;
   // A structured solve whose relative residual stays above this after refinement hands the
   // solve to MUMPS (Ipopt's own refinement expects residual ratios of about 1e-10).
   double residual_tolerance = 1e-10;

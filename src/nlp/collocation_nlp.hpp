@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "iceplan/scenario.hpp"
-#include "kkt/kkt_solver.hpp"
+#include "kkt/stage_map.hpp"
 #include "nlp/kernel_params.hpp"
 #include "nlp/layout.hpp"
 #include "nlp/sparsity.hpp"
