@@ -148,6 +148,22 @@ TEST(Mpc, WindFlightFliesItsFullDurationWithZeroFailedSolves) {
   }
 }
 
+// One rollout: when the planner's model is the world (it knows the wind), the plant's open-loop
+// flight of the first plan is the offline re-simulation of that plan, sample for sample.
+TEST(Mpc, OpenLoopFlightIsTheOfflineReSimulationToTheBit) {
+  const Scenario scenario = load("wind.yaml", {"planner.wind=known", "mpc.duration_s=2.0"});
+  const MpcResult result = run_mpc(scenario);
+  ASSERT_FALSE(result.plans.empty());
+  Solution plan;
+  plan.num_segments = scenario.horizon.segments;
+  plan.segment_length_s = scenario.horizon.segment_length_s;
+  plan.states = result.plans[0].states;
+  plan.inputs = result.plans[0].inputs;
+  const PlanReport report = evaluate_plan(scenario, plan);
+  EXPECT_EQ(result.open_loop.t_s, report.simulation.t_s);
+  EXPECT_EQ(result.open_loop.states.leftCols(state::kNumUav), report.simulation.states);
+}
+
 // ------------------------------------------------------------------------------------------
 // Failures and fallbacks.
 

@@ -1,5 +1,8 @@
-// Verification of a plan: fly its inputs through the continuous model with RK4 (inputs
-// linearly interpolated between nodes, first-order hold) and compare with the planned nodes.
+// The one rollout: node-wise inputs flown through the continuous model by classical RK4, each
+// input linearly interpolated between its nodes (first-order hold). It verifies a plan (the
+// flight against the planned nodes), makes the straight-flight initial guess and a hot start's
+// rollout and tail, and is the online planner's plant: all of them fly through
+// FirstOrderHoldFlight, so they agree to the bit when they fly the same inputs.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,17 +13,57 @@
 
 namespace iceplan {
 
-inline constexpr int kSimulationSubsteps = 10;  // RK4 step T/10, as the thesis (4.5)
+inline constexpr int kSimulationSubsteps = 10;  // RK4 steps per segment: T/10, as the thesis (4.5)
+
+// `inputs` (one row [a, phi] per node, node j at start_time_s + j T) held first-order: linear
+// from node j's input to node j + 1's, the last node's held after it. Flown for duration_s in
+// RK4 steps of h = T / substeps, the last one cut short where the flight ends between two.
+// Step boundaries are numbered 0 .. num_steps(): boundary i is at start_time_s + i h, the last
+// one at the end of the flight. Holds references: `model` and `inputs` must outlive it.
+class FirstOrderHoldFlight {
+ public:
+  FirstOrderHoldFlight(const ContinuousModel& model, const Eigen::MatrixXd& inputs,
+                       double segment_length_s, double duration_s, double start_time_s = 0.0,
+                       int substeps = kSimulationSubsteps);
+  FirstOrderHoldFlight(const ContinuousModel&, Eigen::MatrixXd&&, double, double, double = 0.0,
+                       int = kSimulationSubsteps) = delete;  // would hold a dead temporary
+
+  // The RK4 steps of a flight of duration_s (none for a duration <= 0).
+  static int num_steps(double duration_s, double segment_length_s,
+                       int substeps = kSimulationSubsteps);
+  int num_steps() const { return num_steps_; }
+
+  double time_s(int boundary) const;
+  // The input applied from `boundary` on; at the last boundary, the input there.
+  Input input(int boundary) const;
+  // The state at boundary `step` + 1 from `x`, the state at boundary `step`.
+  Eigen::VectorXd step(int step, const Eigen::VectorXd& x) const;
+
+ private:
+  // The input `weight` (0 .. 1) of the way through `segment`.
+  Input held(int segment, double weight) const;
+  bool last_step_is_short() const { return last_step_s_ != h_s_; }
+
+  const ContinuousModel& model_;
+  const Eigen::MatrixXd& inputs_;
+  int substeps_;
+  double h_s_;
+  double start_time_s_;
+  double duration_s_;
+  int num_steps_;
+  double last_step_s_;  // h_s_ unless the flight ends between two step boundaries
+};
 
 struct Trajectory {
   std::vector<double> t_s;
   Eigen::MatrixXd states;  // one row per time, columns as the model's state
 };
 
-// RK4 from x0 through the nodes' inputs, `substeps` steps per segment.
+// The flight of all of `inputs`' segments from x0, sampled at every RK4 step boundary (row
+// j * substeps is node j).
 Trajectory simulate_inputs(const ContinuousModel& model, const Eigen::VectorXd& x0,
                            const Eigen::MatrixXd& inputs, double segment_length_s,
-                           int substeps = kSimulationSubsteps);
+                           int substeps = kSimulationSubsteps, double start_time_s = 0.0);
 
 // Largest horizontal distance between the simulated and the planned position at the nodes.
 double max_position_deviation(const Trajectory& simulated, const Solution& plan,

@@ -4,33 +4,85 @@
 #include <cmath>
 
 namespace iceplan {
+namespace {
+
+// A step within this fraction of h of a whole one is whole: a duration of whole segments is
+// flown in whole steps however its product with T was rounded.
+constexpr double kWholeStepTolerance = 1e-9;
+
+}  // namespace
+
+FirstOrderHoldFlight::FirstOrderHoldFlight(const ContinuousModel& model,
+                                           const Eigen::MatrixXd& inputs, double segment_length_s,
+                                           double duration_s, double start_time_s, int substeps)
+    : model_(model),
+      inputs_(inputs),
+      substeps_(substeps),
+      h_s_(segment_length_s / substeps),
+      start_time_s_(start_time_s),
+      duration_s_(duration_s),
+      num_steps_(num_steps(duration_s, segment_length_s, substeps)),
+      last_step_s_(h_s_) {
+  const double last_s = duration_s - (num_steps_ - 1) * h_s_;
+  if (num_steps_ > 0 && last_s < h_s_ * (1.0 - kWholeStepTolerance)) last_step_s_ = last_s;
+}
+
+int FirstOrderHoldFlight::num_steps(double duration_s, double segment_length_s, int substeps) {
+  if (!(duration_s > 0.0)) return 0;
+  const double h_s = segment_length_s / substeps;
+  return std::max(1, static_cast<int>(std::ceil(duration_s / h_s - kWholeStepTolerance)));
+}
+
+double FirstOrderHoldFlight::time_s(int boundary) const {
+  if (boundary == num_steps_ && last_step_is_short()) return start_time_s_ + duration_s_;
+  return start_time_s_ + boundary * h_s_;
+}
+
+Input FirstOrderHoldFlight::held(int segment, double weight) const {
+  const int last = static_cast<int>(inputs_.rows()) - 1;
+  if (segment >= last) return {inputs_(last, input::kAccel), inputs_(last, input::kBank)};
+  const Input begin{inputs_(segment, input::kAccel), inputs_(segment, input::kBank)};
+  const Input end{inputs_(segment + 1, input::kAccel), inputs_(segment + 1, input::kBank)};
+  return {begin.accel_mps2 + weight * (end.accel_mps2 - begin.accel_mps2),
+          begin.bank_rad + weight * (end.bank_rad - begin.bank_rad)};
+}
+
+Input FirstOrderHoldFlight::input(int boundary) const {
+  if (boundary == num_steps_ && last_step_is_short()) {
+    const int from = boundary - 1;
+    return held(from / substeps_, (from % substeps_ + last_step_s_ / h_s_) / substeps_);
+  }
+  return held(boundary / substeps_, static_cast<double>(boundary % substeps_) / substeps_);
+}
+
+Eigen::VectorXd FirstOrderHoldFlight::step(int step, const Eigen::VectorXd& x) const {
+  const int segment = step / substeps_;
+  const int k = step % substeps_;
+  const bool short_step = step == num_steps_ - 1 && last_step_is_short();
+  // The end of the step's ramp is computed within its own segment, also at a node, where it
+  // can differ from the next node's input in the last bit.
+  const double end_weight =
+      short_step ? (k + last_step_s_ / h_s_) / substeps_ : static_cast<double>(k + 1) / substeps_;
+  return rk4_step(model_, time_s(step), short_step ? last_step_s_ : h_s_, x, input(step),
+                  held(segment, end_weight));
+}
 
 Trajectory simulate_inputs(const ContinuousModel& model, const Eigen::VectorXd& x0,
-                           const Eigen::MatrixXd& inputs, double segment_length_s, int substeps) {
-  const int num_segments = static_cast<int>(inputs.rows()) - 1;
-  const double h = segment_length_s / substeps;
+                           const Eigen::MatrixXd& inputs, double segment_length_s, int substeps,
+                           double start_time_s) {
+  const auto num_segments = static_cast<double>(inputs.rows() - 1);
+  const FirstOrderHoldFlight flight(model, inputs, segment_length_s,
+                                    num_segments * segment_length_s, start_time_s, substeps);
+  const int steps = flight.num_steps();
   Trajectory out;
-  out.states.resize(num_segments * substeps + 1, x0.size());
-  out.t_s.reserve(static_cast<std::size_t>(num_segments * substeps + 1));
+  out.t_s.resize(static_cast<std::size_t>(steps + 1));
+  out.states.resize(steps + 1, x0.size());
   Eigen::VectorXd x = x0;
-  out.states.row(0) = x.transpose();
-  out.t_s.push_back(0.0);
-  for (int s = 0; s < num_segments; ++s) {
-    const Input begin{inputs(s, 0), inputs(s, 1)};
-    const Input end{inputs(s + 1, 0), inputs(s + 1, 1)};
-    for (int k = 0; k < substeps; ++k) {
-      const double w0 = static_cast<double>(k) / substeps,
-                   w1 = static_cast<double>(k + 1) / substeps;
-      const Input u0{begin.accel_mps2 + w0 * (end.accel_mps2 - begin.accel_mps2),
-                     begin.bank_rad + w0 * (end.bank_rad - begin.bank_rad)};
-      const Input u1{begin.accel_mps2 + w1 * (end.accel_mps2 - begin.accel_mps2),
-                     begin.bank_rad + w1 * (end.bank_rad - begin.bank_rad)};
-      const double t = s * segment_length_s + k * h;
-      x = rk4_step(model, t, h, x, u0, u1);
-      const int row = s * substeps + k + 1;
-      out.states.row(row) = x.transpose();
-      out.t_s.push_back((s * substeps + k + 1) * h);
-    }
+  for (int i = 0;; ++i) {
+    out.t_s[static_cast<std::size_t>(i)] = flight.time_s(i);
+    out.states.row(i) = x.transpose();
+    if (i == steps) break;
+    x = flight.step(i, x);
   }
   return out;
 }

@@ -59,21 +59,6 @@ WarmStartRecipe::Option warm_option(const Scenario& scenario, const std::string&
   return {{name, std::move(warm)}, cold_value(scenario, {name, std::move(ipopt_default)})};
 }
 
-// The input of a node-wise sequence at time tau after its node 0, linearly interpolated.
-Input input_at(const Eigen::MatrixXd& sequence, double segment_length_s, double tau_s) {
-  const int last = static_cast<int>(sequence.rows()) - 1;
-  const double position = std::clamp(tau_s / segment_length_s, 0.0, static_cast<double>(last));
-  const int s = std::min(static_cast<int>(std::floor(position)), std::max(last - 1, 0));
-  const double w = last == 0 ? 0.0 : position - s;
-  const int s1 = std::min(s + 1, last);
-  return {(1.0 - w) * sequence(s, 0) + w * sequence(s1, 0),
-          (1.0 - w) * sequence(s, 1) + w * sequence(s1, 1)};
-}
-
-int substeps_for(double duration_s, double h_s) {
-  return std::max(1, static_cast<int>(std::ceil(duration_s / h_s - 1e-9)));
-}
-
 // Row `row` of `path`: the time, the state, the input applied from then on, and every
 // target's true position at that time.
 void record_sample(const ContinuousModel& model, double t_s, const Eigen::VectorXd& x,
@@ -89,22 +74,19 @@ void record_sample(const ContinuousModel& model, double t_s, const Eigen::Vector
   }
 }
 
-// Flies `sequence` (node 0 at flight time t0) for fly_s seconds in `model` at RK4 steps of
-// T/10, appending one row per step start to `path` from `row` on. Returns the next row.
+// Flies `sequence` (node 0 at flight time t0) for fly_s seconds in `model` (the one rollout,
+// RK4 at T/10), writing one row per step start into `path` from `row` on and, with
+// `record_end`, one at the end. Returns the next row.
 int fly(const ContinuousModel& model, double t0_s, double fly_s, double segment_length_s,
-        const Eigen::MatrixXd& sequence, Eigen::VectorXd& x, FlownPath& path, int row) {
-  const double h = segment_length_s / kSimulationSubsteps;
-  const int steps = substeps_for(fly_s, h);
+        const Eigen::MatrixXd& sequence, Eigen::VectorXd& x, FlownPath& path, int row,
+        bool record_end) {
+  const FirstOrderHoldFlight flight(model, sequence, segment_length_s, fly_s, t0_s);
+  const int steps = flight.num_steps();
   for (int i = 0; i < steps; ++i) {
-    const double tau = i * segment_length_s / kSimulationSubsteps;
-    const double step_h = std::min(h, fly_s - tau);
-    const Input u0 = input_at(sequence, segment_length_s, tau);
-    const Input u1 = input_at(sequence, segment_length_s, tau + step_h);
-    const double t = t0_s + tau;
-    record_sample(model, t, x, u0, path, row);
-    x = rk4_step(model, t, step_h, x, u0, u1);
-    ++row;
+    record_sample(model, flight.time_s(i), x, flight.input(i), path, row++);
+    x = flight.step(i, x);
   }
+  if (record_end) record_sample(model, flight.time_s(steps), x, flight.input(steps), path, row++);
   return row;
 }
 
@@ -208,7 +190,6 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
   const MpcSettings& mpc = *scenario.mpc;
   const int S = scenario.horizon.segments;
   const double T = scenario.horizon.segment_length_s;
-  const double h = T / kSimulationSubsteps;
   const int replan_nodes = static_cast<int>(std::lround(mpc.replan_every_s / T));
   const double replan_s = replan_nodes * T;
   const int num_steps =
@@ -236,7 +217,8 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
   MpcResult result;
   int total_rows = 1;
   for (int k = 0; k < num_steps; ++k) {
-    total_rows += substeps_for(std::min(replan_s, mpc.duration_s - k * replan_s), h);
+    total_rows +=
+        FirstOrderHoldFlight::num_steps(std::min(replan_s, mpc.duration_s - k * replan_s), T);
   }
   allocate(result.flown, total_rows, state::kNumUav + num_targets, num_targets);
   result.log.reserve(static_cast<std::size_t>(num_steps));
@@ -373,17 +355,14 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
 
     if (k == 0) {
       // The first plan flown open loop through the true world, over its whole horizon.
-      allocate(result.open_loop, S * kSimulationSubsteps + 1, state::kNumUav + num_targets,
-               num_targets);
+      allocate(result.open_loop, FirstOrderHoldFlight::num_steps(S * T, T) + 1,
+               state::kNumUav + num_targets, num_targets);
       Eigen::VectorXd open = x;
-      const int end = fly(truth, 0.0, S * T, T, sequence, open, result.open_loop, 0);
-      record_sample(truth, S * T, open, input_at(sequence, T, S * T), result.open_loop, end);
+      fly(truth, 0.0, S * T, T, sequence, open, result.open_loop, 0, true);
     }
 
     const double fly_s = std::min(replan_s, mpc.duration_s - t);
-    row = fly(truth, t, fly_s, T, sequence, x, result.flown, row);
-    if (k == num_steps - 1)
-      record_sample(truth, t + fly_s, x, input_at(sequence, T, fly_s), result.flown, row);
+    row = fly(truth, t, fly_s, T, sequence, x, result.flown, row, k == num_steps - 1);
     result.log.push_back(step);
     if (options.on_step) options.on_step(result.log.back());
   }

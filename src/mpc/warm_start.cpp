@@ -79,14 +79,12 @@ WarmStart shifted_warm_start(const Solution& previous, int elapsed_nodes, const 
     }
     // Tail: straight flight from the last shifted node (the new plan's time 0 is now, so node
     // j is at t = j T).
-    const double h = T / kSimulationSubsteps;
-    const Input level{};
-    Eigen::VectorXd x = warm.z.segment(layout.state(S - e, 0), n);
-    for (int j = S - e + 1; j <= S; ++j) {
-      for (int k = 0; k < kSimulationSubsteps; ++k) {
-        x = rk4_step(model, (j - 1) * T + k * h, h, x, level, level);
-      }
-      warm.z.segment(layout.state(j, 0), n) = x;
+    const Eigen::MatrixXd level = Eigen::MatrixXd::Zero(e + 1, Layout::kNumInputs);
+    const Trajectory tail = simulate_inputs(model, warm.z.segment(layout.state(S - e, 0), n), level,
+                                            T, kSimulationSubsteps, (S - e) * T);
+    for (int r = 1; r <= e; ++r) {
+      warm.z.segment(layout.state(S - e + r, 0), n) =
+          tail.states.row(r * kSimulationSubsteps).transpose();
     }
   }
 

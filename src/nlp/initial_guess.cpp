@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "iceplan/dynamics.hpp"
+#include "iceplan/simulate.hpp"
 #include "nlp/generated/uav_defect.hpp"
 #include "nlp/generated/uncertainty_defect.hpp"
 #include "nlp/kernel_params.hpp"
@@ -11,7 +12,6 @@
 namespace iceplan {
 namespace {
 
-constexpr int kSubstepsPerSegment = 10;
 constexpr int kMaxNewtonIterations = 30;
 constexpr double kNewtonTolerance = 1e-12;  // on max |defect|, well below the 1e-9 promised
 
@@ -66,18 +66,13 @@ struct SegmentDefect {
 }  // namespace
 
 Eigen::VectorXd straight_flight_guess(const Scenario& scenario, const Layout& layout) {
-  const ContinuousModel model = planner_model(scenario);
-  const double T = scenario.horizon.segment_length_s;
-  const double h = T / kSubstepsPerSegment;
-  const Input level{};
+  const Eigen::MatrixXd level = Eigen::MatrixXd::Zero(layout.num_nodes(), Layout::kNumInputs);
+  const Trajectory flown =
+      simulate_inputs(planner_model(scenario), start_state(scenario, layout.num_modelled_targets()),
+                      level, scenario.horizon.segment_length_s);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(layout.num_variables());
-  Eigen::VectorXd x = start_state(scenario, layout.num_modelled_targets());
-  set_node_states(layout, 0, x, z);
-  for (int j = 1; j < layout.num_nodes(); ++j) {
-    for (int k = 0; k < kSubstepsPerSegment; ++k) {
-      x = rk4_step(model, (j - 1) * T + k * h, h, x, level, level);
-    }
-    set_node_states(layout, j, x, z);
+  for (int j = 0; j < layout.num_nodes(); ++j) {
+    set_node_states(layout, j, flown.states.row(j * kSimulationSubsteps).transpose(), z);
   }
   return z;
 }

@@ -8,8 +8,8 @@
 
 namespace iceplan {
 
-// Straight flight: f integrated from the start state with zero inputs by classical RK4,
-// 10 substeps per segment, uncertainty states included; all inputs 0. Returns z.
+// Straight flight: zero inputs flown from the start state by the one rollout (simulate_inputs,
+// RK4 at T/10), uncertainty states included; all inputs 0. Returns z.
 Eigen::VectorXd straight_flight_guess(const Scenario& scenario, const Layout& layout);
 
 // Straight flight with zero inputs integrated by the collocation scheme itself: node s+1
