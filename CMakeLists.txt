@@ -51,6 +51,7 @@ set(ICEPLAN_NLP_SOURCES
   src/nlp/sparsity.cpp
   src/nlp/collocation_nlp.cpp
   src/nlp/initial_guess.cpp
+  src/nlp/shifted_start.cpp
   src/nlp/solve.cpp)
 set(ICEPLAN_OUTPUT_SOURCES src/output/writers.cpp src/output/summary_json.cpp)
 set(ICEPLAN_BATCH_SOURCES src/batch/batch.cpp src/batch/process_pool.cpp)

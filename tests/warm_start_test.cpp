@@ -1,8 +1,7 @@
-// The hot start of a receding-horizon re-solve (src/warm_start.hpp), alone: a real solved plan
-// shifted to a measured state that is not where the plan said the UAV would be, checked node by
-// node against the contract in the header, and against the NLP's own bounds and defects.
-#include "mpc/warm_start.hpp"
-
+// The hot start of a receding-horizon re-solve (Planner::shifted_start, iceplan/solve.hpp),
+// alone: a real solved plan shifted to a measured state that is not where the plan said the UAV
+// would be, checked node by node against the contract in the header, and against the NLP's own
+// bounds and defects.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -29,12 +28,14 @@ Scenario previous_scenario() {
   return s;
 }
 
+SolveOptions quiet() {
+  SolveOptions options;
+  options.print_log = false;
+  return options;
+}
+
 const Solution& previous_plan() {
-  static const Solution plan = [] {
-    SolveOptions quiet;
-    quiet.print_log = false;
-    return solve(previous_scenario(), quiet);
-  }();
+  static const Solution plan = solve(previous_scenario(), quiet());
   return plan;
 }
 
@@ -67,6 +68,7 @@ class ShiftedWarmStart : public ::testing::Test {
   }
   const Solution& previous = previous_plan();
   const Scenario next = next_scenario(previous_plan(), kElapsed);
+  const Planner planner{next, quiet()};
   const Layout layout{kSegments, 2};
   const int n = layout.num_states();
 };
@@ -84,7 +86,7 @@ void expect_shifted_value(double shifted, double previous, const std::string& wh
 TEST_F(ShiftedWarmStart, NodeZeroIsTheMeasuredStateExactlyForEveryGuess) {
   const Eigen::VectorXd measured = start_state(next, 2);
   for (const ShiftGuess guess : {ShiftGuess::kCopy, ShiftGuess::kTranslate, ShiftGuess::kRollout}) {
-    const WarmStart warm = shifted_warm_start(previous, kElapsed, next, with_primal(guess));
+    const WarmStart warm = planner.shifted_start(previous, kElapsed, next, with_primal(guess));
     for (int i = 0; i < n; ++i) {
       // Exactly: node 0's states are fixed by lower = upper bounds, uncertainty included (the
       // thesis's hot start left U stale there and the solver crashed on it, 4.11).
@@ -99,7 +101,7 @@ TEST_F(ShiftedWarmStart, NodeZeroIsTheMeasuredStateExactlyForEveryGuess) {
 }
 
 TEST_F(ShiftedWarmStart, ShiftedNodesTakeThePreviousPlansLaterNodes) {
-  const WarmStart warm = shifted_warm_start(previous, kElapsed, next);  // kCopy
+  const WarmStart warm = planner.shifted_start(previous, kElapsed, next);  // kCopy
   for (int j = 1; j <= kSegments - kElapsed; ++j) {
     const std::string node = "node " + std::to_string(j);
     expect_shifted_value(warm.z[layout.input(j, Layout::kAccel)], previous.inputs(j + kElapsed, 0),
@@ -120,7 +122,7 @@ TEST_F(ShiftedWarmStart, ShiftedNodesTakeThePreviousPlansLaterNodes) {
 }
 
 TEST_F(ShiftedWarmStart, TailIsStraightLevelFlightFromTheLastShiftedNode) {
-  const WarmStart warm = shifted_warm_start(previous, kElapsed, next);
+  const WarmStart warm = planner.shifted_start(previous, kElapsed, next);
   const int last = kSegments - kElapsed;  // the last shifted node: the previous plan's node S
   const double T = next.horizon.segment_length_s;
   const ContinuousModel model = planner_model(next);
@@ -155,7 +157,7 @@ TEST_F(ShiftedWarmStart, TailIsStraightLevelFlightFromTheLastShiftedNode) {
 }
 
 TEST_F(ShiftedWarmStart, ElapsedWholeHorizonIsStraightFlightFromTheMeasuredState) {
-  const WarmStart warm = shifted_warm_start(previous, kSegments, next);
+  const WarmStart warm = planner.shifted_start(previous, kSegments, next);
   const Eigen::VectorXd measured = start_state(next, 2);
   for (int j = 1; j <= kSegments; ++j) {
     EXPECT_EQ(warm.z[layout.input(j, Layout::kAccel)], 0.0);
@@ -188,7 +190,7 @@ TEST_F(ShiftedWarmStart, EveryBoundedValueIsStrictlyInsideItsBounds) {
          {ShiftGuess::kCopy, ShiftGuess::kTranslate, ShiftGuess::kRollout}) {
       ShiftSettings settings = with_primal(guess);
       settings.interior_margin = margin;
-      const WarmStart warm = shifted_warm_start(edited, kElapsed, next, settings);
+      const WarmStart warm = planner.shifted_start(edited, kElapsed, next, settings);
       ASSERT_EQ(warm.z.size(), lower.size());
       // The distance to a bound is computed by a subtraction next to it, which loses up to
       // ~1e-8 of a 1e-8 margin (2 ulp of 3 against 3e-8): 1e-6 of the margin is rounding.
@@ -216,7 +218,7 @@ TEST_F(ShiftedWarmStart, EveryBoundedValueIsStrictlyInsideItsBounds) {
 }
 
 TEST_F(ShiftedWarmStart, MultipliersAreShiftedByTheElapsedNodes) {
-  const WarmStart warm = shifted_warm_start(previous, kElapsed, next);
+  const WarmStart warm = planner.shifted_start(previous, kElapsed, next);
   ASSERT_EQ(warm.constraint_multipliers.size(), layout.num_constraints());
   ASSERT_EQ(warm.lower_bound_multipliers.size(), layout.num_variables());
   ASSERT_EQ(warm.upper_bound_multipliers.size(), layout.num_variables());
@@ -248,7 +250,7 @@ TEST_F(ShiftedWarmStart, MultipliersAreShiftedByTheElapsedNodes) {
 TEST_F(ShiftedWarmStart, MultipliersOffOrMissingGivePrimalOnlyWarmStart) {
   ShiftSettings off;
   off.multipliers = false;
-  const WarmStart primal_only = shifted_warm_start(previous, kElapsed, next, off);
+  const WarmStart primal_only = planner.shifted_start(previous, kElapsed, next, off);
   EXPECT_EQ(primal_only.z.size(), layout.num_variables());
   EXPECT_EQ(primal_only.constraint_multipliers.size(), 0);
   EXPECT_EQ(primal_only.lower_bound_multipliers.size(), 0);
@@ -256,15 +258,15 @@ TEST_F(ShiftedWarmStart, MultipliersOffOrMissingGivePrimalOnlyWarmStart) {
   // A previous solution without multipliers (a failed solve has none) cannot shift them.
   Solution bare = previous;
   bare.constraint_multipliers.resize(0);
-  const WarmStart from_bare = shifted_warm_start(bare, kElapsed, next);
+  const WarmStart from_bare = planner.shifted_start(bare, kElapsed, next);
   EXPECT_EQ(from_bare.constraint_multipliers.size(), 0);
-  EXPECT_EQ(from_bare.z, shifted_warm_start(previous, kElapsed, next).z);
+  EXPECT_EQ(from_bare.z, planner.shifted_start(previous, kElapsed, next).z);
 }
 
 TEST_F(ShiftedWarmStart, TranslateMovesNorthEastByTheNodeZeroOffset) {
-  const WarmStart copy = shifted_warm_start(previous, kElapsed, next);
+  const WarmStart copy = planner.shifted_start(previous, kElapsed, next);
   const WarmStart moved =
-      shifted_warm_start(previous, kElapsed, next, with_primal(ShiftGuess::kTranslate));
+      planner.shifted_start(previous, kElapsed, next, with_primal(ShiftGuess::kTranslate));
   const double dn = next.start.north_m - previous.states(kElapsed, 0);
   const double de = next.start.east_m - previous.states(kElapsed, 1);
   ASSERT_GT(std::hypot(dn, de), 1.0);  // the plant really is off the plan
@@ -301,10 +303,10 @@ TEST_F(ShiftedWarmStart, TranslateMovesNorthEastByTheNodeZeroOffset) {
 TEST_F(ShiftedWarmStart, RolloutHasNearZeroDefectsEverywhere) {
   const CollocationNlp nlp(next);
   Eigen::VectorXd copy_g(layout.num_constraints());
-  const WarmStart copy = shifted_warm_start(previous, kElapsed, next);
+  const WarmStart copy = planner.shifted_start(previous, kElapsed, next);
   ASSERT_TRUE(nlp.constraints(copy.z.data(), copy_g.data()));
   const WarmStart rollout =
-      shifted_warm_start(previous, kElapsed, next, with_primal(ShiftGuess::kRollout));
+      planner.shifted_start(previous, kElapsed, next, with_primal(ShiftGuess::kRollout));
   Eigen::VectorXd g(layout.num_constraints());
   ASSERT_TRUE(nlp.constraints(rollout.z.data(), g.data()));
   for (int s = 0; s < kSegments; ++s) {
@@ -346,14 +348,14 @@ TEST_F(ShiftedWarmStart, RolloutHasNearZeroDefectsEverywhere) {
 }
 
 TEST_F(ShiftedWarmStart, PreviousPlanOfAnotherShapeOrElapsedOutOfRangeThrows) {
-  EXPECT_THROW(shifted_warm_start(previous, -1, next), std::invalid_argument);
-  EXPECT_THROW(shifted_warm_start(previous, kSegments + 1, next), std::invalid_argument);
+  EXPECT_THROW(planner.shifted_start(previous, -1, next), std::invalid_argument);
+  EXPECT_THROW(planner.shifted_start(previous, kSegments + 1, next), std::invalid_argument);
   Scenario longer = next;
   longer.horizon.segments = kSegments + 2;
-  EXPECT_THROW(shifted_warm_start(previous, kElapsed, longer), std::invalid_argument);
+  EXPECT_THROW(planner.shifted_start(previous, kElapsed, longer), std::invalid_argument);
   Scenario fewer_targets = next;
   fewer_targets.targets.pop_back();
-  EXPECT_THROW(shifted_warm_start(previous, kElapsed, fewer_targets), std::invalid_argument);
+  EXPECT_THROW(planner.shifted_start(previous, kElapsed, fewer_targets), std::invalid_argument);
 }
 
 }  // namespace

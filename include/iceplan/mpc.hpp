@@ -16,6 +16,7 @@
 #include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
 #include "iceplan/solution.hpp"
+#include "iceplan/solve.hpp"
 
 namespace iceplan {
 
@@ -27,18 +28,10 @@ enum class Fallback {
 };
 const char* to_string(Fallback fallback);  // "none", "previous_plan", "straight_level"
 
-// How the primal guess of a hot start is made from the previous plan (src/warm_start.hpp).
-enum class ShiftGuess {
-  kCopy,       // the previous plan's later nodes as they are (node 0 alone moves)
-  kTranslate,  // the same, north/east moved by (measured - planned) at node 0: the UAV
-               // kinematics are translation-invariant, so its defects stay as solved
-  kRollout,    // the shifted inputs flown by RK4 from the measured state in the planner's
-               // model: every defect, uncertainty included, near zero
-};
-
-// How re-solves are hot-started: the shift (src/warm_start.hpp) and the Ipopt options of a
-// warm-started solve. Each option has the value a cold solve uses, so that options set for a
-// warm solve never leak into the next cold one (the Ipopt application is shared).
+// How re-solves are hot-started: the shift (Planner::shifted_start, ShiftGuess in solve.hpp)
+// and the Ipopt options of a warm-started solve. Each option has the value a cold solve uses, so
+// that options set for a warm solve never leak into the next cold one (the Ipopt application is
+// shared).
 struct WarmStartRecipe {
   struct Option {
     IpoptOption warm;
@@ -50,7 +43,8 @@ struct WarmStartRecipe {
   std::vector<Option> options;
 };
 
-// The recipe measured on Ipopt 3.11 (see mpc.cpp), with cold values taken from `scenario`.
+// The recipe measured on Ipopt 3.11 (see src/mpc/warm_start.cpp), with cold values taken from
+// `scenario`.
 WarmStartRecipe default_warm_start_recipe(const Scenario& scenario);
 
 // The p-quantile (0 <= p <= 1) of `values`, linear between order statistics; 0 when empty.

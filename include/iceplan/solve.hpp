@@ -20,12 +20,32 @@ struct SolveOptions {
 };
 
 // A warm start: the primal point and, optionally, the multipliers of a previous solve in
-// this NLP's layout (see mpc.hpp for the shift).
+// this NLP's layout (Planner::shifted_start makes one from a previous plan).
 struct WarmStart {
   Eigen::VectorXd z;
   Eigen::VectorXd constraint_multipliers;  // empty: primal-only warm start
   Eigen::VectorXd lower_bound_multipliers;
   Eigen::VectorXd upper_bound_multipliers;
+};
+
+// How the primal guess of a hot start is made from the previous plan.
+enum class ShiftGuess {
+  kCopy,       // the previous plan's later nodes as they are (node 0 alone moves)
+  kTranslate,  // the same, north/east moved by (measured - planned) at node 0: the UAV
+               // kinematics are translation-invariant, so its defects stay as solved
+  kRollout,    // the shifted inputs flown by RK4 from the measured state in the planner's
+               // model: every defect, uncertainty included, near zero
+};
+
+// What a hot start shifts, and how (Planner::shifted_start).
+struct ShiftSettings {
+  ShiftGuess primal = ShiftGuess::kCopy;  // how nodes 1..S are made
+  // Every bounded value of the guess is put at least this far inside its bounds (relative to
+  // max(1, |bound|), and never past the middle of the range): Ipopt then has nothing to push.
+  double interior_margin = 1e-8;
+  // Shift the multipliers along with the primal point (Ipopt's warm_start_init_point); false
+  // gives a primal-only warm start (empty multiplier vectors).
+  bool multipliers = true;
 };
 
 // Holds the NLP (sparsity, workspaces) and the Ipopt application across solves of
@@ -43,6 +63,22 @@ class Planner {
   // invalid option); a solve that does not converge returns its status in the Summary.
   Solution solve(const Scenario& scenario, const WarmStart* warm = nullptr,
                  const std::vector<IpoptOption>& per_solve_options = {});
+
+  // The hot start of a receding-horizon re-solve (thesis 3.9.1 / 4.11) of `next` in this
+  // Planner's NLP: `previous` (a plan of this shape) shifted by the elapsed_nodes segments
+  // (0 .. S) flown since it was solved. `next`'s start state and each modelled target's
+  // uncertainty.initial are the measured plant state, its targets the latest beliefs.
+  //   nodes j = 1 .. S - e     the previous plan's node j + e (inputs unchanged; states as
+  //                            settings.primal says)
+  //   nodes j > S - e          straight flight from node S - e: the one rollout with zero
+  //                            inputs in the planner's model of `next`, uncertainty included
+  //   node 0                   states = the measured state exactly (they are fixed by bounds);
+  //                            inputs = the previous plan's node e
+  // then clamped strictly inside the NLP's own bounds for `next`. Multipliers: segment s and
+  // node j take the previous segment s + e / node j + e; the tail repeats the last ones.
+  // Throws std::invalid_argument for a plan or scenario of another shape or e out of range.
+  WarmStart shifted_start(const Solution& previous, int elapsed_nodes, const Scenario& next,
+                          const ShiftSettings& settings = {}) const;
 
  private:
   struct Impl;

@@ -44,21 +44,6 @@ constexpr double kUnlimitedCpuTime_s = 1e6;
 // A cold retry needs at least this much of the step's budget left to be worth starting.
 constexpr double kMinRetryBudget_s = 1e-3;
 
-// An option's cold value: the scenario's own solver.ipopt setting if it has one, else `fallback`
-// (Ipopt 3.11's default).
-IpoptOption cold_value(const Scenario& scenario, IpoptOption fallback) {
-  for (const IpoptOption& option : scenario.solver.ipopt) {
-    if (option.name == fallback.name) return option;
-  }
-  return fallback;
-}
-
-WarmStartRecipe::Option warm_option(const Scenario& scenario, const std::string& name,
-                                    std::variant<std::string, int, double> warm,
-                                    std::variant<std::string, int, double> ipopt_default) {
-  return {{name, std::move(warm)}, cold_value(scenario, {name, std::move(ipopt_default)})};
-}
-
 // Row `row` of `path`: the time, the state, the input applied from then on, and every
 // target's true position at that time.
 void record_sample(const ContinuousModel& model, double t_s, const Eigen::VectorXd& x,
@@ -141,47 +126,6 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
 
 }  // namespace
 
-// Measured on Ipopt 3.11.9 (MUMPS) with scripts/bench_mpc.sh: iterations of the hot-started
-// steps, median / p95, and the cold/warm ratio of total iterations over the flight, every step
-// also solved cold from the same state (mpc_targets_1s: 2 drifting targets, S = 30, re-plan
-// every 1 s; mpc_hotstart: 5 m/s wind, re-plan every 2 s):
-//
-//   recipe                                   targets_1s           hotstart (wind)
-//   primal only, Ipopt defaults              69 / 112, 6.2x       58 / 126, 5.4x
-//   primal only, mu_init 1e-6, pushes 1e-9   122 / 3000, 0.8x, 3 failed
-//   multipliers, mu_init 1e-6, pushes 1e-9   45 / 2529, 1.2x, 2 failed
-//   multipliers, mu_init 1e-4, pushes 1e-9   35 / 2211, 1.6x, 2 failed
-//   multipliers, mu_init 1e-2, pushes 1e-9   14 / 61, 19x         36 / 87, 8.2x
-//   multipliers, mu_init 0.1, pushes 1e-9    16 / 44, 21x         34 / 115, 7.8x
-//     the same, pushes 1e-6 / 1e-3           16 / 42 / 52, 21x / 18x
-//     the same, guess = rollout              15 / 44, 22x         32 / 76, 9.7x
-//   multipliers, mu_init 1, rollout          13 / 37, 24x         24 / 63, 11.5x   <- chosen
-//   multipliers, mu_init 10, rollout         15 / 39, 25x         22 / 63, 12.2x
-//   chosen, with mu_strategy adaptive        16 / 37, no fewer iterations, 2x the time each
-//
-// The small mu_init that warm-start folklore recommends is what fails here: the shifted point
-// is not the new problem's central path (the start state and the targets moved), and started
-// at mu = 1e-6 the barrier problem has no room to re-centre, so a few steps stall for thousands
-// of iterations. A large mu_init with the shifted multipliers and bound pushes of 1e-9 keeps
-// the shift's information and still re-centres (mu falls superlinearly once the point is
-// near-optimal); between 1 and 10 the counts plateau. The pushes matter little; the rollout
-// guess (every defect near zero) trims the tail.
-WarmStartRecipe default_warm_start_recipe(const Scenario& scenario) {
-  WarmStartRecipe recipe;
-  recipe.guess = ShiftGuess::kRollout;
-  recipe.multipliers = true;
-  recipe.interior_margin = 1e-8;
-  recipe.options = {
-      warm_option(scenario, "mu_init", 1.0, 0.1),
-      warm_option(scenario, "warm_start_bound_push", 1e-9, 1e-3),
-      warm_option(scenario, "warm_start_bound_frac", 1e-9, 1e-3),
-      warm_option(scenario, "warm_start_slack_bound_push", 1e-9, 1e-3),
-      warm_option(scenario, "warm_start_slack_bound_frac", 1e-9, 1e-3),
-      warm_option(scenario, "warm_start_mult_bound_push", 1e-9, 1e-3),
-  };
-  return recipe;
-}
-
 MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
   if (!scenario.mpc) {
     throw InputError("scenario '" + scenario.name +
@@ -204,14 +148,10 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
   solve_options.print_log = options.print_ipopt_log;
   Planner planner(scenario, solve_options);
   Scenario next = scenario;
-  std::vector<IpoptOption> warm_options, cold_options;
-  for (const WarmStartRecipe::Option& option : recipe.options) {
-    warm_options.push_back(option.warm);
-    cold_options.push_back(option.cold);
-  }
-  warm_options.push_back({"max_cpu_time", mpc.max_cpu_time_s});
-  cold_options.push_back({"max_cpu_time", mpc.max_cpu_time_s});
-  const ShiftSettings shift{recipe.guess, recipe.interior_margin, recipe.multipliers};
+  RecipeOptions recipe_options = ipopt_options(recipe, mpc.max_cpu_time_s);
+  std::vector<IpoptOption>& warm_options = recipe_options.warm;
+  std::vector<IpoptOption>& cold_options = recipe_options.cold;
+  const ShiftSettings shift = shift_settings(recipe);
 
   const ContinuousModel truth = true_model(scenario);
   MpcResult result;
@@ -277,7 +217,7 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
         solution.summary.status = "Injected_Warm_Failure";
       } else {
         if (warm) {
-          const WarmStart start = shifted_warm_start(last_solution, elapsed_nodes, next, shift);
+          const WarmStart start = planner.shifted_start(last_solution, elapsed_nodes, next, shift);
           warm_options.back().value = mpc.max_cpu_time_s;
           solution = planner.solve(next, &start, warm_options);
         } else {

@@ -1,125 +1,83 @@
 #include "mpc/warm_start.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <stdexcept>
-
-#include "iceplan/dynamics.hpp"
-#include "iceplan/simulate.hpp"
-#include "nlp/layout.hpp"
+#include <string>
+#include <utility>
+#include <variant>
 
 namespace iceplan {
 namespace {
 
-// Puts v strictly inside [lower, upper]: at least margin * max(1, |bound|) from each bound, but
-// never past the middle of the range.
-double clamp_inside(double v, double lower, double upper, double margin) {
-  const double half = 0.5 * (upper - lower);
-  const double lo = lower + std::min(margin * std::max(1.0, std::abs(lower)), 0.5 * half);
-  const double hi = upper - std::min(margin * std::max(1.0, std::abs(upper)), 0.5 * half);
-  return std::clamp(v, lo, hi);
+// An option's cold value: the scenario's own solver.ipopt setting if it has one, else `fallback`
+// (Ipopt 3.11's default).
+IpoptOption cold_value(const Scenario& scenario, IpoptOption fallback) {
+  for (const IpoptOption& option : scenario.solver.ipopt) {
+    if (option.name == fallback.name) return option;
+  }
+  return fallback;
+}
+
+WarmStartRecipe::Option warm_option(const Scenario& scenario, const std::string& name,
+                                    std::variant<std::string, int, double> warm,
+                                    std::variant<std::string, int, double> ipopt_default) {
+  return {{name, std::move(warm)}, cold_value(scenario, {name, std::move(ipopt_default)})};
 }
 
 }  // namespace
 
-WarmStart shifted_warm_start(const Solution& previous, int elapsed_nodes, const Scenario& next,
-                             const ShiftSettings& settings) {
-  const Layout layout(next.horizon.segments, next.num_modelled_targets());
-  const int S = layout.num_segments();
-  const int e = elapsed_nodes;
-  if (previous.num_segments != S || previous.z.size() != layout.num_variables() || e < 0 || e > S) {
-    throw std::invalid_argument("shifted_warm_start: previous plan of another shape");
-  }
-  const int n = layout.num_states();
-  const int node_size = layout.node_size();
-  // Node `from`'s block of one z-shaped vector into node `to`'s of another; likewise a
-  // segment's block of a g-shaped one.
-  const auto copy_node = [&](const Eigen::VectorXd& source, int from, Eigen::VectorXd& target,
-                             int to) {
-    target.segment(layout.node_begin(to), node_size) =
-        source.segment(layout.node_begin(from), node_size);
+// Measured on Ipopt 3.11.9 (MUMPS) with scripts/bench_mpc.sh: iterations of the hot-started
+// steps, median / p95, and the cold/warm ratio of total iterations over the flight, every step
+// also solved cold from the same state (mpc_targets_1s: 2 drifting targets, S = 30, re-plan
+// every 1 s; mpc_hotstart: 5 m/s wind, re-plan every 2 s):
+//
+//   recipe                                   targets_1s           hotstart (wind)
+//   primal only, Ipopt defaults              69 / 112, 6.2x       58 / 126, 5.4x
+//   primal only, mu_init 1e-6, pushes 1e-9   122 / 3000, 0.8x, 3 failed
+//   multipliers, mu_init 1e-6, pushes 1e-9   45 / 2529, 1.2x, 2 failed
+//   multipliers, mu_init 1e-4, pushes 1e-9   35 / 2211, 1.6x, 2 failed
+//   multipliers, mu_init 1e-2, pushes 1e-9   14 / 61, 19x         36 / 87, 8.2x
+//   multipliers, mu_init 0.1, pushes 1e-9    16 / 44, 21x         34 / 115, 7.8x
+//     the same, pushes 1e-6 / 1e-3           16 / 42 / 52, 21x / 18x
+//     the same, guess = rollout              15 / 44, 22x         32 / 76, 9.7x
+//   multipliers, mu_init 1, rollout          13 / 37, 24x         24 / 63, 11.5x   <- chosen
+//   multipliers, mu_init 10, rollout         15 / 39, 25x         22 / 63, 12.2x
+//   chosen, with mu_strategy adaptive        16 / 37, no fewer iterations, 2x the time each
+//
+// The small mu_init that warm-start folklore recommends is what fails here: the shifted point
+// is not the new problem's central path (the start state and the targets moved), and started
+// at mu = 1e-6 the barrier problem has no room to re-centre, so a few steps stall for thousands
+// of iterations. A large mu_init with the shifted multipliers and bound pushes of 1e-9 keeps
+// the shift's information and still re-centres (mu falls superlinearly once the point is
+// near-optimal); between 1 and 10 the counts plateau. The pushes matter little; the rollout
+// guess (every defect near zero) trims the tail.
+WarmStartRecipe default_warm_start_recipe(const Scenario& scenario) {
+  WarmStartRecipe recipe;
+  recipe.guess = ShiftGuess::kRollout;
+  recipe.multipliers = true;
+  recipe.interior_margin = 1e-8;
+  recipe.options = {
+      warm_option(scenario, "mu_init", 1.0, 0.1),
+      warm_option(scenario, "warm_start_bound_push", 1e-9, 1e-3),
+      warm_option(scenario, "warm_start_bound_frac", 1e-9, 1e-3),
+      warm_option(scenario, "warm_start_slack_bound_push", 1e-9, 1e-3),
+      warm_option(scenario, "warm_start_slack_bound_frac", 1e-9, 1e-3),
+      warm_option(scenario, "warm_start_mult_bound_push", 1e-9, 1e-3),
   };
-  const auto copy_segment = [&](const Eigen::VectorXd& source, int from, Eigen::VectorXd& target,
-                                int to) {
-    target.segment(layout.segment_begin(to), n) = source.segment(layout.segment_begin(from), n);
-  };
+  return recipe;
+}
 
-  WarmStart warm;
-  warm.z.resize(layout.num_variables());
-  for (int j = 0; j + e <= S; ++j) copy_node(previous.z, j + e, warm.z, j);
+ShiftSettings shift_settings(const WarmStartRecipe& recipe) {
+  return {recipe.guess, recipe.interior_margin, recipe.multipliers};
+}
 
-  const ContinuousModel model = planner_model(next);
-  const double T = next.horizon.segment_length_s;
-  const Eigen::VectorXd x0 = start_state(next, layout.num_modelled_targets());
-  for (int j = S - e + 1; j <= S; ++j) {
-    warm.z[layout.input(j, Layout::kAccel)] = 0.0;
-    warm.z[layout.input(j, Layout::kBank)] = 0.0;
+RecipeOptions ipopt_options(const WarmStartRecipe& recipe, double max_cpu_time_s) {
+  RecipeOptions lists;
+  for (const WarmStartRecipe::Option& option : recipe.options) {
+    lists.warm.push_back(option.warm);
+    lists.cold.push_back(option.cold);
   }
-  // Node 0: the measured state, exactly (lower = upper there).
-  warm.z.segment(layout.state(0, 0), n) = x0;
-
-  if (settings.primal == ShiftGuess::kRollout) {
-    Eigen::MatrixXd inputs(S + 1, Layout::kNumInputs);
-    for (int j = 0; j <= S; ++j) {
-      inputs(j, 0) = warm.z[layout.input(j, Layout::kAccel)];
-      inputs(j, 1) = warm.z[layout.input(j, Layout::kBank)];
-    }
-    const Trajectory flown = simulate_inputs(model, x0, inputs, T);
-    for (int j = 1; j <= S; ++j) {
-      warm.z.segment(layout.state(j, 0), n) = flown.states.row(j * kSimulationSubsteps).transpose();
-    }
-  } else {
-    if (settings.primal == ShiftGuess::kTranslate) {
-      const double dn = x0[Layout::kNorth] - previous.z[layout.state(e, Layout::kNorth)];
-      const double de = x0[Layout::kEast] - previous.z[layout.state(e, Layout::kEast)];
-      for (int j = 1; j <= S - e; ++j) {
-        warm.z[layout.state(j, Layout::kNorth)] += dn;
-        warm.z[layout.state(j, Layout::kEast)] += de;
-      }
-    }
-    // Tail: straight flight from the last shifted node (the new plan's time 0 is now, so node
-    // j is at t = j T).
-    const Eigen::MatrixXd level = Eigen::MatrixXd::Zero(e + 1, Layout::kNumInputs);
-    const Trajectory tail = simulate_inputs(model, warm.z.segment(layout.state(S - e, 0), n), level,
-                                            T, kSimulationSubsteps, (S - e) * T);
-    for (int r = 1; r <= e; ++r) {
-      warm.z.segment(layout.state(S - e + r, 0), n) =
-          tail.states.row(r * kSimulationSubsteps).transpose();
-    }
-  }
-
-  const UavBounds& b = next.bounds;
-  const double m = settings.interior_margin;
-  for (int j = 0; j <= S; ++j) {
-    if (j > 0) {
-      double& v = warm.z[layout.state(j, Layout::kSpeed)];
-      v = clamp_inside(v, b.speed_min_mps, b.speed_max_mps, m);
-    }
-    double& a = warm.z[layout.input(j, Layout::kAccel)];
-    a = clamp_inside(a, b.accel_min_mps2, b.accel_max_mps2, m);
-    double& phi = warm.z[layout.input(j, Layout::kBank)];
-    phi = clamp_inside(phi, b.bank_min_rad, b.bank_max_rad, m);
-  }
-
-  if (!settings.multipliers || previous.constraint_multipliers.size() != layout.num_constraints() ||
-      previous.lower_bound_multipliers.size() != layout.num_variables() ||
-      previous.upper_bound_multipliers.size() != layout.num_variables()) {
-    return warm;
-  }
-  warm.constraint_multipliers.resize(layout.num_constraints());
-  warm.lower_bound_multipliers.resize(layout.num_variables());
-  warm.upper_bound_multipliers.resize(layout.num_variables());
-  for (int s = 0; s < S; ++s) {
-    copy_segment(previous.constraint_multipliers, std::min(s + e, S - 1),
-                 warm.constraint_multipliers, s);
-  }
-  for (int j = 0; j <= S; ++j) {
-    copy_node(previous.lower_bound_multipliers, std::min(j + e, S), warm.lower_bound_multipliers,
-              j);
-    copy_node(previous.upper_bound_multipliers, std::min(j + e, S), warm.upper_bound_multipliers,
-              j);
-  }
-  return warm;
+  lists.warm.push_back({"max_cpu_time", max_cpu_time_s});
+  lists.cold.push_back({"max_cpu_time", max_cpu_time_s});
+  return lists;
 }
 
 }  // namespace iceplan

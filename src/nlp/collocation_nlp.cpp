@@ -125,30 +125,31 @@ CollocationNlp::CollocationNlp(const Scenario& scenario)
                     generated::QuadraticDistance::kHessNnz, generated::NormDistance::kHessNnz,
                     generated::ExponentialDistance::kHessNnz, generated::UncertaintyLevel::kHessNnz,
                     generated::InputEffort::kHessNnz}))) {
-  set_bounds(scenario);
+  variable_bounds(scenario, z_lower_, z_upper_);
 }
 
 void CollocationNlp::update(const Scenario& scenario) {
   params_.assign(scenario);
-  set_bounds(scenario);
+  variable_bounds(scenario, z_lower_, z_upper_);
 }
 
-void CollocationNlp::set_bounds(const Scenario& scenario) {
+void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& lower,
+                                     Eigen::VectorXd& upper) const {
   const UavBounds& b = scenario.bounds;
-  z_lower_.setConstant(-kInfinity);
-  z_upper_.setConstant(kInfinity);
+  lower.setConstant(layout_.num_variables(), -kInfinity);
+  upper.setConstant(layout_.num_variables(), kInfinity);
   for (int j = 0; j < layout_.num_nodes(); ++j) {
-    z_lower_[layout_.state(j, Layout::kSpeed)] = b.speed_min_mps;
-    z_upper_[layout_.state(j, Layout::kSpeed)] = b.speed_max_mps;
-    z_lower_[layout_.input(j, Layout::kAccel)] = b.accel_min_mps2;
-    z_upper_[layout_.input(j, Layout::kAccel)] = b.accel_max_mps2;
-    z_lower_[layout_.input(j, Layout::kBank)] = b.bank_min_rad;
-    z_upper_[layout_.input(j, Layout::kBank)] = b.bank_max_rad;
+    lower[layout_.state(j, Layout::kSpeed)] = b.speed_min_mps;
+    upper[layout_.state(j, Layout::kSpeed)] = b.speed_max_mps;
+    lower[layout_.input(j, Layout::kAccel)] = b.accel_min_mps2;
+    upper[layout_.input(j, Layout::kAccel)] = b.accel_max_mps2;
+    lower[layout_.input(j, Layout::kBank)] = b.bank_min_rad;
+    upper[layout_.input(j, Layout::kBank)] = b.bank_max_rad;
   }
   const Eigen::VectorXd x0 = start_state(scenario, layout_.num_modelled_targets());
   for (int i = 0; i < layout_.num_states(); ++i) {
-    z_lower_[layout_.state(0, i)] = x0[i];
-    z_upper_[layout_.state(0, i)] = x0[i];
+    lower[layout_.state(0, i)] = x0[i];
+    upper[layout_.state(0, i)] = x0[i];
   }
 }
 

@@ -29,6 +29,11 @@ class CollocationNlp : public Ipopt::TNLP {
   const Sparsity& sparsity() const { return sparsity_; }
   const Eigen::VectorXd& lower_bounds() const { return z_lower_; }
   const Eigen::VectorXd& upper_bounds() const { return z_upper_; }
+  // The bounds on z that this NLP sets for `scenario` (what update(scenario) would give): speed,
+  // acceleration and bank at every node, node 0's states fixed to the start state (lower =
+  // upper), +-2e19 (none, to Ipopt) elsewhere. The one place bounds are made; the hot start asks.
+  void variable_bounds(const Scenario& scenario, Eigen::VectorXd& lower,
+                       Eigen::VectorXd& upper) const;
   // The stage of every variable and constraint, with what Ipopt keeps of them (src/kkt/).
   kkt::StageMap stage_map() const;
 
@@ -79,8 +84,6 @@ class CollocationNlp : public Ipopt::TNLP {
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
-  void set_bounds(const Scenario& scenario);
-
   Layout layout_;
   KernelParameters params_;
   Sparsity sparsity_;

@@ -15,6 +15,7 @@
 #include "kkt/kkt_solver.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
+#include "nlp/shifted_start.hpp"
 
 namespace iceplan {
 namespace {
@@ -241,6 +242,11 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
       solution.inputs(j, i) = solution.z[layout.input(j, i)];
   }
   return solution;
+}
+
+WarmStart Planner::shifted_start(const Solution& previous, int elapsed_nodes, const Scenario& next,
+                                 const ShiftSettings& settings) const {
+  return shift_plan(*impl_->nlp, previous, elapsed_nodes, next, settings);
 }
 
 Solution solve(const Scenario& scenario, const SolveOptions& options) {
