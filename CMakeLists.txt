@@ -55,7 +55,8 @@ set(ICEPLAN_NLP_SOURCES
   src/nlp/solve.cpp)
 set(ICEPLAN_OUTPUT_SOURCES src/output/writers.cpp src/output/summary_json.cpp)
 set(ICEPLAN_BATCH_SOURCES src/batch/batch.cpp src/batch/process_pool.cpp)
-set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp)
+set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/plant.cpp src/mpc/beliefs.cpp src/mpc/failure_policy.cpp
+  src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp)
 set(ICEPLAN_EXPORT_SOURCES
   src/export/geo.cpp
   src/export/thinning.cpp

@@ -1,31 +1,19 @@
 #include "iceplan/mpc.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "iceplan/dynamics.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/simulate.hpp"
 #include "iceplan/solve.hpp"
+#include "mpc/beliefs.hpp"
+#include "mpc/failure_policy.hpp"
+#include "mpc/plant.hpp"
 #include "mpc/warm_start.hpp"
 
 namespace iceplan {
-
-const char* to_string(Fallback fallback) {
-  switch (fallback) {
-    case Fallback::kNone:
-      return "none";
-    case Fallback::kPreviousPlan:
-      return "previous_plan";
-    case Fallback::kStraightLevel:
-      return "straight_level";
-  }
-  return "none";
-}
 
 double percentile(std::vector<double> values, double p) {
   if (values.empty()) return 0.0;
@@ -37,54 +25,6 @@ double percentile(std::vector<double> values, double p) {
 }
 
 namespace {
-
-constexpr double kTimeTolerance_s = 1e-9;
-// Ipopt 3.11's default max_cpu_time.
-constexpr double kUnlimitedCpuTime_s = 1e6;
-// A cold retry needs at least this much of the step's budget left to be worth starting.
-constexpr double kMinRetryBudget_s = 1e-3;
-
-// Row `row` of `path`: the time, the state, the input applied from then on, and every
-// target's true position at that time.
-void record_sample(const ContinuousModel& model, double t_s, const Eigen::VectorXd& x,
-                   const Input& u, FlownPath& path, int row) {
-  path.t_s[row] = t_s;
-  path.states.row(row) = x.transpose();
-  path.inputs(row, 0) = u.accel_mps2;
-  path.inputs(row, 1) = u.bank_rad;
-  for (std::size_t k = 0; k < model.targets.size(); ++k) {
-    const auto c = static_cast<Eigen::Index>(2 * k);
-    path.targets(row, c) = model.targets[k].north_at(t_s);
-    path.targets(row, c + 1) = model.targets[k].east_at(t_s);
-  }
-}
-
-// Flies `sequence` (node 0 at flight time t0) for fly_s seconds in `model` (the one rollout,
-// RK4 at T/10), writing one row per step start into `path` from `row` on and, with
-// `record_end`, one at the end. Returns the next row.
-int fly(const ContinuousModel& model, double t0_s, double fly_s, double segment_length_s,
-        const Eigen::MatrixXd& sequence, Eigen::VectorXd& x, FlownPath& path, int row,
-        bool record_end) {
-  const FirstOrderHoldFlight flight(model, sequence, segment_length_s, fly_s, t0_s);
-  const int steps = flight.num_steps();
-  for (int i = 0; i < steps; ++i) {
-    record_sample(model, flight.time_s(i), x, flight.input(i), path, row++);
-    x = flight.step(i, x);
-  }
-  if (record_end) record_sample(model, flight.time_s(steps), x, flight.input(steps), path, row++);
-  return row;
-}
-
-void allocate(FlownPath& path, int rows, int num_states, int num_targets) {
-  path.t_s.assign(static_cast<std::size_t>(rows), 0.0);
-  path.states.setZero(rows, num_states);
-  path.inputs.setZero(rows, 2);
-  path.targets.setZero(rows, 2 * num_targets);
-}
-
-bool usable(const Solution& solution) {
-  return solution.summary.solved && solution.inputs.allFinite() && solution.states.allFinite();
-}
 
 MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
   MpcSummary s;
@@ -131,127 +71,40 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
     throw InputError("scenario '" + scenario.name +
                      "' has no mpc: section (add one, or --set mpc.duration_s=30)");
   }
-  const MpcSettings& mpc = *scenario.mpc;
   const int S = scenario.horizon.segments;
   const double T = scenario.horizon.segment_length_s;
-  const int replan_nodes = static_cast<int>(std::lround(mpc.replan_every_s / T));
-  const double replan_s = replan_nodes * T;
-  const int num_steps =
-      std::max(1, static_cast<int>(std::ceil(mpc.duration_s / replan_s - kTimeTolerance_s)));
-  const int num_targets = static_cast<int>(scenario.targets.size());
+  const ReplanPeriods periods(scenario);
   const WarmStartRecipe recipe =
       options.recipe ? *options.recipe : default_warm_start_recipe(scenario);
 
   // Everything the loop touches is sized here, once (acados's rule): the Planner (NLP
-  // structure, Ipopt application), the per-solve scenario, the option lists, the flown path.
+  // structure, Ipopt application), the option lists, the scenario it is told, the flown path.
   SolveOptions solve_options;
   solve_options.print_log = options.print_ipopt_log;
   Planner planner(scenario, solve_options);
-  Scenario next = scenario;
-  RecipeOptions recipe_options = ipopt_options(recipe, mpc.max_cpu_time_s);
-  std::vector<IpoptOption>& warm_options = recipe_options.warm;
-  std::vector<IpoptOption>& cold_options = recipe_options.cold;
-  const ShiftSettings shift = shift_settings(recipe);
-
-  const ContinuousModel truth = true_model(scenario);
+  StepSolver solver(planner, scenario, recipe, options);
+  Beliefs beliefs(scenario);
+  Plant plant(scenario, periods);
   MpcResult result;
-  int total_rows = 1;
-  for (int k = 0; k < num_steps; ++k) {
-    total_rows +=
-        FirstOrderHoldFlight::num_steps(std::min(replan_s, mpc.duration_s - k * replan_s), T);
-  }
-  allocate(result.flown, total_rows, state::kNumUav + num_targets, num_targets);
-  result.log.reserve(static_cast<std::size_t>(num_steps));
-  result.plans.reserve(static_cast<std::size_t>(num_steps));
+  result.log.reserve(static_cast<std::size_t>(periods.count));
+  result.plans.reserve(static_cast<std::size_t>(periods.count));
   Eigen::MatrixXd sequence = Eigen::MatrixXd::Zero(S + 1, 2);  // the inputs flown this step
-  Eigen::VectorXd x = start_state(scenario, num_targets);      // the plant
-  int row = 0;
-  int last_good = -1;  // index into result.plans
+  int last_good = -1;                                          // index into result.plans
   Solution last_solution;
 
-  for (int k = 0; k < num_steps; ++k) {
-    const double t = k * replan_s;
+  for (int k = 0; k < periods.count; ++k) {
+    const double t = periods.start_s(k);
     MpcStep step;
     step.step = k;
     step.t_s = t;
-
-    // What the planner knows: the plant's state and the targets' last reported positions.
-    const double heard_s =
-        std::floor(t / mpc.target_update_every_s + kTimeTolerance_s) * mpc.target_update_every_s;
-    next.start = {x[state::kNorth], x[state::kEast], x[state::kSpeed], x[state::kHeading]};
-    // A planner that models the drift also extrapolates the last report to the plan's time 0;
-    // one that assumes stationary targets takes the report as it is (the thesis, 4.10).
-    const double report_age_s = scenario.planner.targets_constant_velocity ? t - heard_s : 0.0;
-    for (int i = 0; i < num_targets; ++i) {
-      next.targets[i].north_m =
-          truth.targets[i].north_at(heard_s) + report_age_s * scenario.targets[i].drift_north_mps;
-      next.targets[i].east_m =
-          truth.targets[i].east_at(heard_s) + report_age_s * scenario.targets[i].drift_east_mps;
-      next.targets[i].uncertainty.initial = x[state::kNumUav + i];
-    }
-
-    const bool injected =
-        std::find(mpc.inject_failures_at_steps.begin(), mpc.inject_failures_at_steps.end(), k) !=
-        mpc.inject_failures_at_steps.end();
-    int elapsed_nodes = 0;
-    if (last_good >= 0) {
-      elapsed_nodes = static_cast<int>(std::lround((t - result.plans[last_good].start_time_s) / T));
-    }
-    const bool warm = mpc.warm_start && last_good >= 0 && elapsed_nodes < S;
-    step.warm_start = warm && !injected;
-    // The first plan is made before take-off, with no deadline: budgeting it would make the
-    // whole flight depend on how loaded the machine was at the start (the first cold solve
-    // needs ~300 iterations, about the thesis scenarios' budget), and a fallback at t = 0 has
-    // no plan to fall back on.
-    const double budget_s = k == 0 ? kUnlimitedCpuTime_s : mpc.max_cpu_time_s;
-    Solution solution;
-    double used_s = 0.0;
-    std::string first_status;
-    if (injected) {
-      step.status = "Injected_Failure";
-      step.event = "failure injected";
-    } else {
-      if (warm && std::find(options.fail_warm_attempt_at_steps.begin(),
-                            options.fail_warm_attempt_at_steps.end(),
-                            k) != options.fail_warm_attempt_at_steps.end()) {
-        solution.summary.status = "Injected_Warm_Failure";
-      } else {
-        if (warm) {
-          const WarmStart start = planner.shifted_start(last_solution, elapsed_nodes, next, shift);
-          warm_options.back().value = mpc.max_cpu_time_s;
-          solution = planner.solve(next, &start, warm_options);
-        } else {
-          cold_options.back().value = budget_s;
-          solution = planner.solve(next, nullptr, cold_options);
-        }
-        ++step.attempts;
-        used_s += solution.summary.wall_time_s;
-        step.iterations += solution.summary.iterations;
-      }
-      step.status = solution.summary.status;
-      if (!usable(solution) && warm) {
-        first_status = solution.summary.status;
-        const double remaining_s = mpc.max_cpu_time_s - used_s;
-        if (remaining_s > kMinRetryBudget_s) {
-          cold_options.back().value = remaining_s;
-          solution = planner.solve(next, nullptr, cold_options);
-          ++step.attempts;
-          used_s += solution.summary.wall_time_s;
-          step.iterations += solution.summary.iterations;
-          step.retried = true;
-          step.status = solution.summary.status;
-          step.event = fmt::format("warm solve failed ({}); cold retry with {:.1f} ms left: {}",
-                                   first_status, 1e3 * remaining_s, step.status);
-        } else {
-          step.event =
-              fmt::format("warm solve failed ({}); no budget left for a retry", first_status);
-        }
-      } else if (!usable(solution)) {
-        step.event = fmt::format("solve failed ({})", step.status);
-      }
-    }
-    step.solve_wall_ms = 1e3 * used_s;
-    step.solved = !injected && usable(solution);
+    const Scenario& next = beliefs.at(t, plant);
+    const int elapsed_nodes =
+        last_good >= 0
+            ? static_cast<int>(std::lround((t - result.plans[last_good].start_time_s) / T))
+            : 0;
+    // Hot-started while the last good plan still reaches past now.
+    const bool hot = scenario.mpc->warm_start && last_good >= 0 && elapsed_nodes < S;
+    Solution solution = solver.solve(next, hot ? &last_solution : nullptr, elapsed_nodes, step);
 
     if (step.solved) {
       MpcPlan plan;
@@ -266,46 +119,21 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
       sequence = result.plans[last_good].inputs;
       step.flown_plan = last_good;
     } else {
-      // A solution in hand (thesis 4.11): the rest of the last good plan, zero past its end.
-      sequence.setZero();
-      const int offset =
-          last_good >= 0
-              ? static_cast<int>(std::lround((t - result.plans[last_good].start_time_s) / T))
-              : S + 1;
-      if (offset < S) {
-        const Eigen::MatrixXd& inputs = result.plans[last_good].inputs;
-        sequence.topRows(S + 1 - offset) = inputs.bottomRows(S + 1 - offset);
-        step.fallback = Fallback::kPreviousPlan;
-        step.flown_plan = last_good;
-        step.event += fmt::format("; flying the remaining inputs of the plan solved at t = {} s",
-                                  result.plans[last_good].start_time_s);
-      } else {
-        step.fallback = Fallback::kStraightLevel;
-        step.event += "; no plan left: straight and level flight";
-      }
+      fall_back(result.plans, last_good, elapsed_nodes, sequence, step);
     }
 
     if (options.compare_cold && step.warm_start && step.attempts > 0) {
-      cold_options.back().value = mpc.max_cpu_time_s;
-      const Solution cold = planner.solve(next, nullptr, cold_options);
-      step.cold_status = cold.summary.status;
-      step.cold_iterations = cold.summary.iterations;
-      step.cold_solve_wall_ms = 1e3 * cold.summary.wall_time_s;
+      solver.solve_cold_twin(next, step);
     }
-
     if (k == 0) {
       // The first plan flown open loop through the true world, over its whole horizon.
-      allocate(result.open_loop, FirstOrderHoldFlight::num_steps(S * T, T) + 1,
-               state::kNumUav + num_targets, num_targets);
-      Eigen::VectorXd open = x;
-      fly(truth, 0.0, S * T, T, sequence, open, result.open_loop, 0, true);
+      result.open_loop = plant.fly_open_loop(sequence, t, S * T);
     }
-
-    const double fly_s = std::min(replan_s, mpc.duration_s - t);
-    row = fly(truth, t, fly_s, T, sequence, x, result.flown, row, k == num_steps - 1);
+    plant.fly(sequence, t, periods.length_s(k), k == periods.count - 1);
     result.log.push_back(step);
     if (options.on_step) options.on_step(result.log.back());
   }
+  result.flown = plant.take_flown();
   result.summary = summarize(scenario, result);
   return result;
 }

@@ -1,0 +1,24 @@
+// What the planner is told (thesis 4.10): the plant's measured state, uncertainty included, and
+// where each target was last reported (every mpc.target_update_every_s). A planner that models
+// the drift (planner.targets: constant_velocity) extrapolates the report to the plan's time 0;
+// one that assumes stationary targets takes it as it is (the thesis).
+#pragma once
+
+#include "iceplan/scenario.hpp"
+#include "mpc/plant.hpp"
+
+namespace iceplan {
+
+class Beliefs {
+ public:
+  explicit Beliefs(const Scenario& scenario) : told_(scenario) {}
+
+  // The scenario the planner solves at flight time t_s: the flight's own, started from the
+  // plant's state, with the targets as reported. Valid until the next call.
+  const Scenario& at(double t_s, const Plant& plant);
+
+ private:
+  Scenario told_;  // the flight's scenario; start and target positions rewritten at every call
+};
+
+}  // namespace iceplan

@@ -1,0 +1,51 @@
+// The retry/fallback policy of a step of the online planner (thesis 4.11): a solve that fails,
+// is infeasible or overruns its CPU budget never stops the flight. A failed hot-started attempt
+// is retried cold once if the step's budget has room for it; a step left without a plan flies
+// the rest of the last good plan (zero past its end), else straight and level.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "iceplan/mpc.hpp"
+#include "iceplan/scenario.hpp"
+#include "iceplan/solution.hpp"
+#include "iceplan/solve.hpp"
+#include "mpc/warm_start.hpp"
+
+namespace iceplan {
+
+// The Planner's attempts at one step: the budgets, the hot start, the cold retry, and the
+// failures tests inject (mpc.inject_failures_at_steps, MpcOptions::fail_warm_attempt_at_steps).
+class StepSolver {
+ public:
+  StepSolver(Planner& planner, const Scenario& scenario, const WarmStartRecipe& recipe,
+             const MpcOptions& options);
+
+  // Solves step `step.step` for `next`: hot-started from `previous` (solved elapsed_nodes
+  // segments ago) when one is given, cold otherwise. Fills the step's warm_start, attempts,
+  // iterations, solve_wall_ms, status, event and solved; returns the last attempt's solution.
+  Solution solve(const Scenario& next, const Solution* previous, int elapsed_nodes, MpcStep& step);
+  // The same step solved from a cold start, not flown (MpcOptions::compare_cold): step.cold_*.
+  void solve_cold_twin(const Scenario& next, MpcStep& step);
+
+ private:
+  Solution attempt(const Scenario& next, const WarmStart* hot, double budget_s, MpcStep& step,
+                   double& used_s);
+
+  Planner& planner_;
+  double max_cpu_time_s_;
+  std::vector<int> injected_failures_;
+  std::vector<int> failed_warm_attempts_;
+  ShiftSettings shift_;
+  RecipeOptions options_;
+};
+
+// The inputs of a step whose solve gave no plan, into `sequence` (S + 1 nodes): plans[last_good]
+// from node elapsed_nodes on, zero past its end; straight and level when there is no plan
+// (last_good < 0) or none of it left. Sets the step's fallback and flown_plan and adds to its
+// event.
+void fall_back(const std::vector<MpcPlan>& plans, int last_good, int elapsed_nodes,
+               Eigen::MatrixXd& sequence, MpcStep& step);
+
+}  // namespace iceplan
