@@ -5,7 +5,7 @@
 #
 #   scripts/bench_mpc.sh [--recipes SPEC,SPEC,...] [--budget-s B] [SCENARIO...]
 #
-# SPEC: "default" (default_warm_start_recipe() in src/mpc/mpc.cpp) or "key=value;..." with keys
+# SPEC: "default" (default_warm_start_recipe() in src/mpc/warm_start.cpp) or "key=value;..." with keys
 # mult=0|1, mu=<mu_init>, push=<warm_start_*_push/frac>, margin=<clamp>, guess=copy|translate|
 # rollout (bench/mpc_warm_start.cpp). Timing is wall time on a shared machine: read medians.
 set -euo pipefail

@@ -441,7 +441,7 @@ def _flown_track(od, name, df=None):
 
 def _report_times(od, t_end):
     """Times the planner heard the targets (every mpc.target_update_every_s from 0, before the
-    flight ends; src/mpc/mpc.cpp), or []."""
+    flight ends; src/mpc/beliefs.cpp), or []."""
     every = _mpc_settings(od).get("target_update_every_s")
     if not _is_number(every) or every <= 0:
         return np.array([])
