@@ -57,6 +57,7 @@ set(ICEPLAN_NLP_SOURCES
   src/nlp/sparsity.cpp
   src/nlp/collocation_nlp.cpp
   src/nlp/initial_guess.cpp
+  src/nlp/shifted_start.cpp
   src/nlp/solve.cpp)
 set(ICEPLAN_OUTPUT_SOURCES src/output/csv.cpp src/output/writers.cpp src/output/summary_json.cpp)
 set(ICEPLAN_BATCH_SOURCES
@@ -65,7 +66,8 @@ set(ICEPLAN_BATCH_SOURCES
   src/batch/process_pool.cpp
   src/batch/summary_table.cpp
   src/batch/batch.cpp)
-set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp)
+set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/plant.cpp src/mpc/beliefs.cpp src/mpc/failure_policy.cpp
+  src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp)
 set(ICEPLAN_EXPORT_SOURCES
   src/export/geo.cpp
   src/export/thinning.cpp
