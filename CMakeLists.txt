@@ -52,14 +52,15 @@ set(ICEPLAN_NLP_SOURCES
   src/nlp/collocation_nlp.cpp
   src/nlp/initial_guess.cpp
   src/nlp/solve.cpp)
-set(ICEPLAN_OUTPUT_SOURCES src/output/writers.cpp src/output/summary_json.cpp)
+set(ICEPLAN_OUTPUT_SOURCES src/output/staged_file.cpp src/output/writers.cpp src/output/summary_json.cpp)
 set(ICEPLAN_BATCH_SOURCES src/batch/batch.cpp src/batch/process_pool.cpp)
 set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp)
 set(ICEPLAN_EXPORT_SOURCES
   src/export/geo.cpp
   src/export/thinning.cpp
   src/export/plan_directory.cpp
-  src/export/export.cpp)
+  src/export/export.cpp
+  src/export/mission_file.cpp)
 
 add_library(iceplan_core STATIC
   ${ICEPLAN_SCENARIO_SOURCES}

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "file_snapshot.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
 #include "iceplan/writers.hpp"
@@ -727,3 +728,87 @@ TEST(ExportCli, ExistingOutputFileIsLeftAloneUnlessForced) {
   EXPECT_EQ(run_cli("export " + dir.string() + " --format wpl --origin=75,-50").exit_code, 0);
   fs::remove_all(dir);
 }
+
+namespace {
+
+using iceplan::testing::snapshot_of;
+
+// A plan directory copied by a user (no .iceplan-output): its mission.* are replaced only when
+// iceplan wrote them, as -o FILE is; a directory iceplan wrote is iceplan's to rewrite.
+TEST(ExportCli, MissionFileIceplanDidNotWriteIsLeftAloneUnlessForced) {
+  const fs::path dir = scratch_dir("cli_users_mission");
+  for (const char* file : {"waypoints.csv", "inputs.csv", "uncertainty.csv", "summary.json"}) {
+    fs::copy_file(kOfflineDir / file, dir / file);
+  }
+  std::ofstream(dir / "mission.plan") << "the user's own plan\n";
+  const auto before = snapshot_of(dir);
+  const std::string args = "export " + dir.string() + " --format qgc";
+  const CliRun refused = run_cli(args);
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find((dir / "mission.plan").string()), std::string::npos)
+      << refused.output;
+  EXPECT_NE(refused.output.find("--force"), std::string::npos) << refused.output;
+  EXPECT_EQ(snapshot_of(dir), before);  // nothing written, the user's file unchanged
+
+  const CliRun forced = run_cli(args + " --force");
+  EXPECT_EQ(forced.exit_code, 0) << forced.output;
+  expect_loadable_by_qgroundcontrol(nlohmann::json::parse(read_text(dir / "mission.plan")));
+
+  // The mission files iceplan wrote there it may replace; a record that is a link proves nothing.
+  ASSERT_EQ(run_cli("export " + dir.string() + " --format kml").exit_code, 0);
+  EXPECT_EQ(read_text(dir / ".iceplan-exports"), "mission.plan\nmission.kml\n");
+  EXPECT_EQ(run_cli("export " + dir.string() + " --format kml").exit_code, 0);
+  EXPECT_EQ(run_cli(args).exit_code, 0);
+  fs::remove(dir / ".iceplan-exports");
+  std::ofstream(dir / "list.txt") << "mission.kml\n";
+  fs::create_symlink("list.txt", dir / ".iceplan-exports");
+  const auto linked = snapshot_of(dir);
+  const CliRun link = run_cli("export " + dir.string() + " --format kml");
+  EXPECT_EQ(link.exit_code, 2) << link.output;
+  EXPECT_NE(link.output.find(".iceplan-exports"), std::string::npos) << link.output;
+  EXPECT_EQ(snapshot_of(dir), linked);
+  fs::remove_all(dir);
+
+  // An iceplan solve's directory has the marker: its mission files are iceplan's.
+  const fs::path solved = scratch_dir("cli_solved_mission");
+  fs::remove_all(solved);
+  ASSERT_EQ(run_cli("solve " + kScenario + " --quiet --out " + solved.string() +
+                    " --set geo.origin_lat_deg=75.0 --set geo.origin_lon_deg=-50.0")
+                .exit_code,
+            0);
+  std::ofstream(solved / "mission.kml") << "written before, by whoever\n";
+  EXPECT_EQ(run_cli("export " + solved.string() + " --format kml").exit_code, 0);
+  EXPECT_NE(read_text(solved / "mission.kml").find("</kml>"), std::string::npos);
+  EXPECT_FALSE(fs::exists(solved / ".iceplan-exports"));
+  fs::remove_all(solved);
+}
+
+TEST(ExportCli, FlightAltitudeMustBeFiniteAndAtLeastTheMinimumNamingWhereItCameFrom) {
+  const fs::path dir = scratch_dir("cli_altitude");
+  for (const char* file : {"waypoints.csv", "inputs.csv", "uncertainty.csv", "summary.json"}) {
+    fs::copy_file(kOfflineDir / file, dir / file);
+  }
+  const auto before = snapshot_of(dir);
+  for (const char* altitude : {"nan", "inf", "0", "-50", "0.5"}) {
+    const CliRun run = run_cli("export " + dir.string() + " --format qgc --altitude-m " + altitude);
+    EXPECT_EQ(run.exit_code, 2) << altitude << ": " << run.output;
+    EXPECT_NE(run.output.find("--altitude-m"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find(">= 1"), std::string::npos) << run.output;
+    EXPECT_EQ(run.output.find("summary.json"), std::string::npos) << run.output;
+  }
+  EXPECT_EQ(snapshot_of(dir), before);
+  EXPECT_EQ(run_cli("export " + dir.string() + " --format qgc --altitude-m 1").exit_code, 0);
+
+  // The same bound on the altitude summary.json gives, named as summary.json's.
+  nlohmann::json summary = nlohmann::json::parse(read_text(dir / "summary.json"));
+  summary["geo"]["altitude_m"] = 0.0;
+  std::ofstream(dir / "summary.json") << summary.dump(2);
+  const CliRun from_summary = run_cli("export " + dir.string() + " --format kml");
+  EXPECT_EQ(from_summary.exit_code, 2) << from_summary.output;
+  EXPECT_NE(from_summary.output.find("summary.json: geo"), std::string::npos)
+      << from_summary.output;
+  EXPECT_FALSE(fs::exists(dir / "mission.kml"));
+  fs::remove_all(dir);
+}
+
+}  // namespace

@@ -36,7 +36,8 @@ struct LocalPoint {
 };
 
 // Throws InputError naming `source` (e.g. "--origin", "summary.json") unless the latitude is
-// in [-90, 90], the longitude in [-180, 180] and every value finite.
+// in [-90, 90], the longitude in [-180, 180], every value finite and the flight altitude at
+// least kMinFlightAltitude_m.
 void validate_geo_reference(const GeoReference& geo, const std::string& source);
 
 // The planner's local frame is the tangent plane at the origin (GeographicLib::LocalCartesian
@@ -84,6 +85,10 @@ struct ExportPlan {
 // naming the missing or malformed file.
 ExportPlan read_plan_directory(const std::string& directory);
 
+// The lowest flight altitude above the origin an export accepts: a mission at or below its home
+// altitude would fly into the ground (or the sea) at every waypoint.
+inline constexpr double kMinFlightAltitude_m = 1.0;
+
 // `--origin LAT,LON[,ALT]` and `--altitude-m`, each overriding summary.json's geo.
 struct GeoOverride {
   std::optional<double> origin_lat_deg;
@@ -95,8 +100,8 @@ struct GeoOverride {
 // Parses "LAT,LON" or "LAT,LON,ALT" into `into` (InputError naming the text otherwise).
 void parse_origin(const std::string& text, GeoOverride& into);
 
-// summary.json's geo with the overrides applied; validated. Throws InputError naming both ways
-// to give an origin when neither has one.
+// summary.json's geo with the overrides applied; validated, each value named as the flag when
+// it came from one. Throws InputError naming both ways to give an origin when neither has one.
 GeoReference resolve_geo_reference(const ExportPlan& plan, const GeoOverride& override_geo);
 
 // ---- Thinning ------------------------------------------------------------------------------

@@ -2,10 +2,10 @@
 // .waypoints), QGIS (.geojson) or Google Earth (.kml).
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <memory>
 
 #include "cli/command.hpp"
+#include "export/mission_file.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
 #include "iceplan/writers.hpp"
@@ -42,7 +42,8 @@ Command add_export_command(CLI::App& app) {
   command->add_option("-o,--output", args->output,
                       "Output file (default: OUTDIR/mission.plan, .waypoints, .geojson, .kml)");
   command->add_flag("--force", args->force,
-                    "Replace an existing -o FILE (without it, an existing file is left alone)");
+                    "Replace an existing file iceplan may not have written (-o FILE, or a "
+                    "mission file in a directory that is not iceplan's)");
   CLI::Option* every = command->add_option(
       "--every", args->every, "Keep every Nth node as a waypoint (and the last; default 1)");
   args->tolerance_option = command->add_option(
@@ -73,23 +74,14 @@ Command add_export_command(CLI::App& app) {
             if (!args->origin.empty()) parse_origin(args->origin, override_geo);
             if (args->altitude_option->count() > 0) override_geo.altitude_m = args->altitude_m;
 
+            const MissionFileTarget target{args->directory, args->output, format, args->force};
+            checked_mission_path(target);  // a file in the way is bad input before any work
+            require_complete_output(args->directory);
             const ExportPlan plan = read_plan_directory(args->directory);
             const GeoReference geo = resolve_geo_reference(plan, override_geo);
             const GeoMission mission = make_geo_mission(plan, geo, thinning);
-            const std::string text = export_text(mission, format, args->speed_step_mps);
             const std::string path =
-                args->output.empty()
-                    ? (std::filesystem::path(args->directory) / default_export_file_name(format))
-                          .string()
-                    : args->output;
-            // A file of the user's is never replaced unasked; OUTDIR's own mission file is
-            // iceplan's to rewrite.
-            if (!args->output.empty() && !args->force && std::filesystem::exists(path)) {
-              throw InputError(path +
-                               ": exists, and iceplan does not replace a file it may not have "
-                               "written; choose another -o FILE or pass --force");
-            }
-            write_file_atomically(path, text);
+                write_mission_file(target, export_text(mission, format, args->speed_step_mps));
             fmt::print(
                 "iceplan: wrote {} ({} waypoints of {} nodes from {}; origin {}, {}, "
                 "{} m above it)\n",

@@ -21,6 +21,13 @@ void require(bool ok, const std::string& source, const std::string& what, double
   }
 }
 
+void require_flight_altitude(double altitude_m, const std::string& source) {
+  require(std::isfinite(altitude_m) && altitude_m >= kMinFlightAltitude_m, source,
+          "flight altitude above the origin must be a finite number of metres >= " +
+              format_number(kMinFlightAltitude_m),
+          altitude_m);
+}
+
 GeographicLib::LocalCartesian frame_of(const GeoReference& geo) {
   return GeographicLib::LocalCartesian(geo.origin_lat_deg, geo.origin_lon_deg, geo.origin_alt_m);
 }
@@ -69,9 +76,11 @@ GeoReference resolve_geo_reference(const ExportPlan& plan, const GeoOverride& ov
     geo.origin_lon_deg = *override_geo.origin_lon_deg;
   }
   if (override_geo.origin_alt_m) geo.origin_alt_m = *override_geo.origin_alt_m;
+  const std::string summary_geo = plan.directory + "/summary.json: geo";
   if (override_geo.altitude_m) geo.altitude_m = *override_geo.altitude_m;
-  validate_geo_reference(
-      geo, origin_given ? std::string("--origin") : plan.directory + "/summary.json: geo");
+  require_flight_altitude(geo.altitude_m,
+                          override_geo.altitude_m ? std::string("--altitude-m") : summary_geo);
+  validate_geo_reference(geo, origin_given ? std::string("--origin") : summary_geo);
   return geo;
 }
 
@@ -82,7 +91,7 @@ void validate_geo_reference(const GeoReference& geo, const std::string& source) 
           "origin longitude must be in [-180, 180] degrees", geo.origin_lon_deg);
   require(std::isfinite(geo.origin_alt_m), source, "origin altitude must be finite",
           geo.origin_alt_m);
-  require(std::isfinite(geo.altitude_m), source, "flight altitude must be finite", geo.altitude_m);
+  require_flight_altitude(geo.altitude_m, source);
 }
 
 GeoPoint to_geodetic(const GeoReference& geo, const LocalPoint& local) {

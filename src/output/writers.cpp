@@ -1,13 +1,17 @@
 #include "iceplan/writers.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <system_error>
 
 #include "iceplan/errors.hpp"
+#include "output/staged_file.hpp"
 #include "output/summary_json.hpp"
 
 namespace iceplan {
@@ -31,88 +35,81 @@ std::optional<double> parse_number(std::string_view text) {
   return value;
 }
 
-namespace {
-
-// Writes `content` to `tmp`; false, with `tmp` removed, when it could not be written whole.
-bool write_whole_file(const fs::path& tmp, const std::string& content) {
-  std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-  out << content;
-  out.close();
-  if (out) return true;
-  std::error_code ignored;
-  fs::remove(tmp, ignored);
-  return false;
-}
-
-}  // namespace
-
 void write_file_atomically(const std::string& path, const std::string& content) {
   const fs::path final_path(path);
-  const fs::path tmp(path + ".tmp");
   std::error_code ec;
   const fs::path parent = final_path.has_parent_path() ? final_path.parent_path() : fs::path(".");
   if (!fs::is_directory(parent, ec)) {
     throw InputError("cannot write '" + path + "': directory '" + parent.string() +
                      "' does not exist");
   }
-  if (!write_whole_file(tmp, content)) throw OutputError("cannot write '" + tmp.string() + "'");
-  fs::rename(tmp, final_path, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw OutputError("cannot rename '" + tmp.string() + "' into '" + path + "': " + ec.message());
-  }
+  require_replaceable(final_path);
+  StagedFile(final_path, content).commit();
+  sync_directory(parent);
 }
 
 OutputDirectory::OutputDirectory(std::string path) : path_(std::move(path)) {
   std::error_code ec;
   const fs::path dir(path_);
+  const fs::path marker = dir / kMarker;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) {
       throw InputError("output directory '" + path_ + "' exists and is not a directory");
     }
-    const bool owned = fs::exists(dir / kMarker, ec);
+    require_replaceable(marker);  // a link named like the marker proves nothing
+    const bool owned = fs::is_regular_file(fs::symlink_status(marker, ec));
     const bool empty = fs::is_empty(dir, ec);
     if (!owned && !empty) {
       throw InputError("output directory '" + path_ +
                        "' is not empty and was not written by iceplan; choose another with "
                        "--out or remove it");
     }
+    if (owned) return;
   } else {
     fs::create_directories(dir, ec);
     if (ec) {
       throw OutputError("cannot create output directory '" + path_ + "': " + ec.message());
     }
   }
-  std::ofstream marker(dir / kMarker);
-  marker << "This directory was written by iceplan; its files may be overwritten by iceplan.\n";
-  if (!marker) throw OutputError("cannot write into output directory '" + path_ + "'");
+  StagedFile(marker,
+             "This directory was written by iceplan; its files may be overwritten by iceplan.\n")
+      .commit();
 }
 
 void OutputDirectory::write_files(
     const std::vector<std::pair<std::string, std::string>>& name_and_content) const {
   const fs::path dir(path_);
-  std::vector<std::pair<fs::path, fs::path>> staged;
-  auto discard = [&] {
-    std::error_code ignored;
-    for (const auto& [tmp, final_path] : staged) fs::remove(tmp, ignored);
-  };
+  const fs::path writing = dir / kWritingMarker;
+  std::string names;
   for (const auto& [name, content] : name_and_content) {
-    const fs::path final_path = dir / name;
-    const fs::path tmp = dir / ("." + name + ".tmp");
-    if (!write_whole_file(tmp, content)) {
-      discard();
-      throw OutputError("cannot write '" + final_path.string() + "'");
-    }
-    staged.emplace_back(tmp, final_path);
+    require_replaceable(dir / name);
+    names += name + '\n';
   }
-  for (const auto& [tmp, final_path] : staged) {
-    std::error_code ec;
-    fs::rename(tmp, final_path, ec);
-    if (ec) {
-      discard();
-      throw OutputError("cannot rename into '" + final_path.string() + "': " + ec.message());
-    }
+  require_replaceable(writing);
+  std::vector<StagedFile> staged;  // each removed again if anything below throws
+  staged.reserve(name_and_content.size());
+  for (const auto& [name, content] : name_and_content) staged.emplace_back(dir / name, content);
+  // One rename replaces one file atomically; between the renames of a set the directory holds
+  // old and new files side by side, and the writing marker says so until the last is done.
+  const bool mixed_while_renaming = staged.size() > 1;
+  if (mixed_while_renaming) {
+    StagedFile(writing, names).commit();
+    sync_directory(dir);
+  }
+  for (StagedFile& file : staged) file.commit();
+  sync_directory(dir);
+  if (mixed_while_renaming && ::unlink(writing.c_str()) != 0) {
+    throw OutputError("cannot remove '" + writing.string() + "': " + std::strerror(errno));
+  }
+}
+
+void require_complete_output(const std::string& directory) {
+  std::error_code ec;
+  const fs::path writing = fs::path(directory) / OutputDirectory::kWritingMarker;
+  if (fs::exists(fs::symlink_status(writing, ec))) {
+    throw InputError("'" + directory + "': an earlier write was cut short, so its files may be " +
+                     "a mix of two runs (" + writing.string() +
+                     " lists them); run the command that wrote it again");
   }
 }
 
