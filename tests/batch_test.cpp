@@ -684,6 +684,26 @@ TEST(Batch, ScenarioWithoutObjectivesAndBadArgumentsAreBadInput) {
   EXPECT_FALSE(fs::exists(scratch_dir("never")));
 }
 
+// CLI11's own check answered `--jobs 0` with "Value 0 not in range 0.000000 to 1797...".
+TEST(Batch, JobsZeroIsBadInputSayingWhatIsExpected) {
+  const fs::path out = scratch_dir("jobs_zero");
+  for (const char* jobs : {"0", "-2", "two"}) {
+    const CliRun run =
+        run_cli("batch " + kSmallSweep + " --jobs " + jobs + " --out " + out.string());
+    EXPECT_EQ(run.exit_code, 2) << run.output;
+    EXPECT_NE(run.output.find("--jobs"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("expected a whole number >= 1"), std::string::npos) << run.output;
+    EXPECT_EQ(run.output.find("not in range"), std::string::npos) << run.output;
+  }
+  const CliRun radius =
+      run_cli("batch " + kSmallSweep + " --overflight-radius-m 0 --out " + out.string());
+  EXPECT_EQ(radius.exit_code, 2) << radius.output;
+  EXPECT_NE(radius.output.find("--overflight-radius-m: expected a radius in metres > 0"),
+            std::string::npos)
+      << radius.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(Batch, ListPrintsTheShardsRunsWithoutRunning) {
   const CliRun run = run_cli("batch " + kSmallSweep + " --shard 2/2 --list --out /nonexistent/x");
   ASSERT_EQ(run.exit_code, 0) << run.output;

@@ -17,6 +17,7 @@
 
 #include "cli_runner.hpp"
 #include "iceplan/dynamics.hpp"
+#include "iceplan/errors.hpp"
 #include "iceplan/mpc.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
@@ -607,6 +608,41 @@ INSTANTIATE_TEST_SUITE_P(
       }
       return name;
     });
+
+}  // namespace
+}  // namespace iceplan
+
+namespace iceplan {
+namespace {
+
+// The loader checks each mpc key alone; a failure injected past the flight's last step needs
+// the flight's length, and is bad input all the same: exit 2 naming the file and key, nothing
+// written (issue 12: `[100]` on a 30-step flight was silently accepted).
+TEST(MpcCli, FailureInjectedPastTheLastStepIsBadInputNamingFileAndKey) {
+  const fs::path out = testing::scratch_dir("mpc_cli_inject_past_end");
+  const std::string path = data_file("still_air.yaml");
+  const testing::CliRun run =
+      testing::run_cli("mpc " + path + " --quiet --out " + out.string() +
+                       " --set mpc.duration_s=60 --set mpc.inject_failures_at_steps=[3,100]");
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_NE(run.output.find(path + ": mpc.inject_failures_at_steps[1]: expected a step of this "
+                                   "flight, 0 to 29 (30 steps"),
+            std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find("got 100"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(out)) << "wrote " << out;
+
+  const Scenario last_step = load("still_air.yaml", {"mpc.inject_failures_at_steps=[4]"});
+  EXPECT_NO_THROW(check_mpc_settings(last_step));
+  const Scenario past_end = load("still_air.yaml", {"mpc.inject_failures_at_steps=[5]"});
+  try {
+    check_mpc_settings(past_end);
+    ADD_FAILURE() << "no ScenarioError";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.key(), "mpc.inject_failures_at_steps[0]");
+  }
+}
 
 }  // namespace
 }  // namespace iceplan

@@ -141,12 +141,21 @@ struct MpcOptions {
   std::optional<WarmStartRecipe> recipe;
   // Tests of the retry path: at these steps the warm attempt fails without calling Ipopt.
   std::vector<int> fail_warm_attempt_at_steps;
+  // Ipopt options of every re-solve (the steps after the first plan, retries and cold twins
+  // included), after the recipe's: fault campaigns make real solver failures with them (a tiny
+  // max_iter) once a good first plan is in hand.
+  std::vector<IpoptOption> resolve_ipopt_options;
   // Called after every step (progress lines of the CLI).
   std::function<void(const MpcStep&)> on_step;
 };
 
-// Flies scenario.mpc (InputError when the scenario has no `mpc:` section). Throws only for
-// set-up problems (ScenarioError for a bad Ipopt option); solver failures are logged steps.
+// The mpc settings checked against the flight they describe: InputError when the scenario has
+// no `mpc:` section, ScenarioError naming the file and key for a failure injected at a step
+// past the flight's last. (The loader checks each key alone; this needs the flight's length.)
+void check_mpc_settings(const Scenario& scenario);
+
+// Flies scenario.mpc (check_mpc_settings() first). Throws only for set-up problems
+// (ScenarioError for a bad Ipopt option); solver failures are logged steps.
 MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options = {});
 
 }  // namespace iceplan

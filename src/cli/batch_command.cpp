@@ -15,6 +15,7 @@
 
 #include "batch/process_pool.hpp"
 #include "cli/command.hpp"
+#include "cli/positive_option.hpp"
 #include "iceplan/batch.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/writers.hpp"
@@ -266,7 +267,7 @@ Command add_batch_command(CLI::App& app) {
                       "all, or kinds separated by commas: an objective.kind axis (weights from "
                       "objective.weights_by_kind)");
   command->add_option("--jobs,-j", args->jobs, "Runs at a time (default: the number of cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_count("runs at a time; leave the option out for one per core"));
   command
       ->add_option("--shard", args->shard,
                    "Run only slice i of n: the runs whose index % n == i - 1")
@@ -281,7 +282,7 @@ Command add_batch_command(CLI::App& app) {
   command
       ->add_option("--overflight-radius-m", args->overflight_radius_m,
                    "The yardstick's overflight radius (default: the sweep's, else 5)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number("a radius in metres"));
   command->add_flag("--list", args->list,
                     "Print the runs of the shard (index, folder, command) and exit");
 

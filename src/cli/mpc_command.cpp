@@ -81,6 +81,7 @@ Command add_mpc_command(CLI::App& app) {
                                ": no mpc: section; add one (see docs/outputs.md, Online planning) "
                                "or give --set mpc.duration_s=30");
             }
+            check_mpc_settings(scenario);
             const std::string out_dir = args->out_dir.empty() ? scenario.output_dir : args->out_dir;
             {
               SolveOptions options;

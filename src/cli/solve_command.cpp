@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/positive_option.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/solve.hpp"
 #include "iceplan/writers.hpp"
@@ -59,7 +60,7 @@ Command add_solve_command(CLI::App& app) {
   command
       ->add_option("--overflight-radius-m", args->overflight_radius_m,
                    "Radius within which a pass counts as an overflight (summary.json)")
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number("a radius in metres"))
       ->capture_default_str();
   return {command, [args] {
             const Scenario scenario = args->scenario.load();

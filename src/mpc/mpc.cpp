@@ -119,6 +119,17 @@ bool usable(const Solution& solution) {
   return solution.summary.solved && solution.inputs.allFinite() && solution.states.allFinite();
 }
 
+// The replan period as a whole number of segments, as the loop flies it.
+double replan_period_s(const Scenario& scenario) {
+  const double T = scenario.horizon.segment_length_s;
+  return static_cast<double>(std::lround(scenario.mpc->replan_every_s / T)) * T;
+}
+
+int num_flight_steps(const Scenario& scenario) {
+  return std::max(1, static_cast<int>(std::ceil(
+                         scenario.mpc->duration_s / replan_period_s(scenario) - kTimeTolerance_s)));
+}
+
 MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
   MpcSummary s;
   s.steps = static_cast<int>(result.log.size());
@@ -200,19 +211,32 @@ WarmStartRecipe default_warm_start_recipe(const Scenario& scenario) {
   return recipe;
 }
 
-MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
+void check_mpc_settings(const Scenario& scenario) {
   if (!scenario.mpc) {
     throw InputError("scenario '" + scenario.name +
                      "' has no mpc: section (add one, or --set mpc.duration_s=30)");
   }
   const MpcSettings& mpc = *scenario.mpc;
+  const int num_steps = num_flight_steps(scenario);
+  for (std::size_t i = 0; i < mpc.inject_failures_at_steps.size(); ++i) {
+    const int step = mpc.inject_failures_at_steps[i];
+    if (step < num_steps) continue;
+    throw ScenarioError(
+        scenario.source_path, 0, 0, fmt::format("mpc.inject_failures_at_steps[{}]", i),
+        fmt::format("expected a step of this flight, 0 to {} ({} steps: duration_s {} re-planned "
+                    "every {} s), got {}",
+                    num_steps - 1, num_steps, mpc.duration_s, replan_period_s(scenario), step));
+  }
+}
+
+MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
+  check_mpc_settings(scenario);
+  const MpcSettings& mpc = *scenario.mpc;
   const int S = scenario.horizon.segments;
   const double T = scenario.horizon.segment_length_s;
   const double h = T / kSimulationSubsteps;
-  const int replan_nodes = static_cast<int>(std::lround(mpc.replan_every_s / T));
-  const double replan_s = replan_nodes * T;
-  const int num_steps =
-      std::max(1, static_cast<int>(std::ceil(mpc.duration_s / replan_s - kTimeTolerance_s)));
+  const double replan_s = replan_period_s(scenario);
+  const int num_steps = num_flight_steps(scenario);
   const int num_targets = static_cast<int>(scenario.targets.size());
   const WarmStartRecipe recipe =
       options.recipe ? *options.recipe : default_warm_start_recipe(scenario);
@@ -227,6 +251,12 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
   for (const WarmStartRecipe::Option& option : recipe.options) {
     warm_options.push_back(option.warm);
     cold_options.push_back(option.cold);
+  }
+  std::vector<IpoptOption> first_options = cold_options;
+  first_options.push_back({"max_cpu_time", kUnlimitedCpuTime_s});
+  for (const IpoptOption& option : options.resolve_ipopt_options) {
+    warm_options.push_back(option);
+    cold_options.push_back(option);
   }
   warm_options.push_back({"max_cpu_time", mpc.max_cpu_time_s});
   cold_options.push_back({"max_cpu_time", mpc.max_cpu_time_s});
@@ -277,11 +307,10 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
     }
     const bool warm = mpc.warm_start && last_good >= 0 && elapsed_nodes < S;
     step.warm_start = warm && !injected;
-    // The first plan is made before take-off, with no deadline: budgeting it would make the
-    // whole flight depend on how loaded the machine was at the start (the first cold solve
-    // needs ~300 iterations, about the thesis scenarios' budget), and a fallback at t = 0 has
-    // no plan to fall back on.
-    const double budget_s = k == 0 ? kUnlimitedCpuTime_s : mpc.max_cpu_time_s;
+    // The first plan is made before take-off, with no deadline (first_options): budgeting it
+    // would make the whole flight depend on how loaded the machine was at the start (the first
+    // cold solve needs ~300 iterations, about the thesis scenarios' budget), and a fallback at
+    // t = 0 has no plan to fall back on.
     Solution solution;
     double used_s = 0.0;
     std::string first_status;
@@ -298,8 +327,10 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
           const WarmStart start = shifted_warm_start(last_solution, elapsed_nodes, next, shift);
           warm_options.back().value = mpc.max_cpu_time_s;
           solution = planner.solve(next, &start, warm_options);
+        } else if (k == 0) {
+          solution = planner.solve(next, nullptr, first_options);
         } else {
-          cold_options.back().value = budget_s;
+          cold_options.back().value = mpc.max_cpu_time_s;
           solution = planner.solve(next, nullptr, cold_options);
         }
         ++step.attempts;
