@@ -59,7 +59,8 @@ set(ICEPLAN_NLP_SOURCES
   src/nlp/initial_guess.cpp
   src/nlp/shifted_start.cpp
   src/nlp/solve.cpp)
-set(ICEPLAN_OUTPUT_SOURCES src/output/csv.cpp src/output/writers.cpp src/output/summary_json.cpp)
+set(ICEPLAN_OUTPUT_SOURCES src/output/csv.cpp src/output/staged_file.cpp
+  src/output/writers.cpp src/output/summary_json.cpp)
 set(ICEPLAN_BATCH_SOURCES
   src/batch/sweep_file.cpp
   src/batch/sweep_runs.cpp
@@ -72,7 +73,8 @@ set(ICEPLAN_EXPORT_SOURCES
   src/export/geo.cpp
   src/export/thinning.cpp
   src/export/plan_directory.cpp
-  src/export/export.cpp)
+  src/export/export.cpp
+  src/export/mission_file.cpp)
 
 add_library(iceplan_core STATIC
   ${ICEPLAN_TEXT_SOURCES}

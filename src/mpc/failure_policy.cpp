@@ -40,11 +40,19 @@ StepSolver::StepSolver(Planner& planner, const Scenario& scenario, const WarmSta
       injected_failures_(scenario.mpc->inject_failures_at_steps),
       failed_warm_attempts_(options.fail_warm_attempt_at_steps),
       shift_(shift_settings(recipe)),
-      options_(ipopt_options(recipe, max_cpu_time_s_)) {}
+      first_options_(ipopt_options(recipe, max_cpu_time_s_)),
+      options_(first_options_) {
+  // Before max_cpu_time, which stays last: attempt() sets each attempt's budget there.
+  for (std::vector<IpoptOption>* list : {&options_.warm, &options_.cold}) {
+    list->insert(list->end() - 1, options.resolve_ipopt_options.begin(),
+                 options.resolve_ipopt_options.end());
+  }
+}
 
 Solution StepSolver::attempt(const Scenario& next, const WarmStart* hot, double budget_s,
                              MpcStep& step, double& used_s) {
-  std::vector<IpoptOption>& options = hot != nullptr ? options_.warm : options_.cold;
+  RecipeOptions& lists = step.step == 0 && hot == nullptr ? first_options_ : options_;
+  std::vector<IpoptOption>& options = hot != nullptr ? lists.warm : lists.cold;
   options.back().value = budget_s;
   Solution solution = planner_.solve(next, hot, options);
   ++step.attempts;

@@ -38,7 +38,8 @@ class StepSolver {
   std::vector<int> injected_failures_;
   std::vector<int> failed_warm_attempts_;
   ShiftSettings shift_;
-  RecipeOptions options_;
+  RecipeOptions first_options_;  // the first plan's (before take-off)
+  RecipeOptions options_;        // every re-solve's: the recipe's and MpcOptions' resolve options
 };
 
 // The inputs of a step whose solve gave no plan, into `sequence` (S + 1 nodes): plans[last_good]
