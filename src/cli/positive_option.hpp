@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "iceplan/writers.hpp"
+#include "text.hpp"
 
 namespace iceplan::cli {
 
