@@ -83,15 +83,14 @@ nlohmann::json solve_summary_json(const Scenario& scenario, const Solution& solu
   j[key::kNumConstraints] = s.num_constraints;
   j[key::kJacobianNonzeros] = s.jacobian_nonzeros;
   j[key::kHessianNonzeros] = s.hessian_nonzeros;
-  j[key::kLinearSolver] = {
-      {key::kLinearSolverName, s.linear_solver},
-      {key::kStructuredFactorizations, s.structured_factorizations},
-      {key::kMumpsFactorizations, s.mumps_factorizations},
-      {key::kFactorizationWallTime_s, s.factorization_wall_time_s},
-      {key::kLinearSolveWallTime_s, s.linear_solve_wall_time_s},
-      {key::kFellBackToMumps, s.linear_solver_fell_back},
-      {key::kFallbackAfterFactorizations, s.fallback_after_factorizations},
-      {key::kFallbackReason, s.fallback_reason}};
+  j[key::kLinearSolver] = {{key::kLinearSolverName, s.linear_solver},
+                           {key::kStructuredFactorizations, s.structured_factorizations},
+                           {key::kMumpsFactorizations, s.mumps_factorizations},
+                           {key::kFactorizationWallTime_s, s.factorization_wall_time_s},
+                           {key::kLinearSolveWallTime_s, s.linear_solve_wall_time_s},
+                           {key::kFellBackToMumps, s.linear_solver_fell_back},
+                           {key::kFallbackAfterFactorizations, s.fallback_after_factorizations},
+                           {key::kFallbackReason, s.fallback_reason}};
   j[key::kRk4MaxPositionDeviation_m] = report.rk4_max_position_deviation_m;
   return j;
 }
@@ -214,7 +213,7 @@ SummaryFile read_summary(const std::string& path) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(stream);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // syntax, and numbers out of range
     throw InputError(path + ": not valid JSON (" + e.what() + ")");
   }
   if (!j.is_object()) throw InputError(path + ": expected a JSON object");

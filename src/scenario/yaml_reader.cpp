@@ -80,6 +80,18 @@ std::string read_yaml_file(const std::string& path) {
   if (std::filesystem::is_directory(path, error)) {
     throw ScenarioError(path, 0, 0, "", "cannot open file: it is a directory");
   }
+  // An endless or huge input (/dev/zero, a fifo, a log by mistake) must not read forever.
+  const auto status = std::filesystem::status(path, error);
+  if (!error && !std::filesystem::is_regular_file(status)) {
+    throw ScenarioError(path, 0, 0, "", "expected a regular file, not a device, fifo or socket");
+  }
+  const auto size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxYamlFileBytes) {
+    throw ScenarioError(path, 0, 0, "",
+                        "expected a file of at most " +
+                            std::to_string(kMaxYamlFileBytes / (1024 * 1024)) + " MiB, got " +
+                            std::to_string(size) + " bytes");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path, 0, 0, "", "cannot open file");
   std::ostringstream text;

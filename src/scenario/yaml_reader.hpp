@@ -5,6 +5,8 @@
 // says which key paths came from --set rather than from the file.
 #pragma once
 
+#include <cstdint>
+
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
@@ -39,6 +41,8 @@ struct FilePosition {
 FilePosition position_of(const YAML::Mark& mark);
 
 // The whole text of a YAML file; ScenarioError naming the file when it cannot be read.
+// Scenario and sweep files are hand-written: anything larger is a mistake, not a scenario.
+inline constexpr std::uintmax_t kMaxYamlFileBytes = 16u * 1024u * 1024u;
 std::string read_yaml_file(const std::string& path);
 // The tree of a YAML document; ScenarioError at the syntax error otherwise.
 YAML::Node parse_document(const std::string& text, const std::string& origin);
