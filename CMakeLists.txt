@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ICEPLAN_BUILD_TESTS "Build the test suite" ON)
 option(ICEPLAN_WERROR "Treat warnings as errors" OFF)
+option(ICEPLAN_FUZZ "Build the libFuzzer targets of tests/fuzz/ (clang; scripts/fuzz.sh)" OFF)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
@@ -34,6 +35,18 @@ find_package(Threads REQUIRED)
 find_program(ICEPLAN_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT ICEPLAN_PYTHON)
   find_program(ICEPLAN_PYTHON NAMES python3 REQUIRED)
+endif()
+
+if(ICEPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "ICEPLAN_FUZZ needs clang's libFuzzer: configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++ (scripts/fuzz.sh does)")
+  endif()
+  # Everything is instrumented for coverage and checked by ASan and UBSan (undefined behaviour
+  # stops the run); only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 set(ICEPLAN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -96,15 +109,15 @@ target_link_libraries(iceplan_core
   PRIVATE PkgConfig::IPOPT PkgConfig::GEOGRAPHICLIB yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
           Threads::Threads LAPACK::LAPACK)
 
-add_executable(iceplan
-  src/cli/main.cpp
+# The command line's grammar and commands; main.cpp runs them (the CLI fuzz target parses).
+set(ICEPLAN_CLI_SOURCES
+  src/cli/app.cpp
   src/cli/scenario_args.cpp
   src/cli/solve_command.cpp
   src/cli/batch_command.cpp
   src/cli/export_command.cpp
-  src/cli/mpc_command.cpp
-  src/cli/heap.cpp
-)
+  src/cli/mpc_command.cpp)
+add_executable(iceplan src/cli/main.cpp ${ICEPLAN_CLI_SOURCES} src/cli/heap.cpp)
 target_include_directories(iceplan PRIVATE src)
 target_compile_options(iceplan PRIVATE ${ICEPLAN_WARNINGS})
 target_link_libraries(iceplan PRIVATE iceplan_core fmt::fmt)
@@ -159,4 +172,7 @@ include(CPack)
 if(ICEPLAN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ICEPLAN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs what iceplan needs from Debian's packages (only the missing ones), then configures
 # and builds into build/ (CLI at build/iceplan). Idempotent; safe to run before every command.
+# `scripts/setup.sh --fuzz` installs clang and libFuzzer as well and builds nothing
+# (scripts/fuzz.sh builds its own build-fuzz/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,6 +12,11 @@ packages=(
   libgtest-dev libgeographiclib-dev
   python3 python3-sympy python3-numpy python3-pandas python3-matplotlib python3-yaml
 )
+fuzz=false
+if [ "${1:-}" = --fuzz ]; then
+  fuzz=true
+  packages+=(clang libfuzzer-14-dev libclang-rt-14-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -22,6 +29,8 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends \
     "${missing[@]}" >&2
 fi
+
+if "$fuzz"; then exit 0; fi
 
 build_type="${ICEPLAN_BUILD_TYPE:-Release}"
 if [ ! -f build/CMakeCache.txt ]; then

@@ -561,6 +561,19 @@ TEST(GeoJson, PathNodesAndTargetsWithLongitudeFirst) {
   EXPECT_NEAR(targets[0]["geometry"]["coordinates"][0].get<double>() + 50.0, 0.003465, 1e-5);
 }
 
+// A column header that is not UTF-8 (plan_directory_fuzz feeds such headers) made the JSON
+// writer throw (exit 70, "internal error"). JSON must be UTF-8; such bytes become U+FFFD.
+TEST(GeoJson, NamesThatAreNotUtf8AreReplacedNotFatal) {
+  GeoMission mission = offline_mission();
+  mission.extra_columns.back() = "U_berg\xff";
+  mission.name = "plan\xc3";
+  std::string text;
+  ASSERT_NO_THROW(text = iceplan::geojson_text(mission));
+  const nlohmann::json doc = nlohmann::json::parse(text);
+  expect_valid_geojson(doc);
+  EXPECT_TRUE(features_of_kind(doc, "node")[0]["properties"].contains("U_berg\xef\xbf\xbd"));
+}
+
 TEST(GeoJson, DriftingTargetOfAFlightHasItsTrack) {
   const GeoMission mission = flown_mission();
   const nlohmann::json doc = nlohmann::json::parse(iceplan::geojson_text(mission));

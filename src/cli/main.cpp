@@ -3,21 +3,19 @@
 #include <fmt/format.h>
 
 #include <exception>
+#include <memory>
 #include <vector>
 
-#include "cli/command.hpp"
+#include "cli/app.hpp"
 #include "cli/heap.hpp"
 #include "iceplan/errors.hpp"
 
 int main(int argc, char** argv) {
   using namespace iceplan::cli;
   iceplan::keep_large_allocations_on_the_heap();
-  CLI::App app{"iceplan: UAV path planning for ice intelligence (collocation NLP + Ipopt)"};
-  app.set_version_flag("--version", std::string("iceplan ") + ICEPLAN_VERSION);
-  app.require_subcommand(1);
-  const std::vector<Command> commands = {add_solve_command(app), add_check_command(app),
-                                         add_batch_command(app), add_export_command(app),
-                                         add_mpc_command(app)};
+  const std::unique_ptr<CommandLine> line = make_command_line();
+  CLI::App& app = line->app;
+  const std::vector<Command>& commands = line->commands;
 
   try {
     app.parse(argc, argv);

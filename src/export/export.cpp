@@ -325,12 +325,17 @@ std::string geojson_text(const GeoMission& mission) {
                                           {"drift_east_mps", target.drift_east_mps}}));
     }
   }
+  // Names come from the plan's files (column headers, the directory's name when summary.json
+  // has none) and need not be UTF-8, which JSON requires: bytes that are not become U+FFFD.
+  auto dump = [](const Json& json) {
+    return json.dump(-1, ' ', false, Json::error_handler_t::replace);
+  };
   // One feature a line: small, and a diff of two exports reads feature by feature.
   std::string text =
-      "{\"type\": \"FeatureCollection\", \"name\": " + Json(mission.name + " mission").dump() +
+      "{\"type\": \"FeatureCollection\", \"name\": " + dump(Json(mission.name + " mission")) +
       ", \"features\": [\n";
   for (std::size_t f = 0; f < features.size(); ++f) {
-    text += features[f].dump();
+    text += dump(features[f]);
     text += f + 1 < features.size() ? ",\n" : "\n";
   }
   return text + "]}\n";

@@ -37,6 +37,14 @@ fs::path hostile_dir(const std::string& name) {
   return dir;
 }
 
+// DIR/OUT as an earlier iceplan solve leaves it: with the marker.
+fs::path iceplans_output_directory(const fs::path& dir) {
+  const fs::path out = dir / "OUT";
+  fs::create_directory(out);
+  std::ofstream(out / iceplan::OutputDirectory::kMarker) << "";
+  return out;
+}
+
 bool has_temp_files(const fs::path& dir) {
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (entry.path().extension() == ".tmp" &&
@@ -89,9 +97,7 @@ TEST(SafeWrite, ExportRefusesAnOutputFileThatIsALinkOrNotARegularFileEvenWithFor
 
 TEST(SafeWrite, SolveNeverWritesThroughALinkAtTheOldTempNameOfItsOutputDirectory) {
   const fs::path dir = hostile_dir("solve_old_temp");
-  const fs::path out = dir / "OUT";
-  fs::create_directory(out);
-  std::ofstream(out / iceplan::OutputDirectory::kMarker) << "";
+  const fs::path out = iceplans_output_directory(dir);
   fs::create_symlink("../victim.txt", out / ".waypoints.csv.tmp");
   const CliRun run = run_cli("solve " + kScenario + " --quiet --out " + out.string());
   EXPECT_EQ(run.exit_code, 0) << run.output;
@@ -105,9 +111,7 @@ TEST(SafeWrite, SolveNeverWritesThroughALinkAtTheOldTempNameOfItsOutputDirectory
 
 TEST(SafeWrite, SolveRefusesAnOutputFileThatIsALinkAndWritesNothing) {
   const fs::path dir = hostile_dir("solve_final_link");
-  const fs::path out = dir / "OUT";
-  fs::create_directory(out);
-  std::ofstream(out / iceplan::OutputDirectory::kMarker) << "";
+  const fs::path out = iceplans_output_directory(dir);
   fs::create_symlink("../victim.txt", out / "inputs.csv");
   const auto before = snapshot_of(dir);
   const CliRun run = run_cli("solve " + kScenario + " --quiet --out " + out.string());

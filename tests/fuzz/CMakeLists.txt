@@ -1,0 +1,21 @@
+# libFuzzer targets (ICEPLAN_FUZZ=ON, clang; scripts/fuzz.sh builds and runs them). Each links
+# libFuzzer's main; the library under them is instrumented by the top-level ICEPLAN_FUZZ flags.
+function(iceplan_add_fuzzer name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${ICEPLAN_WARNINGS})
+  target_compile_definitions(${name} PRIVATE ICEPLAN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE iceplan_core)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+endfunction()
+
+iceplan_add_fuzzer(scenario_fuzz scenario_fuzz.cpp)
+iceplan_add_fuzzer(sweep_fuzz sweep_fuzz.cpp)
+iceplan_add_fuzzer(plan_directory_fuzz plan_directory_fuzz.cpp)
+list(TRANSFORM ICEPLAN_CLI_SOURCES PREPEND ${CMAKE_SOURCE_DIR}/ OUTPUT_VARIABLE cli_sources)
+iceplan_add_fuzzer(cli_fuzz cli_fuzz.cpp ${cli_sources})
+target_link_libraries(cli_fuzz PRIVATE fmt::fmt)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(cli_fuzz PRIVATE CLI11::CLI11)
+endif()
