@@ -112,8 +112,8 @@ def _constant_names(symbols, prefix, kernel):
 
 
 def _check_kind(kernel):
-    if kernel.kind not in (model.DEFECT, model.OBJECTIVE):
-        raise SystemExit("%s: kind %r is neither defect nor objective" % (kernel.name, kernel.kind))
+    if kernel.kind not in (model.DEFECT, model.OBJECTIVE, model.PATH):
+        raise SystemExit("%s: kind %r is not defect, objective or path" % (kernel.name, kernel.kind))
     if kernel.kind == model.OBJECTIVE and len(kernel.outputs) != 1:
         raise SystemExit("%s: an objective term has one output, not %d" % (kernel.name, len(kernel.outputs)))
 
@@ -211,6 +211,8 @@ def render_kernel_list(groups):
         "using AllKernels = %s;" % type_list(),
         "// Kernels whose rows are constraints g = 0 of one segment.",
         "using DefectKernels = %s;" % type_list(model.DEFECT),
+        "// Kernels whose rows are inequality constraints at one node or segment midpoint.",
+        "using PathKernels = %s;" % type_list(model.PATH),
         "// Kernels of one row: a term summed into the objective.",
         "using ObjectiveKernels = %s;" % type_list(model.OBJECTIVE),
         "",

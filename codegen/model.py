@@ -16,13 +16,14 @@ GRAVITY_MPS2 = sp.Float(9.81)
 
 DEFECT = "defect"  # rows are constraints g = 0 of one segment
 OBJECTIVE = "objective"  # one row: a term summed into the objective
+PATH = "path"  # rows are inequality constraints at one node or one segment's midpoint
 
 
 @dataclass
 class Kernel:
     name: str
     doc: str
-    kind: str  # DEFECT | OBJECTIVE
+    kind: str  # DEFECT | OBJECTIVE | PATH
     variables: List[sp.Symbol]  # the local tuple z, in order
     parameters: List[sp.Symbol]  # the parameter tuple p, in order
     outputs: List[sp.Expr]  # one per row
@@ -40,6 +41,7 @@ CONSTANT_NAMES = {
     "TN1": "TargetNorth1", "TE1": "TargetEast1", "TN": "TargetNorth", "TE": "TargetEast",
     "alpha": "Alpha", "b": "B", "k": "K", "gamma": "Gamma", "eps": "Smoothing",
     "weight": "Weight", "weight_accel": "WeightAccel", "weight_bank": "WeightBank",
+    "CN": "CentreNorth", "CE": "CentreEast", "inv_r2": "InverseRadiusSquared",
 }
 
 
@@ -127,6 +129,41 @@ def uncertainty_defect() -> Kernel:
     )
 
 
+def _scaled_squared_distance(north, east, centre_north, centre_east, inv_r2):
+    """(rho / r)^2: 1 on the circle's edge, so every zone's row is of order one whatever its size."""
+    return ((north - centre_north) ** 2 + (east - centre_east) ** 2) * inv_r2
+
+
+def zone_at_node() -> Kernel:
+    N, E = _symbols("N E")
+    cn, ce, inv_r2 = _symbols("CN CE inv_r2")
+    return Kernel(
+        "ZoneAtNode",
+        "Squared distance to a zone's centre over its squared radius, at one node: >= 1 keeps "
+        "out of the circle, <= 1 keeps inside it.",
+        PATH, [N, E], [cn, ce, inv_r2], [_scaled_squared_distance(N, E, cn, ce, inv_r2)])
+
+
+def zone_at_midpoint() -> Kernel:
+    N0, E0, V0, psi0, a0, phi0, N1, E1, V1, psi1, a1, phi1 = _symbols(
+        "N0 E0 V0 psi0 a0 phi0 N1 E1 V1 psi1 a1 phi1")
+    T, wN, wE = _symbols("T wind_N wind_E")
+    cn, ce, inv_r2 = _symbols("CN CE inv_r2")
+    x0, x1 = [N0, E0, V0, psi0], [N1, E1, V1, psi1]
+    f0 = uav_rates(*x0, a0, phi0, wN, wE)
+    f1 = uav_rates(*x1, a1, phi1, wN, wE)
+    xc = _collocation_state(x0, x1, f0, f1, T)
+    return Kernel(
+        "ZoneAtMidpoint",
+        "ZoneAtNode at a segment's Hermite-Simpson collocation point (the cubic's midpoint), "
+        "where the path between two nodes comes closest to a circle the nodes straddle.",
+        PATH,
+        [N0, E0, V0, psi0, a0, phi0, N1, E1, V1, psi1, a1, phi1],
+        [T, wN, wE, cn, ce, inv_r2],
+        [_scaled_squared_distance(xc[0], xc[1], cn, ce, inv_r2)],
+    )
+
+
 def quadratic_distance() -> Kernel:
     N, E = _symbols("N E")
     tn, te, w = _symbols("TN TE weight")
@@ -168,6 +205,7 @@ def all_kernels():
     return [
         ("uav_defect", [uav_defect()]),
         ("uncertainty_defect", [uncertainty_defect()]),
+        ("zone_terms", [zone_at_node(), zone_at_midpoint()]),
         ("objective_terms", [quadratic_distance(), norm_distance(), exponential_distance(),
                              uncertainty_level(), input_effort()]),
     ]

@@ -28,7 +28,8 @@ class DerivativeCheckerTest : public ::testing::TestWithParam<ObjectiveKind> {};
 TEST_P(DerivativeCheckerTest, ReportsNoErrors) {
   // Ipopt's checker differences the whole objective: keep it O(1e2) (targets near the
   // straight path, unit target weight) so that rounding in f does not swamp the check.
-  Scenario s = testing::small_scenario(GetParam(), 4, 2);
+  // Zones (static and moving) and the recovery: every path row is checked too.
+  Scenario s = testing::with_zones(testing::small_scenario(GetParam(), 4, 2));
   s.targets[0].north_m = 20.0, s.targets[0].east_m = 40.0;
   s.targets[1].north_m = 35.0, s.targets[1].east_m = 20.0;
   s.objective.weights = {1.0, 1.0, 1.0};
@@ -45,7 +46,8 @@ TEST_P(DerivativeCheckerTest, ReportsNoErrors) {
                                  {"output_file", log.string()},
                                  {"file_print_level", 5}};
   Planner planner(s, options);
-  const Layout layout(s.horizon.segments, s.num_modelled_targets());
+  const Layout layout(s.horizon.segments, s.num_modelled_targets(),
+                      static_cast<int>(s.zones.size()), s.recovery.has_value());
   WarmStart start;
   start.z = straight_flight_guess(s, layout);
   std::mt19937 rng(5);

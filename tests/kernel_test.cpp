@@ -135,6 +135,35 @@ struct Case<generated::UncertaintyLevel> {
   }
 };
 
+// A zone about as large as the sampled positions' spread, its centre among them: points fall on
+// both sides of its edge.
+template <class K>
+void sample_zone(Sampler& s, double* p) {
+  p[K::kParamCentreNorth] = s.uniform(0, 200);
+  p[K::kParamCentreEast] = s.uniform(0, 200);
+  const double radius = s.uniform(20, 150);
+  p[K::kParamInverseRadiusSquared] = 1.0 / (radius * radius);
+}
+
+template <>
+struct Case<generated::ZoneAtNode> {
+  using K = generated::ZoneAtNode;
+  static void sample(Sampler& s, double* z, double* p) {
+    z[K::kLocalNorth] = s.uniform(-50, 250);
+    z[K::kLocalEast] = s.uniform(-50, 250);
+    sample_zone<K>(s, p);
+  }
+};
+
+template <>
+struct Case<generated::ZoneAtMidpoint> {
+  using K = generated::ZoneAtMidpoint;
+  static void sample(Sampler& s, double* z, double* p) {
+    sample_segment<K>(s, z, p);
+    sample_zone<K>(s, p);
+  }
+};
+
 template <>
 struct Case<generated::InputEffort> {
   using K = generated::InputEffort;

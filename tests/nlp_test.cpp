@@ -29,9 +29,11 @@ struct Instance {
 
 class AssembledNlpTest : public ::testing::TestWithParam<Instance> {
  protected:
-  // Wind and target drift in the planner's model: the kernels see them as parameters.
+  // Wind and target drift in the planner's model: the kernels see them as parameters. Zones
+  // (static and moving) and the recovery add every path row.
   static Scenario drifting_in_wind(const Instance& instance) {
-    Scenario s = testing::small_scenario(instance.kind, 3, instance.num_targets);
+    Scenario s =
+        testing::with_zones(testing::small_scenario(instance.kind, 3, instance.num_targets));
     s.wind = {-3.0, 1.0};
     s.planner.wind_known = true;
     s.planner.targets_constant_velocity = true;
@@ -120,7 +122,8 @@ TEST_P(AssembledNlpTest, HessianMatchesFiniteDifferencesOfLagrangianGradient) {
 }
 
 TEST_P(AssembledNlpTest, StructureIsLowerTriangularWithoutDuplicatesAndBlockDiagonal) {
-  const Scenario s = testing::small_scenario(GetParam().kind, 4, GetParam().num_targets);
+  const Scenario s =
+      testing::with_zones(testing::small_scenario(GetParam().kind, 4, GetParam().num_targets));
   const CollocationNlp nlp(s);
   const Layout& l = nlp.layout();
   const Sparsity& sp = nlp.sparsity();
@@ -135,10 +138,11 @@ TEST_P(AssembledNlpTest, StructureIsLowerTriangularWithoutDuplicatesAndBlockDiag
   seen.clear();
   for (std::size_t k = 0; k < sp.jacobian_rows.size(); ++k) {
     EXPECT_TRUE(seen.insert({sp.jacobian_rows[k], sp.jacobian_cols[k]}).second) << "duplicate";
-    // Block s: rows s*n .. s*n + n - 1, columns s*(n+m) .. (s+2)*(n+m) - 1.
-    const int segment = sp.jacobian_rows[k] / l.num_states();
-    EXPECT_GE(sp.jacobian_cols[k], segment * l.node_size());
-    EXPECT_LT(sp.jacobian_cols[k], (segment + 2) * l.node_size());
+    // A row of stage j (defects of segment j - 1, path rows at node j or segment j - 1's
+    // midpoint) touches only nodes j - 1 and j: the KKT matrix is block-tridiagonal by stage.
+    const int stage = l.constraint_stage(sp.jacobian_rows[k]);
+    EXPECT_GE(sp.jacobian_cols[k], (stage - 1) * l.node_size());
+    EXPECT_LT(sp.jacobian_cols[k], (stage + 1) * l.node_size());
   }
 }
 
@@ -210,11 +214,14 @@ TEST(Blocks, TheTraversalUsesEveryGeneratedKernelAsItsKind) {
   KernelNames seen;
   for (ObjectiveKind kind : {ObjectiveKind::kQuadratic, ObjectiveKind::kNorm,
                              ObjectiveKind::kExponential, ObjectiveKind::kUncertainty}) {
-    const Scenario s = testing::small_scenario(kind, 2, 1);
-    const Layout layout(s.horizon.segments, s.num_modelled_targets());
+    const Scenario s = testing::with_zones(testing::small_scenario(kind, 2, 1));
+    const Layout layout(s.horizon.segments, s.num_modelled_targets(),
+                        static_cast<int>(s.zones.size()), true);
     for_each_block(layout, KernelParameters(s, layout), seen);
   }
-  EXPECT_EQ(seen.constraints, names_of(generated::DefectKernels{}));
+  std::set<std::string> constraints = names_of(generated::DefectKernels{});
+  constraints.merge(names_of(generated::PathKernels{}));
+  EXPECT_EQ(seen.constraints, constraints);
   EXPECT_EQ(seen.objectives, names_of(generated::ObjectiveKernels{}));
 }
 

@@ -37,6 +37,28 @@ inline Scenario small_scenario(ObjectiveKind kind, int segments, int num_targets
   return s;
 }
 
+// Zones of both kinds (one static keep-out just off the start's path, one keep-in drifting
+// with the vessel) and a recovery at the vessel: every path row the NLP has, for the
+// derivative tests. The start (0, 0) lies on the allowed side of each.
+inline Scenario with_zones(Scenario s) {
+  s.vessel = Vessel{-20.0, 10.0, 2.5, 0.4};
+  Zone out;
+  out.name = "ship";
+  out.kind = ZoneKind::kKeepOut;
+  out.north_m = 12.0, out.east_m = 22.0, out.radius_m = 8.0, out.margin_m = 1.0;
+  Zone in;
+  in.name = "radio";
+  in.kind = ZoneKind::kKeepIn;
+  in.centred_on_vessel = true;
+  in.north_m = s.vessel->north_m, in.east_m = s.vessel->east_m;
+  in.drift_north_mps = s.vessel->velocity_north_mps();
+  in.drift_east_mps = s.vessel->velocity_east_mps();
+  in.radius_m = 400.0, in.margin_m = 20.0;
+  s.zones = {out, in};
+  s.recovery = Recovery{30.0, std::nullopt};
+  return s;
+}
+
 // docs/formulation.md row B2: quadratic, T1, S = 30, T = 1, weights (10, 120, 5).
 inline Scenario row_b2() {
   Scenario s = small_scenario(ObjectiveKind::kQuadratic, 30, 0);

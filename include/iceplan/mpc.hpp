@@ -116,6 +116,8 @@ struct MpcSummary {
   double accel_effort = 0.0;
   double bank_effort = 0.0;
   std::vector<MpcTargetSummary> targets;
+  std::vector<ZoneReport> zones;                  // along the flight, to each zone's real edge
+  std::optional<double> final_vessel_distance_m;  // from the flight's end to the vessel then
 };
 
 struct MpcResult {

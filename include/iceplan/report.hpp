@@ -3,6 +3,7 @@
 // and the information uncertainty the scenario's uncertainty model gives along the path.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,32 @@ struct TargetReport {
   double uncertainty_final = 0.0;     // U at the end of the horizon
 };
 
+// How near a path comes to a zone's real edge (radius_m, without the planning margin).
+// Clearance is signed, positive on the allowed side; a flown path violates a zone when its
+// clearance drops below -kZoneViolationTolerance_m somewhere (a cm: well above the RK4
+// re-simulation's own error, well below anything a crew would care about).
+inline constexpr double kZoneViolationTolerance_m = 0.01;
+// The plan's last node is held inside the recovery circle exactly; the flown path's end may
+// lie a little further out by the re-simulation's deviation (well under a metre on every
+// reference scenario): past this it counts as missed.
+inline constexpr double kRecoveryTolerance_m = 1.0;
+struct ZoneReport {
+  std::string name;
+  double min_clearance_m = 0.0;  // along the sampled (flown) path
+  double min_clearance_t_s = 0.0;
+  bool violated = false;
+  // Over the planned nodes and collocation points (where the NLP holds the plan to the zone),
+  // to the planning circle (radius_m +- margin_m):
+  // about 0 where the constraint is active, < 0 where the plan breaks it (an infeasible solve).
+  double planned_min_clearance_m = 0.0;
+};
+
+// Per zone, the closest approach along a sampled path (rows of `states` at times t_s, columns
+// N, E first).
+std::vector<ZoneReport> zone_clearances(const std::vector<double>& t_s,
+                                        const Eigen::MatrixXd& states,
+                                        const std::vector<Zone>& zones);
+
 struct PlanReport {
   Trajectory simulation;  // the planner's model flown with the plan's inputs (UAV states)
   double rk4_max_position_deviation_m = 0.0;  // simulation vs planned nodes
@@ -32,6 +59,9 @@ struct PlanReport {
   double bank_effort = 0.0;    // sum_j phi_j^2 over the nodes (rad^2)
   double path_length_m = 0.0;  // of the simulated path
   std::vector<TargetReport> targets;
+  std::vector<ZoneReport> zones;  // along the simulated path
+  // From the simulated path's end to the vessel at the end of the horizon (with a vessel).
+  std::optional<double> final_vessel_distance_m;
 };
 
 // The yardstick along a sampled path (an RK4 re-simulation, or an online flight): `states`

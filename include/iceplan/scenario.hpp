@@ -16,12 +16,14 @@ enum class HessianMode { kExact, kLimitedMemory };
 // How Ipopt's KKT systems are factored: by stage (src/kkt/), or by MUMPS (the reference).
 enum class LinearSolverKind { kStructured, kMumps };
 enum class InitialGuessKind { kStraight, kCollocation };
+enum class ZoneKind { kKeepOut, kKeepIn };
 
 // "quadratic", "norm", "exponential", "uncertainty": the spelling of the scenario file.
 const char* to_string(ObjectiveKind kind);
 const char* to_string(HessianMode mode);
 const char* to_string(LinearSolverKind kind);
 const char* to_string(InitialGuessKind kind);
+const char* to_string(ZoneKind kind);  // "keep_out", "keep_in"
 
 // dU/dt = U (alpha - b exp(-k rho)) + gamma, U(0) = initial.
 struct UncertaintyModel {
@@ -48,6 +50,58 @@ struct UavState {
   double east_m = 0.0;
   double speed_mps = 11.2;
   double heading_rad = 0.0;
+};
+
+// A circle the UAV must stay out of (keep_out: another ship, a berg's calving area) or inside
+// (keep_in: radio range, the operating area). Its centre moves at constant velocity, p0 + v t,
+// as the targets do; a zone tied to the vessel (`centre: vessel`) takes the vessel's position
+// and velocity, filled in by the loader. Invariant: radius_m > 0, margin_m >= 0 and, for
+// keep_in, margin_m < radius_m.
+struct Zone {
+  std::string name;
+  ZoneKind kind = ZoneKind::kKeepOut;
+  bool centred_on_vessel = false;
+  double north_m = 0.0;  // centre at t = 0
+  double east_m = 0.0;
+  double drift_north_mps = 0.0;
+  double drift_east_mps = 0.0;
+  double radius_m = 1.0;  // the real zone: what a violation is measured against
+  double margin_m = 0.0;  // how much further the planner keeps away from its edge
+
+  double north_at(double t_s) const { return north_m + drift_north_mps * t_s; }
+  double east_at(double t_s) const { return east_m + drift_east_mps * t_s; }
+  bool is_moving() const {
+    return centred_on_vessel || drift_north_mps != 0.0 || drift_east_mps != 0.0;
+  }
+  // The circle the plan is constrained by: grown by the margin for keep_out, shrunk for keep_in.
+  double planning_radius_m() const {
+    return kind == ZoneKind::kKeepOut ? radius_m + margin_m : radius_m - margin_m;
+  }
+  // Signed distance from (north, east) at time t to the real zone's edge, positive on the
+  // allowed side.
+  double clearance_m(double north, double east, double t_s) const;
+};
+
+// The ship that launches and recovers the UAV, at constant velocity; course clockwise from
+// north, as the UAV's heading.
+struct Vessel {
+  double north_m = 0.0;  // at t = 0
+  double east_m = 0.0;
+  double speed_mps = 0.0;
+  double course_rad = 0.0;
+
+  double velocity_north_mps() const;
+  double velocity_east_mps() const;
+  double north_at(double t_s) const { return north_m + velocity_north_mps() * t_s; }
+  double east_at(double t_s) const { return east_m + velocity_east_mps() * t_s; }
+};
+
+// The plan ends within radius_m of the vessel's position at the end of the horizon.
+struct Recovery {
+  double radius_m = 50.0;  // > 0
+  // Set by the online planner when the flight ends within the horizon: the plan is then to be
+  // within radius_m of the vessel this long after its start (the node nearest it) instead.
+  std::optional<double> within_s;
 };
 
 // Thesis Table 3.1. Invariant: every min < max.
@@ -147,6 +201,9 @@ struct Scenario {
   PlannerModel planner;
   std::optional<GeoReference> geo;
   std::optional<MpcSettings> mpc;
+  std::vector<Zone> zones;  // unique names
+  std::optional<Vessel> vessel;
+  std::optional<Recovery> recovery;  // requires a vessel
 
   // The number of uncertainty states K in the NLP: one per target for the uncertainty
   // objective, none otherwise.

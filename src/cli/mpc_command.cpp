@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/zone_lines.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/mpc.hpp"
 #include "iceplan/solve.hpp"
@@ -47,6 +48,7 @@ void print_summary(const Scenario& scenario, const MpcResult& result, const std:
     fmt::print("  {:<11} closest {:.2f} m at t = {} s; int U dt = {:.6g}\n", t.name,
                t.min_distance_m, format_number(t.min_distance_t_s), t.uncertainty_integral);
   }
+  print_zone_lines(scenario, s.zones, s.final_vessel_distance_m);
   fmt::print("  wrote       {}/\n", out);
 }
 

@@ -5,6 +5,7 @@
 
 #include "cli/command.hpp"
 #include "cli/positive_option.hpp"
+#include "cli/zone_lines.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/solve.hpp"
 #include "iceplan/writers.hpp"
@@ -40,6 +41,7 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
     fmt::print("  {:<11} closest {:.2f} m at t = {} s\n", t.name, t.min_distance_m,
                format_number(t.min_distance_t_s));
   }
+  print_zone_lines(scenario, report.zones, report.final_vessel_distance_m);
   fmt::print("  wrote       {}/\n", out_dir);
 }
 

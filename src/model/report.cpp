@@ -1,5 +1,7 @@
 #include "iceplan/report.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -40,6 +42,29 @@ PathScore score_sampled_path(const std::vector<double>& t_s, const Eigen::Matrix
   return score;
 }
 
+std::vector<ZoneReport> zone_clearances(const std::vector<double>& t_s,
+                                        const Eigen::MatrixXd& states,
+                                        const std::vector<Zone>& zones) {
+  std::vector<ZoneReport> reports;
+  for (const Zone& zone : zones) {
+    ZoneReport report;
+    report.name = zone.name;
+    report.min_clearance_m = std::numeric_limits<double>::infinity();
+    for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(t_s.size()); ++k) {
+      const double time = t_s[static_cast<std::size_t>(k)];
+      const double clearance =
+          zone.clearance_m(states(k, state::kNorth), states(k, state::kEast), time);
+      if (clearance < report.min_clearance_m) {
+        report.min_clearance_m = clearance;
+        report.min_clearance_t_s = time;
+      }
+    }
+    report.violated = report.min_clearance_m < -kZoneViolationTolerance_m;
+    reports.push_back(report);
+  }
+  return reports;
+}
+
 PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
                          double overflight_radius_m) {
   PlanReport report;
@@ -62,6 +87,43 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
       score_sampled_path(flown.t_s, flown.states, scoring.targets, overflight_radius_m);
   report.path_length_m = along.path_length_m;
   report.targets = along.targets;
+  report.zones = zone_clearances(flown.t_s, flown.states, scenario.zones);
+  // The plan's positions where the NLP holds it to the zones: nodes 1..S and each segment's
+  // Hermite-Simpson collocation point (x0 + x1)/2 + T/8 (f0 - f1), in the planner's model.
+  ContinuousModel uav_only = planner_model(scenario);
+  uav_only.targets.clear();  // only the UAV's rates: the nodes below have no uncertainty states
+  const double T = solution.segment_length_s;
+  std::vector<std::array<double, 3>> planned_points;  // north, east, t
+  for (int j = 1; j < solution.num_nodes(); ++j) {
+    planned_points.push_back(
+        {solution.states(j, state::kNorth), solution.states(j, state::kEast), solution.time_s(j)});
+  }
+  for (int s = 0; s + 1 < solution.num_nodes(); ++s) {
+    const Eigen::VectorXd node0 = solution.states.row(s).leftCols(state::kNumUav).transpose();
+    const Eigen::VectorXd node1 = solution.states.row(s + 1).leftCols(state::kNumUav).transpose();
+    const Input u0{solution.inputs(s, 0), solution.inputs(s, 1)};
+    const Input u1{solution.inputs(s + 1, 0), solution.inputs(s + 1, 1)};
+    const Eigen::VectorXd f0 = rates(uav_only, solution.time_s(s), node0, u0);
+    const Eigen::VectorXd f1 = rates(uav_only, solution.time_s(s + 1), node1, u1);
+    const Eigen::VectorXd mid = 0.5 * (node0 + node1) + T / 8.0 * (f0 - f1);
+    planned_points.push_back({mid[state::kNorth], mid[state::kEast], solution.time_s(s) + T / 2});
+  }
+  for (std::size_t z = 0; z < scenario.zones.size(); ++z) {
+    const Zone& zone = scenario.zones[z];
+    double planned = std::numeric_limits<double>::infinity();
+    for (const auto& [north, east, time] : planned_points) {
+      // clearance_m measures to radius_m; the plan is held to radius_m +- margin_m.
+      planned = std::min(planned, zone.clearance_m(north, east, time) - zone.margin_m);
+    }
+    report.zones[z].planned_min_clearance_m = planned;
+  }
+  if (scenario.vessel) {
+    const double end_s = solution.time_s(solution.num_nodes() - 1);
+    const Eigen::Index last = flown.states.rows() - 1;
+    report.final_vessel_distance_m =
+        std::hypot(flown.states(last, state::kNorth) - scenario.vessel->north_at(end_s),
+                   flown.states(last, state::kEast) - scenario.vessel->east_at(end_s));
+  }
   // The closest approach is the planned nodes', not the re-simulation's: the plan is what is
   // flown, the re-simulation only checks it.
   for (std::size_t t = 0; t < scenario.targets.size(); ++t) {

@@ -20,6 +20,22 @@ const Scenario& Beliefs::at(double t_s, const Plant& plant) {
     target.east_m = truth[i].east_at(heard_s) + report_age_s * target.drift_east_mps;
     target.uncertainty.initial = x[state::uncertainty(static_cast<int>(i))];
   }
+  for (std::size_t z = 0; z < told_.zones.size(); ++z) {
+    told_.zones[z].north_m = zones_at_takeoff_[z].north_at(t_s);
+    told_.zones[z].east_m = zones_at_takeoff_[z].east_at(t_s);
+  }
+  if (told_.vessel) {
+    told_.vessel->north_m = vessel_at_takeoff_->north_at(t_s);
+    told_.vessel->east_m = vessel_at_takeoff_->east_at(t_s);
+  }
+  // Recovery is at the end of the flight: once that is within the horizon, the plan is to be
+  // at the vessel then, not at the horizon's end.
+  if (told_.recovery) {
+    const double remaining_s = mpc.duration_s - t_s;
+    const double horizon_s = told_.horizon.segments * told_.horizon.segment_length_s;
+    told_.recovery->within_s =
+        remaining_s < horizon_s ? std::optional<double>(remaining_s) : std::nullopt;
+  }
   return told_;
 }
 

@@ -4,7 +4,7 @@
 //
 // A visitor provides
 //   template <Kernel K> void constraint(const Locals<K>& locals, const double* params,
-//                                       int first_row);  // K a DefectKernel
+//                                       int first_row);  // K a Defect- or PathKernel
 //   template <Kernel K> void objective(const Locals<K>& locals, const double* params);
 //                                       // K an ObjectiveKernel
 #pragma once
@@ -17,7 +17,7 @@ namespace iceplan {
 
 // The traversal hands a kernel to a visitor only as the kind the generator lists it as, so a
 // defect is never summed into the objective nor a term placed in g.
-template <DefectKernel K, class Visitor>
+template <ConstraintKernel K, class Visitor>
 void visit_constraint(Visitor& visit, const Locals<K>& locals, const double* params,
                       int first_row) {
   visit.template constraint<K>(locals, params, first_row);
@@ -37,6 +37,25 @@ void for_each_constraint_block(const Layout& layout, const KernelParameters& par
     for (int t = 0; t < layout.num_modelled_targets(); ++t) {
       visit_constraint<generated::UncertaintyDefect>(visit, layout.target_locals(s, t),
                                                      params.target(s, t), layout.target_row(s, t));
+    }
+  }
+  for (int z = 0; z < layout.num_zones(); ++z) {
+    for (int j = 1; j < layout.num_nodes(); ++j) {
+      visit_constraint<generated::ZoneAtNode>(
+          visit, layout.position_locals<generated::ZoneAtNode>(j), params.zone_at_node(j, z),
+          layout.zone_node_row(j, z));
+    }
+    for (int s = 0; s < layout.num_segments(); ++s) {
+      visit_constraint<generated::ZoneAtMidpoint>(visit, layout.midpoint_locals(s),
+                                                  params.zone_at_midpoint(s, z),
+                                                  layout.zone_midpoint_row(s, z));
+    }
+  }
+  if (layout.has_recovery()) {
+    for (int j = 1; j < layout.num_nodes(); ++j) {
+      visit_constraint<generated::ZoneAtNode>(visit,
+                                              layout.position_locals<generated::ZoneAtNode>(j),
+                                              params.recovery(j), layout.recovery_row(j));
     }
   }
 }

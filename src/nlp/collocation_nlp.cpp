@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "iceplan/dynamics.hpp"
 #include "nlp/blocks.hpp"
@@ -118,21 +119,54 @@ struct HessianValues {
   }
 };
 
+std::vector<ZoneKind> zone_kinds(const Scenario& scenario) {
+  std::vector<ZoneKind> kinds;
+  for (const Zone& zone : scenario.zones) kinds.push_back(zone.kind);
+  return kinds;
+}
+
 }  // namespace
 
 CollocationNlp::CollocationNlp(const Scenario& scenario)
-    : layout_(scenario.horizon.segments, scenario.num_modelled_targets()),
+    : zone_kinds_(zone_kinds(scenario)),
+      layout_(scenario.horizon.segments, scenario.num_modelled_targets(),
+              static_cast<int>(scenario.zones.size()), scenario.recovery.has_value()),
       params_(scenario, layout_),
       sparsity_(build_sparsity(layout_, params_)),
       z_lower_(layout_.num_variables()),
       z_upper_(layout_.num_variables()),
       hessian_scratch_(static_cast<std::size_t>(largest_hessian(generated::AllKernels{}))) {
   variable_bounds(scenario, z_lower_, z_upper_);
+  constraint_bounds(g_lower_, g_upper_);
 }
 
 void CollocationNlp::update(const Scenario& scenario) {
+  if (zone_kinds(scenario) != zone_kinds_ ||
+      scenario.recovery.has_value() != layout_.has_recovery()) {
+    throw std::invalid_argument("CollocationNlp::update: the zones or the recovery changed");
+  }
   params_.assign(scenario);
   variable_bounds(scenario, z_lower_, z_upper_);
+}
+
+void CollocationNlp::constraint_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  lower.setZero(layout_.num_constraints());
+  upper.setZero(layout_.num_constraints());
+  for (int z = 0; z < layout_.num_zones(); ++z) {
+    const bool keep_out = zone_kinds_[static_cast<std::size_t>(z)] == ZoneKind::kKeepOut;
+    auto bound = [&](int row) {
+      lower[row] = keep_out ? 1.0 : -kInfinity;
+      upper[row] = keep_out ? kInfinity : 1.0;
+    };
+    for (int j = 1; j < layout_.num_nodes(); ++j) bound(layout_.zone_node_row(j, z));
+    for (int s = 0; s < layout_.num_segments(); ++s) bound(layout_.zone_midpoint_row(s, z));
+  }
+  if (layout_.has_recovery()) {
+    for (int j = 1; j < layout_.num_nodes(); ++j) {
+      lower[layout_.recovery_row(j)] = -kInfinity;
+      upper[layout_.recovery_row(j)] = 1.0;
+    }
+  }
 }
 
 void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& lower,
@@ -155,6 +189,14 @@ void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& 
   }
 }
 
+double CollocationNlp::max_constraint_violation(const Eigen::VectorXd& g) const {
+  double violation = 0.0;
+  for (Eigen::Index row = 0; row < g.size(); ++row) {
+    violation = std::max({violation, g_lower_[row] - g[row], g[row] - g_upper_[row]});
+  }
+  return violation;
+}
+
 kkt::StageMap CollocationNlp::stage_map() const {
   kkt::StageMap map;
   map.num_stages = layout_.num_stages();
@@ -164,7 +206,7 @@ kkt::StageMap CollocationNlp::stage_map() const {
   }
   for (int row = 0; row < layout_.num_constraints(); ++row) {
     map.constraint_stage.push_back(layout_.constraint_stage(row));
-    map.constraint_equality.push_back(1);  // every defect is an equality
+    map.constraint_equality.push_back(g_lower_[row] == g_upper_[row] ? 1 : 0);
   }
   return map;
 }
@@ -233,8 +275,8 @@ bool CollocationNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::
                                      Ipopt::Index m, Ipopt::Number* g_l, Ipopt::Number* g_u) {
   std::copy(z_lower_.data(), z_lower_.data() + n, x_l);
   std::copy(z_upper_.data(), z_upper_.data() + n, x_u);
-  std::fill(g_l, g_l + m, 0.0);
-  std::fill(g_u, g_u + m, 0.0);
+  std::copy(g_lower_.data(), g_lower_.data() + m, g_l);
+  std::copy(g_upper_.data(), g_upper_.data() + m, g_u);
   return true;
 }
 

@@ -34,6 +34,11 @@ class CollocationNlp : public Ipopt::TNLP {
   // upper), +-2e19 (none, to Ipopt) elsewhere. The one place bounds are made; the hot start asks.
   void variable_bounds(const Scenario& scenario, Eigen::VectorXd& lower,
                        Eigen::VectorXd& upper) const;
+  // The bounds on g: 0 for every defect; for a path row [1, inf) outside a keep-out circle,
+  // (-inf, 1] inside a keep-in or the recovery circle (the rows are (rho / r)^2).
+  void constraint_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  // max over the rows of g of how far g lies outside its bounds (0 when feasible).
+  double max_constraint_violation(const Eigen::VectorXd& g) const;
   // The stage of every variable and constraint, with what Ipopt keeps of them (src/kkt/).
   kkt::StageMap stage_map() const;
 
@@ -84,10 +89,12 @@ class CollocationNlp : public Ipopt::TNLP {
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
  private:
+  std::vector<ZoneKind> zone_kinds_;
   Layout layout_;
   KernelParameters params_;
   Sparsity sparsity_;
   Eigen::VectorXd z_lower_, z_upper_;
+  Eigen::VectorXd g_lower_, g_upper_;
   Eigen::VectorXd start_z_, start_constraint_mult_, start_lower_mult_, start_upper_mult_;
   mutable std::vector<double> hessian_scratch_;
   double evaluation_wall_time_s_ = 0.0;

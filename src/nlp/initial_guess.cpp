@@ -80,6 +80,48 @@ struct SegmentDefect {
   }
 };
 
+// How far onto the allowed side of a zone's planning circle a guessed node is moved: a start
+// on the edge would put Ipopt's first iterate on an active constraint for no reason.
+constexpr double kKeepOutGuessFactor = 1.1;
+constexpr double kKeepInGuessFactor = 0.9;
+
+// Moves every node (after the fixed start) that lies on the forbidden side of a zone to the
+// allowed side. Out of a keep-out circle a node moves sideways, across its own heading, onto
+// the grown circle (to the side it already leans to, left when it is dead centre): a straight
+// flight through the circle becomes a detour around it, where a start deep inside would leave
+// Ipopt to find the way out along gradients that point radially (and vanish at the centre), and
+// a radial push would pile the nodes up fore and aft of the circle. Into a keep-in circle a node
+// moves radially.
+void move_nodes_out_of_zones(const Scenario& scenario, const Layout& layout, Eigen::VectorXd& z) {
+  const double T = scenario.horizon.segment_length_s;
+  for (const Zone& zone : scenario.zones) {
+    const bool keep_out = zone.kind == ZoneKind::kKeepOut;
+    const double target_radius =
+        zone.planning_radius_m() * (keep_out ? kKeepOutGuessFactor : kKeepInGuessFactor);
+    for (int j = 1; j < layout.num_nodes(); ++j) {
+      double& north = z[layout.state(j, Layout::kNorth)];
+      double& east = z[layout.state(j, Layout::kEast)];
+      const double cn = zone.north_at(j * T), ce = zone.east_at(j * T);
+      const double dn = north - cn, de = east - ce;
+      const double d = std::hypot(dn, de);
+      if (keep_out ? d >= target_radius : d <= target_radius) continue;
+      if (!keep_out) {
+        north = cn + target_radius * dn / d;
+        east = ce + target_radius * de / d;
+        continue;
+      }
+      const double heading = z[layout.state(j, Layout::kHeading)];
+      const double un = std::cos(heading), ue = std::sin(heading);
+      const double along = dn * un + de * ue;
+      const double across = -dn * ue + de * un;  // > 0: right of the heading
+      const double side = across > 0.0 ? 1.0 : -1.0;
+      const double reach = std::sqrt(std::max(0.0, target_radius * target_radius - along * along));
+      north = cn + along * un - side * reach * ue;
+      east = ce + along * ue + side * reach * un;
+    }
+  }
+}
+
 }  // namespace
 
 Eigen::VectorXd straight_flight_guess(const Scenario& scenario, const Layout& layout) {
@@ -120,13 +162,11 @@ Eigen::VectorXd collocation_guess(const Scenario& scenario, const Layout& layout
 }
 
 Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout) {
-  switch (scenario.initial_guess) {
-    case InitialGuessKind::kStraight:
-      return straight_flight_guess(scenario, layout);
-    case InitialGuessKind::kCollocation:
-      return collocation_guess(scenario, layout);
-  }
-  return straight_flight_guess(scenario, layout);
+  Eigen::VectorXd z = scenario.initial_guess == InitialGuessKind::kCollocation
+                          ? collocation_guess(scenario, layout)
+                          : straight_flight_guess(scenario, layout);
+  move_nodes_out_of_zones(scenario, layout, z);
+  return z;
 }
 
 }  // namespace iceplan

@@ -17,7 +17,8 @@ Eigen::VectorXd straight_flight_guess(const Scenario& scenario, const Layout& la
 // satisfies every defect (to 1e-12) instead of only approximately (RK4).
 Eigen::VectorXd collocation_guess(const Scenario& scenario, const Layout& layout);
 
-// The guess scenario.initial_guess names.
+// The guess scenario.initial_guess names, its nodes then moved to the allowed side of every
+// zone (radially, to 1.1 times a keep-out planning radius or 0.9 times a keep-in one).
 Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout);
 
 }  // namespace iceplan

@@ -38,6 +38,14 @@ inline constexpr bool kListed<K, generated::KernelList<Listed...>> = (std::is_sa
 template <class K>
 concept DefectKernel = Kernel<K> && kListed<K, generated::DefectKernels>;
 
+// Rows that are inequality constraints at one node or one segment's collocation point.
+template <class K>
+concept PathKernel = Kernel<K> && kListed<K, generated::PathKernels>;
+
+// Rows of g: equalities (defects) or inequalities (path rows).
+template <class K>
+concept ConstraintKernel = DefectKernel<K> || PathKernel<K>;
+
 // One row: a term added to the objective.
 template <class K>
 concept ObjectiveKernel = Kernel<K> && kListed<K, generated::ObjectiveKernels> && K::kNumRows == 1;

@@ -1,18 +1,33 @@
 #include "nlp/kernel_params.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace iceplan {
+
+int recovery_node(const Scenario& scenario) {
+  const int S = scenario.horizon.segments;
+  if (!scenario.recovery || !scenario.recovery->within_s) return S;
+  const double node = std::round(*scenario.recovery->within_s / scenario.horizon.segment_length_s);
+  return static_cast<int>(std::clamp(node, 1.0, static_cast<double>(S)));
+}
 
 KernelParameters::KernelParameters(const Scenario& scenario, const Layout& layout)
     : num_segments_(layout.num_segments()),
       num_modelled_targets_(layout.num_modelled_targets()),
       num_objective_targets_(static_cast<int>(scenario.targets.size())),
+      num_zones_(layout.num_zones()),
+      has_recovery_(layout.has_recovery()),
       objective_kind_(scenario.objective.kind),
       uav_(static_cast<std::size_t>(num_segments_ * kUavStride)),
       target_(static_cast<std::size_t>(num_segments_ * num_modelled_targets_ * kTargetStride)),
       distance_(
-          static_cast<std::size_t>(layout.num_nodes() * num_objective_targets_ * kDistanceStride)) {
+          static_cast<std::size_t>(layout.num_nodes() * num_objective_targets_ * kDistanceStride)),
+      zone_node_(static_cast<std::size_t>(layout.num_nodes() * num_zones_ * kZoneNodeStride)),
+      zone_midpoint_(static_cast<std::size_t>(num_segments_ * num_zones_ * kZoneMidpointStride)),
+      recovery_(has_recovery_ ? static_cast<std::size_t>(layout.num_nodes() * kZoneNodeStride)
+                              : 0) {
   assign(scenario);
 }
 
@@ -20,7 +35,9 @@ void KernelParameters::assign(const Scenario& scenario) {
   if (scenario.horizon.segments != num_segments_ ||
       scenario.num_modelled_targets() != num_modelled_targets_ ||
       static_cast<int>(scenario.targets.size()) != num_objective_targets_ ||
-      scenario.objective.kind != objective_kind_) {
+      scenario.objective.kind != objective_kind_ ||
+      static_cast<int>(scenario.zones.size()) != num_zones_ ||
+      (scenario.recovery.has_value() && scenario.vessel.has_value()) != has_recovery_) {
     throw std::invalid_argument("KernelParameters::assign: the scenario changed shape");
   }
   using generated::ExponentialDistance;
@@ -89,6 +106,44 @@ void KernelParameters::assign(const Scenario& scenario) {
         case ObjectiveKind::kUncertainty:
           break;
       }
+    }
+  }
+  // Zones and the recovery circle about the vessel, as known (the crew's own plan): centres at
+  // node and collocation times.
+  using generated::ZoneAtMidpoint;
+  using generated::ZoneAtNode;
+  auto place = [](double* p, int north, int east, int inverse, double centre_north,
+                  double centre_east, double radius_m) {
+    p[north] = centre_north;
+    p[east] = centre_east;
+    p[inverse] = 1.0 / (radius_m * radius_m);
+  };
+  for (int z = 0; z < num_zones_; ++z) {
+    const Zone& zone = scenario.zones[static_cast<std::size_t>(z)];
+    const double r = zone.planning_radius_m();
+    for (int j = 0; j <= num_segments_; ++j) {
+      place(&zone_node_[(j * num_zones_ + z) * kZoneNodeStride], ZoneAtNode::kParamCentreNorth,
+            ZoneAtNode::kParamCentreEast, ZoneAtNode::kParamInverseRadiusSquared,
+            zone.north_at(j * T), zone.east_at(j * T), r);
+    }
+    for (int s = 0; s < num_segments_; ++s) {
+      double* p = &zone_midpoint_[(s * num_zones_ + z) * kZoneMidpointStride];
+      p[ZoneAtMidpoint::kParamSegmentLength] = T;
+      p[ZoneAtMidpoint::kParamWindNorth] = wind.north_mps;
+      p[ZoneAtMidpoint::kParamWindEast] = wind.east_mps;
+      place(p, ZoneAtMidpoint::kParamCentreNorth, ZoneAtMidpoint::kParamCentreEast,
+            ZoneAtMidpoint::kParamInverseRadiusSquared, zone.north_at((s + 0.5) * T),
+            zone.east_at((s + 0.5) * T), r);
+    }
+  }
+  if (has_recovery_) {
+    const int at_node = recovery_node(scenario);
+    for (int j = 0; j <= num_segments_; ++j) {
+      double* p = &recovery_[j * kZoneNodeStride];
+      place(p, ZoneAtNode::kParamCentreNorth, ZoneAtNode::kParamCentreEast,
+            ZoneAtNode::kParamInverseRadiusSquared, scenario.vessel->north_at(j * T),
+            scenario.vessel->east_at(j * T), scenario.recovery->radius_m);
+      if (j != at_node) p[ZoneAtNode::kParamInverseRadiusSquared] = 0.0;
     }
   }
   uncertainty_level_[UncertaintyLevel::kParamWeight] = w.target;

@@ -14,6 +14,10 @@
 
 namespace iceplan {
 
+// The node at which the plan must be within the recovery radius of the vessel: the last, or
+// the one nearest recovery.within_s (an online flight whose end is within the horizon).
+int recovery_node(const Scenario& scenario);
+
 class KernelParameters {
  public:
   // Room for the widest distance-term parameter tuple: one stride serves every kind.
@@ -37,20 +41,36 @@ class KernelParameters {
   const double* distance_term(int node, int target) const {
     return &distance_[(node * num_objective_targets_ + target) * kDistanceStride];
   }
+  // Zone z's circle at node j (1..S) and at segment s's collocation point; the recovery
+  // circle about the vessel at node j: binding at the recovery node, 0 (no radius) elsewhere.
+  const double* zone_at_node(int node, int zone) const {
+    return &zone_node_[(node * num_zones_ + zone) * kZoneNodeStride];
+  }
+  const double* zone_at_midpoint(int segment, int zone) const {
+    return &zone_midpoint_[(segment * num_zones_ + zone) * kZoneMidpointStride];
+  }
+  const double* recovery(int node) const { return &recovery_[node * kZoneNodeStride]; }
   const double* uncertainty_term() const { return uncertainty_level_.data(); }
   const double* input_effort() const { return effort_.data(); }
 
  private:
   static constexpr int kUavStride = generated::UavDefect::kNumParams;
   static constexpr int kTargetStride = generated::UncertaintyDefect::kNumParams;
+  static constexpr int kZoneNodeStride = generated::ZoneAtNode::kNumParams;
+  static constexpr int kZoneMidpointStride = generated::ZoneAtMidpoint::kNumParams;
 
   int num_segments_;
   int num_modelled_targets_;
   int num_objective_targets_;
+  int num_zones_;
+  bool has_recovery_;
   ObjectiveKind objective_kind_;
   std::vector<double> uav_;
   std::vector<double> target_;
   std::vector<double> distance_;
+  std::vector<double> zone_node_;
+  std::vector<double> zone_midpoint_;
+  std::vector<double> recovery_;
   std::array<double, generated::UncertaintyLevel::kNumParams> uncertainty_level_{};
   std::array<double, generated::InputEffort::kNumParams> effort_{};
 };

@@ -4,10 +4,23 @@
 
 namespace iceplan {
 
-Layout::Layout(int num_segments, int num_modelled_targets)
-    : num_segments_(num_segments), num_modelled_targets_(num_modelled_targets) {
+Layout::Layout(int num_segments, int num_modelled_targets, int num_zones, bool recovery)
+    : num_segments_(num_segments),
+      num_modelled_targets_(num_modelled_targets),
+      num_zones_(num_zones),
+      recovery_(recovery) {
   if (num_segments <= 0) throw std::invalid_argument("Layout: num_segments must be > 0");
   if (num_modelled_targets < 0) throw std::invalid_argument("Layout: negative target count");
+  if (num_zones < 0) throw std::invalid_argument("Layout: negative zone count");
+}
+
+int Layout::constraint_stage(int g_row) const {
+  if (is_defect_row(g_row)) return g_row / num_states() + 1;
+  if (recovery_ && g_row >= recovery_row(1)) return g_row - recovery_row(1) + 1;
+  const int zone_row = g_row - num_defects();
+  // Node rows are numbered from node 1; a midpoint row of segment s touches node s + 1.
+  const int block = zone_row / num_zones_;
+  return block < num_segments_ ? block + 1 : block - num_segments_ + 1;
 }
 
 namespace {
@@ -25,6 +38,10 @@ Locals<K> segment_locals(const Layout& layout, int segment) {
 }
 
 }  // namespace
+
+Locals<generated::ZoneAtMidpoint> Layout::midpoint_locals(int segment) const {
+  return segment_locals<generated::ZoneAtMidpoint>(*this, segment);
+}
 
 Locals<generated::UavDefect> Layout::uav_locals(int segment) const {
   return segment_locals<generated::UavDefect>(*this, segment);

@@ -2,7 +2,12 @@
 //
 // z is node-major: z = [x^0, u^0, x^1, u^1, ..., x^S, u^S] with
 // x = [N, E, V, psi, U_0 .. U_{K-1}] (n = 4 + K) and u = [a, phi] (m = 2).
-// g is segment-major: g = [d^0; ...; d^{S-1}], d^s = [uav rows N, E, V, psi; U_0 .. U_{K-1}].
+// g is segment-major: g = [d^0; ...; d^{S-1}], d^s = [uav rows N, E, V, psi; U_0 .. U_{K-1}],
+// followed by the path rows (inequalities): every zone at nodes 1..S (node 0 is the fixed
+// start, checked by the scenario loader), every zone at each segment's collocation point, and
+// a recovery row at nodes 1..S, of which the parameters make one binding (the node where the
+// flight is to end: S offline, earlier once an online flight's end is within the horizon) and
+// the others constant 0, so that the structure never changes during a flight.
 // This is the only place that does index arithmetic on z and g.
 #pragma once
 
@@ -26,7 +31,7 @@ class Layout {
   static constexpr int kAccel = input::kAccel;
   static constexpr int kBank = input::kBank;
 
-  Layout(int num_segments, int num_modelled_targets);
+  Layout(int num_segments, int num_modelled_targets, int num_zones = 0, bool recovery = false);
 
   int num_segments() const { return num_segments_; }
   int num_nodes() const { return num_segments_ + 1; }
@@ -34,7 +39,13 @@ class Layout {
   int num_states() const { return kNumUavStates + num_modelled_targets_; }  // n
   int node_size() const { return num_states() + kNumInputs; }               // n + m
   int num_variables() const { return num_nodes() * node_size(); }
-  int num_constraints() const { return num_segments_ * num_states(); }
+  int num_zones() const { return num_zones_; }
+  bool has_recovery() const { return recovery_; }
+  int num_defects() const { return num_segments_ * num_states(); }
+  int num_path_rows() const {
+    return 2 * num_segments_ * num_zones_ + (recovery_ ? num_segments_ : 0);
+  }
+  int num_constraints() const { return num_defects() + num_path_rows(); }
 
   // Index in z.
   int state(int node, int i) const { return node * node_size() + i; }
@@ -52,6 +63,16 @@ class Layout {
   int target_row(int segment, int target) const {
     return defect_row(segment, kNumUavStates + target);
   }
+  bool is_defect_row(int g_row) const { return g_row < num_defects(); }
+  int zone_node_row(int node, int zone) const {  // node 1..S
+    return num_defects() + (node - 1) * num_zones_ + zone;
+  }
+  int zone_midpoint_row(int segment, int zone) const {
+    return num_defects() + (num_segments_ + segment) * num_zones_ + zone;
+  }
+  int recovery_row(int node) const {  // node 1..S
+    return num_defects() + 2 * num_segments_ * num_zones_ + node - 1;
+  }
 
   // Stages of the KKT system (src/kkt/): node j's variables and the defects of segment j - 1,
   // the last node those rows touch. Ordered by stage the KKT matrix is block-tridiagonal, and
@@ -59,15 +80,17 @@ class Layout {
   // states leave stage 0 with only its inputs, so segment 0's defects could not go there).
   int num_stages() const { return num_nodes(); }
   int variable_stage(int z_index) const { return z_index / node_size(); }
-  int constraint_stage(int g_row) const { return g_row / num_states() + 1; }
+  // A path row joins the stage of the last node it touches, as a defect does.
+  int constraint_stage(int g_row) const;
 
   // z indices of the kernels' local tuples for segment s (nodes s and s+1), each entry placed
   // by the kernel's name for it (src/nlp/generated/).
   Locals<generated::UavDefect> uav_locals(int segment) const;
   Locals<generated::UncertaintyDefect> target_locals(int segment, int target) const;
+  Locals<generated::ZoneAtMidpoint> midpoint_locals(int segment) const;
 
   // z indices of the per-node objective terms' local tuples.
-  template <class DistanceTerm>  // QuadraticDistance, NormDistance or ExponentialDistance
+  template <class DistanceTerm>  // Quadratic-, Norm-, ExponentialDistance or ZoneAtNode
   Locals<DistanceTerm> position_locals(int node) const {
     Locals<DistanceTerm> locals{};
     locals[DistanceTerm::kLocalNorth] = state(node, kNorth);
@@ -89,6 +112,8 @@ class Layout {
  private:
   int num_segments_;
   int num_modelled_targets_;
+  int num_zones_;
+  bool recovery_;
 };
 
 }  // namespace iceplan

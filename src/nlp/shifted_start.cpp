@@ -114,6 +114,23 @@ WarmStart shift_plan(const CollocationNlp& nlp, const Solution& previous, int el
     copy_segment(previous.constraint_multipliers, std::min(s + e, S - 1),
                  warm.constraint_multipliers, s);
   }
+  // Path rows move with their node or segment, as the defects do.
+  const Eigen::VectorXd& before = previous.constraint_multipliers;
+  Eigen::VectorXd& after = warm.constraint_multipliers;
+  for (int z = 0; z < layout.num_zones(); ++z) {
+    for (int j = 1; j <= S; ++j) {
+      after[layout.zone_node_row(j, z)] = before[layout.zone_node_row(std::min(j + e, S), z)];
+    }
+    for (int s = 0; s < S; ++s) {
+      after[layout.zone_midpoint_row(s, z)] =
+          before[layout.zone_midpoint_row(std::min(s + e, S - 1), z)];
+    }
+  }
+  if (layout.has_recovery()) {
+    for (int j = 1; j <= S; ++j) {
+      after[layout.recovery_row(j)] = before[layout.recovery_row(std::min(j + e, S))];
+    }
+  }
   for (int j = 0; j <= S; ++j) {
     copy_node(previous.lower_bound_multipliers, std::min(j + e, S), warm.lower_bound_multipliers,
               j);

@@ -228,7 +228,7 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
     solution.lower_bound_multipliers = result.lower_bound_multipliers;
     solution.upper_bound_multipliers = result.upper_bound_multipliers;
     summary.objective_value = result.objective_value;
-    summary.max_constraint_violation = result.g.size() > 0 ? result.g.cwiseAbs().maxCoeff() : 0.0;
+    summary.max_constraint_violation = nlp.max_constraint_violation(result.g);
   } else {
     // Ipopt stopped before it had a point (invalid option, setup failure): report the start.
     solution.z = warm != nullptr ? warm->z : initial_guess(scenario, layout);

@@ -59,15 +59,57 @@ nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardst
                     {key::geo::kOriginAlt_m, scenario.geo->origin_alt_m},
                     {key::geo::kAltitude_m, scenario.geo->altitude_m}};
   }
+  if (!scenario.zones.empty()) {
+    nlohmann::json zones = nlohmann::json::array();
+    for (std::size_t z = 0; z < scenario.zones.size(); ++z) {
+      const Zone& zone = scenario.zones[z];
+      const ZoneReport& r = yardstick.zones[z];
+      const double violation_m = r.violated ? -r.min_clearance_m : 0.0;
+      zones.push_back({{key::zone::kName, zone.name},
+                       {key::zone::kKind, to_string(zone.kind)},
+                       {key::zone::kCentre, zone.centred_on_vessel ? "vessel" : "fixed"},
+                       {key::zone::kNorth_m, zone.north_m},
+                       {key::zone::kEast_m, zone.east_m},
+                       {key::zone::kRadius_m, zone.radius_m},
+                       {key::zone::kMargin_m, zone.margin_m},
+                       {key::zone::kDriftNorth_mps, zone.drift_north_mps},
+                       {key::zone::kDriftEast_mps, zone.drift_east_mps},
+                       {key::zone::kMinClearance_m, r.min_clearance_m},
+                       {key::zone::kMinClearanceTime_s, r.min_clearance_t_s},
+                       {key::zone::kViolated, r.violated},
+                       {key::zone::kViolation_m, violation_m},
+                       {key::zone::kViolationTime_s,
+                        r.violated ? nlohmann::json(r.min_clearance_t_s) : nlohmann::json(nullptr)},
+                       {key::zone::kPlannedMinClearance_m, r.planned_min_clearance_m}});
+    }
+    j[key::kZones] = zones;
+  }
+  if (scenario.vessel) {
+    j[key::kVessel] = {{key::vessel::kNorth_m, scenario.vessel->north_m},
+                       {key::vessel::kEast_m, scenario.vessel->east_m},
+                       {key::vessel::kSpeed_mps, scenario.vessel->speed_mps},
+                       {key::vessel::kCourse_rad, scenario.vessel->course_rad}};
+  }
+  if (scenario.recovery && scenario.vessel) {
+    j[key::kRecovery] = {
+        {key::recovery::kRadius_m, scenario.recovery->radius_m},
+        {key::recovery::kAtEnd, true},
+        {key::recovery::kNorth_m, scenario.vessel->north_at(yardstick.end_time_s)},
+        {key::recovery::kEast_m, scenario.vessel->east_at(yardstick.end_time_s)},
+        {key::recovery::kFinalDistance_m, yardstick.final_vessel_distance_m
+                                              ? nlohmann::json(*yardstick.final_vessel_distance_m)
+                                              : nlohmann::json(nullptr)}};
+  }
   return j;
 }
 
 nlohmann::json solve_summary_json(const Scenario& scenario, const Solution& solution,
                                   const PlanReport& report) {
   const SolveSummary& s = solution.summary;
-  nlohmann::json j =
-      shared_summary_json(scenario, {report.overflight_radius_m, report.path_length_m,
-                                     report.accel_effort, report.bank_effort, report.targets});
+  nlohmann::json j = shared_summary_json(
+      scenario, {report.overflight_radius_m, report.path_length_m, report.accel_effort,
+                 report.bank_effort, report.targets, report.zones, report.final_vessel_distance_m,
+                 solution.time_s(solution.num_nodes() - 1)});
   j[key::kInitialGuess] = to_string(scenario.initial_guess);
   j[key::kStatus] = s.status;
   j[key::kStatusMessage] = s.status_message;

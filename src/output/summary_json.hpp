@@ -39,7 +39,10 @@ inline constexpr const char* kBankEffort_rad2 = "bank_effort_rad2";
 inline constexpr const char* kTargets = "targets";
 inline constexpr const char* kWind = "wind";
 inline constexpr const char* kPlanner = "planner";
-inline constexpr const char* kGeo = "geo";  // only for a geo-referenced scenario
+inline constexpr const char* kGeo = "geo";            // only for a geo-referenced scenario
+inline constexpr const char* kZones = "zones";        // only with zones
+inline constexpr const char* kVessel = "vessel";      // only with a vessel
+inline constexpr const char* kRecovery = "recovery";  // only with a recovery
 
 // Written by iceplan solve only.
 inline constexpr const char* kInitialGuess = "initial_guess";
@@ -107,6 +110,36 @@ inline constexpr const char* kOverflights = "overflights";
 inline constexpr const char* kUncertaintyIntegral = "uncertainty_integral";
 inline constexpr const char* kUncertaintyFinal = "uncertainty_final";
 }  // namespace target
+namespace zone {  // an entry of zones
+inline constexpr const char* kName = "name";
+inline constexpr const char* kKind = "kind";
+inline constexpr const char* kCentre = "centre";  // "fixed" | "vessel"
+inline constexpr const char* kNorth_m = "north_m";
+inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kRadius_m = "radius_m";
+inline constexpr const char* kMargin_m = "margin_m";
+inline constexpr const char* kDriftNorth_mps = "drift_north_mps";
+inline constexpr const char* kDriftEast_mps = "drift_east_mps";
+inline constexpr const char* kMinClearance_m = "min_clearance_m";
+inline constexpr const char* kMinClearanceTime_s = "min_clearance_t_s";
+inline constexpr const char* kViolated = "violated";
+inline constexpr const char* kViolation_m = "violation_m";
+inline constexpr const char* kViolationTime_s = "violation_time_s";  // null unless violated
+inline constexpr const char* kPlannedMinClearance_m = "planned_min_clearance_m";
+}  // namespace zone
+namespace vessel {
+inline constexpr const char* kNorth_m = "north_m";
+inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kSpeed_mps = "speed_mps";
+inline constexpr const char* kCourse_rad = "course_rad";
+}  // namespace vessel
+namespace recovery {
+inline constexpr const char* kRadius_m = "radius_m";
+inline constexpr const char* kAtEnd = "at_end";
+inline constexpr const char* kNorth_m = "north_m";  // the vessel at the end: the recovery point
+inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kFinalDistance_m = "final_distance_m";
+}  // namespace recovery
 namespace wind {
 inline constexpr const char* kNorth_mps = "north_mps";
 inline constexpr const char* kEast_mps = "east_mps";
@@ -151,15 +184,19 @@ inline constexpr const char* kEvent = "event";
 struct SummaryYardstick {
   double overflight_radius_m;
   double path_length_m;
-  double accel_effort;                       // sum of a^2 at the node times
-  double bank_effort;                        // sum of phi^2 at the node times
-  const std::vector<TargetReport>& targets;  // one per target of the scenario, in its order
+  double accel_effort;                            // sum of a^2 at the node times
+  double bank_effort;                             // sum of phi^2 at the node times
+  const std::vector<TargetReport>& targets;       // one per target of the scenario, in its order
+  const std::vector<ZoneReport>& zones;           // one per zone of the scenario, in its order
+  std::optional<double> final_vessel_distance_m;  // with a vessel
+  double end_time_s;  // of the plan or the flight: where the recovery point is
 };
 
 // The part both commands write: iceplan_version, scenario, scenario_file, objective, weights,
 // hessian, horizon, start; overflight_radius_m, path_length_m, the two efforts and targets
 // (each target's position and drift with its yardstick values); wind, planner and, when the
-// scenario is geo-referenced, geo.
+// scenario is geo-referenced, geo; zones (each with its clearance), vessel and recovery when
+// the scenario has them.
 nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardstick& yardstick);
 
 // The whole summary.json of iceplan solve: the shared part and the solve's own.

@@ -65,9 +65,10 @@ constexpr std::array<std::string_view, N + M> concat(const std::array<std::strin
   return out;
 }
 
-constexpr std::array<std::string_view, 13> kTopKeys = {
-    "name",          "horizon", "uav",  "targets", "uncertainty", "objective", "solver",
-    "initial_guess", "output",  "wind", "planner", "geo",         "mpc"};
+constexpr std::array<std::string_view, 16> kTopKeys = {
+    "name",   "horizon",       "uav",    "targets", "uncertainty", "objective",
+    "solver", "initial_guess", "output", "wind",    "planner",     "geo",
+    "mpc",    "zones",         "vessel", "recovery"};
 constexpr std::array<std::string_view, 2> kHorizonKeys = {"segments", "segment_length_s"};
 constexpr std::array<std::string_view, 2> kUavKeys = {"start", "bounds"};
 constexpr std::array<std::string_view, 4> kStartKeys = {"north_m", "east_m", "speed_mps",
@@ -115,6 +116,23 @@ constexpr std::array<std::string_view, 4> kGeoKeys = {"origin_lat_deg", "origin_
 constexpr std::array<std::string_view, 6> kMpcKeys = {
     "duration_s", "replan_every_s", "target_update_every_s",
     "warm_start", "max_cpu_time_s", "inject_failures_at_steps"};
+
+constexpr std::array<std::string_view, 9> kZoneKeys = {
+    "name",     "kind",     "centre",          "north_m",       "east_m",
+    "radius_m", "margin_m", "drift_north_mps", "drift_east_mps"};
+constexpr std::array<std::string_view, 4> kVesselKeys = {"north_m", "east_m", "speed_mps",
+                                                         "course_rad"};
+constexpr std::array<std::string_view, 2> kRecoveryKeys = {"radius_m", "at_end"};
+
+constexpr Spelling<ZoneKind> kZoneKinds[] = {
+    {"keep_out", ZoneKind::kKeepOut},
+    {"keep_in", ZoneKind::kKeepIn},
+};
+// A zone's `centre:`: its own north_m/east_m (and drift), or the vessel's position and motion.
+constexpr Spelling<bool> kZoneCentres[] = {
+    {"fixed", false},
+    {"vessel", true},
+};
 
 double degrees_to_radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
 
@@ -337,6 +355,84 @@ GeoReference read_geo(const Value& value) {
   return geo;
 }
 
+Vessel read_vessel(const Value& value) {
+  const Map map = value.required_map(kVesselKeys);
+  Vessel vessel;
+  vessel.north_m = map["north_m"].number();
+  vessel.east_m = map["east_m"].number();
+  vessel.speed_mps = map["speed_mps"].number_or(vessel.speed_mps, kNonNegative);
+  vessel.course_rad = map["course_rad"].number_or(vessel.course_rad);
+  return vessel;
+}
+
+Recovery read_recovery(const Value& value, const std::optional<Vessel>& vessel) {
+  const Map map = value.required_map(kRecoveryKeys);
+  if (!vessel) value.fail("expected a `vessel:` section to recover at (recovery needs a vessel)");
+  Recovery recovery;
+  recovery.radius_m = map["radius_m"].number(kPositive);
+  const Value at_end = map["at_end"];
+  if (!at_end.boolean_or(true)) {
+    at_end.fail("expected true: recovery is planned at the end of the horizon (at_end: true)");
+  }
+  return recovery;
+}
+
+// Zones are read after the start and the vessel: a zone on the vessel takes its motion, and a
+// start on the forbidden side of a zone is bad input (node 0 is fixed, so the NLP could only
+// report it as infeasible, or not at all).
+std::vector<Zone> read_zones(const Value& value, const Scenario& scenario) {
+  std::vector<Zone> zones;
+  std::map<std::string, std::string> first_use;
+  for (const Value& entry : value.list("a list of zones")) {
+    const Map map = entry.map(kZoneKeys);
+    Zone zone;
+    zone.name = map["name"].name();
+    if (const auto [it, inserted] = first_use.emplace(zone.name, map["name"].path()); !inserted) {
+      map["name"].fail("expected unique zone names, got " + quote(zone.name) + " again (first at " +
+                       it->second + ")");
+    }
+    zone.kind = map["kind"].choice(kZoneKinds);
+    const Value centre = map["centre"];
+    zone.centred_on_vessel = centre.choice_or(false, kZoneCentres);
+    if (zone.centred_on_vessel) {
+      if (!scenario.vessel) centre.fail("expected a `vessel:` section for a zone centred on it");
+      for (const char* key : {"north_m", "east_m", "drift_north_mps", "drift_east_mps"}) {
+        if (map.has(key)) map[key].fail_at_key("unexpected for a zone centred on the vessel");
+      }
+      zone.north_m = scenario.vessel->north_m;
+      zone.east_m = scenario.vessel->east_m;
+      zone.drift_north_mps = scenario.vessel->velocity_north_mps();
+      zone.drift_east_mps = scenario.vessel->velocity_east_mps();
+    } else {
+      zone.north_m = map["north_m"].number();
+      zone.east_m = map["east_m"].number();
+      zone.drift_north_mps = map["drift_north_mps"].number_or(0.0);
+      zone.drift_east_mps = map["drift_east_mps"].number_or(0.0);
+    }
+    zone.radius_m = map["radius_m"].number(kPositive);
+    const Value margin = map["margin_m"];
+    zone.margin_m = margin.number_or(0.0, kNonNegative);
+    if (zone.kind == ZoneKind::kKeepIn && zone.margin_m >= zone.radius_m) {
+      margin.fail("expected a margin below the keep-in radius of " + format_number(zone.radius_m) +
+                  " m, got " + format_number(zone.margin_m));
+    }
+    const double from_centre =
+        std::hypot(scenario.start.north_m - zone.north_m, scenario.start.east_m - zone.east_m);
+    const double planned = zone.planning_radius_m();
+    const bool start_forbidden =
+        zone.kind == ZoneKind::kKeepOut ? from_centre < planned : from_centre > planned;
+    if (start_forbidden) {
+      entry.fail("the UAV's start (uav.start) is " + format_number(from_centre) +
+                 " m from the centre of zone " + quote(zone.name) + ", " +
+                 (zone.kind == ZoneKind::kKeepOut ? "inside" : "outside") + " its " +
+                 to_string(zone.kind) + " radius of " + format_number(planned) +
+                 " m (radius_m + margin_m for keep_out, radius_m - margin_m for keep_in)");
+    }
+    zones.push_back(std::move(zone));
+  }
+  return zones;
+}
+
 MpcSettings read_mpc(const Value& value, const Horizon& horizon) {
   const Map map = value.map(kMpcKeys);
   MpcSettings mpc;
@@ -398,6 +494,11 @@ Scenario read_scenario(const Value& root) {
   scenario.planner = read_planner(top["planner"]);
   if (top["geo"].present()) scenario.geo = read_geo(top["geo"]);
   if (top["mpc"].present()) scenario.mpc = read_mpc(top["mpc"], scenario.horizon);
+  if (top["vessel"].present()) scenario.vessel = read_vessel(top["vessel"]);
+  if (top["recovery"].present()) {
+    scenario.recovery = read_recovery(top["recovery"], scenario.vessel);
+  }
+  scenario.zones = read_zones(top["zones"], scenario);
   return scenario;
 }
 
@@ -427,6 +528,7 @@ const char* to_string(ObjectiveKind kind) { return spelling_of(kObjectiveKinds, 
 const char* to_string(HessianMode mode) { return spelling_of(kHessianModes, mode); }
 const char* to_string(LinearSolverKind kind) { return spelling_of(kLinearSolvers, kind); }
 const char* to_string(InitialGuessKind kind) { return spelling_of(kInitialGuesses, kind); }
+const char* to_string(ZoneKind kind) { return spelling_of(kZoneKinds, kind); }
 
 std::span<const Spelling<ObjectiveKind>> objective_kind_spellings() { return kObjectiveKinds; }
 

@@ -4,6 +4,7 @@
 
 #include "nlp/generated/uav_defect.hpp"
 #include "nlp/generated/uncertainty_defect.hpp"
+#include "nlp/generated/zone_terms.hpp"
 #include "nlp/generated/objective_terms.hpp"
 
 namespace iceplan::generated {
@@ -13,9 +14,11 @@ template <class... Kernels>
 struct KernelList {};
 
 // Every kernel of codegen/model.py.
-using AllKernels = KernelList<UavDefect, UncertaintyDefect, QuadraticDistance, NormDistance, ExponentialDistance, UncertaintyLevel, InputEffort>;
+using AllKernels = KernelList<UavDefect, UncertaintyDefect, ZoneAtNode, ZoneAtMidpoint, QuadraticDistance, NormDistance, ExponentialDistance, UncertaintyLevel, InputEffort>;
 // Kernels whose rows are constraints g = 0 of one segment.
 using DefectKernels = KernelList<UavDefect, UncertaintyDefect>;
+// Kernels whose rows are inequality constraints at one node or segment midpoint.
+using PathKernels = KernelList<ZoneAtNode, ZoneAtMidpoint>;
 // Kernels of one row: a term summed into the objective.
 using ObjectiveKernels = KernelList<QuadraticDistance, NormDistance, ExponentialDistance, UncertaintyLevel, InputEffort>;
 

@@ -1,0 +1,42 @@
+// The lines both `solve` and `mpc` print about zones and the recovery: a crew reads these first.
+#pragma once
+
+#include <fmt/format.h>
+
+#include <optional>
+#include <vector>
+
+#include "iceplan/report.hpp"
+#include "iceplan/scenario.hpp"
+#include "text.hpp"
+
+namespace iceplan::cli {
+
+inline void print_zone_lines(const Scenario& scenario, const std::vector<ZoneReport>& zones,
+                             std::optional<double> final_vessel_distance_m) {
+  for (std::size_t z = 0; z < zones.size(); ++z) {
+    const ZoneReport& r = zones[z];
+    const char* kind = to_string(scenario.zones[z].kind);
+    if (r.violated) {
+      fmt::print(
+          "  {:<11} VIOLATED ({}): the flown path is {:.2f} m past its edge at t = {:.1f} s\n",
+          r.name, kind, -r.min_clearance_m, r.min_clearance_t_s);
+    } else {
+      fmt::print("  {:<11} {} clear by {:.2f} m (closest at t = {:.1f} s)\n", r.name, kind,
+                 r.min_clearance_m, r.min_clearance_t_s);
+    }
+  }
+  if (final_vessel_distance_m) {
+    if (scenario.recovery) {
+      const bool inside =
+          *final_vessel_distance_m <= scenario.recovery->radius_m + kRecoveryTolerance_m;
+      fmt::print("  recovery    ends {:.2f} m from the vessel ({} the {} m recovery radius)\n",
+                 *final_vessel_distance_m, inside ? "within" : "OUTSIDE",
+                 format_number(scenario.recovery->radius_m));
+    } else {
+      fmt::print("  vessel      ends {:.2f} m from the vessel\n", *final_vessel_distance_m);
+    }
+  }
+}
+
+}  // namespace iceplan::cli
