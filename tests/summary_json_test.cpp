@@ -135,5 +135,104 @@ TEST(SummaryJson, MalformedFilesNameTheFileAndTheKey) {
   expect_input_error(geo, {geo, "geo.origin_lon_deg: expected a number, it is missing"});
 }
 
+// The planner's zones and vessel recovery, as docs/outputs.md has them.
+constexpr const char* kZonesSummary = R"({
+  "zones": [
+    {"name": "ship", "kind": "keep_out", "centre": "fixed", "north_m": 300.0, "east_m": -50.0,
+     "radius_m": 80.0, "margin_m": 10.0, "drift_north_mps": 0.0, "drift_east_mps": 0.0,
+     "min_clearance_m": 12.5, "violated": false, "violation_m": 0.0, "violation_time_s": null},
+    {"name": "radio", "kind": "keep_in", "centre": "vessel", "north_m": 0.0, "east_m": 0.0,
+     "radius_m": 2000.0, "margin_m": 0.0, "drift_north_mps": 2.0, "drift_east_mps": 0.5}
+  ],
+  "vessel": {"north_m": 0.0, "east_m": 0.0, "speed_mps": 2.06, "course_rad": 0.245},
+  "recovery": {"radius_m": 50.0, "at_end": true, "north_m": 120.0, "east_m": 30.0,
+               "final_distance_m": 12.0}
+})";
+
+TEST(SummaryJson, ZonesVesselAndRecoveryReadBackTyped) {
+  const SummaryFile s = read_summary(write_summary("zones", kZonesSummary));
+  ASSERT_EQ(s.zones.size(), 2u);
+  const SummaryZone& ship = s.zones[0];
+  EXPECT_EQ(ship.name, "ship");
+  EXPECT_EQ(ship.kind, SummaryZone::Kind::kKeepOut);
+  EXPECT_EQ(ship.centre, SummaryZone::Centre::kFixed);
+  EXPECT_EQ(ship.north_m, 300.0);
+  EXPECT_EQ(ship.east_m, -50.0);
+  EXPECT_EQ(ship.radius_m, 80.0);
+  EXPECT_EQ(ship.margin_m, 10.0);
+  EXPECT_EQ(ship.min_clearance_m, 12.5);
+  EXPECT_EQ(ship.violated, false);
+  EXPECT_EQ(ship.violation_m, 0.0);
+  EXPECT_FALSE(ship.violation_time_s.has_value());  // null: never violated
+  const SummaryZone& radio = s.zones[1];
+  EXPECT_EQ(radio.kind, SummaryZone::Kind::kKeepIn);
+  EXPECT_EQ(radio.centre, SummaryZone::Centre::kVessel);
+  EXPECT_EQ(radio.drift_north_mps, 2.0);
+  EXPECT_EQ(radio.drift_east_mps, 0.5);
+  EXPECT_FALSE(radio.min_clearance_m.has_value());
+  ASSERT_TRUE(s.vessel.has_value());
+  EXPECT_EQ(s.vessel->speed_mps, 2.06);
+  EXPECT_EQ(s.vessel->course_rad, 0.245);
+  ASSERT_TRUE(s.recovery.has_value());
+  EXPECT_EQ(s.recovery->radius_m, 50.0);
+  EXPECT_EQ(s.recovery->at_end, true);
+  EXPECT_EQ(s.recovery->north_m, 120.0);
+  EXPECT_EQ(s.recovery->east_m, 30.0);
+  EXPECT_EQ(s.recovery->final_distance_m, 12.0);
+
+  // A plan of before zones has none of the three.
+  const SummaryFile old = read_summary(write_summary("no_zones", R"({"scenario": "old"})"));
+  EXPECT_TRUE(old.zones.empty());
+  EXPECT_FALSE(old.vessel.has_value());
+  EXPECT_FALSE(old.recovery.has_value());
+}
+
+TEST(SummaryJson, MalformedZonesNameTheZoneAndTheKey) {
+  struct Case {
+    const char* name;
+    std::string text;
+    std::string expected;
+  };
+  const std::string ok = R"("name": "z", "kind": "keep_out", "centre": "fixed", "north_m": 1,
+                            "east_m": 2)";
+  const std::vector<Case> cases = {
+      {"zones_object", R"({"zones": {}})", "zones: expected an array"},
+      {"zone_number", R"({"zones": [3]})", "zones[0]: expected an object (a zone), got 3"},
+      {"zone_kind", R"({"zones": [{"name": "z", "kind": "keep_away", "centre": "fixed",
+                      "north_m": 1, "east_m": 2, "radius_m": 5}]})",
+       R"(zones[0].kind: expected "keep_out" or "keep_in", got "keep_away")"},
+      {"zone_centre", R"({"zones": [{"name": "z", "kind": "keep_in", "centre": 1,
+                        "north_m": 1, "east_m": 2, "radius_m": 5}]})",
+       R"(zones[0].centre: expected "fixed" or "vessel", got 1)"},
+      {"zone_name", R"({"zones": [{"kind": "keep_in"}]})",
+       "zones[0].name: expected a string, it is missing"},
+      {"zone_radius_zero", (R"({"zones": [{)" + ok + R"(, "radius_m": 0}]})"),
+       "zones[0].radius_m: expected a radius in metres > 0, got 0"},
+      {"zone_radius_missing", (R"({"zones": [{)" + ok + R"(}]})"),
+       "zones[0].radius_m: expected a radius in metres > 0, it is missing"},
+      {"zone_margin", (R"({"zones": [{)" + ok + R"(, "radius_m": 5, "margin_m": -1}]})"),
+       "zones[0].margin_m: expected a margin in metres >= 0, got -1"},
+      {"zone_drift", (R"({"zones": [{)" + ok + R"(, "radius_m": 5, "drift_east_mps": "x"}]})"),
+       "zones[0].drift_east_mps: expected a number"},
+      {"zone_violated", (R"({"zones": [{)" + ok + R"(, "radius_m": 5, "violated": 0}]})"),
+       "zones[0].violated: expected true or false"},
+      {"vessel", R"({"vessel": [1, 2]})", "vessel: expected an object"},
+      {"vessel_speed", R"({"vessel": {"north_m": 0, "east_m": 0, "speed_mps": -2,
+                         "course_rad": 0}})",
+       "vessel.speed_mps: expected a speed in m/s >= 0, got -2"},
+      {"recovery_radius", R"({"recovery": {"radius_m": -5, "north_m": 0, "east_m": 0}})",
+       "recovery.radius_m: expected a radius in metres > 0, got -5"},
+      {"recovery_position", R"({"recovery": {"radius_m": 5, "north_m": 0}})",
+       "recovery.east_m: expected a number, it is missing"},
+      {"recovery_at_end", R"({"recovery": {"radius_m": 5, "north_m": 0, "east_m": 0,
+                            "at_end": "yes"}})",
+       "recovery.at_end: expected true or false"},
+  };
+  for (const Case& c : cases) {
+    const std::string path = write_summary(c.name, c.text);
+    expect_input_error(path, {path, c.expected});
+  }
+}
+
 }  // namespace
 }  // namespace iceplan

@@ -1,6 +1,8 @@
 #include "output/summary_json.hpp"
 
+#include <cstddef>
 #include <fstream>
+#include <string>
 #include <utility>
 
 #include "iceplan/errors.hpp"
@@ -133,6 +135,43 @@ class SummaryReader {
     return value->get<long long>();
   }
 
+  // A number that must also satisfy `in_range` (described by `expected`, e.g. "a number > 0").
+  double required_number_where(const nlohmann::json& object, const char* name,
+                               const std::string& where, bool (*in_range)(double),
+                               const char* expected) const {
+    const auto it = object.find(name);
+    if (it == object.end()) throw missing(where, name, expected);
+    if (!it->is_number() || !in_range(it->get<double>())) throw wrong(where, name, expected, *it);
+    return it->get<double>();
+  }
+
+  std::string required_text(const nlohmann::json& object, const char* name,
+                            const std::string& where) const {
+    const auto it = object.find(name);
+    if (it == object.end()) throw missing(where, name, "a string");
+    if (!it->is_string()) throw wrong(where, name, "a string", *it);
+    return it->get<std::string>();
+  }
+
+  // One of `choices` (keys as spelt in the file), as its value.
+  template <typename E, std::size_t N>
+  E required_choice(const nlohmann::json& object, const char* name, const std::string& where,
+                    const std::pair<const char*, E> (&choices)[N]) const {
+    std::string expected;
+    for (std::size_t i = 0; i < N; ++i) {
+      expected +=
+          std::string(i == 0 ? "" : (i + 1 == N ? " or " : ", ")) + '"' + choices[i].first + '"';
+    }
+    const auto it = object.find(name);
+    if (it == object.end()) throw missing(where, name, expected.c_str());
+    if (it->is_string()) {
+      for (const auto& [text, value] : choices) {
+        if (it->get<std::string>() == text) return value;
+      }
+    }
+    throw wrong(where, name, expected.c_str(), *it);
+  }
+
   std::optional<std::string> text(const nlohmann::json& object, const char* name,
                                   const std::string& where) const {
     const nlohmann::json* value = member(object, name);
@@ -201,6 +240,66 @@ GeoReference read_geo(const SummaryReader& in, const nlohmann::json& object) {
   return geo;
 }
 
+bool is_positive(double value) { return value > 0.0; }
+bool is_not_negative(double value) { return value >= 0.0; }
+
+// The vessel's zones and recovery (docs/outputs.md), written by the planner's zone model.
+SummaryZone read_zone(const SummaryReader& in, const nlohmann::json& entry,
+                      const std::string& where) {
+  namespace zone = key::zone;
+  using Kind = SummaryZone::Kind;
+  using Centre = SummaryZone::Centre;
+  static constexpr std::pair<const char*, Kind> kKinds[] = {{zone::kKeepOut, Kind::kKeepOut},
+                                                            {zone::kKeepIn, Kind::kKeepIn}};
+  static constexpr std::pair<const char*, Centre> kCentres[] = {
+      {zone::kCentreFixed, Centre::kFixed}, {zone::kCentreVessel, Centre::kVessel}};
+  if (!entry.is_object()) throw in.error(where, "expected an object (a zone), got " + entry.dump());
+  SummaryZone z;
+  z.name = in.required_text(entry, zone::kName, where);
+  z.kind = in.required_choice(entry, zone::kKind, where, kKinds);
+  z.centre = in.required_choice(entry, zone::kCentre, where, kCentres);
+  z.north_m = in.required_number(entry, zone::kNorth_m, where);
+  z.east_m = in.required_number(entry, zone::kEast_m, where);
+  z.radius_m = in.required_number_where(entry, zone::kRadius_m, where, is_positive,
+                                        "a radius in metres > 0");
+  if (in.member(entry, zone::kMargin_m) != nullptr) {
+    z.margin_m = in.required_number_where(entry, zone::kMargin_m, where, is_not_negative,
+                                          "a margin in metres >= 0");
+  }
+  z.drift_north_mps = in.number(entry, zone::kDriftNorth_mps, where).value_or(0.0);
+  z.drift_east_mps = in.number(entry, zone::kDriftEast_mps, where).value_or(0.0);
+  z.min_clearance_m = in.number(entry, zone::kMinClearance_m, where);
+  z.violated = in.flag(entry, zone::kViolated, where);
+  z.violation_m = in.number(entry, zone::kViolation_m, where);
+  z.violation_time_s = in.number(entry, zone::kViolationTime_s, where);
+  return z;
+}
+
+SummaryVessel read_vessel(const SummaryReader& in, const nlohmann::json& object) {
+  const std::string where = key::kVessel;
+  if (!object.is_object()) throw in.error(where, "expected an object, got " + object.dump());
+  SummaryVessel v;
+  v.north_m = in.required_number(object, key::vessel::kNorth_m, where);
+  v.east_m = in.required_number(object, key::vessel::kEast_m, where);
+  v.speed_mps = in.required_number_where(object, key::vessel::kSpeed_mps, where, is_not_negative,
+                                         "a speed in m/s >= 0");
+  v.course_rad = in.required_number(object, key::vessel::kCourse_rad, where);
+  return v;
+}
+
+SummaryRecovery read_recovery(const SummaryReader& in, const nlohmann::json& object) {
+  const std::string where = key::kRecovery;
+  if (!object.is_object()) throw in.error(where, "expected an object, got " + object.dump());
+  SummaryRecovery r;
+  r.radius_m = in.required_number_where(object, key::recovery::kRadius_m, where, is_positive,
+                                        "a radius in metres > 0");
+  r.at_end = in.flag(object, key::recovery::kAtEnd, where);
+  r.north_m = in.required_number(object, key::recovery::kNorth_m, where);
+  r.east_m = in.required_number(object, key::recovery::kEast_m, where);
+  r.final_distance_m = in.number(object, key::recovery::kFinalDistance_m, where);
+  return r;
+}
+
 }  // namespace
 
 SummaryFile read_summary(const std::string& path) {
@@ -243,6 +342,19 @@ SummaryFile read_summary(const std::string& path) {
     }
   }
   if (const nlohmann::json* geo = in.member(j, key::kGeo)) s.geo = read_geo(in, *geo);
+  if (const nlohmann::json* zones = in.member(j, key::kZones)) {
+    if (!zones->is_array()) throw in.error(key::kZones, "expected an array");
+    for (std::size_t i = 0; i < zones->size(); ++i) {
+      s.zones.push_back(
+          read_zone(in, (*zones)[i], std::string(key::kZones) + "[" + std::to_string(i) + "]"));
+    }
+  }
+  if (const nlohmann::json* vessel = in.member(j, key::kVessel)) {
+    s.vessel = read_vessel(in, *vessel);
+  }
+  if (const nlohmann::json* recovery = in.member(j, key::kRecovery)) {
+    s.recovery = read_recovery(in, *recovery);
+  }
   return s;
 }
 

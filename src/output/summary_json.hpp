@@ -40,6 +40,10 @@ inline constexpr const char* kTargets = "targets";
 inline constexpr const char* kWind = "wind";
 inline constexpr const char* kPlanner = "planner";
 inline constexpr const char* kGeo = "geo";  // only for a geo-referenced scenario
+// Circle zones and the vessel recovery (docs/outputs.md): only when the scenario has them.
+inline constexpr const char* kZones = "zones";
+inline constexpr const char* kVessel = "vessel";
+inline constexpr const char* kRecovery = "recovery";
 
 // Written by iceplan solve only.
 inline constexpr const char* kInitialGuess = "initial_guess";
@@ -121,6 +125,39 @@ inline constexpr const char* kOriginLon_deg = "origin_lon_deg";
 inline constexpr const char* kOriginAlt_m = "origin_alt_m";
 inline constexpr const char* kAltitude_m = "altitude_m";
 }  // namespace geo
+namespace zone {  // an entry of zones
+inline constexpr const char* kName = "name";
+inline constexpr const char* kKind = "kind";        // kKeepOut | kKeepIn
+inline constexpr const char* kCentre = "centre";    // kCentreFixed | kCentreVessel
+inline constexpr const char* kNorth_m = "north_m";  // the centre at t = 0
+inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kRadius_m = "radius_m";
+inline constexpr const char* kMargin_m = "margin_m";  // the planner's inflation of the radius
+inline constexpr const char* kDriftNorth_mps = "drift_north_mps";
+inline constexpr const char* kDriftEast_mps = "drift_east_mps";
+inline constexpr const char* kMinClearance_m = "min_clearance_m";
+inline constexpr const char* kViolated = "violated";
+inline constexpr const char* kViolation_m = "violation_m";
+inline constexpr const char* kViolationTime_s = "violation_time_s";
+// The values of kind and centre.
+inline constexpr const char* kKeepOut = "keep_out";
+inline constexpr const char* kKeepIn = "keep_in";
+inline constexpr const char* kCentreFixed = "fixed";
+inline constexpr const char* kCentreVessel = "vessel";  // moves with the vessel
+}  // namespace zone
+namespace vessel {
+inline constexpr const char* kNorth_m = "north_m";  // at t = 0
+inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kSpeed_mps = "speed_mps";
+inline constexpr const char* kCourse_rad = "course_rad";  // from north towards east
+}  // namespace vessel
+namespace recovery {
+inline constexpr const char* kRadius_m = "radius_m";
+inline constexpr const char* kAtEnd = "at_end";
+inline constexpr const char* kNorth_m = "north_m";  // the vessel at the end of the horizon
+inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kFinalDistance_m = "final_distance_m";
+}  // namespace recovery
 namespace mpc {
 inline constexpr const char* kDuration_s = "duration_s";
 inline constexpr const char* kReplanEvery_s = "replan_every_s";
@@ -182,6 +219,40 @@ struct SummaryTarget {
   std::optional<double> uncertainty_final;
 };
 
+// A circle zone; its centre at time t is (north_m + drift_north_mps t, east_m + drift_east_mps t).
+struct SummaryZone {
+  enum class Kind { kKeepOut, kKeepIn };
+  enum class Centre { kFixed, kVessel };
+  std::string name;
+  Kind kind = Kind::kKeepOut;
+  Centre centre = Centre::kFixed;
+  double north_m = 0.0;
+  double east_m = 0.0;
+  double radius_m = 0.0;         // > 0
+  double margin_m = 0.0;         // >= 0; 0 when absent
+  double drift_north_mps = 0.0;  // 0 when absent
+  double drift_east_mps = 0.0;
+  std::optional<double> min_clearance_m;
+  std::optional<bool> violated;
+  std::optional<double> violation_m;
+  std::optional<double> violation_time_s;
+};
+
+struct SummaryVessel {
+  double north_m = 0.0;
+  double east_m = 0.0;
+  double speed_mps = 0.0;  // >= 0
+  double course_rad = 0.0;
+};
+
+struct SummaryRecovery {
+  double radius_m = 0.0;  // > 0
+  std::optional<bool> at_end;
+  double north_m = 0.0;  // the recovery point: the vessel at the end of the horizon
+  double east_m = 0.0;
+  std::optional<double> final_distance_m;
+};
+
 struct SummaryFile {
   std::string path;
   std::optional<std::string> command;  // "mpc"; absent for iceplan solve
@@ -199,9 +270,13 @@ struct SummaryFile {
   std::optional<double> overflight_radius_m;
   std::vector<SummaryTarget> targets;  // empty when absent; each entry has name, north_m, east_m
   std::optional<GeoReference> geo;     // origin_lat_deg and origin_lon_deg required in it
+  std::vector<SummaryZone> zones;      // empty when absent
+  std::optional<SummaryVessel> vessel;
+  std::optional<SummaryRecovery> recovery;
 };
 
-// Reads `path`; InputError when it is missing, not a JSON object, or has a key of the wrong type.
+// Reads `path`; InputError when it is missing, not a JSON object, or has a key of the wrong type
+// or a value out of its range (a zone's radius <= 0, an unknown zone kind).
 SummaryFile read_summary(const std::string& path);
 
 }  // namespace iceplan
