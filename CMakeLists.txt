@@ -73,7 +73,10 @@ set(ICEPLAN_EXPORT_SOURCES
   src/export/geo.cpp
   src/export/thinning.cpp
   src/export/plan_directory.cpp
+  src/export/zones.cpp
+  src/export/mission_items.cpp
   src/export/export.cpp
+  src/export/export_warnings.cpp
   src/export/mission_file.cpp)
 
 add_library(iceplan_core STATIC

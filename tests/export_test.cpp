@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "export/format_checks.hpp"
 #include "file_snapshot.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
@@ -30,6 +31,11 @@ using iceplan::GeoMission;
 using iceplan::GeoReference;
 using iceplan::InputError;
 using iceplan::LocalPoint;
+using iceplan::testing::expect_loadable_by_qgroundcontrol;
+using iceplan::testing::expect_valid_geojson;
+using iceplan::testing::features_of_kind;
+using iceplan::testing::items_with_command;
+using iceplan::testing::occurrences;
 
 const fs::path kFixtures = fs::path(ICEPLAN_TEST_DATA_DIR) / "export";
 const fs::path kOfflineDir = kFixtures / "b09_geo";  // a real `iceplan solve` with geo set
@@ -334,73 +340,15 @@ GeoMission flown_mission() {
   return iceplan::make_geo_mission(plan, iceplan::resolve_geo_reference(plan, {}), {});
 }
 
-bool is_integer(const nlohmann::json& value) {
-  return value.is_number_integer() || value.is_number_unsigned();
-}
-
-// The checks QGroundControl's loader makes (PlanMasterController::_loadPlanJson,
-// MissionController::_loadJsonMissionFileV2, MissionItem::load, SimpleMissionItem::load),
-// plus what QGroundControl itself always writes.
-void expect_loadable_by_qgroundcontrol(const nlohmann::json& plan) {
-  ASSERT_TRUE(plan.is_object());
-  EXPECT_EQ(plan.at("fileType"), "Plan");
-  EXPECT_TRUE(is_integer(plan.at("version")));
-  EXPECT_EQ(plan.at("version"), 1);
-  EXPECT_TRUE(plan.at("groundStation").is_string());
-  const nlohmann::json& fence = plan.at("geoFence");
-  EXPECT_EQ(fence.at("circles"), nlohmann::json::array());
-  EXPECT_EQ(fence.at("polygons"), nlohmann::json::array());
-  EXPECT_EQ(fence.at("version"), 2);
-  EXPECT_EQ(plan.at("rallyPoints").at("points"), nlohmann::json::array());
-  EXPECT_EQ(plan.at("rallyPoints").at("version"), 2);
-
-  const nlohmann::json& mission = plan.at("mission");
-  EXPECT_EQ(mission.at("version"), 2);
-  EXPECT_EQ(mission.at("firmwareType"), 12);  // MAV_AUTOPILOT_PX4
-  EXPECT_EQ(mission.at("vehicleType"), 1);    // MAV_TYPE_FIXED_WING
-  EXPECT_TRUE(mission.at("cruiseSpeed").is_number());
-  EXPECT_TRUE(mission.at("hoverSpeed").is_number());
-  EXPECT_TRUE(is_integer(mission.at("globalPlanAltitudeMode")));
-  const nlohmann::json& home = mission.at("plannedHomePosition");
-  ASSERT_TRUE(home.is_array());
-  ASSERT_EQ(home.size(), 3u);
-  for (const auto& value : home) EXPECT_TRUE(value.is_number());
-  const nlohmann::json& items = mission.at("items");
-  ASSERT_TRUE(items.is_array());
-  ASSERT_FALSE(items.empty());
-  int expected_jump_id = 1;
-  for (const nlohmann::json& item : items) {
-    EXPECT_EQ(item.at("type"), "SimpleItem");
-    EXPECT_TRUE(item.at("autoContinue").is_boolean());
-    EXPECT_TRUE(is_integer(item.at("command")));
-    EXPECT_TRUE(is_integer(item.at("frame")));
-    EXPECT_EQ(item.at("doJumpId"), expected_jump_id++);
-    const nlohmann::json& params = item.at("params");
-    ASSERT_TRUE(params.is_array());
-    ASSERT_EQ(params.size(), 7u);
-    for (const auto& value : params) EXPECT_TRUE(value.is_number() || value.is_null());
-    if (item.at("command") == 16) {
-      EXPECT_EQ(item.at("frame"), 3);  // MAV_FRAME_GLOBAL_RELATIVE_ALT
-      EXPECT_EQ(item.at("AltitudeMode"), 1);
-      EXPECT_TRUE(item.at("Altitude").is_number());
-      EXPECT_TRUE(item.contains("AMSLAltAboveTerrain"));
-      EXPECT_EQ(item.at("Altitude"), params[6]);
-      for (int p : {4, 5}) EXPECT_TRUE(params[p].is_number());
-    }
-  }
-}
-
-std::vector<nlohmann::json> items_with_command(const nlohmann::json& plan, int command) {
-  std::vector<nlohmann::json> found;
-  for (const nlohmann::json& item : plan["mission"]["items"]) {
-    if (item["command"] == command) found.push_back(item);
-  }
-  return found;
+iceplan::MissionOptions with_speed_step(double speed_step_mps) {
+  iceplan::MissionOptions options;
+  options.speed_step_mps = speed_step_mps;
+  return options;
 }
 
 TEST(QgcPlan, CarriesEveryFieldQGroundControlRequiresAndStartsAtTheStart) {
   const GeoMission mission = offline_mission();
-  const nlohmann::json plan = nlohmann::json::parse(iceplan::qgc_plan_text(mission, 1.0));
+  const nlohmann::json plan = nlohmann::json::parse(iceplan::qgc_plan_text(mission, {}));
   expect_loadable_by_qgroundcontrol(plan);
   const std::vector<nlohmann::json> waypoints = items_with_command(plan, 16);
   ASSERT_EQ(waypoints.size(), 31u);
@@ -413,16 +361,20 @@ TEST(QgcPlan, CarriesEveryFieldQGroundControlRequiresAndStartsAtTheStart) {
   EXPECT_EQ(home[0], waypoints[0]["params"][4]);
   EXPECT_EQ(home[1], waypoints[0]["params"][5]);
   EXPECT_EQ(plan["mission"]["cruiseSpeed"], 11.2);
+  // A plan without zones or a recovery has an empty fence and no rally point.
+  EXPECT_EQ(plan["geoFence"]["circles"], nlohmann::json::array());
+  EXPECT_EQ(plan["geoFence"]["polygons"], nlohmann::json::array());
+  EXPECT_EQ(plan["rallyPoints"]["points"], nlohmann::json::array());
 }
 
 TEST(QgcPlan, WaypointCountFollowsTheThinning) {
   for (const int every : {1, 2, 5, 7, 30, 100}) {
     const GeoMission mission = offline_mission({every, 0.0});
-    const nlohmann::json plan = nlohmann::json::parse(iceplan::qgc_plan_text(mission, 1.0));
+    const nlohmann::json plan = nlohmann::json::parse(iceplan::qgc_plan_text(mission, {}));
     EXPECT_EQ(items_with_command(plan, 16).size(), iceplan::thin_every(31, every).size()) << every;
   }
   const GeoMission thinned = offline_mission({1, 2.0});
-  const nlohmann::json plan = nlohmann::json::parse(iceplan::qgc_plan_text(thinned, 1.0));
+  const nlohmann::json plan = nlohmann::json::parse(iceplan::qgc_plan_text(thinned, {}));
   expect_loadable_by_qgroundcontrol(plan);
   EXPECT_EQ(items_with_command(plan, 16).size(), thinned.waypoints.size());
   EXPECT_LT(thinned.waypoints.size(), 31u);
@@ -430,7 +382,7 @@ TEST(QgcPlan, WaypointCountFollowsTheThinning) {
 
 TEST(QgcPlan, ChangesSpeedWherePlannedSpeedMovesByMoreThanTheStep) {
   const GeoMission mission = offline_mission();
-  const nlohmann::json plan = nlohmann::json::parse(iceplan::qgc_plan_text(mission, 1.0));
+  const nlohmann::json plan = nlohmann::json::parse(iceplan::qgc_plan_text(mission, {}));
   const nlohmann::json& items = plan["mission"]["items"];
   // The first change (to the start speed) follows the first waypoint.
   ASSERT_GE(items.size(), 2u);
@@ -448,22 +400,25 @@ TEST(QgcPlan, ChangesSpeedWherePlannedSpeedMovesByMoreThanTheStep) {
       EXPECT_EQ(speed, mission.waypoints[waypoint - 1].node.speed_mps);
       EXPECT_TRUE(i == 1 || std::abs(speed - commanded) > 1.0);
       commanded = speed;
-    } else {
-      // Between changes the planned speed stays within the step of the commanded one.
-      if (waypoint > 0 && i + 1 < items.size() && items[i + 1]["command"] != 178) {
+    } else if (items[i]["command"] == 16) {
+      // Between changes the planned speed stays within the step of the commanded one (the
+      // last waypoint, which ends the mission, changes nothing).
+      const bool last = waypoint + 1 == mission.waypoints.size();
+      if (waypoint > 0 && !last && items[i + 1]["command"] != 178) {
         EXPECT_LE(std::abs(mission.waypoints[waypoint].node.speed_mps - commanded), 1.0);
       }
       ++waypoint;
     }
   }
   EXPECT_GT(items_with_command(plan, 178).size(), 2u) << "b09 speeds up and slows down";
-  const nlohmann::json steady = nlohmann::json::parse(iceplan::qgc_plan_text(mission, 100.0));
+  const nlohmann::json steady =
+      nlohmann::json::parse(iceplan::qgc_plan_text(mission, with_speed_step(100.0)));
   EXPECT_EQ(items_with_command(steady, 178).size(), 1u);
 }
 
 TEST(WaypointFile, HasTheHeaderAndOneLineOfTwelveFieldsPerItem) {
   const GeoMission mission = offline_mission({3, 0.0});
-  const std::string text = iceplan::waypoint_file_text(mission, 1.0);
+  const std::string text = iceplan::waypoint_file_text(mission, {});
   std::istringstream in(text);
   std::string line;
   ASSERT_TRUE(std::getline(in, line));
@@ -477,7 +432,7 @@ TEST(WaypointFile, HasTheHeaderAndOneLineOfTwelveFieldsPerItem) {
     EXPECT_EQ(fields.size(), 12u) << line;
     rows.push_back(fields);
   }
-  const std::size_t num_items = iceplan::mavlink_mission_items(mission, 1.0).size();
+  const std::size_t num_items = iceplan::mavlink_mission_items(mission, {}).size();
   ASSERT_EQ(rows.size(), num_items + 1) << "home, then one line per mission item";
   for (std::size_t r = 0; r < rows.size(); ++r) {
     EXPECT_EQ(rows[r][0], std::to_string(r));
@@ -495,45 +450,9 @@ TEST(WaypointFile, HasTheHeaderAndOneLineOfTwelveFieldsPerItem) {
   EXPECT_EQ(rows[1][10], "100");
 }
 
-// RFC 7946: a FeatureCollection of Features, each with a geometry of the right type and
-// [longitude, latitude] positions, and a properties object.
-void expect_valid_geojson(const nlohmann::json& doc) {
-  ASSERT_EQ(doc.at("type"), "FeatureCollection");
-  ASSERT_TRUE(doc.at("features").is_array());
-  auto expect_position = [](const nlohmann::json& position) {
-    ASSERT_TRUE(position.is_array());
-    ASSERT_EQ(position.size(), 2u);
-    EXPECT_GE(position[0].get<double>(), -180.0);
-    EXPECT_LE(position[0].get<double>(), 180.0);
-    EXPECT_GE(position[1].get<double>(), -90.0);
-    EXPECT_LE(position[1].get<double>(), 90.0);
-  };
-  for (const nlohmann::json& feature : doc["features"]) {
-    EXPECT_EQ(feature.at("type"), "Feature");
-    ASSERT_TRUE(feature.at("properties").is_object());
-    const nlohmann::json& geometry = feature.at("geometry");
-    const nlohmann::json& coordinates = geometry.at("coordinates");
-    if (geometry.at("type") == "Point") {
-      expect_position(coordinates);
-    } else {
-      ASSERT_EQ(geometry.at("type"), "LineString");
-      ASSERT_GE(coordinates.size(), 2u);
-      for (const auto& position : coordinates) expect_position(position);
-    }
-  }
-}
-
-std::vector<nlohmann::json> features_of_kind(const nlohmann::json& doc, const std::string& kind) {
-  std::vector<nlohmann::json> found;
-  for (const nlohmann::json& feature : doc["features"]) {
-    if (feature["properties"]["kind"] == kind) found.push_back(feature);
-  }
-  return found;
-}
-
 TEST(GeoJson, PathNodesAndTargetsWithLongitudeFirst) {
   const GeoMission mission = offline_mission();
-  const nlohmann::json doc = nlohmann::json::parse(iceplan::geojson_text(mission));
+  const nlohmann::json doc = nlohmann::json::parse(iceplan::geojson_text(mission, {}));
   expect_valid_geojson(doc);
   const std::vector<nlohmann::json> paths = features_of_kind(doc, "path");
   ASSERT_EQ(paths.size(), 1u);
@@ -563,7 +482,7 @@ TEST(GeoJson, PathNodesAndTargetsWithLongitudeFirst) {
 
 TEST(GeoJson, DriftingTargetOfAFlightHasItsTrack) {
   const GeoMission mission = flown_mission();
-  const nlohmann::json doc = nlohmann::json::parse(iceplan::geojson_text(mission));
+  const nlohmann::json doc = nlohmann::json::parse(iceplan::geojson_text(mission, {}));
   expect_valid_geojson(doc);
   const std::vector<nlohmann::json> tracks = features_of_kind(doc, "target_track");
   ASSERT_EQ(tracks.size(), 1u);
@@ -576,23 +495,17 @@ TEST(GeoJson, DriftingTargetOfAFlightHasItsTrack) {
   EXPECT_EQ(features_of_kind(doc, "path")[0]["properties"]["altitude_m"], 120.0);
 }
 
-std::size_t count(const std::string& text, const std::string& part) {
-  std::size_t n = 0;
-  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
-  return n;
-}
-
 TEST(Kml, PathWaypointsAndTargetsForGoogleEarth) {
   const GeoMission mission = flown_mission();
-  const std::string kml = iceplan::kml_text(mission);
+  const std::string kml = iceplan::kml_text(mission, {});
   EXPECT_EQ(kml.rfind("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n", 0), 0u);
   EXPECT_NE(kml.find("<kml xmlns=\"http://www.opengis.net/kml/2.2\">"), std::string::npos);
-  EXPECT_EQ(count(kml, "<Placemark>"), count(kml, "</Placemark>"));
+  EXPECT_EQ(occurrences(kml, "<Placemark>"), occurrences(kml, "</Placemark>"));
   // The path, 31 waypoints, the target and its drift.
-  EXPECT_EQ(count(kml, "<Placemark>"), 1u + 31u + 1u + 1u);
+  EXPECT_EQ(occurrences(kml, "<Placemark>"), 1u + 31u + 1u + 1u);
   const std::size_t path_begin = kml.find("<coordinates>") + 13;
   const std::string path = kml.substr(path_begin, kml.find("</coordinates>") - path_begin);
-  EXPECT_EQ(count(path, " ") + 1, 31u);
+  EXPECT_EQ(occurrences(path, " ") + 1, 31u);
   EXPECT_EQ(path.rfind("-50,75,120 ", 0), 0u) << "lon,lat,alt at the flight altitude";
 }
 

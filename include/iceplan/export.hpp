@@ -5,7 +5,9 @@
 //   output directory --read_plan_directory--> ExportPlan      local north/east, SI units
 //   ExportPlan + Thinning --thin_nodes--> kept node indices
 //   ExportPlan + GeoReference --make_geo_mission--> GeoMission  WGS84 (GeographicLib)
-//   GeoMission --qgc_plan_text | waypoint_file_text | geojson_text | kml_text--> file text
+//   GeoMission + MissionOptions --mavlink_mission_items--> the items an autopilot flies
+//   GeoMission + MissionOptions --qgc_plan_text | waypoint_file_text | geojson_text |
+//                                kml_text--> file text
 //
 // Every error a user can fix (no geo origin, a partial directory, a bad option) is an
 // InputError whose message names the file or option and what to do.
@@ -68,6 +70,33 @@ struct ExportTarget {
   bool drifts() const { return drift_north_mps != 0.0 || drift_east_mps != 0.0; }
 };
 
+// A circle zone of summary.json ("zones"): the vessel's keep-out circle, a radio range to stay
+// in. Its centre at time t is (north_m + drift_north_mps t, east_m + drift_east_mps t).
+struct ExportZone {
+  enum class Kind { kKeepOut, kKeepIn };
+  std::string name;
+  Kind kind = Kind::kKeepOut;
+  bool centred_on_vessel = false;  // summary.json centre "vessel": it moves with the ship
+  double north_m = 0.0;            // the centre at t = 0
+  double east_m = 0.0;
+  double radius_m = 0.0;  // the real zone
+  double margin_m = 0.0;  // what the planner added to the radius to keep clear of it
+  double drift_north_mps = 0.0;
+  double drift_east_mps = 0.0;
+
+  // A zone that moves has no one place for an autopilot's (fixed) geofence.
+  bool moves() const {
+    return centred_on_vessel || drift_north_mps != 0.0 || drift_east_mps != 0.0;
+  }
+};
+
+// summary.json's "recovery": where the vessel will be at the end of the horizon.
+struct ExportRecovery {
+  double north_m = 0.0;
+  double east_m = 0.0;
+  double radius_m = 0.0;  // the recovery circle around it
+};
+
 struct ExportPlan {
   std::string directory;
   std::string scenario;   // summary.json "scenario"
@@ -78,6 +107,8 @@ struct ExportPlan {
   std::vector<PlanNode> nodes;  // at least two
   std::vector<ExportTarget> targets;
   std::optional<GeoReference> geo;  // summary.json "geo", when the scenario had a geo: section
+  std::vector<ExportZone> zones;    // summary.json "zones"; none in a plan without them
+  std::optional<ExportRecovery> recovery;
 };
 
 // Reads summary.json and the path: waypoints.csv (with inputs.csv and uncertainty.csv when
@@ -138,6 +169,30 @@ struct MissionTarget {
   std::vector<GeoPoint> track;  // when it drifts: positions at the first and last node time
 };
 
+// The outline drawn for a circle zone: a regular polygon that encloses the circle (its edges
+// touch it: the vertices lie at radius / cos(pi / n)), with n the vertex count that keeps it
+// within kZoneOutlineMaxBulge_m of the circle, and at least kZoneOutlineMinVertices.
+inline constexpr std::size_t kZoneOutlineMinVertices = 72;
+inline constexpr std::size_t kZoneOutlineMaxVertices = 1440;
+inline constexpr double kZoneOutlineMaxBulge_m = 1.0;
+std::size_t zone_outline_vertices(double radius_m);
+// The closed ring (the first vertex repeated last), counter-clockwise seen from above, as
+// RFC 7946 wants a polygon's exterior ring; on the local north/east plane.
+std::vector<LocalPoint> zone_outline(double centre_north_m, double centre_east_m, double radius_m);
+
+struct MissionZone {
+  ExportZone zone;
+  double t_s = 0.0;               // the time the centre and outline show: the first waypoint's
+  GeoPoint centre;                // height_m: origin_alt_m
+  std::vector<GeoPoint> outline;  // zone_outline at t_s; height_m: origin_alt_m
+};
+
+struct MissionRecovery {
+  ExportRecovery recovery;
+  double t_s = 0.0;   // the end of the plan (the last node's time)
+  GeoPoint position;  // height_m: origin_alt_m
+};
+
 struct GeoMission {
   std::string name;  // the scenario's
   std::string path_file;
@@ -146,6 +201,8 @@ struct GeoMission {
   std::vector<std::string> extra_columns;
   std::vector<MissionWaypoint> waypoints;  // the kept nodes, in flight order
   std::vector<MissionTarget> targets;
+  std::vector<MissionZone> zones;  // every zone, moving ones included
+  std::optional<MissionRecovery> recovery;
 };
 
 GeoMission make_geo_mission(const ExportPlan& plan, const GeoReference& geo,
@@ -154,6 +211,8 @@ GeoMission make_geo_mission(const ExportPlan& plan, const GeoReference& geo,
 // ---- MAVLink mission items (shared by .plan and WPL) ---------------------------------------
 
 inline constexpr int kMavCmdNavWaypoint = 16;         // MAV_CMD_NAV_WAYPOINT
+inline constexpr int kMavCmdNavLoiterUnlim = 17;      // MAV_CMD_NAV_LOITER_UNLIM
+inline constexpr int kMavCmdNavReturnToLaunch = 20;   // MAV_CMD_NAV_RETURN_TO_LAUNCH
 inline constexpr int kMavCmdDoChangeSpeed = 178;      // MAV_CMD_DO_CHANGE_SPEED
 inline constexpr int kMavFrameGlobal = 0;             // MAV_FRAME_GLOBAL (AMSL altitude)
 inline constexpr int kMavFrameMission = 2;            // MAV_FRAME_MISSION (not a position)
@@ -162,6 +221,41 @@ inline constexpr int kMavTypeFixedWing = 1;           // MAV_TYPE_FIXED_WING
 inline constexpr int kMavAutopilotPx4 = 12;           // MAV_AUTOPILOT_PX4
 
 inline constexpr double kDefaultSpeedStep_mps = 1.0;
+inline constexpr double kDefaultAcceptance_m = 10.0;
+// PX4's mission storage (NUM_MISSIONS_SUPPORTED: 500 items in current releases, 256 in early
+// ones): the vehicle refuses an upload of more, and QGroundControl does not check beforehand.
+inline constexpr std::size_t kPx4MaxMissionItems = 500;
+
+// --end: what the vehicle does after the last waypoint.
+enum class MissionEnd {
+  kLoiter,          // NAV_LOITER_UNLIM at the last waypoint, until the pilot takes over
+  kReturnToLaunch,  // NAV_RETURN_TO_LAUNCH: home, or the nearest rally point (the recovery)
+};
+// --altitude-frame: what the waypoints' altitude is measured from.
+enum class AltitudeFrame {
+  kRelative,  // MAV_FRAME_GLOBAL_RELATIVE_ALT: altitude_m above home, where the vehicle armed
+  kAmsl,      // MAV_FRAME_GLOBAL: origin_alt_m + altitude_m above mean sea level
+};
+
+// How the mission is to be flown: the options of iceplan export besides the format.
+struct MissionOptions {
+  double speed_step_mps = kDefaultSpeedStep_mps;            // --speed-step-mps
+  MissionEnd end = MissionEnd::kLoiter;                     // --end
+  AltitudeFrame altitude_frame = AltitudeFrame::kRelative;  // --altitude-frame
+  double acceptance_m = kDefaultAcceptance_m;               // --acceptance-m: NAV_WAYPOINT's param2
+  std::size_t max_items = kPx4MaxMissionItems;              // --max-items
+};
+
+// "loiter" | "rtl" and "relative" | "amsl"; InputError naming the flag and listing them
+// otherwise.
+MissionEnd parse_mission_end(const std::string& text);
+AltitudeFrame parse_altitude_frame(const std::string& text);
+const char* to_string(MissionEnd end);
+const char* to_string(AltitudeFrame frame);
+
+// InputError naming the flag unless speed_step_mps is finite and >= 0, acceptance_m finite
+// and > 0, and max_items >= 1.
+void validate_mission_options(const MissionOptions& options);
 
 struct MavlinkMissionItem {
   int command = kMavCmdNavWaypoint;
@@ -170,12 +264,30 @@ struct MavlinkMissionItem {
   bool auto_continue = true;
 };
 
-// One NAV_WAYPOINT per mission waypoint (the first is the start), and a DO_CHANGE_SPEED to the
-// planned speed after the first waypoint and after every later one whose planned speed differs
-// from the last commanded by more than speed_step_mps (the last waypoint ends the mission and
-// gets none). A DO item takes effect when the preceding waypoint is reached.
+// One NAV_WAYPOINT per mission waypoint (the first is the start; param2 the acceptance radius),
+// and a DO_CHANGE_SPEED to the planned speed after the first waypoint and after every later one
+// whose planned speed differs from the last commanded by more than speed_step_mps (the last
+// waypoint gets none). A DO item takes effect when the preceding waypoint is reached. Last,
+// the end item: NAV_LOITER_UNLIM at the last waypoint, or NAV_RETURN_TO_LAUNCH. Positions
+// are in options.altitude_frame.
 std::vector<MavlinkMissionItem> mavlink_mission_items(const GeoMission& mission,
-                                                      double speed_step_mps);
+                                                      const MissionOptions& options);
+
+// The altitude the waypoints carry in `frame`.
+double mission_altitude_m(const GeoReference& geo, AltitudeFrame frame);
+
+// InputError, before anything is written, when the mission has more than max_items items:
+// the message states the count and suggests --tolerance-m.
+void require_within_item_limit(std::size_t num_items, std::size_t max_items);
+
+// Consecutive waypoints closer than a distance (on the plan's north/east plane): an autopilot
+// counts both as reached at once, and may skip the second.
+struct CloseWaypoints {
+  std::size_t pairs = 0;    // how many consecutive pairs are closer
+  std::size_t closest = 0;  // the closest pair: waypoints closest and closest + 1 (0-based)
+  double closest_m = 0.0;   // their distance
+};
+std::optional<CloseWaypoints> waypoints_closer_than(const GeoMission& mission, double distance_m);
 
 // ---- Formats -------------------------------------------------------------------------------
 
@@ -186,11 +298,23 @@ ExportFormat parse_export_format(const std::string& name);
 // mission.plan, mission.waypoints, mission.geojson, mission.kml
 const char* default_export_file_name(ExportFormat format);
 
-std::string qgc_plan_text(const GeoMission& mission, double speed_step_mps);
-std::string waypoint_file_text(const GeoMission& mission, double speed_step_mps);
-std::string geojson_text(const GeoMission& mission);
-std::string kml_text(const GeoMission& mission);
+// Whether the format carries MAVLink mission items (and so --max-items and --acceptance-m).
+bool carries_mission_items(ExportFormat format);
 
-std::string export_text(const GeoMission& mission, ExportFormat format, double speed_step_mps);
+std::string qgc_plan_text(const GeoMission& mission, const MissionOptions& options);
+std::string waypoint_file_text(const GeoMission& mission, const MissionOptions& options);
+std::string geojson_text(const GeoMission& mission, const MissionOptions& options);
+std::string kml_text(const GeoMission& mission, const MissionOptions& options);
+
+// The file's text, after validate_mission_options and, for the MAVLink formats,
+// require_within_item_limit: InputError before anything is written.
+std::string export_text(const GeoMission& mission, ExportFormat format,
+                        const MissionOptions& options);
+
+// What the operator should know about a file of `format` (one line each, no prefix): waypoints
+// closer than the acceptance radius, zones left out of the geofence because they move, zones
+// and the recovery point a WPL file cannot carry.
+std::vector<std::string> export_warnings(const GeoMission& mission, ExportFormat format,
+                                         const MissionOptions& options);
 
 }  // namespace iceplan

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/positive_option.hpp"
 #include "export/mission_file.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
@@ -24,6 +25,10 @@ Command add_export_command(CLI::App& app) {
     int every = 1;
     double tolerance_m = 0.0;
     double speed_step_mps = kDefaultSpeedStep_mps;
+    std::string end = to_string(MissionEnd::kLoiter);
+    std::string altitude_frame = to_string(AltitudeFrame::kRelative);
+    double acceptance_m = kDefaultAcceptance_m;
+    int max_items = static_cast<int>(kPx4MaxMissionItems);
     CLI::Option* altitude_option = nullptr;
     CLI::Option* tolerance_option = nullptr;
   };
@@ -59,6 +64,20 @@ Command add_export_command(CLI::App& app) {
   command->add_option("--speed-step-mps", args->speed_step_mps,
                       "Add a change-speed item where the planned speed moves by more than this "
                       "(default 1)");
+  command->add_option("--end", args->end,
+                      "After the last waypoint: loiter (circle it; default) | rtl (return to "
+                      "launch: home, or the recovery point as rally point)");
+  command->add_option("--altitude-frame", args->altitude_frame,
+                      "Waypoint altitudes: relative (above home, where the vehicle armed; "
+                      "default) | amsl (origin altitude + flight altitude, above sea level)");
+  command
+      ->add_option("--acceptance-m", args->acceptance_m,
+                   "Waypoint acceptance radius in metres (NAV_WAYPOINT param2; default 10)")
+      ->check(positive_number("an acceptance radius in metres"));
+  command
+      ->add_option("--max-items", args->max_items,
+                   "Refuse a mission of more items than the autopilot stores (default 500, PX4)")
+      ->check(positive_count("mission items the autopilot stores"));
   return {command, [args] {
             const ExportFormat format = parse_export_format(args->format);
             Thinning thinning;
@@ -74,6 +93,13 @@ Command add_export_command(CLI::App& app) {
             GeoOverride override_geo;
             if (!args->origin.empty()) parse_origin(args->origin, override_geo);
             if (args->altitude_option->count() > 0) override_geo.altitude_m = args->altitude_m;
+            MissionOptions options;
+            options.speed_step_mps = args->speed_step_mps;
+            options.end = parse_mission_end(args->end);
+            options.altitude_frame = parse_altitude_frame(args->altitude_frame);
+            options.acceptance_m = args->acceptance_m;
+            options.max_items = static_cast<std::size_t>(args->max_items);
+            validate_mission_options(options);
 
             const MissionFileTarget target{args->directory, args->output, format, args->force};
             checked_mission_path(target);  // a file in the way is bad input before any work
@@ -82,7 +108,10 @@ Command add_export_command(CLI::App& app) {
             const GeoReference geo = resolve_geo_reference(plan, override_geo);
             const GeoMission mission = make_geo_mission(plan, geo, thinning);
             const std::string path =
-                write_mission_file(target, export_text(mission, format, args->speed_step_mps));
+                write_mission_file(target, export_text(mission, format, options));
+            for (const std::string& warning : export_warnings(mission, format, options)) {
+              fmt::print(stderr, "iceplan: warning: {}\n", warning);
+            }
             fmt::print(
                 "iceplan: wrote {} ({} waypoints of {} nodes from {}; origin {}, {}, "
                 "{} m above it)\n",

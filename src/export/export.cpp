@@ -16,13 +16,12 @@
 #include <utility>
 
 #include "iceplan/errors.hpp"
+#include "output/summary_json.hpp"
 #include "spelling.hpp"
 #include "text.hpp"
 
 namespace iceplan {
 namespace {
-
-constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
 
 // --format's spelling of each format (a spelling table, spelling.hpp) and the file it writes
 // by default.
@@ -96,6 +95,19 @@ nlohmann::ordered_json geojson_position(const GeoPoint& point) {
   return nlohmann::ordered_json::array({point.longitude_deg, point.latitude_deg});
 }
 
+// As summary.json spells them.
+const char* zone_kind_name(ExportZone::Kind kind) {
+  return kind == ExportZone::Kind::kKeepIn ? summary_key::zone::kKeepIn
+                                           : summary_key::zone::kKeepOut;
+}
+
+// A placemark's kind (the GeoJSON's `kind`) as KML extended data: an attribute in QGIS and in
+// ogr2ogr's output.
+std::string kml_kind(const char* kind) {
+  return std::string(R"(<ExtendedData><Data name="kind"><value>)") + kind +
+         "</value></Data></ExtendedData>";
+}
+
 nlohmann::ordered_json geojson_feature(nlohmann::ordered_json geometry,
                                        nlohmann::ordered_json properties) {
   return {{"type", "Feature"},
@@ -133,48 +145,23 @@ GeoMission make_geo_mission(const ExportPlan& plan, const GeoReference& geo,
     if (target.drifts()) placed.track = {at(t_first_s), at(t_last_s)};
     mission.targets.push_back(std::move(placed));
   }
-  return mission;
-}
-
-std::vector<MavlinkMissionItem> mavlink_mission_items(const GeoMission& mission,
-                                                      double speed_step_mps) {
-  std::vector<MavlinkMissionItem> items;
-  // QGroundControl's SpeedSection writes (and recognises on load) exactly this form for a
-  // fixed wing: frame MISSION, param1 0 = airspeed, param2 speed, param3 -1 = throttle
-  // unchanged, param4 0 = absolute, params 5-7 zero (src/MissionManager/SpeedSection.cc).
-  auto change_speed = [](double speed_mps) {
-    MavlinkMissionItem item;
-    item.command = kMavCmdDoChangeSpeed;
-    item.frame = kMavFrameMission;
-    item.params = {0.0, speed_mps, -1.0, 0.0, 0.0, 0.0, 0.0};
-    return item;
-  };
-  double commanded_mps = kUnset;
-  for (std::size_t w = 0; w < mission.waypoints.size(); ++w) {
-    const MissionWaypoint& waypoint = mission.waypoints[w];
-    MavlinkMissionItem item;
-    item.command = kMavCmdNavWaypoint;
-    item.frame = kMavFrameGlobalRelativeAlt;
-    // hold 0 s, acceptance radius 0 (the autopilot's default), pass-through 0, yaw unset.
-    item.params = {0.0,
-                   0.0,
-                   0.0,
-                   kUnset,
-                   waypoint.position.latitude_deg,
-                   waypoint.position.longitude_deg,
-                   mission.geo.altitude_m};
-    items.push_back(item);
-    const bool last = w + 1 == mission.waypoints.size();
-    const double speed_mps = waypoint.node.speed_mps;
-    // The first change is unconditional: the .plan's cruiseSpeed only feeds QGroundControl's
-    // time estimates and never reaches the vehicle.
-    if (!last &&
-        (std::isnan(commanded_mps) || std::abs(speed_mps - commanded_mps) > speed_step_mps)) {
-      items.push_back(change_speed(speed_mps));
-      commanded_mps = speed_mps;
+  for (const ExportZone& zone : plan.zones) {
+    const double north_m = zone.north_m + zone.drift_north_mps * t_first_s;
+    const double east_m = zone.east_m + zone.drift_east_mps * t_first_s;
+    MissionZone placed{
+        zone, t_first_s, horizontal_position(geo, north_m, east_m, geo.origin_alt_m), {}};
+    for (const LocalPoint& vertex : zone_outline(north_m, east_m, zone.radius_m)) {
+      placed.outline.push_back(
+          horizontal_position(geo, vertex.north_m, vertex.east_m, geo.origin_alt_m));
     }
+    mission.zones.push_back(std::move(placed));
   }
-  return items;
+  if (plan.recovery) {
+    mission.recovery = MissionRecovery{
+        *plan.recovery, t_last_s,
+        horizontal_position(geo, plan.recovery->north_m, plan.recovery->east_m, geo.origin_alt_m)};
+  }
+  return mission;
 }
 
 // The .plan format as QGroundControl writes and reads it: docs.qgroundcontrol.com, "Plan File
@@ -188,11 +175,18 @@ std::vector<MavlinkMissionItem> mavlink_mission_items(const GeoMission& mission,
 // (AltitudeMode, Altitude, AMSLAltAboveTerrain on items with a coordinate; AltitudeMode 1 is
 // QGroundControlQmlGlobal::AltitudeModeRelative). QGroundControl's JSON objects are sorted by
 // key and indented by 4, as nlohmann::json writes them here.
-std::string qgc_plan_text(const GeoMission& mission, double speed_step_mps) {
-  constexpr int kAltitudeModeRelative = 1;
+//
+// Zones and the recovery point: the geoFence and rallyPoints sections as GeoFenceController,
+// QGCFenceCircle/QGCMapCircle and RallyPointController save and load them: geoFence version 2
+// with circles [{circle: {center: [lat, lon], radius}, inclusion, version 1}] and polygons;
+// rallyPoints version 2 with points [[lat, lon, alt]], the altitude relative to home (what
+// RallyPointManager sends as MAV_FRAME_GLOBAL_RELATIVE_ALT).
+std::string qgc_plan_text(const GeoMission& mission, const MissionOptions& options) {
+  // QGroundControlQmlGlobal::AltMode: AltitudeModeRelative 1, AltitudeModeAbsolute 2.
+  const int altitude_mode = options.altitude_frame == AltitudeFrame::kAmsl ? 2 : 1;
   nlohmann::json items = nlohmann::json::array();
   int sequence = 1;  // 0 is the planned home position
-  for (const MavlinkMissionItem& item : mavlink_mission_items(mission, speed_step_mps)) {
+  for (const MavlinkMissionItem& item : mavlink_mission_items(mission, options)) {
     nlohmann::json params = nlohmann::json::array();
     for (const double value : item.params) {
       params.push_back(std::isnan(value) ? nlohmann::json(nullptr) : nlohmann::json(value));
@@ -200,12 +194,29 @@ std::string qgc_plan_text(const GeoMission& mission, double speed_step_mps) {
     nlohmann::json saved = {{"type", "SimpleItem"},    {"frame", item.frame},
                             {"command", item.command}, {"autoContinue", item.auto_continue},
                             {"doJumpId", sequence++},  {"params", params}};
-    if (item.command == kMavCmdNavWaypoint) {
-      saved["AltitudeMode"] = kAltitudeModeRelative;
-      saved["Altitude"] = mission.geo.altitude_m;
+    if (item.command == kMavCmdNavWaypoint || item.command == kMavCmdNavLoiterUnlim) {
+      saved["AltitudeMode"] = altitude_mode;
+      saved["Altitude"] = item.params[6];
       saved["AMSLAltAboveTerrain"] = nullptr;  // QGroundControl: no terrain query made
     }
     items.push_back(std::move(saved));
+  }
+  // The autopilot's geofence is a fixed place; a zone that moves has none, and export_warnings
+  // names each one left out. The radius is the real zone's: the margin is the planner's own
+  // allowance, and a fence at the inflated radius would breach where the plan is still clear.
+  nlohmann::json circles = nlohmann::json::array();
+  for (const MissionZone& placed : mission.zones) {
+    if (placed.zone.moves()) continue;
+    circles.push_back({{"circle",
+                        {{"center", {placed.centre.latitude_deg, placed.centre.longitude_deg}},
+                         {"radius", placed.zone.radius_m}}},
+                       {"inclusion", placed.zone.kind == ExportZone::Kind::kKeepIn},
+                       {"version", 1}});
+  }
+  nlohmann::json rally_points = nlohmann::json::array();
+  if (mission.recovery) {
+    const GeoPoint& point = mission.recovery->position;
+    rally_points.push_back({point.latitude_deg, point.longitude_deg, mission.geo.altitude_m});
   }
   const MissionWaypoint& start = mission.waypoints.front();
   const double cruise_mps = start.node.speed_mps;
@@ -221,15 +232,12 @@ std::string qgc_plan_text(const GeoMission& mission, double speed_step_mps) {
         {"vehicleType", kMavTypeFixedWing},
         {"cruiseSpeed", cruise_mps},
         {"hoverSpeed", cruise_mps},
-        {"globalPlanAltitudeMode", kAltitudeModeRelative},
+        {"globalPlanAltitudeMode", altitude_mode},
         {"plannedHomePosition",
          {start.position.latitude_deg, start.position.longitude_deg, mission.geo.origin_alt_m}},
         {"items", items}}},
-      {"geoFence",
-       {{"circles", nlohmann::json::array()},
-        {"polygons", nlohmann::json::array()},
-        {"version", 2}}},
-      {"rallyPoints", {{"points", nlohmann::json::array()}, {"version", 2}}}};
+      {"geoFence", {{"circles", circles}, {"polygons", nlohmann::json::array()}, {"version", 2}}},
+      {"rallyPoints", {{"points", rally_points}, {"version", 2}}}};
   return plan.dump(4) + "\n";
 }
 
@@ -238,7 +246,7 @@ std::string qgc_plan_text(const GeoMission& mission, double speed_step_mps) {
 // LAT LON ALT AUTOCONTINUE. Item 0 is the home position (QGroundControl's
 // MissionController::_loadTextMissionFile: "planned home position is already in position 0"),
 // with an absolute altitude.
-std::string waypoint_file_text(const GeoMission& mission, double speed_step_mps) {
+std::string waypoint_file_text(const GeoMission& mission, const MissionOptions& options) {
   auto line = [](int index, bool current, int frame, int command,
                  const std::array<double, 7>& params, bool auto_continue) {
     std::string text = std::to_string(index) + "\t" + (current ? "1" : "0") + "\t" +
@@ -257,16 +265,18 @@ std::string waypoint_file_text(const GeoMission& mission, double speed_step_mps)
                 mission.geo.origin_alt_m},
                true);
   int index = 1;
-  for (const MavlinkMissionItem& item : mavlink_mission_items(mission, speed_step_mps)) {
+  for (const MavlinkMissionItem& item : mavlink_mission_items(mission, options)) {
     text += line(index++, false, item.frame, item.command, item.params, item.auto_continue);
   }
   return text;
 }
 
 // GeoJSON (RFC 7946): positions are [longitude, latitude] in WGS84. One LineString for the
-// path, one Point per waypoint with the plan's values, one Point per target and, for a drifting
-// target, a LineString of its track over the plan. `kind` tells the features apart in QGIS.
-std::string geojson_text(const GeoMission& mission) {
+// path, one Point per waypoint with the plan's values (the last one with the mission's end),
+// one Point per target and, for a drifting target, a LineString of its track over the plan;
+// one Polygon per zone (its outline, moving zones too) and a Point for the recovery. `kind`
+// tells the features apart in QGIS and in ogr2ogr's -where.
+std::string geojson_text(const GeoMission& mission, const MissionOptions& options) {
   using Json = nlohmann::ordered_json;
   Json features = Json::array();
   Json path = Json::array();
@@ -301,6 +311,7 @@ std::string geojson_text(const GeoMission& mission) {
       properties[mission.extra_columns[e]] =
           std::isfinite(node.extras[e]) ? Json(node.extras[e]) : Json(nullptr);
     }
+    if (w + 1 == mission.waypoints.size()) properties["mission_end"] = to_string(options.end);
     features.push_back(geojson_feature(
         {{"type", "Point"}, {"coordinates", geojson_position(waypoint.position)}}, properties));
   }
@@ -325,6 +336,37 @@ std::string geojson_text(const GeoMission& mission) {
                                           {"drift_east_mps", target.drift_east_mps}}));
     }
   }
+  for (const MissionZone& placed : mission.zones) {
+    const ExportZone& zone = placed.zone;
+    Json ring = Json::array();
+    for (const GeoPoint& point : placed.outline) ring.push_back(geojson_position(point));
+    features.push_back(
+        geojson_feature({{"type", "Polygon"}, {"coordinates", Json::array({ring})}},
+                        {{"kind", "zone"},
+                         {"zone_kind", zone_kind_name(zone.kind)},
+                         {"name", zone.name},
+                         {"centre", zone.centred_on_vessel ? summary_key::zone::kCentreVessel
+                                                           : summary_key::zone::kCentreFixed},
+                         {"radius_m", zone.radius_m},
+                         {"margin_m", zone.margin_m},
+                         {"drift_north_mps", zone.drift_north_mps},
+                         {"drift_east_mps", zone.drift_east_mps},
+                         {"moves", zone.moves()},
+                         {"t_s", placed.t_s},
+                         {"north_m", zone.north_m},
+                         {"east_m", zone.east_m},
+                         {"vertices", placed.outline.size() - 1}}));
+  }
+  if (mission.recovery) {
+    const MissionRecovery& recovery = *mission.recovery;
+    features.push_back(
+        geojson_feature({{"type", "Point"}, {"coordinates", geojson_position(recovery.position)}},
+                        {{"kind", "recovery"},
+                         {"t_s", recovery.t_s},
+                         {"north_m", recovery.recovery.north_m},
+                         {"east_m", recovery.recovery.east_m},
+                         {"radius_m", recovery.recovery.radius_m}}));
+  }
   // One feature a line: small, and a diff of two exports reads feature by feature.
   std::string text =
       "{\"type\": \"FeatureCollection\", \"name\": " + Json(mission.name + " mission").dump() +
@@ -337,8 +379,10 @@ std::string geojson_text(const GeoMission& mission) {
 }
 
 // KML 2.2 (OGC): coordinates "lon,lat,alt"; the path flies at its absolute altitude, the
-// targets sit on the sea (clamped to the ground).
-std::string kml_text(const GeoMission& mission) {
+// targets, zones and recovery point sit on the sea (clamped to the ground). One folder per
+// `kind` (the GeoJSON's), each of one geometry type, so that every folder reads as one layer
+// (GDAL's LIBKML driver) of one type; each placemark also carries its kind as ExtendedData.
+std::string kml_text(const GeoMission& mission, const MissionOptions& options) {
   std::string path;
   for (const MissionWaypoint& waypoint : mission.waypoints) {
     if (!path.empty()) path += ' ';
@@ -352,41 +396,93 @@ std::string kml_text(const GeoMission& mission) {
   <description>iceplan plan from {}: {} waypoints of {} nodes at {} m above the origin</description>
   <Style id="path"><LineStyle><color>ff0000ff</color><width>3</width></LineStyle></Style>
   <Style id="track"><LineStyle><color>ffffff00</color><width>2</width></LineStyle></Style>
-  <Placemark>
-    <name>planned path</name>
-    <styleUrl>#path</styleUrl>
-    <LineString><altitudeMode>absolute</altitudeMode><coordinates>{}</coordinates></LineString>
-  </Placemark>
+  <Style id="keep_out"><LineStyle><color>ff0000ff</color><width>2</width></LineStyle><PolyStyle><color>400000ff</color></PolyStyle></Style>
+  <Style id="keep_in"><LineStyle><color>ff00ff00</color><width>2</width></LineStyle><PolyStyle><fill>0</fill></PolyStyle></Style>
+  <Folder>
+    <name>path</name>
+    <Placemark>
+      <name>planned path</name>
+      {}
+      <styleUrl>#path</styleUrl>
+      <LineString><altitudeMode>absolute</altitudeMode><coordinates>{}</coordinates></LineString>
+    </Placemark>
+  </Folder>
   <Folder>
     <name>waypoints</name>
 )",
       xml_escaped(mission.name), xml_escaped(mission.path_file), mission.waypoints.size(),
-      mission.num_plan_nodes, format_number(mission.geo.altitude_m), path);
-  for (const MissionWaypoint& waypoint : mission.waypoints) {
+      mission.num_plan_nodes, format_number(mission.geo.altitude_m), kml_kind("path"), path);
+  for (std::size_t w = 0; w < mission.waypoints.size(); ++w) {
+    const MissionWaypoint& waypoint = mission.waypoints[w];
+    std::string then;
+    if (w + 1 == mission.waypoints.size()) {
+      then = options.end == MissionEnd::kLoiter
+                 ? "; then loiter here (NAV_LOITER_UNLIM)"
+                 : (mission.recovery ? "; then return to launch (the recovery point is the rally "
+                                       "point)"
+                                     : "; then return to launch (NAV_RETURN_TO_LAUNCH)");
+    }
     // For the eye: the exact values are in the GeoJSON export.
     kml += fmt::format(
-        "    <Placemark><name>{}</name><description>t = {} s, {:.1f} m/s, heading {:.0f} "
-        "deg</description><Point><altitudeMode>absolute</altitudeMode><coordinates>{}"
+        "    <Placemark><name>{}</name>{}<description>t = {} s, {:.1f} m/s, heading {:.0f} "
+        "deg{}</description><Point><altitudeMode>absolute</altitudeMode><coordinates>{}"
         "</coordinates></Point></Placemark>\n",
-        waypoint.node_index, format_number(waypoint.node.t_s), waypoint.node.speed_mps,
-        heading_deg(waypoint.node.heading_rad), kml_coordinate(waypoint.position, true));
+        waypoint.node_index, kml_kind("node"), format_number(waypoint.node.t_s),
+        waypoint.node.speed_mps, heading_deg(waypoint.node.heading_rad), then,
+        kml_coordinate(waypoint.position, true));
   }
   kml += "  </Folder>\n  <Folder>\n    <name>targets</name>\n";
   for (const MissionTarget& placed : mission.targets) {
-    const std::string name = xml_escaped(placed.target.name);
-    kml += "    <Placemark><name>" + name + "</name><Point><coordinates>" +
-           kml_coordinate(placed.position, false) + "</coordinates></Point></Placemark>\n";
-    if (!placed.track.empty()) {
-      std::string track;
-      for (const GeoPoint& point : placed.track) {
-        if (!track.empty()) track += ' ';
-        track += kml_coordinate(point, false);
-      }
-      kml += "    <Placemark><name>" + name +
-             " drift</name><styleUrl>#track</styleUrl><LineString><tessellate>1</tessellate>"
-             "<coordinates>" +
-             track + "</coordinates></LineString></Placemark>\n";
+    kml += "    <Placemark><name>" + xml_escaped(placed.target.name) + "</name>" +
+           kml_kind("target") + "<Point><coordinates>" + kml_coordinate(placed.position, false) +
+           "</coordinates></Point></Placemark>\n";
+  }
+  kml += "  </Folder>\n  <Folder>\n    <name>target tracks</name>\n";
+  for (const MissionTarget& placed : mission.targets) {
+    if (placed.track.empty()) continue;
+    std::string track;
+    for (const GeoPoint& point : placed.track) {
+      if (!track.empty()) track += ' ';
+      track += kml_coordinate(point, false);
     }
+    kml += "    <Placemark><name>" + xml_escaped(placed.target.name) + " drift</name>" +
+           kml_kind("target_track") +
+           "<styleUrl>#track</styleUrl><LineString><tessellate>1</tessellate><coordinates>" +
+           track + "</coordinates></LineString></Placemark>\n";
+  }
+  kml += "  </Folder>\n  <Folder>\n    <name>zones</name>\n";
+  for (const MissionZone& placed : mission.zones) {
+    const ExportZone& zone = placed.zone;
+    std::string ring;
+    for (const GeoPoint& point : placed.outline) {
+      if (!ring.empty()) ring += ' ';
+      ring += kml_coordinate(point, false);
+    }
+    const std::string how =
+        zone.centred_on_vessel
+            ? fmt::format("moves with the vessel ({} m/s north, {} m/s east)",
+                          format_number(zone.drift_north_mps), format_number(zone.drift_east_mps))
+        : zone.moves()
+            ? fmt::format("drifts {} m/s north, {} m/s east", format_number(zone.drift_north_mps),
+                          format_number(zone.drift_east_mps))
+            : std::string("fixed");
+    kml += fmt::format(
+        "    <Placemark><name>{}</name>{}<description>{}: radius {} m (planned with a {} m "
+        "margin), {}; drawn at t = {} s</description><styleUrl>#{}</styleUrl><Polygon>"
+        "<tessellate>1</tessellate><outerBoundaryIs><LinearRing><coordinates>{}</coordinates>"
+        "</LinearRing></outerBoundaryIs></Polygon></Placemark>\n",
+        xml_escaped(zone.name), kml_kind("zone"), zone_kind_name(zone.kind),
+        format_number(zone.radius_m), format_number(zone.margin_m), how, format_number(placed.t_s),
+        zone_kind_name(zone.kind), ring);
+  }
+  kml += "  </Folder>\n  <Folder>\n    <name>recovery</name>\n";
+  if (mission.recovery) {
+    kml += fmt::format(
+        "    <Placemark><name>recovery</name>{}<description>the vessel at t = {} s, recovery "
+        "radius {} m</description><Point><coordinates>{}</coordinates></Point></Placemark>\n",
+        kml_kind("recovery"), format_number(mission.recovery->t_s),
+        format_number(mission.recovery->recovery.radius_m),
+        kml_coordinate(mission.recovery->position, false));
   }
   kml += "  </Folder>\n</Document>\n</kml>\n";
   return kml;
@@ -407,20 +503,25 @@ const char* default_export_file_name(ExportFormat format) {
   return "mission";
 }
 
-std::string export_text(const GeoMission& mission, ExportFormat format, double speed_step_mps) {
-  if (!std::isfinite(speed_step_mps) || speed_step_mps < 0.0) {
-    throw InputError("--speed-step-mps: expected a speed in m/s >= 0, got " +
-                     format_number(speed_step_mps));
+bool carries_mission_items(ExportFormat format) {
+  return format == ExportFormat::kQgcPlan || format == ExportFormat::kWaypointFile;
+}
+
+std::string export_text(const GeoMission& mission, ExportFormat format,
+                        const MissionOptions& options) {
+  validate_mission_options(options);
+  if (carries_mission_items(format)) {
+    require_within_item_limit(mavlink_mission_items(mission, options).size(), options.max_items);
   }
   switch (format) {
     case ExportFormat::kQgcPlan:
-      return qgc_plan_text(mission, speed_step_mps);
+      return qgc_plan_text(mission, options);
     case ExportFormat::kWaypointFile:
-      return waypoint_file_text(mission, speed_step_mps);
+      return waypoint_file_text(mission, options);
     case ExportFormat::kGeoJson:
-      return geojson_text(mission);
+      return geojson_text(mission, options);
     case ExportFormat::kKml:
-      return kml_text(mission);
+      return kml_text(mission, options);
   }
   return {};
 }

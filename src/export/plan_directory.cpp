@@ -1,7 +1,7 @@
 // Reading a plan back from its output directory (docs/outputs.md): summary.json for the
-// scenario's name, targets and geo-reference; waypoints.csv (+ inputs.csv, uncertainty.csv)
-// for an offline plan, flown.csv for an online flight. Columns are found by name, so files
-// that gain columns still read; a file that is truncated, short of a column or out of step
+// scenario's name, targets, geo-reference, zones and recovery point; waypoints.csv (+ inputs.csv,
+// uncertainty.csv) for an offline plan, flown.csv for an online flight. Columns are found by name,
+// so files that gain columns still read; a file that is truncated, short of a column or out of step
 // with its siblings is a partial directory and says so.
 #include <algorithm>
 #include <cmath>
@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <system_error>
+#include <utility>
 
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
@@ -136,7 +137,8 @@ void require_same_nodes(const NumberTable& sibling, const NumberTable& waypoints
   }
 }
 
-// summary.json's scenario name (else the directory's), targets and geo-reference.
+// summary.json's scenario name (else the directory's), targets, geo-reference, zones and
+// recovery point.
 void add_summary(const fs::path& path, ExportPlan& plan) {
   const SummaryFile summary = read_summary(path.string());
   plan.scenario = summary.scenario.value_or(fs::path(plan.directory).filename().string());
@@ -144,6 +146,24 @@ void add_summary(const fs::path& path, ExportPlan& plan) {
     plan.targets.push_back({t.name, t.north_m, t.east_m, t.drift_north_mps, t.drift_east_mps});
   }
   plan.geo = summary.geo;
+  for (const SummaryZone& z : summary.zones) {
+    ExportZone zone;
+    zone.name = z.name;
+    zone.kind = z.kind == SummaryZone::Kind::kKeepIn ? ExportZone::Kind::kKeepIn
+                                                     : ExportZone::Kind::kKeepOut;
+    zone.centred_on_vessel = z.centre == SummaryZone::Centre::kVessel;
+    zone.north_m = z.north_m;
+    zone.east_m = z.east_m;
+    zone.radius_m = z.radius_m;
+    zone.margin_m = z.margin_m;
+    zone.drift_north_mps = z.drift_north_mps;
+    zone.drift_east_mps = z.drift_east_mps;
+    plan.zones.push_back(std::move(zone));
+  }
+  if (summary.recovery) {
+    plan.recovery = ExportRecovery{summary.recovery->north_m, summary.recovery->east_m,
+                                   summary.recovery->radius_m};
+  }
 }
 
 }  // namespace
