@@ -74,6 +74,13 @@ add_dependencies(export_test iceplan)
 iceplan_add_gtest(export_mission_test export/mission_options_test.cpp export/zones_test.cpp)
 target_link_libraries(export_mission_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(export_mission_test iceplan)
+# docs/outputs.md's ogr2ogr commands (GeoJSON/KML to GPX and Shapefile), run as written; skipped
+# where GDAL's tools are not installed (Debian's gdal-bin is not one of scripts/setup.sh's).
+add_test(NAME export_ogr2ogr_conversions
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/export/ogr2ogr_conversions.sh $<TARGET_FILE:iceplan>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(export_ogr2ogr_conversions PROPERTIES SKIP_RETURN_CODE 77
+                     ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
 iceplan_add_gtest(batch_test batch_test.cpp)
 target_link_libraries(batch_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(batch_test iceplan)

@@ -34,28 +34,13 @@ inline std::filesystem::path export_scratch_dir(const std::string& name) {
   return dir;
 }
 
-// The zones of the fixtures: two fixed (a keep-out circle round a ship, a keep-in area), one
-// centred on the vessel (its radio range) and one drifting (an ice floe); every key as the
-// planner writes it.
-inline nlohmann::json fixture_zones() {
-  return nlohmann::json::parse(R"([
-    {"name": "ship", "kind": "keep_out", "centre": "fixed", "north_m": 300.0, "east_m": -50.0,
-     "radius_m": 80.0, "margin_m": 10.0, "drift_north_mps": 0.0, "drift_east_mps": 0.0,
-     "min_clearance_m": 12.5, "violated": false, "violation_m": 0.0, "violation_time_s": null},
-    {"name": "area", "kind": "keep_in", "centre": "fixed", "north_m": 100.0, "east_m": 100.0,
-     "radius_m": 1000.0, "margin_m": 20.0, "drift_north_mps": 0.0, "drift_east_mps": 0.0,
-     "min_clearance_m": 850.0, "violated": false, "violation_m": 0.0, "violation_time_s": null},
-    {"name": "radio", "kind": "keep_in", "centre": "vessel", "north_m": 0.0, "east_m": 0.0,
-     "radius_m": 2000.0, "margin_m": 0.0, "drift_north_mps": 2.0, "drift_east_mps": 0.5,
-     "min_clearance_m": 1700.0, "violated": false, "violation_m": 0.0, "violation_time_s": null},
-    {"name": "floe", "kind": "keep_out", "centre": "fixed", "north_m": -200.0, "east_m": 200.0,
-     "radius_m": 40.0, "margin_m": 5.0, "drift_north_mps": 0.1, "drift_east_mps": 0.0,
-     "min_clearance_m": 150.0, "violated": false, "violation_m": 0.0, "violation_time_s": null}
-  ])");
-}
+// The zones, vessel and recovery the fixtures add to a plan (tests/data/export/
+// zones_vessel_recovery.json, also read by ogr2ogr_conversions.sh): two fixed zones (a
+// keep-out circle round a ship, a keep-in area), one centred on the vessel (its radio range)
+// and one drifting (an ice floe); the recovery point 120 m north, 30 m east of the origin.
+inline const std::filesystem::path kZonesFixture = kExportFixtures / "zones_vessel_recovery.json";
 
-// A copy of the plan directory `source` whose summary.json has fixture_zones(), the vessel and
-// the recovery point (120 m north, 30 m east of the origin at the end of the horizon).
+// A copy of the plan directory `source` with kZonesFixture's keys added to its summary.json.
 inline std::filesystem::path zoned_plan_dir(const std::string& name,
                                             const std::filesystem::path& source = kOfflinePlanDir) {
   const std::filesystem::path dir = export_scratch_dir(name);
@@ -63,14 +48,7 @@ inline std::filesystem::path zoned_plan_dir(const std::string& name,
     std::filesystem::copy_file(entry.path(), dir / entry.path().filename());
   }
   nlohmann::json summary = nlohmann::json::parse(read_text(dir / "summary.json"));
-  summary["zones"] = fixture_zones();
-  summary["vessel"] = {
-      {"north_m", 0.0}, {"east_m", 0.0}, {"speed_mps", 2.06}, {"course_rad", 0.245}};
-  summary["recovery"] = {{"radius_m", 50.0},
-                         {"at_end", true},
-                         {"north_m", 120.0},
-                         {"east_m", 30.0},
-                         {"final_distance_m", 12.0}};
+  summary.update(nlohmann::json::parse(read_text(kZonesFixture)));
   std::ofstream(dir / "summary.json") << summary.dump(2);
   return dir;
 }
