@@ -56,6 +56,7 @@ endif()
 
 # One list per pipeline stage, in pipeline order; each folder of src/ is one stage or command.
 set(ICEPLAN_TEXT_SOURCES src/text.cpp)
+set(ICEPLAN_GEO_SOURCES src/geo/local_frame.cpp)
 set(ICEPLAN_SCENARIO_SOURCES
   src/errors.cpp
   src/scenario/yaml_reader.cpp
@@ -84,7 +85,7 @@ set(ICEPLAN_BATCH_SOURCES
 set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/plant.cpp src/mpc/beliefs.cpp src/mpc/failure_policy.cpp
   src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp)
 set(ICEPLAN_EXPORT_SOURCES
-  src/export/geo.cpp
+  src/export/geo_reference.cpp
   src/export/thinning.cpp
   src/export/plan_directory.cpp
   src/export/export.cpp
@@ -92,6 +93,7 @@ set(ICEPLAN_EXPORT_SOURCES
 
 add_library(iceplan_core STATIC
   ${ICEPLAN_TEXT_SOURCES}
+  ${ICEPLAN_GEO_SOURCES}
   ${ICEPLAN_SCENARIO_SOURCES}
   ${ICEPLAN_MODEL_SOURCES}
   ${ICEPLAN_KKT_SOURCES}

@@ -17,35 +17,20 @@
 #include <string>
 #include <vector>
 
+#include "iceplan/geo.hpp"
 #include "iceplan/scenario.hpp"
 
 namespace iceplan {
 
 // ---- Geo-reference -------------------------------------------------------------------------
 
-struct GeoPoint {
-  double latitude_deg = 0.0;
-  double longitude_deg = 0.0;
-  double height_m = 0.0;
-};
-
-struct LocalPoint {
-  double north_m = 0.0;
-  double east_m = 0.0;
-  double up_m = 0.0;
-};
+// North/east become WGS84 through iceplan/geo.hpp, as everywhere in iceplan. The exporters carry
+// altitudes separately (see GeoMission), so only the horizontal positions come from there.
 
 // Throws InputError naming `source` (e.g. "--origin", "summary.json") unless the latitude is
 // in [-90, 90], the longitude in [-180, 180], every value finite and the flight altitude at
 // least kMinFlightAltitude_m.
 void validate_geo_reference(const GeoReference& geo, const std::string& source);
-
-// The planner's local frame is the tangent plane at the origin (GeographicLib::LocalCartesian
-// on WGS84): x east, y north, z up, with the origin at origin_alt_m. Heights are GeographicLib's
-// (above the ellipsoid); the exporters carry altitudes separately (see GeoMission), so only
-// the horizontal positions come from here.
-GeoPoint to_geodetic(const GeoReference& geo, const LocalPoint& local);
-LocalPoint to_local(const GeoReference& geo, const GeoPoint& point);
 
 // ---- A plan's output directory -------------------------------------------------------------
 

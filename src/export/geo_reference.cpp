@@ -1,7 +1,5 @@
-// Local north/east/up <-> WGS84, by GeographicLib rather than hand-written trigonometry: its
-// LocalCartesian goes through geocentric coordinates exactly, so the round trip is good to
-// nanometres over any distance a UAV flies.
-#include <GeographicLib/LocalCartesian.hpp>
+// The geo-reference of an export: summary.json's geo, overridden by --origin and --altitude-m,
+// and checked. The conversion itself is iceplan/geo.hpp's (src/geo/), shared with the loader.
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -26,10 +24,6 @@ void require_flight_altitude(double altitude_m, const std::string& source) {
           "flight altitude above the origin must be a finite number of metres >= " +
               format_number(kMinFlightAltitude_m),
           altitude_m);
-}
-
-GeographicLib::LocalCartesian frame_of(const GeoReference& geo) {
-  return GeographicLib::LocalCartesian(geo.origin_lat_deg, geo.origin_lon_deg, geo.origin_alt_m);
 }
 
 double parse_origin_number(std::string_view text, const std::string& whole) {
@@ -92,20 +86,6 @@ void validate_geo_reference(const GeoReference& geo, const std::string& source) 
   require(std::isfinite(geo.origin_alt_m), source, "origin altitude must be finite",
           geo.origin_alt_m);
   require_flight_altitude(geo.altitude_m, source);
-}
-
-GeoPoint to_geodetic(const GeoReference& geo, const LocalPoint& local) {
-  GeoPoint point;
-  frame_of(geo).Reverse(local.east_m, local.north_m, local.up_m, point.latitude_deg,
-                        point.longitude_deg, point.height_m);
-  return point;
-}
-
-LocalPoint to_local(const GeoReference& geo, const GeoPoint& point) {
-  LocalPoint local;
-  frame_of(geo).Forward(point.latitude_deg, point.longitude_deg, point.height_m, local.east_m,
-                        local.north_m, local.up_m);
-  return local;
 }
 
 }  // namespace iceplan
