@@ -60,6 +60,8 @@ set(ICEPLAN_GEO_SOURCES src/geo/local_frame.cpp)
 set(ICEPLAN_SCENARIO_SOURCES
   src/errors.cpp
   src/scenario/yaml_reader.cpp
+  src/scenario/position.cpp
+  src/scenario/geojson_targets.cpp
   src/scenario/schema.cpp
   src/scenario/overrides.cpp
   src/scenario/scenario.cpp)

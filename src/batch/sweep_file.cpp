@@ -192,7 +192,7 @@ bool is_sweep_file(const std::string& path) {
 
 Sweep load_sweep(const std::string& path) {
   const Provenance provenance(path);
-  const Value root(provenance, parse_document(read_yaml_file(path), path), "", YAML::Mark());
+  const Value root(provenance, parse_document(read_input_file(path), path), "", YAML::Mark());
   const Map top = root.map(kSweepKeys);
   Sweep sweep;
   sweep.file = path;

@@ -26,7 +26,7 @@ Scenario load_scenario_text(const std::string& yaml_text, const std::string& ori
   return read_scenario(Value(provenance, root, "", YAML::Mark()));
 }
 
-std::string read_scenario_file(const std::string& path) { return read_yaml_file(path); }
+std::string read_scenario_file(const std::string& path) { return read_input_file(path); }
 
 Scenario load_scenario(const std::string& path, const std::vector<Override>& overrides) {
   Scenario scenario = load_scenario_text(read_scenario_file(path), path, overrides);

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <filesystem>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -18,6 +19,9 @@
 #include <utility>
 #include <variant>
 #include <vector>
+
+#include "scenario/geojson_targets.hpp"
+#include "scenario/position.hpp"
 
 namespace iceplan {
 namespace {
@@ -65,14 +69,14 @@ constexpr std::array<std::string_view, N + M> concat(const std::array<std::strin
   return out;
 }
 
-constexpr std::array<std::string_view, 16> kTopKeys = {
-    "name",   "horizon",       "uav",    "targets", "uncertainty", "objective",
-    "solver", "initial_guess", "output", "wind",    "planner",     "geo",
-    "mpc",    "zones",         "vessel", "recovery"};
+constexpr std::array<std::string_view, 17> kTopKeys = {
+    "name",      "horizon", "uav",           "targets", "targets_from", "uncertainty",
+    "objective", "solver",  "initial_guess", "output",  "wind",         "planner",
+    "geo",       "mpc",     "zones",         "vessel",  "recovery"};
 constexpr std::array<std::string_view, 2> kHorizonKeys = {"segments", "segment_length_s"};
 constexpr std::array<std::string_view, 2> kUavKeys = {"start", "bounds"};
-constexpr std::array<std::string_view, 4> kStartKeys = {"north_m", "east_m", "speed_mps",
-                                                        "heading_rad"};
+constexpr auto kStartKeys =
+    concat(kPositionKeys.all(), std::array<std::string_view, 2>{"speed_mps", "heading_rad"});
 constexpr std::array<std::string_view, 3> kBoundsKeys = {"speed_mps", "accel_mps2", "bank_deg"};
 
 // The `uncertainty:` keys, which every target and grid may also override.
@@ -97,12 +101,14 @@ constexpr auto kPerTargetKeys =
     concat(std::array<std::string_view, 3>{"drift_north_mps", "drift_east_mps", "exponential_k"},
            kUncertaintyKeys);
 // "grid" is listed so that a misspelt grid entry gets a suggestion; read_targets() handles it.
-constexpr auto kTargetKeys =
-    concat(std::array<std::string_view, 4>{"name", "north_m", "east_m", "grid"}, kPerTargetKeys);
+constexpr auto kTargetKeys = concat(
+    concat(std::array<std::string_view, 2>{"name", "grid"}, kPositionKeys.all()), kPerTargetKeys);
 constexpr auto kGridKeys =
-    concat(std::array<std::string_view, 6>{"origin_north_m", "origin_east_m", "rows", "cols",
-                                           "spacing_m", "name_prefix"},
+    concat(concat(kGridOriginKeys.all(),
+                  std::array<std::string_view, 4>{"rows", "cols", "spacing_m", "name_prefix"}),
            kPerTargetKeys);
+// targets_from: FILE, or the map form with the property that names each feature.
+constexpr std::array<std::string_view, 2> kTargetsFromKeys = {"file", "name_property"};
 
 constexpr std::array<std::string_view, 4> kObjectiveKeys = {"kind", "weights", "exponential_k",
                                                             "weights_by_kind"};
@@ -117,18 +123,18 @@ constexpr std::array<std::string_view, 6> kMpcKeys = {
     "duration_s", "replan_every_s", "target_update_every_s",
     "warm_start", "max_cpu_time_s", "inject_failures_at_steps"};
 
-constexpr std::array<std::string_view, 9> kZoneKeys = {
-    "name",     "kind",     "centre",          "north_m",       "east_m",
-    "radius_m", "margin_m", "drift_north_mps", "drift_east_mps"};
-constexpr std::array<std::string_view, 4> kVesselKeys = {"north_m", "east_m", "speed_mps",
-                                                         "course_rad"};
+constexpr auto kZoneKeys = concat(
+    concat(std::array<std::string_view, 3>{"name", "kind", "centre"}, kPositionKeys.all()),
+    std::array<std::string_view, 4>{"radius_m", "margin_m", "drift_north_mps", "drift_east_mps"});
+constexpr auto kVesselKeys =
+    concat(kPositionKeys.all(), std::array<std::string_view, 2>{"speed_mps", "course_rad"});
 constexpr std::array<std::string_view, 2> kRecoveryKeys = {"radius_m", "at_end"};
 
 constexpr Spelling<ZoneKind> kZoneKinds[] = {
     {"keep_out", ZoneKind::kKeepOut},
     {"keep_in", ZoneKind::kKeepIn},
 };
-// A zone's `centre:`: its own north_m/east_m (and drift), or the vessel's position and motion.
+// A zone's `centre:`: its own position (and drift), or the vessel's position and motion.
 constexpr Spelling<bool> kZoneCentres[] = {
     {"fixed", false},
     {"vessel", true},
@@ -166,8 +172,9 @@ void read_uav(const Value& value, Scenario& scenario) {
   const Map uav = value.required_map(kUavKeys);
 
   const Map start = uav["start"].required_map(kStartKeys);
-  scenario.start.north_m = start["north_m"].number();
-  scenario.start.east_m = start["east_m"].number();
+  const PlanePosition position = read_position(start, scenario.geo);
+  scenario.start.north_m = position.north_m;
+  scenario.start.east_m = position.east_m;
   scenario.start.speed_mps = start["speed_mps"].number();
   scenario.start.heading_rad = start["heading_rad"].number();
 
@@ -232,9 +239,12 @@ Target read_target_options(const Map& map, const Target& base) {
   return target;
 }
 
-std::vector<Target> read_targets(const Value& value, const Target& base) {
+// `first_use`: target name -> where it was defined, shared with targets_from (names are unique
+// across both).
+std::vector<Target> read_targets(const Value& value, const Target& base,
+                                 const std::optional<GeoReference>& geo,
+                                 std::map<std::string, std::string>& first_use) {
   std::vector<Target> targets;
-  std::map<std::string, std::string> first_use;  // target name -> key path that defined it
   auto add = [&](Target target, const Value& where) {
     const auto [it, inserted] = first_use.emplace(target.name, where.path());
     if (!inserted) {
@@ -248,12 +258,11 @@ std::vector<Target> read_targets(const Value& value, const Target& base) {
     const Map map = entry.map(kTargetKeys);
     if (!map.has("grid")) {
       const std::string name = map["name"].name();
-      const double north_m = map["north_m"].number();
-      const double east_m = map["east_m"].number();
+      const PlanePosition position = read_position(map, geo);
       Target target = read_target_options(map, base);
       target.name = name;
-      target.north_m = north_m;
-      target.east_m = east_m;
+      target.north_m = position.north_m;
+      target.east_m = position.east_m;
       add(std::move(target), map["name"]);
       continue;
     }
@@ -263,8 +272,7 @@ std::vector<Target> read_targets(const Value& value, const Target& base) {
     }
     const Value grid_value = map["grid"];
     const Map grid = grid_value.required_map(kGridKeys);
-    const double origin_north_m = grid["origin_north_m"].number();
-    const double origin_east_m = grid["origin_east_m"].number();
+    const PlanePosition origin = read_position(grid, geo, kGridOriginKeys);
     const int rows = grid["rows"].integer(kPositive);
     const int cols = grid["cols"].integer(kPositive);
     const double spacing_m = grid["spacing_m"].number(kPositive);
@@ -280,13 +288,47 @@ std::vector<Target> read_targets(const Value& value, const Target& base) {
       for (int c = 0; c < cols; ++c) {
         Target target = prototype;
         target.name = prefix + std::to_string(r) + "_" + std::to_string(c);
-        target.north_m = origin_north_m + r * spacing_m;
-        target.east_m = origin_east_m + c * spacing_m;
+        target.north_m = origin.north_m + r * spacing_m;
+        target.east_m = origin.east_m + c * spacing_m;
         add(std::move(target), grid_value);
       }
     }
   }
   return targets;
+}
+
+// `targets_from: FILE` or `{file: FILE, name_property: P}`: the targets of a GeoJSON file, FILE
+// relative to the scenario file's directory (also when --set gives it: overrides read as if
+// written in the file).
+std::vector<Target> read_targets_from(const Value& value, const Target& base,
+                                      const std::optional<GeoReference>& geo,
+                                      std::map<std::string, std::string>& first_use) {
+  const bool map_form = value.node().IsMap();
+  Value file = value;
+  GeoJsonSource source;
+  if (map_form) {
+    const Map map = value.map(kTargetsFromKeys);
+    file = map["file"];
+    source.name_property = map["name_property"].text_or(source.name_property, "a property name");
+  }
+  const std::string name = file.text(map_form ? "a GeoJSON file name"
+                                              : "a GeoJSON file name, or a map with keys " +
+                                                    join(kTargetsFromKeys, ", "));
+  if (!geo) {
+    value.fail(
+        "targets_from needs a geo: origin to place the GeoJSON's latitudes and longitudes: add "
+        "geo: {origin_lat_deg: ..., origin_lon_deg: ...}");
+  }
+  const std::filesystem::path scenario_dir =
+      std::filesystem::path(value.provenance().file()).parent_path();
+  source.path = (scenario_dir / std::filesystem::path(name)).lexically_normal().string();
+  std::string text;
+  try {
+    text = read_input_file(source.path);
+  } catch (const ScenarioError& error) {
+    file.fail("cannot read " + quote(source.path) + ": " + error.expected());
+  }
+  return read_geojson_targets(text, source, *geo, base, first_use);
 }
 
 // Ipopt has string, integer and numeric options; the YAML type says which one is meant.
@@ -348,18 +390,19 @@ PlannerModel read_planner(const Value& value) {
 GeoReference read_geo(const Value& value) {
   const Map map = value.map(kGeoKeys);
   GeoReference geo;
-  geo.origin_lat_deg = map["origin_lat_deg"].number(closed(-90.0, 90.0));
-  geo.origin_lon_deg = map["origin_lon_deg"].number(closed(-180.0, 180.0));
+  geo.origin_lat_deg = map["origin_lat_deg"].number(kLatitudeRange);
+  geo.origin_lon_deg = map["origin_lon_deg"].number(kLongitudeRange);
   geo.origin_alt_m = map["origin_alt_m"].number_or(geo.origin_alt_m);
   geo.altitude_m = map["altitude_m"].number_or(geo.altitude_m);
   return geo;
 }
 
-Vessel read_vessel(const Value& value) {
+Vessel read_vessel(const Value& value, const std::optional<GeoReference>& geo) {
   const Map map = value.required_map(kVesselKeys);
   Vessel vessel;
-  vessel.north_m = map["north_m"].number();
-  vessel.east_m = map["east_m"].number();
+  const PlanePosition position = read_position(map, geo);
+  vessel.north_m = position.north_m;
+  vessel.east_m = position.east_m;
   vessel.speed_mps = map["speed_mps"].number_or(vessel.speed_mps, kNonNegative);
   vessel.course_rad = map["course_rad"].number_or(vessel.course_rad);
   return vessel;
@@ -396,7 +439,9 @@ std::vector<Zone> read_zones(const Value& value, const Scenario& scenario) {
     zone.centred_on_vessel = centre.choice_or(false, kZoneCentres);
     if (zone.centred_on_vessel) {
       if (!scenario.vessel) centre.fail("expected a `vessel:` section for a zone centred on it");
-      for (const char* key : {"north_m", "east_m", "drift_north_mps", "drift_east_mps"}) {
+      for (const std::string_view key :
+           concat(kPositionKeys.all(),
+                  std::array<std::string_view, 2>{"drift_north_mps", "drift_east_mps"})) {
         if (map.has(key)) map[key].fail_at_key("unexpected for a zone centred on the vessel");
       }
       zone.north_m = scenario.vessel->north_m;
@@ -404,8 +449,9 @@ std::vector<Zone> read_zones(const Value& value, const Scenario& scenario) {
       zone.drift_north_mps = scenario.vessel->velocity_north_mps();
       zone.drift_east_mps = scenario.vessel->velocity_east_mps();
     } else {
-      zone.north_m = map["north_m"].number();
-      zone.east_m = map["east_m"].number();
+      const PlanePosition position = read_position(map, scenario.geo);
+      zone.north_m = position.north_m;
+      zone.east_m = position.east_m;
       zone.drift_north_mps = map["drift_north_mps"].number_or(0.0);
       zone.drift_east_mps = map["drift_east_mps"].number_or(0.0);
     }
@@ -470,6 +516,8 @@ MpcSettings read_mpc(const Value& value, const Horizon& horizon) {
 Scenario read_scenario(const Value& root) {
   const Map top = root.map(kTopKeys);
   Scenario scenario;
+  // First: every position may be given in degrees about its origin.
+  if (top["geo"].present()) scenario.geo = read_geo(top["geo"]);
   scenario.name = top["name"].name();
   scenario.horizon = read_horizon(top["horizon"]);
   read_uav(top["uav"], scenario);
@@ -480,7 +528,13 @@ Scenario read_scenario(const Value& root) {
   base.uncertainty = scenario.uncertainty;
   base.exponential_k = scenario.exponential_k;
   const Value targets = top["targets"];
-  scenario.targets = read_targets(targets, base);
+  std::map<std::string, std::string> target_names;  // -> where each was defined
+  scenario.targets = read_targets(targets, base, scenario.geo, target_names);
+  if (const Value targets_from = top["targets_from"]; targets_from.present()) {
+    for (Target& target : read_targets_from(targets_from, base, scenario.geo, target_names)) {
+      scenario.targets.push_back(std::move(target));
+    }
+  }
   // Every objective kind measures the UAV against targets: without one there is no problem.
   if (scenario.targets.empty()) {
     targets.fail(std::string("expected at least one target (objective.kind ") +
@@ -492,9 +546,8 @@ Scenario read_scenario(const Value& root) {
   scenario.output_dir = top["output"].text_or("out/" + scenario.name, "an output directory path");
   scenario.wind = read_wind(top["wind"]);
   scenario.planner = read_planner(top["planner"]);
-  if (top["geo"].present()) scenario.geo = read_geo(top["geo"]);
   if (top["mpc"].present()) scenario.mpc = read_mpc(top["mpc"], scenario.horizon);
-  if (top["vessel"].present()) scenario.vessel = read_vessel(top["vessel"]);
+  if (top["vessel"].present()) scenario.vessel = read_vessel(top["vessel"], scenario.geo);
   if (top["recovery"].present()) {
     scenario.recovery = read_recovery(top["recovery"], scenario.vessel);
   }

@@ -75,7 +75,7 @@ FilePosition position_of(const YAML::Mark& mark) {
   return {mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0};
 }
 
-std::string read_yaml_file(const std::string& path) {
+std::string read_input_file(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
     throw ScenarioError(path, 0, 0, "", "cannot open file: it is a directory");
@@ -250,13 +250,14 @@ std::string Value::text(const std::string& what) const {
   return node_.Scalar();
 }
 
+bool is_valid_name(std::string_view text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), is_name_character);
+}
+
 std::string Value::name(bool allow_empty) const {
-  const std::string what = "a name of letters, digits, '_', '.' and '-'";
-  if (!present_ || !node_.IsScalar()) fail_expected(what);
+  if (!present_ || !node_.IsScalar()) fail_expected(kNameRule);
   const std::string& text = node_.Scalar();
-  if ((text.empty() && !allow_empty) || !std::all_of(text.begin(), text.end(), is_name_character)) {
-    fail_expected(what);
-  }
+  if (!(is_valid_name(text) || (text.empty() && allow_empty))) fail_expected(kNameRule);
   return text;
 }
 

@@ -40,10 +40,16 @@ struct FilePosition {
 };
 FilePosition position_of(const YAML::Mark& mark);
 
-// The whole text of a YAML file; ScenarioError naming the file when it cannot be read.
-// Scenario and sweep files are hand-written: anything larger is a mistake, not a scenario.
+// The whole text of an input file (a scenario, a sweep, the GeoJSON of targets_from);
+// ScenarioError naming the file when it cannot be read. Scenario and sweep files are
+// hand-written and a GeoJSON of targets a short list: anything larger is a mistake.
 inline constexpr std::uintmax_t kMaxYamlFileBytes = 16u * 1024u * 1024u;
-std::string read_yaml_file(const std::string& path);
+std::string read_input_file(const std::string& path);
+// Target, zone and scenario names: letters, digits, '_', '.', '-' and not empty, since names end
+// up in file names and CSV headers.
+inline constexpr const char* kNameRule = "a name of letters, digits, '_', '.' and '-'";
+bool is_valid_name(std::string_view text);
+
 // The tree of a YAML document; ScenarioError at the syntax error otherwise.
 YAML::Node parse_document(const std::string& text, const std::string& origin);
 
