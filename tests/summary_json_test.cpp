@@ -97,6 +97,64 @@ TEST(SummaryJson, WhatSolveWritesReadsBackTyped) {
   EXPECT_EQ(s.geo->altitude_m, 150.0);
 }
 
+// Every position in degrees as well as metres for a geo-referenced scenario: the degrees a
+// scenario gave come back (the loader's tangent-plane placement and summary.json's are inverses),
+// and the readers still read the file.
+TEST(SummaryJson, GeoReferencedPositionsAreWrittenInDegreesToo) {
+  const std::string text = R"(name: in-degrees
+horizon: {segments: 3, segment_length_s: 1.0}
+geo: {origin_lat_deg: 75.0, origin_lon_deg: -40.0}
+uav:
+  start: {lat_deg: 75.0002, lon_deg: -40.0003, speed_mps: 12.0, heading_rad: 0.0}
+targets:
+  - {name: berg-a, lat_deg: 75.004, lon_deg: -39.99}
+objective:
+  kind: quadratic
+  weights: {target: 1.0, accel: 1.0, bank: 1.0}
+vessel: {lat_deg: 74.999, lon_deg: -40.002, speed_mps: 3.0, course_rad: 1.0}
+zones:
+  - {name: ship, kind: keep_out, lat_deg: 75.002, lon_deg: -40.01, radius_m: 20.0}
+recovery: {radius_m: 30.0}
+)";
+  const Scenario scenario = load_scenario_text(text, "inline.yaml");
+  Solution solution;
+  solution.num_segments = 3;
+  solution.segment_length_s = 1.0;
+  PlanReport report;
+  report.targets.resize(1);
+  report.zones.resize(1);
+  report.final_vessel_distance_m = 12.0;
+  const nlohmann::json j = solve_summary_json(scenario, solution, report);
+
+  const auto expect_degrees = [&](const nlohmann::json& object, double lat, double lon) {
+    EXPECT_NEAR(object.at("lat_deg").get<double>(), lat, 1e-11) << object.dump();
+    EXPECT_NEAR(object.at("lon_deg").get<double>(), lon, 1e-11) << object.dump();
+    EXPECT_TRUE(object.contains("north_m") && object.contains("east_m")) << object.dump();
+  };
+  expect_degrees(j.at("start"), 75.0002, -40.0003);
+  expect_degrees(j.at("targets").at(0), 75.004, -39.99);
+  expect_degrees(j.at("vessel"), 74.999, -40.002);
+  expect_degrees(j.at("zones").at(0), 75.002, -40.01);
+  // The recovery point is the vessel 3 s on: 9 m along its course, north of east.
+  const nlohmann::json& recovery = j.at("recovery");
+  EXPECT_GT(recovery.at("lat_deg").get<double>(), 74.999);
+  EXPECT_GT(recovery.at("lon_deg").get<double>(), -40.002);
+
+  const SummaryFile back = read_summary(write_summary("in_degrees", j.dump(2)));
+  ASSERT_EQ(back.targets.size(), 1u);
+  EXPECT_EQ(back.targets[0].north_m, scenario.targets[0].north_m);
+
+  // Without geo: metres only.
+  Scenario local = scenario;
+  local.geo.reset();
+  const nlohmann::json plain = solve_summary_json(local, solution, report);
+  for (const char* section : {"start", "vessel", "recovery"}) {
+    EXPECT_FALSE(plain.at(section).contains("lat_deg")) << section;
+  }
+  EXPECT_FALSE(plain.at("targets").at(0).contains("lon_deg"));
+  EXPECT_FALSE(plain.at("zones").at(0).contains("lat_deg"));
+}
+
 TEST(SummaryJson, AbsentKeysAreEmptyAndDefaultsApply) {
   const SummaryFile s = read_summary(write_summary(
       "sparse", R"({"command": "mpc", "targets": [{"name": "a", "north_m": 1, "east_m": 2}],

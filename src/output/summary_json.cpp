@@ -4,10 +4,30 @@
 #include <utility>
 
 #include "iceplan/errors.hpp"
+#include "iceplan/geo.hpp"
 
 namespace iceplan {
 
 namespace key = summary_key;
+
+namespace {
+
+struct DegreeKeys {
+  const char* lat_deg;
+  const char* lon_deg;
+};
+
+// A position written in metres goes into `object` in degrees too when the scenario is
+// geo-referenced: the point of the tangent plane, as the exporters place it.
+void add_degrees(nlohmann::json& object, const std::optional<GeoReference>& geo, double north_m,
+                 double east_m, const DegreeKeys& keys) {
+  if (!geo) return;
+  const GeoPoint point = to_geodetic(*geo, {north_m, east_m, 0.0});
+  object[keys.lat_deg] = point.latitude_deg;
+  object[keys.lon_deg] = point.longitude_deg;
+}
+
+}  // namespace
 
 nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardstick& yardstick) {
   nlohmann::json j;
@@ -25,6 +45,8 @@ nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardst
                     {key::start::kEast_m, scenario.start.east_m},
                     {key::start::kSpeed_mps, scenario.start.speed_mps},
                     {key::start::kHeading_rad, scenario.start.heading_rad}};
+  add_degrees(j[key::kStart], scenario.geo, scenario.start.north_m, scenario.start.east_m,
+              {key::start::kLat_deg, key::start::kLon_deg});
 
   j[key::kOverflightRadius_m] = yardstick.overflight_radius_m;
   j[key::kPathLength_m] = yardstick.path_length_m;
@@ -34,16 +56,19 @@ nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardst
   for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
     const Target& target = scenario.targets[t];
     const TargetReport& r = yardstick.targets[t];
-    targets.push_back({{key::target::kName, target.name},
-                       {key::target::kNorth_m, target.north_m},
-                       {key::target::kEast_m, target.east_m},
-                       {key::target::kDriftNorth_mps, target.drift_north_mps},
-                       {key::target::kDriftEast_mps, target.drift_east_mps},
-                       {key::target::kMinDistance_m, r.min_distance_m},
-                       {key::target::kMinDistanceTime_s, r.min_distance_t_s},
-                       {key::target::kOverflights, r.overflights},
-                       {key::target::kUncertaintyIntegral, r.uncertainty_integral},
-                       {key::target::kUncertaintyFinal, r.uncertainty_final}});
+    nlohmann::json entry = {{key::target::kName, target.name},
+                            {key::target::kNorth_m, target.north_m},
+                            {key::target::kEast_m, target.east_m},
+                            {key::target::kDriftNorth_mps, target.drift_north_mps},
+                            {key::target::kDriftEast_mps, target.drift_east_mps},
+                            {key::target::kMinDistance_m, r.min_distance_m},
+                            {key::target::kMinDistanceTime_s, r.min_distance_t_s},
+                            {key::target::kOverflights, r.overflights},
+                            {key::target::kUncertaintyIntegral, r.uncertainty_integral},
+                            {key::target::kUncertaintyFinal, r.uncertainty_final}};
+    add_degrees(entry, scenario.geo, target.north_m, target.east_m,
+                {key::target::kLat_deg, key::target::kLon_deg});
+    targets.push_back(std::move(entry));
   }
   j[key::kTargets] = targets;
 
@@ -65,22 +90,26 @@ nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardst
       const Zone& zone = scenario.zones[z];
       const ZoneReport& r = yardstick.zones[z];
       const double violation_m = r.violated ? -r.min_clearance_m : 0.0;
-      zones.push_back({{key::zone::kName, zone.name},
-                       {key::zone::kKind, to_string(zone.kind)},
-                       {key::zone::kCentre, zone.centred_on_vessel ? "vessel" : "fixed"},
-                       {key::zone::kNorth_m, zone.north_m},
-                       {key::zone::kEast_m, zone.east_m},
-                       {key::zone::kRadius_m, zone.radius_m},
-                       {key::zone::kMargin_m, zone.margin_m},
-                       {key::zone::kDriftNorth_mps, zone.drift_north_mps},
-                       {key::zone::kDriftEast_mps, zone.drift_east_mps},
-                       {key::zone::kMinClearance_m, r.min_clearance_m},
-                       {key::zone::kMinClearanceTime_s, r.min_clearance_t_s},
-                       {key::zone::kViolated, r.violated},
-                       {key::zone::kViolation_m, violation_m},
-                       {key::zone::kViolationTime_s,
-                        r.violated ? nlohmann::json(r.min_clearance_t_s) : nlohmann::json(nullptr)},
-                       {key::zone::kPlannedMinClearance_m, r.planned_min_clearance_m}});
+      nlohmann::json entry = {
+          {key::zone::kName, zone.name},
+          {key::zone::kKind, to_string(zone.kind)},
+          {key::zone::kCentre, zone.centred_on_vessel ? "vessel" : "fixed"},
+          {key::zone::kNorth_m, zone.north_m},
+          {key::zone::kEast_m, zone.east_m},
+          {key::zone::kRadius_m, zone.radius_m},
+          {key::zone::kMargin_m, zone.margin_m},
+          {key::zone::kDriftNorth_mps, zone.drift_north_mps},
+          {key::zone::kDriftEast_mps, zone.drift_east_mps},
+          {key::zone::kMinClearance_m, r.min_clearance_m},
+          {key::zone::kMinClearanceTime_s, r.min_clearance_t_s},
+          {key::zone::kViolated, r.violated},
+          {key::zone::kViolation_m, violation_m},
+          {key::zone::kViolationTime_s,
+           r.violated ? nlohmann::json(r.min_clearance_t_s) : nlohmann::json(nullptr)},
+          {key::zone::kPlannedMinClearance_m, r.planned_min_clearance_m}};
+      add_degrees(entry, scenario.geo, zone.north_m, zone.east_m,
+                  {key::zone::kLat_deg, key::zone::kLon_deg});
+      zones.push_back(std::move(entry));
     }
     j[key::kZones] = zones;
   }
@@ -89,16 +118,22 @@ nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardst
                        {key::vessel::kEast_m, scenario.vessel->east_m},
                        {key::vessel::kSpeed_mps, scenario.vessel->speed_mps},
                        {key::vessel::kCourse_rad, scenario.vessel->course_rad}};
+    add_degrees(j[key::kVessel], scenario.geo, scenario.vessel->north_m, scenario.vessel->east_m,
+                {key::vessel::kLat_deg, key::vessel::kLon_deg});
   }
   if (scenario.recovery && scenario.vessel) {
+    const double north_m = scenario.vessel->north_at(yardstick.end_time_s);
+    const double east_m = scenario.vessel->east_at(yardstick.end_time_s);
     j[key::kRecovery] = {
         {key::recovery::kRadius_m, scenario.recovery->radius_m},
         {key::recovery::kAtEnd, true},
-        {key::recovery::kNorth_m, scenario.vessel->north_at(yardstick.end_time_s)},
-        {key::recovery::kEast_m, scenario.vessel->east_at(yardstick.end_time_s)},
+        {key::recovery::kNorth_m, north_m},
+        {key::recovery::kEast_m, east_m},
         {key::recovery::kFinalDistance_m, yardstick.final_vessel_distance_m
                                               ? nlohmann::json(*yardstick.final_vessel_distance_m)
                                               : nlohmann::json(nullptr)}};
+    add_degrees(j[key::kRecovery], scenario.geo, north_m, east_m,
+                {key::recovery::kLat_deg, key::recovery::kLon_deg});
   }
   return j;
 }

@@ -92,16 +92,23 @@ namespace horizon {
 inline constexpr const char* kSegments = "segments";
 inline constexpr const char* kSegmentLength_s = "segment_length_s";
 }  // namespace horizon
+// Every position is written as north_m/east_m and, when the scenario has geo:, also as
+// lat_deg/lon_deg: the same point of the tangent plane (iceplan/geo.hpp), as the exporters
+// place it.
 namespace start {
 inline constexpr const char* kNorth_m = "north_m";
 inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kLat_deg = "lat_deg";  // only for a geo-referenced scenario
+inline constexpr const char* kLon_deg = "lon_deg";
 inline constexpr const char* kSpeed_mps = "speed_mps";
 inline constexpr const char* kHeading_rad = "heading_rad";
 }  // namespace start
 namespace target {  // an entry of targets
 inline constexpr const char* kName = "name";
-inline constexpr const char* kNorth_m = "north_m";
+inline constexpr const char* kNorth_m = "north_m";  // at t = 0
 inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kLat_deg = "lat_deg";  // only for a geo-referenced scenario
+inline constexpr const char* kLon_deg = "lon_deg";
 inline constexpr const char* kDriftNorth_mps = "drift_north_mps";
 inline constexpr const char* kDriftEast_mps = "drift_east_mps";
 inline constexpr const char* kMinDistance_m = "min_distance_m";
@@ -113,9 +120,11 @@ inline constexpr const char* kUncertaintyFinal = "uncertainty_final";
 namespace zone {  // an entry of zones
 inline constexpr const char* kName = "name";
 inline constexpr const char* kKind = "kind";
-inline constexpr const char* kCentre = "centre";  // "fixed" | "vessel"
-inline constexpr const char* kNorth_m = "north_m";
+inline constexpr const char* kCentre = "centre";    // "fixed" | "vessel"
+inline constexpr const char* kNorth_m = "north_m";  // the centre at t = 0
 inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kLat_deg = "lat_deg";  // only for a geo-referenced scenario
+inline constexpr const char* kLon_deg = "lon_deg";
 inline constexpr const char* kRadius_m = "radius_m";
 inline constexpr const char* kMargin_m = "margin_m";
 inline constexpr const char* kDriftNorth_mps = "drift_north_mps";
@@ -128,8 +137,10 @@ inline constexpr const char* kViolationTime_s = "violation_time_s";  // null unl
 inline constexpr const char* kPlannedMinClearance_m = "planned_min_clearance_m";
 }  // namespace zone
 namespace vessel {
-inline constexpr const char* kNorth_m = "north_m";
+inline constexpr const char* kNorth_m = "north_m";  // at t = 0
 inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kLat_deg = "lat_deg";  // only for a geo-referenced scenario
+inline constexpr const char* kLon_deg = "lon_deg";
 inline constexpr const char* kSpeed_mps = "speed_mps";
 inline constexpr const char* kCourse_rad = "course_rad";
 }  // namespace vessel
@@ -138,6 +149,8 @@ inline constexpr const char* kRadius_m = "radius_m";
 inline constexpr const char* kAtEnd = "at_end";
 inline constexpr const char* kNorth_m = "north_m";  // the vessel at the end: the recovery point
 inline constexpr const char* kEast_m = "east_m";
+inline constexpr const char* kLat_deg = "lat_deg";  // only for a geo-referenced scenario
+inline constexpr const char* kLon_deg = "lon_deg";
 inline constexpr const char* kFinalDistance_m = "final_distance_m";
 }  // namespace recovery
 namespace wind {
@@ -195,8 +208,8 @@ struct SummaryYardstick {
 // The part both commands write: iceplan_version, scenario, scenario_file, objective, weights,
 // hessian, horizon, start; overflight_radius_m, path_length_m, the two efforts and targets
 // (each target's position and drift with its yardstick values); wind, planner and, when the
-// scenario is geo-referenced, geo; zones (each with its clearance), vessel and recovery when
-// the scenario has them.
+// scenario is geo-referenced, geo (and every position in degrees too); zones (each with its
+// clearance), vessel and recovery when the scenario has them.
 nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardstick& yardstick);
 
 // The whole summary.json of iceplan solve: the shared part and the solve's own.
