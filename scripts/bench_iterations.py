@@ -5,8 +5,10 @@ The NLP is rounding-sensitive (docs/formulation.md): a 1e-15 relative change of 
 double Ipopt's iteration count or change the local optimum, so one run per row says little.
 Each start here perturbs the UAV's start speed and heading by a seeded relative noise
 (default 1e-12), which moves the straight-flight initial point by as much, through `--set`.
+(A start at a speed bound is perturbed into the bounds.)
 Per row and candidate the table gives the median and range of iterations, of KKT
-factorizations and of the objective, how many runs reached Optimal, and the median number of
+factorizations and of the objective, how many runs reached Optimal, Acceptable or something
+else (a failed run, e.g. Restoration_Failed, or no summary at all), and the median number of
 targets overflown (within the overflight radius) by the re-simulated plan.
 
     scripts/bench_iterations.py [--starts 20] [--rows B2,B9] [--jobs 2]
@@ -39,11 +41,29 @@ DEFAULT_CANDIDATES = [
 
 
 def start_of(scenario_path):
-    """The start speed and heading of a scenario file (via iceplan's own view of it)."""
+    """The start speed and heading of a scenario file, and the speed bounds."""
     import yaml  # python3-yaml, installed by scripts/setup.sh
     with open(scenario_path) as f:
-        start = yaml.safe_load(f)["uav"]["start"]
-    return float(start["speed_mps"]), float(start["heading_rad"])
+        uav = yaml.safe_load(f)["uav"]
+    start = uav["start"]
+    bounds = uav.get("bounds", {}).get("speed_mps", [float("-inf"), float("inf")])
+    return float(start["speed_mps"]), float(start["heading_rad"]), (float(bounds[0]),
+                                                                     float(bounds[1]))
+
+
+def perturbed(value, relative, bounds=(float("-inf"), float("inf"))):
+    """value * (1 + relative), mirrored to value * (1 - relative) when that leaves the bounds
+    (the thesis rows start AT the stall speed, the lower bound: iceplan rejects a start
+    below it with exit 2, which would drop half the runs)."""
+    v = value * (1 + relative)
+    if not bounds[0] <= v <= bounds[1]:
+        v = value * (1 - relative)
+    return v
+
+
+def factorizations(summary):
+    ls = summary.get("linear_solver", {})
+    return ls.get("structured_factorizations", 0) + ls.get("mumps_factorizations", 0)
 
 
 def run(cli, scenario, out_dir, sets):
@@ -73,6 +93,7 @@ def main():
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--rows", default="")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--raw", default="", help="also write every run as one JSON line here")
     parser.add_argument("--candidate", action="append", default=[],
                         help="NAME=key=value,key=value (repeatable); replaces the defaults")
     args = parser.parse_args()
@@ -84,7 +105,7 @@ def main():
             candidates.append((name, [s for s in sets.split(",") if s]))
     wanted = set(args.rows.split(",")) if args.rows else None
 
-    header = ("row", "candidate", "optimal", "iterations med [min, max]",
+    header = ("row", "candidate", "optimal/acceptable/other", "iterations med [min, max]",
               "factorizations med [min, max]", "objective med [min, max]", "overflown targets")
     print("| " + " | ".join(header) + " |")
     print("|" + "|".join("---" for _ in header) + "|")
@@ -95,30 +116,41 @@ def main():
             if wanted and row not in wanted:
                 continue
             scenario = os.path.join(REPO, "scenarios", "thesis", stem + ".yaml")
-            speed, heading = start_of(scenario)
+            speed, heading, speed_bounds = start_of(scenario)
             rng = random.Random("%s-%d" % (row, args.seed))
-            starts = [(speed * (1 + args.noise * rng.uniform(-1, 1)),
-                       heading * (1 + args.noise * rng.uniform(-1, 1))) for _ in range(args.starts)]
+            starts = [(perturbed(speed, args.noise * rng.uniform(-1, 1), speed_bounds),
+                       perturbed(heading, args.noise * rng.uniform(-1, 1)))
+                      for _ in range(args.starts)]
             for name, sets in candidates:
                 futures = []
                 for i, (v, psi) in enumerate(starts):
-                    perturbed = sets + ["uav.start.speed_mps=%.17g" % v,
-                                        "uav.start.heading_rad=%.17g" % psi]
+                    run_sets = sets + ["uav.start.speed_mps=%.17g" % v,
+                                       "uav.start.heading_rad=%.17g" % psi]
                     out = os.path.join(tmp, "%s_%s_%d" % (row, name.replace("/", "_"), i))
-                    futures.append(pool.submit(run, args.cli, scenario, out, perturbed))
+                    futures.append(pool.submit(run, args.cli, scenario, out, run_sets))
                 runs = [f.result() for f in futures]
                 done = [r for r in runs if r is not None]
+                if args.raw:
+                    with open(args.raw, "a") as raw:
+                        for (v, psi), r in zip(starts, runs):
+                            raw.write(json.dumps({
+                                "row": row, "candidate": name, "speed_mps": v,
+                                "heading_rad": psi,
+                                "status": r["status"] if r else "failed",
+                                "iterations": r["iterations"] if r else None,
+                                "objective": r["objective_value"] if r else None,
+                                "factorizations": factorizations(r) if r else None}) + "\n")
                 optimal = sum(1 for r in done if r["status"] == "Solve_Succeeded")
+                acceptable = sum(1 for r in done if r["status"] == "Solved_To_Acceptable_Level")
                 iterations = [r["iterations"] for r in done]
                 totals[name] += iterations
-                factorizations = [r.get("linear_solver", {}).get("structured_factorizations", 0) +
-                                  r.get("linear_solver", {}).get("mumps_factorizations", 0)
-                                  for r in done]
+                counts = [factorizations(r) for r in done]
                 objectives = [r["objective_value"] for r in done]
                 overflown = [sum(1 for t in r["targets"] if t["overflights"] > 0) for r in done]
-                print("| %s | %s | %d/%d | %s | %s | %s | %s |" % (
-                    row, name, optimal, len(runs), spread(iterations, "%d"),
-                    spread(factorizations, "%d"), spread(objectives, "%.4g"),
+                print("| %s | %s | %d/%d/%d of %d | %s | %s | %s | %s |" % (
+                    row, name, optimal, acceptable, len(runs) - optimal - acceptable, len(runs),
+                    spread(iterations, "%d"),
+                    spread(counts, "%d"), spread(objectives, "%.4g"),
                     "%g of %d" % (statistics.median(overflown), len(done[0]["targets"]))
                     if done else "-"))
                 sys.stdout.flush()

@@ -50,19 +50,31 @@ std::vector<int> augmented_row_stages(const StageMap& map, int dim) {
 }  // namespace
 
 KktSolver::KktSolver(KktSolverSettings settings)
-    : settings_(settings), mumps_(new Ipopt::MumpsSolverInterface()) {}
+    : settings_(settings), mumps_(new Ipopt::MumpsSolverInterface()) {
+  if (const char* path = std::getenv("ICEPLAN_KKT_SHADOW"); path != nullptr && *path != '\0') {
+    shadow_file_ = std::fopen(path, "a");
+    if (shadow_file_ != nullptr) shadow_ = new Ipopt::MumpsSolverInterface();
+  }
+}
 
-KktSolver::~KktSolver() = default;
+KktSolver::~KktSolver() {
+  if (shadow_file_ != nullptr) std::fclose(shadow_file_);
+}
 
 void KktSolver::start_solve(StageMap stages, const KktSolverSettings& settings) {
   stages_ = std::move(stages);
   settings_ = settings;
   record_ = KktSolverRecord{};
   mumps_active_ = settings_.factorization == Factorization::kMumps;
+  if (shadow_file_ != nullptr) std::fprintf(shadow_file_, "# solve\n");
 }
 
 bool KktSolver::InitializeImpl(const Ipopt::OptionsList& options, const std::string& prefix) {
   // MUMPS reads its own options (mumps_pivtol, ...) as it would inside Ipopt.
+  if (Ipopt::IsValid(shadow_)) {
+    shadow_->ReducedInitialize(Jnlst(), options, prefix);
+    shadow_structure_known_ = false;
+  }
   if (HaveIpData()) return mumps_->Initialize(Jnlst(), IpNLP(), IpData(), IpCq(), options, prefix);
   return mumps_->ReducedInitialize(Jnlst(), options, prefix);
 }
@@ -76,6 +88,7 @@ Ipopt::ESymSolverStatus KktSolver::InitializeStructure(Ipopt::Index dim, Ipopt::
   ja_ = ja;
   values_.assign(static_cast<std::size_t>(nonzeros), 0.0);
   mumps_structure_known_ = false;
+  shadow_structure_known_ = false;
   if (mumps_active_) return Ipopt::SYMSOLVER_SUCCESS;
   std::string why;
   if (!learn_structure(ia, ja, why)) {
@@ -158,7 +171,9 @@ Ipopt::ESymSolverStatus KktSolver::MultiSolve(bool new_matrix, const Ipopt::Inde
   }
   if (new_matrix || refactor_pending_) {
     refactor_pending_ = false;
-    if (!factor_structured()) {
+    const bool factored = factor_structured();
+    if (Ipopt::IsValid(shadow_)) shadow_factor(factored, check_NegEVals, numberOfNegEVals);
+    if (!factored) {
       ++record_.singular_reports;
       return Ipopt::SYMSOLVER_SINGULAR;
     }
@@ -194,13 +209,78 @@ Ipopt::ESymSolverStatus KktSolver::MultiSolve(bool new_matrix, const Ipopt::Inde
     return fall_back(std::string("relative residual ") + text + " after refinement", nrhs, rhs_vals,
                      check_NegEVals, numberOfNegEVals);
   }
+  if (Ipopt::IsValid(shadow_)) shadow_rhs_.assign(rhs_vals, rhs_vals + total);
   for (Ipopt::Index j = 0; j < nrhs; ++j) {
     const std::size_t column = static_cast<std::size_t>(j) * dim_;
     for (int row = 0; row < dim_; ++row) {
       rhs_vals[column + row] = solution_[column + stage_position_[row]];
     }
   }
+  if (Ipopt::IsValid(shadow_)) shadow_solve(shadow_rhs_.data(), rhs_vals, nrhs, residual);
   return Ipopt::SYMSOLVER_SUCCESS;
+}
+
+void KktSolver::shadow_factor(bool structured_ok, bool check_NegEVals,
+                              Ipopt::Index numberOfNegEVals) {
+  if (!shadow_structure_known_) {
+    shadow_->InitializeStructure(dim_, nonzeros_, ia_, ja_);
+    shadow_structure_known_ = true;
+  }
+  std::copy(values_.begin(), values_.end(), shadow_->GetValuesArrayPtr());
+  std::vector<double> rhs(static_cast<std::size_t>(dim_), 0.0);
+  shadow_status_ = shadow_->MultiSolve(true, ia_, ja_, 1, rhs.data(), false, 0);
+  ++shadow_factorizations_;
+  const bool mumps_ok = shadow_status_ == Ipopt::SYMSOLVER_SUCCESS;
+  const int mumps_neg = mumps_ok ? shadow_->NumberOfNegEVals() : -1;
+  const char* verdict = "";
+  if (structured_ok != mumps_ok) {
+    verdict = "  STATUS-DIFFERS";
+  } else if (structured_ok && mumps_neg != ldlt_->negative_eigenvalues()) {
+    verdict = "  INERTIA-DIFFERS";
+  }
+  std::fprintf(shadow_file_,
+               "F %d structured %s neg %d pos %d zero %d | mumps %s neg %d | want %d | growth "
+               "%.3g scale %.3g tol %.3g%s\n",
+               record_.structured_factorizations, structured_ok ? "ok" : "singular",
+               ldlt_->negative_eigenvalues(), ldlt_->positive_eigenvalues(),
+               ldlt_->zero_eigenvalues(), mumps_ok ? "ok" : "singular/error", mumps_neg,
+               check_NegEVals ? numberOfNegEVals : -1, ldlt_->growth(), ldlt_->scale(),
+               ldlt_->pivot_tolerance(), verdict);
+}
+
+void KktSolver::shadow_solve(const double* rhs_in, const double* structured_x, Ipopt::Index nrhs,
+                             double structured_residual) {
+  if (shadow_status_ != Ipopt::SYMSOLVER_SUCCESS) {
+    std::fprintf(shadow_file_, "S structured residual %.3g | mumps not factored\n",
+                 structured_residual);
+    return;
+  }
+  const std::size_t total = static_cast<std::size_t>(dim_) * static_cast<std::size_t>(nrhs);
+  std::vector<double> mumps_x(rhs_in, rhs_in + total);
+  shadow_->MultiSolve(false, ia_, ja_, nrhs, mumps_x.data(), false, 0);
+  // Both solutions' residuals by the structured solver's measure, in stage order.
+  std::vector<double> b(total), x(total), r(total);
+  double x_max = 0.0;
+  double diff_max = 0.0;
+  for (std::size_t i = 0; i < total; ++i) {
+    x_max = std::max(x_max, std::abs(mumps_x[i]));
+    diff_max = std::max(diff_max, std::abs(mumps_x[i] - structured_x[i]));
+  }
+  for (Ipopt::Index j = 0; j < nrhs; ++j) {
+    const std::size_t column = static_cast<std::size_t>(j) * dim_;
+    for (int row = 0; row < dim_; ++row) {
+      b[column + stage_position_[row]] = rhs_in[column + row];
+      x[column + stage_position_[row]] = mumps_x[column + row];
+    }
+  }
+  const double r_max = ldlt_->residual(x.data(), b.data(), r.data(), nrhs);
+  double b_max = 0.0;
+  for (double v : b) b_max = std::max(b_max, std::abs(v));
+  const double denom = ldlt_->scale() * x_max + b_max;
+  std::fprintf(shadow_file_,
+               "S structured residual %.3g | mumps residual %.3g | relative difference %.3g\n",
+               structured_residual, denom > 0.0 ? r_max / denom : 0.0,
+               x_max > 0.0 ? diff_max / x_max : diff_max);
 }
 
 Ipopt::ESymSolverStatus KktSolver::fall_back(const std::string& reason, Ipopt::Index nrhs,
@@ -239,6 +319,9 @@ bool KktSolver::IncreaseQuality() {
   }
   // Ipopt may re-solve without new values: the stricter factorization is made then.
   refactor_pending_ = true;
+  if (shadow_file_ != nullptr) {
+    std::fprintf(shadow_file_, "Q pivot tolerance %.3g\n", ldlt_->pivot_tolerance());
+  }
   return true;
 }
 

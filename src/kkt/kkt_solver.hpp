@@ -16,6 +16,7 @@
 #include <IpMumpsSolverInterface.hpp>
 #include <IpSparseSymLinearSolverInterface.hpp>
 
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -108,6 +109,19 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
   Ipopt::SmartPtr<Ipopt::MumpsSolverInterface> mumps_;
   bool mumps_active_ = false;
   bool mumps_structure_known_ = false;
+
+  // Debugging aid (environment ICEPLAN_KKT_SHADOW=FILE): every structured system is also
+  // factored and solved by a second MUMPS, and one line per factorization and solve compares
+  // status, inertia and residuals (see shadow_factor / shadow_solve).
+  void shadow_factor(bool structured_ok, bool check_NegEVals, Ipopt::Index numberOfNegEVals);
+  void shadow_solve(const double* rhs_in, const double* structured_x, Ipopt::Index nrhs,
+                    double structured_residual);
+  std::FILE* shadow_file_ = nullptr;
+  Ipopt::SmartPtr<Ipopt::MumpsSolverInterface> shadow_;
+  bool shadow_structure_known_ = false;
+  Ipopt::ESymSolverStatus shadow_status_ = Ipopt::SYMSOLVER_SUCCESS;
+  int shadow_factorizations_ = 0;
+  std::vector<double> shadow_rhs_, shadow_x_, shadow_work_;
 };
 
 }  // namespace iceplan::kkt

@@ -6,9 +6,15 @@
 #include <gtest/gtest.h>
 #include <IpIpoptApplication.hpp>
 
+#include <unistd.h>
+
 #include <Eigen/Dense>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <random>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "iceplan/report.hpp"
@@ -337,6 +343,39 @@ TEST(KktSolver, ExtendedLimitedMemorySystemIsHandedToMumpsWithTheReason) {
   EXPECT_EQ(solution.summary.structured_factorizations, 0);
   EXPECT_NE(solution.summary.fallback_reason.find("rows"), std::string::npos)
       << solution.summary.fallback_reason;
+}
+
+// The debugging aid ICEPLAN_KKT_SHADOW factors every structured system with MUMPS too: over a
+// whole solve of row B9 (with its inertia corrections), both report the same status and the
+// same number of negative eigenvalues on every factorization, and the structured solution's
+// residual is at least as small as the tolerance that would hand it to MUMPS.
+TEST(KktSolver, ShadowMumpsAgreesOnInertiaOfEveryFactorizationOfASolve) {
+  const std::string path = ::testing::TempDir() + "kkt_shadow_" + std::to_string(::getpid());
+  std::remove(path.c_str());
+  ::setenv("ICEPLAN_KKT_SHADOW", path.c_str(), 1);
+  const Scenario s = with_solver(testing::row_b9(), LinearSolverKind::kStructured);
+  const Solution solution = solve(s, quiet());
+  ::unsetenv("ICEPLAN_KKT_SHADOW");
+  ASSERT_TRUE(solution.summary.solved);
+  std::ifstream in(path);
+  std::string line;
+  int factorizations = 0, solves = 0, wrong_inertia_requests = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("F ", 0) == 0) {
+      ++factorizations;
+      EXPECT_EQ(line.find("DIFFERS"), std::string::npos) << line;
+      if (line.find("want -1") == std::string::npos) ++wrong_inertia_requests;
+    } else if (line.rfind("S ", 0) == 0) {
+      ++solves;
+      double structured = 1.0;
+      ASSERT_EQ(std::sscanf(line.c_str(), "S structured residual %lf", &structured), 1) << line;
+      EXPECT_LE(structured, 1e-10) << line;
+    }
+  }
+  std::remove(path.c_str());
+  EXPECT_EQ(factorizations, solution.summary.structured_factorizations);
+  EXPECT_GT(solves, solution.summary.iterations);
+  EXPECT_GT(wrong_inertia_requests, 0);
 }
 
 TEST(KktSolver, RestorationPhaseRunsOnTheStructuredSolver) {
