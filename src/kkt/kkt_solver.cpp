@@ -89,14 +89,33 @@ Ipopt::ESymSolverStatus KktSolver::InitializeStructure(Ipopt::Index dim, Ipopt::
   values_.assign(static_cast<std::size_t>(nonzeros), 0.0);
   mumps_structure_known_ = false;
   shadow_structure_known_ = false;
+  refactor_pending_ = false;
   if (mumps_active_) return Ipopt::SYMSOLVER_SUCCESS;
+  if (structure_unchanged(dim, nonzeros, ia, ja)) {
+    // The blocks and destinations stay valid; only the quality a previous solve raised goes.
+    ldlt_->set_pivot_tolerance(settings_.pivot_tolerance);
+    return Ipopt::SYMSOLVER_SUCCESS;
+  }
   std::string why;
   if (!learn_structure(ia, ja, why)) {
+    ldlt_.reset();
     mumps_active_ = true;
     record_.fell_back = true;
     record_.fallback_reason = why;
+    return Ipopt::SYMSOLVER_SUCCESS;
   }
+  learned_stages_ = stages_;
+  learned_ia_.assign(ia, ia + nonzeros);
+  learned_ja_.assign(ja, ja + nonzeros);
   return Ipopt::SYMSOLVER_SUCCESS;
+}
+
+bool KktSolver::structure_unchanged(Ipopt::Index dim, Ipopt::Index nonzeros, const Ipopt::Index* ia,
+                                    const Ipopt::Index* ja) const {
+  return ldlt_ != nullptr && dim == ldlt_->dimension() &&
+         static_cast<std::size_t>(nonzeros) == learned_ia_.size() && stages_ == learned_stages_ &&
+         std::equal(learned_ia_.begin(), learned_ia_.end(), ia) &&
+         std::equal(learned_ja_.begin(), learned_ja_.end(), ja);
 }
 
 bool KktSolver::learn_structure(const Ipopt::Index* ia, const Ipopt::Index* ja, std::string& why) {

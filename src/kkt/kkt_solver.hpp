@@ -81,6 +81,8 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
  private:
   // Learns the stage of every row and where each triplet lands; false (with the reason) when
   // the system is not the NLP's or not block-tridiagonal in stage order.
+  bool structure_unchanged(Ipopt::Index dim, Ipopt::Index nonzeros, const Ipopt::Index* ia,
+                           const Ipopt::Index* ja) const;
   bool learn_structure(const Ipopt::Index* ia, const Ipopt::Index* ja, std::string& why);
   bool factor_structured();
   // Hands this and every later system of the solve to MUMPS.
@@ -99,6 +101,10 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
   const Ipopt::Index* ja_ = nullptr;
   std::vector<double> values_;  // Ipopt writes the triplet values here
 
+  // What learn_structure() last learned from: a solve whose system has the same stages and
+  // triplet pattern (every re-solve of an mpc flight) keeps ldlt_ and destination_.
+  StageMap learned_stages_;
+  std::vector<Ipopt::Index> learned_ia_, learned_ja_;
   std::unique_ptr<BlockTridiagonalLdlt> ldlt_;
   std::vector<int> stage_position_;   // row of the augmented system -> row in stage order
   std::vector<double*> destination_;  // triplet -> the block entry it adds into

@@ -14,4 +14,11 @@ struct StageMap {
   std::vector<char> constraint_equality;  // g_l == g_u: Ipopt's c rows, else d rows
 };
 
+inline bool operator==(const StageMap& a, const StageMap& b) {
+  return a.num_stages == b.num_stages && a.variable_stage == b.variable_stage &&
+         a.variable_fixed == b.variable_fixed && a.constraint_stage == b.constraint_stage &&
+         a.constraint_equality == b.constraint_equality;
+}
+inline bool operator!=(const StageMap& a, const StageMap& b) { return !(a == b); }
+
 }  // namespace iceplan::kkt

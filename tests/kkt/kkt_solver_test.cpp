@@ -110,6 +110,12 @@ class SolverFixture {
     solver_->start_solve(nlp.stage_map(), settings);
   }
   kkt::KktSolver& solver() { return *solver_; }
+  // What Planner::solve does before the next Ipopt solve (a new TSymLinearSolver passes its
+  // own copy of the same pattern): the structure is learned again or kept.
+  void next_solve(const CollocationNlp& nlp, kkt::KktSolverSettings settings = {}) {
+    solver_->start_solve(nlp.stage_map(), settings);
+    structure_known_ = false;
+  }
 
   Ipopt::ESymSolverStatus factor_and_solve(const AugmentedSystem& system, Eigen::VectorXd& rhs,
                                            int expected_negative) {
@@ -240,6 +246,21 @@ TEST(KktSolver, DuplicatedDefectIsSingularOnceQualityIsRaised) {
     ++raised;
   }
   EXPECT_EQ(status, Ipopt::SYMSOLVER_SINGULAR) << "after " << raised << " IncreaseQuality calls";
+  ASSERT_GT(raised, 0) << "the default tolerance must accept this system for what follows";
+
+  // The next solve keeps the learned structure (same stages, same pattern) but not the quality
+  // raised in this one: the same system is accepted again, with the same solution.
+  for (int solve = 0; solve < 2; ++solve) {
+    fixture.next_solve(nlp, settings);
+    Eigen::VectorXd y = Eigen::VectorXd::Ones(system.dim);
+    EXPECT_EQ(fixture.factor_and_solve(system, y, nlp.layout().num_constraints()),
+              Ipopt::SYMSOLVER_SUCCESS);
+    SolverFixture fresh(nlp, settings);
+    Eigen::VectorXd fresh_y = Eigen::VectorXd::Ones(system.dim);
+    EXPECT_EQ(fresh.factor_and_solve(system, fresh_y, nlp.layout().num_constraints()),
+              Ipopt::SYMSOLVER_SUCCESS);
+    EXPECT_EQ(y, fresh_y) << "a kept structure must factor exactly as a fresh one";
+  }
 }
 
 SolveOptions quiet() {
@@ -309,6 +330,18 @@ TEST(KktSolver, WellConditionedTinyProblemGivesTheSameIteratesWithBothSolvers) {
   EXPECT_LT(
       (structured.constraint_multipliers - mumps.constraint_multipliers).cwiseAbs().maxCoeff(),
       1e-6);
+}
+
+TEST(KktSolver, PlannerResolvesExactlyAsAFreshPlanner) {
+  // The second solve of a Planner reuses the structured solver's structure: same iterates.
+  const Scenario s = with_solver(testing::row_b9(), LinearSolverKind::kStructured);
+  Planner planner(s, quiet());
+  const Solution first = planner.solve(s);
+  const Solution second = planner.solve(s);
+  ASSERT_TRUE(first.summary.solved);
+  EXPECT_EQ(second.summary.iterations, first.summary.iterations);
+  EXPECT_EQ(second.summary.structured_factorizations, first.summary.structured_factorizations);
+  EXPECT_EQ(second.z, first.z);
 }
 
 TEST(KktSolver, ForcedFailureFallsBackToMumpsAndKeepsThePlan) {
