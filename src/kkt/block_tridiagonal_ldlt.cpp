@@ -1,5 +1,7 @@
 #include "kkt/block_tridiagonal_ldlt.hpp"
 
+#include "kkt/small_kernels.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -7,58 +9,35 @@
 #include <stdexcept>
 #include <utility>
 
-// Fortran LAPACK/BLAS entry points. The trailing size_t arguments are the hidden CHARACTER
-// lengths of the gfortran ABI; passing them keeps calls well defined with gfortran-built
-// libraries (reference LAPACK) and is harmless for C implementations (OpenBLAS, MKL).
+// The LAPACK entry point. The trailing size_t argument is the hidden CHARACTER length of the
+// gfortran ABI; passing it keeps calls well defined with gfortran-built libraries (reference
+// LAPACK) and is harmless for C implementations (OpenBLAS, MKL). The block products are
+// src/kkt/small_kernels.hpp, not BLAS: at a stage's size the call overhead dominated.
 extern "C" {
 void dsytrf_rk_(const char* uplo, const int* n, double* a, const int* lda, double* e, int* ipiv,
                 double* work, const int* lwork, int* info, std::size_t uplo_len);
-void dtrsm_(const char* side, const char* uplo, const char* transa, const char* diag, const int* m,
-            const int* n, const double* alpha, const double* a, const int* lda, double* b,
-            const int* ldb, std::size_t side_len, std::size_t uplo_len, std::size_t transa_len,
-            std::size_t diag_len);
-void dgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
-            const double* alpha, const double* a, const int* lda, const double* b, const int* ldb,
-            const double* beta, double* c, const int* ldc, std::size_t transa_len,
-            std::size_t transb_len);
-void dsymm_(const char* side, const char* uplo, const int* m, const int* n, const double* alpha,
-            const double* a, const int* lda, const double* b, const int* ldb, const double* beta,
-            double* c, const int* ldc, std::size_t side_len, std::size_t uplo_len);
 }
 
 namespace iceplan::kkt {
 namespace {
 
-constexpr double kOne = 1.0;
-constexpr double kMinusOne = -1.0;
-constexpr double kZero = 0.0;
-
-// C = beta*C + alpha*op(A)*op(B). Skips empty products: BLAS rejects lda = 0, and a k = 0
-// product with beta = 1 is a no-op anyway.
-void Gemm(char ta, char tb, int m, int n, int k, double alpha, const double* a, int lda,
-          const double* b, int ldb, double beta, double* c, int ldc) {
-  if (m == 0 || n == 0 || k == 0) return;
-  dgemm_(&ta, &tb, &m, &n, &k, &alpha, a, &lda, b, &ldb, &beta, c, &ldc, 1, 1);
-}
-
-// Unit lower triangular solve with the L of a stage factor.
-void TrsmUnitLower(char trans, int n, int nrhs, const double* l, double* b, int ldb) {
-  const char side = 'L';
-  const char uplo = 'L';
-  const char diag = 'U';
-  dtrsm_(&side, &uplo, &trans, &diag, &n, &nrhs, &kOne, l, &n, b, &ldb, 1, 1, 1, 1);
+// max(m, |v|) that keeps a NaN once one is seen (std::max drops it), so that a NaN entry
+// makes a residual or scale NaN and fails every "<= tolerance" test.
+inline double MaxAbsStep(double m, double v) {
+  const double a = std::abs(v);
+  return (a <= m) ? m : a;
 }
 
 double MaxAbs(const double* v, std::size_t n) {
   double m = 0.0;
-  for (std::size_t i = 0; i < n; ++i) m = std::max(m, std::abs(v[i]));
+  for (std::size_t i = 0; i < n; ++i) m = MaxAbsStep(m, v[i]);
   return m;
 }
 
 double MaxAbsLower(const double* a, int n) {
   double m = 0.0;
   for (int j = 0; j < n; ++j) {
-    for (int i = j; i < n; ++i) m = std::max(m, std::abs(a[i + std::size_t(j) * n]));
+    for (int i = j; i < n; ++i) m = MaxAbsStep(m, a[i + std::size_t(j) * n]);
   }
   return m;
 }
@@ -85,10 +64,16 @@ BlockTridiagonalLdlt::BlockTridiagonalLdlt(std::vector<int> stage_sizes)
   d_.assign(a_off_[S], 0.0);
   e_.assign(std::max(dim_, 1), 0.0);
   ipiv_.assign(std::max(dim_, 1), 0);
-  z_.assign(b_off_[S], 0.0);
+  // Z_s^T and the scratch W_s^T, m x n with m padded (zero rows below).
+  zt_off_.assign(S + 1, 0);
   std::size_t max_coupling = 0;
-  for (int s = 0; s < S; ++s) max_coupling = std::max(max_coupling, b_off_[s + 1] - b_off_[s]);
-  w_.assign(max_coupling, 0.0);
+  for (int s = 0; s < S; ++s) {
+    const std::size_t next = (s + 1 < S) ? std::size_t(kernels::padded(sizes_[s + 1])) : 0;
+    zt_off_[s + 1] = zt_off_[s] + next * std::size_t(sizes_[s]);
+    max_coupling = std::max(max_coupling, zt_off_[s + 1] - zt_off_[s]);
+  }
+  zt_.assign(zt_off_[S], 0.0);
+  wt_.assign(max_coupling, 0.0);
 
   // The optimal lwork is n * (block size) and the block size may depend on n, so query every
   // stage size rather than only the largest.
@@ -183,14 +168,14 @@ void BlockTridiagonalLdlt::apply_lower_inverse(int s, double* rhs, int ld, int n
       if (kp != k) std::swap(col[k], col[kp]);
     }
   }
-  TrsmUnitLower('N', n, nrhs, d_.data() + a_off_[s], rhs, ld);
+  kernels::unit_lower_solve(n, nrhs, d_.data() + a_off_[s], n, rhs, ld);
 }
 
 void BlockTridiagonalLdlt::apply_lower_transpose_inverse(int s, double* rhs, int ld,
                                                          int nrhs) const {
   const int n = sizes_[s];
   const int* piv = ipiv_.data() + offsets_[s];
-  TrsmUnitLower('T', n, nrhs, d_.data() + a_off_[s], rhs, ld);
+  kernels::unit_lower_transpose_solve(n, nrhs, d_.data() + a_off_[s], n, rhs, ld);
   for (int j = 0; j < nrhs; ++j) {
     double* col = rhs + std::size_t(j) * ld;
     for (int k = n - 1; k >= 0; --k) {
@@ -229,6 +214,35 @@ void BlockTridiagonalLdlt::apply_delta_inverse(int s, double* rhs, int ld, int n
   }
 }
 
+// The same arithmetic as apply_delta_inverse on X = Xt^T: row k of X is column k of Xt.
+void BlockTridiagonalLdlt::apply_delta_inverse_transposed(int s, double* xt, int ldt) const {
+  const int n = sizes_[s];
+  const double* d = d_.data() + a_off_[s];
+  const double* e = e_.data() + offsets_[s];
+  const int* piv = ipiv_.data() + offsets_[s];
+  for (int k = 0; k < n;) {
+    double* x0 = xt + std::size_t(k) * ldt;
+    if (piv[k] > 0) {
+      const double inv = 1.0 / d[k + std::size_t(k) * n];
+      for (int r = 0; r < ldt; ++r) x0[r] *= inv;
+      k += 1;
+    } else {
+      const double offdiag = e[k];
+      const double a = d[k + std::size_t(k) * n] / offdiag;
+      const double c = d[k + 1 + std::size_t(k + 1) * n] / offdiag;
+      const double denom = a * c - 1.0;
+      double* x1 = x0 + ldt;
+      for (int r = 0; r < ldt; ++r) {
+        const double r0 = x0[r] / offdiag;
+        const double r1 = x1[r] / offdiag;
+        x0[r] = (c * r0 - r1) / denom;
+        x1[r] = (a * r1 - r0) / denom;
+      }
+      k += 2;
+    }
+  }
+}
+
 // Default tolerance 1e-14 relative to max|K|: exact rank deficiency leaves pivots at roundoff
 // level (measured <= 1e-16 relative in the tests) while Ipopt's smallest delta_c
 // (1e-8 * mu^0.25 with mu >= 1e-11, i.e. ~6e-11) stays above it for max|K| up to ~1e3.
@@ -246,13 +260,12 @@ bool BlockTridiagonalLdlt::factor() {
   growth_ = 0.0;
 
   scale_ = MaxAbs(b_.data(), b_.size());
-  for (int s = 0; s < S; ++s) scale_ = std::max(scale_, MaxAbsLower(diagonal_block(s), sizes_[s]));
+  for (int s = 0; s < S; ++s) {
+    scale_ = MaxAbsStep(scale_, MaxAbsLower(diagonal_block(s), sizes_[s]));
+  }
   const double threshold = pivot_tolerance_ * scale_;
   std::copy(a_.begin(), a_.end(), d_.begin());
 
-  // Panel width of the lower-triangle product: narrow enough to skip most of the upper
-  // triangle, wide enough to keep the BLAS calls level 3.
-  constexpr int kPanel = 16;
   const char uplo = 'L';
   for (int s = 0; s < S; ++s) {
     const int n = sizes_[s];
@@ -273,22 +286,29 @@ bool BlockTridiagonalLdlt::factor() {
 
     const int m = s + 1 < S ? sizes_[s + 1] : 0;
     if (m == 0) continue;
-    const std::size_t nm = b_off_[s + 1] - b_off_[s];
-    double* w = w_.data();
-    double* z = z_.data() + b_off_[s];
-    std::copy(b_.begin() + std::ptrdiff_t(b_off_[s]), b_.begin() + std::ptrdiff_t(b_off_[s + 1]),
-              w);
-    apply_lower_inverse(s, w, n, m);
-    std::copy(w, w + nm, z);
-    apply_delta_inverse(s, z, n, m);
+    // W_s = L_s^{-1} P_s^T B_s and Z_s = Delta_s^{-1} W_s, formed transposed (m x n, rows
+    // padded): the triangular solve and the Schur product then run along rows of length m.
+    const int mp = kernels::padded(m);
+    double* wt = wt_.data();
+    double* zt = zt_.data() + zt_off_[s];
+    kernels::transpose(n, m, b_.data() + b_off_[s], n, wt, mp);
+    if (mp > m) {  // the scratch served other sizes before: its padding rows must be zeros
+      for (int k = 0; k < n; ++k) std::fill_n(wt + std::size_t(k) * mp + m, mp - m, 0.0);
+    }
+    const int* piv = ipiv_.data() + offsets_[s];
+    for (int k = 0; k < n; ++k) {
+      const int kp = std::abs(piv[k]) - 1;
+      if (kp != k) {
+        std::swap_ranges(wt + std::size_t(k) * mp, wt + std::size_t(k + 1) * mp,
+                         wt + std::size_t(kp) * mp);
+      }
+    }
+    kernels::unit_lower_solve_transposed(mp, n, d, n, wt, mp);
+    std::copy(wt, wt + std::size_t(mp) * n, zt);
+    apply_delta_inverse_transposed(s, zt, mp);
     // D_{s+1} = A_{s+1} - W^T Z, lower triangle only: dsytrf_rk reads nothing else, so the
     // result is symmetric by construction.
-    double* d_next = d_.data() + a_off_[s + 1];
-    for (int j0 = 0; j0 < m; j0 += kPanel) {
-      const int width = std::min(kPanel, m - j0);
-      Gemm('T', 'N', m - j0, width, n, kMinusOne, w + std::size_t(j0) * n, n,
-           z + std::size_t(j0) * n, n, kOne, d_next + j0 + std::size_t(j0) * m, m);
-    }
+    kernels::schur_lower_update_transposed(m, n, wt, zt, mp, d_.data() + a_off_[s + 1], m);
   }
   factored_ = true;
   return true;
@@ -307,18 +327,19 @@ void BlockTridiagonalLdlt::solve(double* rhs, int nrhs) const {
     const int n = sizes_[s];
     if (n == 0) continue;
     apply_lower_inverse(s, rhs + offsets_[s], ld, nrhs);
-    if (s + 1 < S) {
-      Gemm('T', 'N', sizes_[s + 1], nrhs, n, kMinusOne, z_.data() + b_off_[s], n, rhs + offsets_[s],
-           ld, kOne, rhs + offsets_[s + 1], ld);
-    }
+    const int m = s + 1 < S ? sizes_[s + 1] : 0;
+    if (m == 0) continue;
+    kernels::gemm_tn_transposed(m, nrhs, n, -1.0, zt_.data() + zt_off_[s], kernels::padded(m),
+                                rhs + offsets_[s], ld, rhs + offsets_[s + 1], ld);
   }
   for (int s = S - 1; s >= 0; --s) {
     const int n = sizes_[s];
     if (n == 0) continue;
     apply_delta_inverse(s, rhs + offsets_[s], ld, nrhs);
     if (s + 1 < S) {
-      Gemm('N', 'N', n, nrhs, sizes_[s + 1], kMinusOne, z_.data() + b_off_[s], n,
-           rhs + offsets_[s + 1], ld, kOne, rhs + offsets_[s], ld);
+      const int m = sizes_[s + 1];
+      kernels::gemm_nn_transposed(n, nrhs, m, -1.0, zt_.data() + zt_off_[s], kernels::padded(m),
+                                  rhs + offsets_[s + 1], ld, rhs + offsets_[s], ld);
     }
     apply_lower_transpose_inverse(s, rhs + offsets_[s], ld, nrhs);
   }
@@ -328,21 +349,18 @@ void BlockTridiagonalLdlt::multiply(const double* x, double* y, int nrhs) const 
   if (dim_ == 0 || nrhs <= 0) return;
   const int S = num_stages();
   const int ld = dim_;
-  const char side = 'L';
-  const char uplo = 'L';
   for (int s = 0; s < S; ++s) {
     const int n = sizes_[s];
     if (n == 0) continue;
-    // dsymm with uplo 'L' reads only the lower triangle, matching the fill contract.
-    dsymm_(&side, &uplo, &n, &nrhs, &kOne, diagonal_block(s), &n, x + offsets_[s], &ld, &kZero,
-           y + offsets_[s], &ld, 1, 1);
+    // Reads only the lower triangle of A_s, matching the fill contract.
+    kernels::symm_lower(n, nrhs, diagonal_block(s), n, x + offsets_[s], ld, y + offsets_[s], ld);
     if (s + 1 < S) {
-      Gemm('N', 'N', n, nrhs, sizes_[s + 1], kOne, coupling_block(s), n, x + offsets_[s + 1], ld,
-           kOne, y + offsets_[s], ld);
+      kernels::gemm_nn(n, nrhs, sizes_[s + 1], 1.0, coupling_block(s), n, x + offsets_[s + 1], ld,
+                       y + offsets_[s], ld);
     }
     if (s > 0) {
-      Gemm('T', 'N', n, nrhs, sizes_[s - 1], kOne, coupling_block(s - 1), sizes_[s - 1],
-           x + offsets_[s - 1], ld, kOne, y + offsets_[s], ld);
+      kernels::gemm_tn(n, nrhs, sizes_[s - 1], 1.0, coupling_block(s - 1), sizes_[s - 1],
+                       x + offsets_[s - 1], ld, y + offsets_[s], ld);
     }
   }
 }
@@ -353,7 +371,7 @@ double BlockTridiagonalLdlt::residual(const double* x, const double* b, double* 
   double m = 0.0;
   for (std::size_t i = 0; i < total; ++i) {
     r[i] = b[i] - r[i];
-    m = std::max(m, std::abs(r[i]));
+    m = MaxAbsStep(m, r[i]);
   }
   return m;
 }

@@ -102,6 +102,8 @@ class BlockTridiagonalLdlt {
   bool accumulate_inertia(int s, double threshold);
   // rhs rows of stage s := Delta_s^{-1} rhs (the block-diagonal part of the stage factor).
   void apply_delta_inverse(int s, double* rhs, int ld, int nrhs) const;
+  // The same on rows of X given as the columns of Xt (ldt rows).
+  void apply_delta_inverse_transposed(int s, double* xt, int ldt) const;
   // rhs := L_s^{-1} P_s^T rhs  and its transpose-inverse  rhs := P_s L_s^{-T} rhs.
   void apply_lower_inverse(int s, double* rhs, int ld, int nrhs) const;
   void apply_lower_transpose_inverse(int s, double* rhs, int ld, int nrhs) const;
@@ -109,17 +111,18 @@ class BlockTridiagonalLdlt {
   std::vector<int> sizes_;
   std::vector<int> offsets_;        // row offset of stage s in K, size S+1
   std::vector<std::size_t> a_off_;  // offset of A_s / D_s in a_ / d_
-  std::vector<std::size_t> b_off_;  // offset of B_s / Z_s in b_ / z_
+  std::vector<std::size_t> b_off_;  // offset of B_s in b_
   int dim_ = 0;
 
-  std::vector<double> a_;     // caller diagonal blocks (original)
-  std::vector<double> b_;     // caller coupling blocks (original)
-  std::vector<double> d_;     // factored Schur complements D_s (L and diag(Delta))
-  std::vector<double> e_;     // off-diagonals of the 2x2 blocks of Delta; stage s at offsets_[s]
-  std::vector<int> ipiv_;     // pivots; stage s starts at offsets_[s]
-  std::vector<double> z_;     // Z_s = Delta_s^{-1} L_s^{-1} P_s^T B_s
-  std::vector<double> w_;     // scratch for W_s = L_s^{-1} P_s^T B_s
-  std::vector<double> work_;  // dsytrf_rk workspace
+  std::vector<double> a_;   // caller diagonal blocks (original)
+  std::vector<double> b_;   // caller coupling blocks (original)
+  std::vector<double> d_;   // factored Schur complements D_s (L and diag(Delta))
+  std::vector<double> e_;   // off-diagonals of the 2x2 blocks of Delta; stage s at offsets_[s]
+  std::vector<int> ipiv_;   // pivots; stage s starts at offsets_[s]
+  std::vector<double> zt_;  // Z_s^T = (Delta_s^{-1} L_s^{-1} P_s^T B_s)^T, m x n, m padded
+  std::vector<std::size_t> zt_off_;  // offset of Z_s^T in zt_
+  std::vector<double> wt_;           // scratch for W_s^T = (L_s^{-1} P_s^T B_s)^T, padded
+  std::vector<double> work_;         // dsytrf_rk workspace
   int lwork_ = 1;
 
   double pivot_tolerance_ = 1e-14;
