@@ -50,7 +50,7 @@ set(ICEPLAN_SCENARIO_SOURCES
   src/scenario/overrides.cpp
   src/scenario/scenario.cpp)
 set(ICEPLAN_MODEL_SOURCES src/model/dynamics.cpp src/model/simulate.cpp src/model/report.cpp)
-set(ICEPLAN_KKT_SOURCES src/kkt/block_tridiagonal_ldlt.cpp src/kkt/kkt_solver.cpp)
+set(ICEPLAN_KKT_SOURCES src/kkt/block_tridiagonal_ldlt.cpp src/kkt/kkt_solver.cpp src/kkt/rook_ldlt.cpp)
 set(ICEPLAN_NLP_SOURCES
   src/nlp/layout.cpp
   src/nlp/kernel_params.cpp

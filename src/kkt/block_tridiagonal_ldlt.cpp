@@ -1,22 +1,13 @@
 #include "kkt/block_tridiagonal_ldlt.hpp"
 
+#include "kkt/rook_ldlt.hpp"
 #include "kkt/small_kernels.hpp"
 
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 #include <utility>
-
-// The LAPACK entry point. The trailing size_t argument is the hidden CHARACTER length of the
-// gfortran ABI; passing it keeps calls well defined with gfortran-built libraries (reference
-// LAPACK) and is harmless for C implementations (OpenBLAS, MKL). The block products are
-// src/kkt/small_kernels.hpp, not BLAS: at a stage's size the call overhead dominated.
-extern "C" {
-void dsytrf_rk_(const char* uplo, const int* n, double* a, const int* lda, double* e, int* ipiv,
-                double* work, const int* lwork, int* info, std::size_t uplo_len);
-}
 
 namespace iceplan::kkt {
 namespace {
@@ -74,24 +65,6 @@ BlockTridiagonalLdlt::BlockTridiagonalLdlt(std::vector<int> stage_sizes)
   }
   zt_.assign(zt_off_[S], 0.0);
   wt_.assign(max_coupling, 0.0);
-
-  // The optimal lwork is n * (block size) and the block size may depend on n, so query every
-  // stage size rather than only the largest.
-  const char uplo = 'L';
-  for (int s = 0; s < S; ++s) {
-    const int n = sizes_[s];
-    if (n == 0) continue;
-    double query = 0.0;
-    double dummy_a = 0.0;
-    double dummy_e = 0.0;
-    int dummy_piv = 0;
-    int info = 0;
-    const int lwork = -1;
-    dsytrf_rk_(&uplo, &n, &dummy_a, &n, &dummy_e, &dummy_piv, &query, &lwork, &info, 1);
-    if (info != 0) throw std::runtime_error("dsytrf_rk workspace query failed");
-    lwork_ = std::max(lwork_, static_cast<int>(query));
-  }
-  work_.assign(std::size_t(lwork_), 0.0);
 }
 
 double* BlockTridiagonalLdlt::coupling_block(int s) {
@@ -266,19 +239,16 @@ bool BlockTridiagonalLdlt::factor() {
   const double threshold = pivot_tolerance_ * scale_;
   std::copy(a_.begin(), a_.end(), d_.begin());
 
-  const char uplo = 'L';
   for (int s = 0; s < S; ++s) {
     const int n = sizes_[s];
     if (n == 0) continue;
     double* d = d_.data() + a_off_[s];
     if (scale_ > 0.0) growth_ = std::max(growth_, MaxAbsLower(d, n) / scale_);
 
-    int info = 0;
-    dsytrf_rk_(&uplo, &n, d, &n, e_.data() + offsets_[s], ipiv_.data() + offsets_[s], work_.data(),
-               &lwork_, &info, 1);
-    if (info < 0) std::abort();  // Argument error: a bug here, not a property of the matrix.
-    // info > 0 means an exact zero pivot; the factorization is still complete, so the inertia
-    // of D_s can still be read (its zero pivot fails the threshold test).
+    // dsytrf_rk's bounded Bunch-Kaufman, operation for operation (kkt/rook_ldlt.hpp). info > 0
+    // means an exact zero pivot; the factorization is still complete, so the inertia of D_s
+    // can still be read (its zero pivot fails the threshold test).
+    const int info = rook_ldlt_lower(n, d, n, e_.data() + offsets_[s], ipiv_.data() + offsets_[s]);
     if (!accumulate_inertia(s, threshold) || info > 0) {
       failed_stage_ = s;
       return false;
@@ -306,7 +276,7 @@ bool BlockTridiagonalLdlt::factor() {
     kernels::unit_lower_solve_transposed(mp, n, d, n, wt, mp);
     std::copy(wt, wt + std::size_t(mp) * n, zt);
     apply_delta_inverse_transposed(s, zt, mp);
-    // D_{s+1} = A_{s+1} - W^T Z, lower triangle only: dsytrf_rk reads nothing else, so the
+    // D_{s+1} = A_{s+1} - W^T Z, lower triangle only: the stage LDL^T reads nothing else, so the
     // result is symmetric by construction.
     kernels::schur_lower_update_transposed(m, n, wt, zt, mp, d_.data() + a_off_[s + 1], m);
   }

@@ -8,7 +8,8 @@
 //
 // is factored as K = L D L^T with D = blockdiag(D_s), D_0 = A_0,
 // D_{s+1} = A_{s+1} - B_s^T D_s^{-1} B_s and L_{s+1,s} = B_s^T D_s^{-1}. Each D_s is factored
-// by LAPACK dsytrf_rk (bounded Bunch-Kaufman / rook pivoting) as D_s = P L Delta L^T P^T. By
+// by LAPACK's dsytrf_rk algorithm (bounded Bunch-Kaufman / rook pivoting; kkt/rook_ldlt.hpp
+// does the same operations without the LAPACK call overhead) as D_s = P L Delta L^T P^T. By
 // Haynsworth's inertia additivity the inertia of K is the sum of the inertias of the D_s, which
 // are read exactly off the 1x1/2x2 pivots in Delta.
 //
@@ -28,7 +29,7 @@ namespace iceplan::kkt {
 class BlockTridiagonalLdlt {
  public:
   // Stage s has stage_sizes[s] >= 0 rows. Sizes may differ; a size-0 stage decouples its
-  // neighbours. All memory (including the LAPACK workspace) is allocated here.
+  // neighbours. All memory is allocated here.
   explicit BlockTridiagonalLdlt(std::vector<int> stage_sizes);
 
   int num_stages() const { return static_cast<int>(sizes_.size()); }
@@ -50,7 +51,7 @@ class BlockTridiagonalLdlt {
 
   // Factors the matrix currently stored in the caller blocks; they are NOT modified (the
   // factorization lives in separate storage), so multiply()/residual() see the original matrix.
-  // Returns false if some pivot is singular: LAPACK reports an exact zero, or a 1x1 pivot or an
+  // Returns false if some pivot is singular: an exact zero column, or a 1x1 pivot or an
   // eigenvalue of a 2x2 pivot block has magnitude <= pivot_tolerance() * scale(), scale being the
   // max abs entry of K. After a false return the factorization must not be used for solve();
   // see zero_eigenvalues() for what the inertia counts mean then. Allocation-free.
@@ -122,8 +123,6 @@ class BlockTridiagonalLdlt {
   std::vector<double> zt_;  // Z_s^T = (Delta_s^{-1} L_s^{-1} P_s^T B_s)^T, m x n, m padded
   std::vector<std::size_t> zt_off_;  // offset of Z_s^T in zt_
   std::vector<double> wt_;           // scratch for W_s^T = (L_s^{-1} P_s^T B_s)^T, padded
-  std::vector<double> work_;         // dsytrf_rk workspace
-  int lwork_ = 1;
 
   double pivot_tolerance_ = 1e-14;
   double scale_ = 0.0;
