@@ -6,31 +6,46 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
 namespace iceplan::kkt {
 namespace {
 
-// max(m, |v|) that keeps a NaN once one is seen (std::max drops it), so that a NaN entry
-// makes a residual or scale NaN and fails every "<= tolerance" test.
-inline double MaxAbsStep(double m, double v) {
-  const double a = std::abs(v);
-  return (a <= m) ? m : a;
-}
-
+// The largest |v_i|, or NaN when some v_i is not finite, so that a NaN or infinite entry of a
+// matrix, residual or solution fails every "<= tolerance" test (std::max alone drops a NaN).
 double MaxAbs(const double* v, std::size_t n) {
+  constexpr double kLargest = std::numeric_limits<double>::max();
   double m = 0.0;
-  for (std::size_t i = 0; i < n; ++i) m = MaxAbsStep(m, v[i]);
-  return m;
+  bool finite = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = std::abs(v[i]);
+    m = std::max(m, a);
+    finite &= a <= kLargest;  // false for NaN and inf
+  }
+  return finite ? m : std::numeric_limits<double>::quiet_NaN();
 }
 
+// The same over the lower triangle of an n x n block.
 double MaxAbsLower(const double* a, int n) {
+  constexpr double kLargest = std::numeric_limits<double>::max();
   double m = 0.0;
+  bool finite = true;
   for (int j = 0; j < n; ++j) {
-    for (int i = j; i < n; ++i) m = MaxAbsStep(m, a[i + std::size_t(j) * n]);
+    const double* column = a + std::size_t(j) * n;
+    for (int i = j; i < n; ++i) {
+      const double v = std::abs(column[i]);
+      m = std::max(m, v);
+      finite &= v <= kLargest;
+    }
   }
-  return m;
+  return finite ? m : std::numeric_limits<double>::quiet_NaN();
+}
+
+// max(a, b) that keeps a NaN of either.
+double MaxKeepNaN(double a, double b) {
+  return (std::isnan(a) || std::isnan(b)) ? a + b : std::max(a, b);
 }
 
 }  // namespace
@@ -234,7 +249,7 @@ bool BlockTridiagonalLdlt::factor() {
 
   scale_ = MaxAbs(b_.data(), b_.size());
   for (int s = 0; s < S; ++s) {
-    scale_ = MaxAbsStep(scale_, MaxAbsLower(diagonal_block(s), sizes_[s]));
+    scale_ = MaxKeepNaN(scale_, MaxAbsLower(diagonal_block(s), sizes_[s]));
   }
   const double threshold = pivot_tolerance_ * scale_;
   std::copy(a_.begin(), a_.end(), d_.begin());
@@ -338,12 +353,8 @@ void BlockTridiagonalLdlt::multiply(const double* x, double* y, int nrhs) const 
 double BlockTridiagonalLdlt::residual(const double* x, const double* b, double* r, int nrhs) const {
   multiply(x, r, nrhs);
   const std::size_t total = std::size_t(dim_) * std::size_t(std::max(nrhs, 0));
-  double m = 0.0;
-  for (std::size_t i = 0; i < total; ++i) {
-    r[i] = b[i] - r[i];
-    m = MaxAbsStep(m, r[i]);
-  }
-  return m;
+  for (std::size_t i = 0; i < total; ++i) r[i] = b[i] - r[i];
+  return MaxAbs(r, total);
 }
 
 double BlockTridiagonalLdlt::solve_refined(const double* b, double* x, double* work, int nrhs,
@@ -355,7 +366,8 @@ double BlockTridiagonalLdlt::solve_refined(const double* b, double* x, double* w
   for (int step = 0;; ++step) {
     const double r_norm = residual(x, b, work, nrhs);
     const double denom = scale_ * MaxAbs(x, total) + b_norm;
-    const double rel = denom > 0.0 ? r_norm / denom : 0.0;
+    // x = b = 0 gives 0 / 0: exact. A NaN numerator or denominator stays NaN (fails the test).
+    const double rel = denom == 0.0 ? 0.0 : r_norm / denom;
     if (rel <= rel_tol || step >= max_steps) return rel;
     solve(work, nrhs);
     for (std::size_t i = 0; i < total; ++i) x[i] += work[i];

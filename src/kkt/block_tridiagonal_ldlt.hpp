@@ -89,7 +89,7 @@ class BlockTridiagonalLdlt {
 
   // y = K x with the original (unfactored) blocks, nrhs columns, leading dimension dimension().
   void multiply(const double* x, double* y, int nrhs = 1) const;
-  // r = b - K x; returns max |r_ij|.
+  // r = b - K x; returns max |r_ij|, or NaN if some r_ij is not finite.
   double residual(const double* x, const double* b, double* r, int nrhs = 1) const;
 
   // x = K^{-1} b followed by up to max_steps iterative-refinement steps, stopping once

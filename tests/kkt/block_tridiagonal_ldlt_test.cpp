@@ -460,6 +460,29 @@ TEST(Singular, ZeroDiagonalBlockWithZeroCoupling) {
             10);
 }
 
+// A non-finite residual entry anywhere (not only the last one scanned) makes the residual and
+// the refined solve's relative residual NaN, which fails every tolerance test (KktSolver then
+// hands the solve to MUMPS).
+TEST(BlockTridiagonalLdlt, NonFiniteResidualIsNaN) {
+  const std::vector<int> sizes{3, 4, 3};
+  std::mt19937_64 rng(9);
+  const MatrixXd k = RandomBlockTridiagonal(sizes, rng);
+  BlockTridiagonalLdlt ldlt(sizes);
+  FillFromDense(k, &ldlt);
+  ASSERT_TRUE(ldlt.factor());
+  const int dim = ldlt.dimension();
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), HUGE_VAL}) {
+    for (int at : {0, 5, dim - 1}) {
+      std::vector<double> b(dim, 1.0), x(dim, 0.5), r(dim);
+      x[at] = bad;
+      EXPECT_TRUE(std::isnan(ldlt.residual(x.data(), b.data(), r.data()))) << at << " " << bad;
+      b[at] = bad;
+      std::vector<double> y(dim), w(dim);
+      EXPECT_TRUE(std::isnan(ldlt.solve_refined(b.data(), y.data(), w.data()))) << at << " " << bad;
+    }
+  }
+}
+
 TEST(Singular, NonFiniteEntriesFail) {
   for (double bad : {std::numeric_limits<double>::quiet_NaN(), HUGE_VAL}) {
     const std::vector<int> sizes{3, 4, 3};
