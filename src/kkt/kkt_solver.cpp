@@ -70,13 +70,25 @@ void KktSolver::start_solve(StageMap stages, const KktSolverSettings& settings) 
 }
 
 bool KktSolver::InitializeImpl(const Ipopt::OptionsList& options, const std::string& prefix) {
-  // MUMPS reads its own options (mumps_pivtol, ...) as it would inside Ipopt.
   if (Ipopt::IsValid(shadow_)) {
     shadow_->ReducedInitialize(Jnlst(), options, prefix);
     shadow_structure_known_ = false;
   }
-  if (HaveIpData()) return mumps_->Initialize(Jnlst(), IpNLP(), IpData(), IpCq(), options, prefix);
-  return mumps_->ReducedInitialize(Jnlst(), options, prefix);
+  // MUMPS reads its own options (mumps_pivtol, ...) as it would inside Ipopt, but only in a
+  // solve that uses it: most structured solves never do (Ipopt's options outlive the solve).
+  options_ = &options;
+  prefix_ = prefix;
+  mumps_initialized_ = false;
+  return !mumps_active_ || initialize_mumps();
+}
+
+bool KktSolver::initialize_mumps() {
+  if (mumps_initialized_) return true;
+  mumps_initialized_ = true;
+  if (HaveIpData()) {
+    return mumps_->Initialize(Jnlst(), IpNLP(), IpData(), IpCq(), *options_, prefix_);
+  }
+  return mumps_->ReducedInitialize(Jnlst(), *options_, prefix_);
 }
 
 Ipopt::ESymSolverStatus KktSolver::InitializeStructure(Ipopt::Index dim, Ipopt::Index nonzeros,
@@ -162,6 +174,7 @@ bool KktSolver::learn_structure(const Ipopt::Index* ia, const Ipopt::Index* ja, 
 double* KktSolver::GetValuesArrayPtr() {
   if (mumps_active_) {
     if (!mumps_structure_known_) {
+      initialize_mumps();
       mumps_->InitializeStructure(dim_, nonzeros_, ia_, ja_);
       mumps_structure_known_ = true;
     }

@@ -112,9 +112,15 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
   bool refactor_pending_ = false;  // IncreaseQuality() asks for a stricter factorization
   int negative_eigenvalues_ = 0;
 
+  // Reads MUMPS's options once per solve, when the solve first needs MUMPS.
+  bool initialize_mumps();
+
   Ipopt::SmartPtr<Ipopt::MumpsSolverInterface> mumps_;
   bool mumps_active_ = false;
   bool mumps_structure_known_ = false;
+  bool mumps_initialized_ = false;
+  const Ipopt::OptionsList* options_ = nullptr;  // Ipopt's, valid for the solve
+  std::string prefix_;
 
   // Debugging aid (environment ICEPLAN_KKT_SHADOW=FILE): every structured system is also
   // factored and solved by a second MUMPS, and one line per factorization and solve compares

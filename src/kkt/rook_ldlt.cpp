@@ -24,7 +24,8 @@ int max_abs_index(int count, const double* x, std::ptrdiff_t stride) {
 }
 
 // BLAS dsyr, lower triangle, unit stride: A := A + alpha x x^T.
-void symmetric_rank1_lower(int count, double alpha, const double* x, double* a, int lda) {
+void symmetric_rank1_lower(int count, double alpha, const double* __restrict x,
+                           double* __restrict a, int lda) {
   for (int j = 0; j < count; ++j) {
     if (x[j] == 0.0) continue;
     const double temp = alpha * x[j];
