@@ -57,7 +57,9 @@ def factorizations(summary):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--cli", default=os.path.join(REPO, "build", "iceplan"))
+    parser.add_argument("--cli", default=os.path.join(REPO, "build", "iceplan"),
+                        help="iceplan binary; several, comma-separated, are interleaved too (e.g. "
+                             "a saved build before a change and the current one)")
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--rows", default="", help="comma-separated subset, e.g. B2,B9")
     parser.add_argument("--solvers", default="structured,mumps",
@@ -65,7 +67,12 @@ def main():
     parser.add_argument("--set", action="append", default=[], help="passed to iceplan solve --set")
     args = parser.parse_args()
     wanted = set(args.rows.split(",")) if args.rows else None
-    solvers = args.solvers.split(",")
+    clis = args.cli.split(",")
+    # A candidate is a (binary, linear solver) pair, named by the solver alone for one binary.
+    candidates = [(cli, s) for cli in clis for s in args.solvers.split(",")]
+    def label(cli, s):
+        return s if len(clis) == 1 else "%s@%s" % (s, os.path.relpath(cli, REPO))
+    solvers = [label(cli, s) for cli, s in candidates]
     extra = [a for s in args.set for a in ("--set", s)]
 
     header = ("row", "solver", "status", "iter", "objective", "fact/iter", "ms/fact", "ms/iter",
@@ -81,10 +88,10 @@ def main():
             scenario = os.path.join(REPO, "scenarios", "thesis", stem + ".yaml")
             runs = {s: [] for s in solvers}
             for i in range(args.repeat):  # interleaved: load drifts hit every solver alike
-                for s in solvers:
-                    out = os.path.join(tmp, "%s_%s_%d" % (row, s, i))
-                    runs[s].append(solve(args.cli, scenario, out,
-                                         extra + ["--set", "solver.linear_solver=" + s]))
+                for k, (cli, linear_solver) in enumerate(candidates):
+                    out = os.path.join(tmp, "%s_%d_%d" % (row, k, i))
+                    runs[solvers[k]].append(solve(cli, scenario, out, extra + [
+                        "--set", "solver.linear_solver=" + linear_solver]))
             wall = {s: statistics.median(r["wall_time_s"] * 1e3 for r in runs[s]) for s in solvers}
             for s in solvers:
                 last = runs[s][-1]
