@@ -8,7 +8,8 @@
 //
 // is factored as K = L D L^T with D = blockdiag(D_s), D_0 = A_0,
 // D_{s+1} = A_{s+1} - B_s^T D_s^{-1} B_s and L_{s+1,s} = B_s^T D_s^{-1}. Each D_s is factored
-// by LAPACK dsytrf_rk (bounded Bunch-Kaufman / rook pivoting) as D_s = P L Delta L^T P^T. By
+// by LAPACK's dsytrf_rk algorithm (bounded Bunch-Kaufman / rook pivoting; kkt/rook_ldlt.hpp
+// does the same operations without the LAPACK call overhead) as D_s = P L Delta L^T P^T. By
 // Haynsworth's inertia additivity the inertia of K is the sum of the inertias of the D_s, which
 // are read exactly off the 1x1/2x2 pivots in Delta.
 //
@@ -28,7 +29,7 @@ namespace iceplan::kkt {
 class BlockTridiagonalLdlt {
  public:
   // Stage s has stage_sizes[s] >= 0 rows. Sizes may differ; a size-0 stage decouples its
-  // neighbours. All memory (including the LAPACK workspace) is allocated here.
+  // neighbours. All memory is allocated here.
   explicit BlockTridiagonalLdlt(std::vector<int> stage_sizes);
 
   int num_stages() const { return static_cast<int>(sizes_.size()); }
@@ -50,7 +51,7 @@ class BlockTridiagonalLdlt {
 
   // Factors the matrix currently stored in the caller blocks; they are NOT modified (the
   // factorization lives in separate storage), so multiply()/residual() see the original matrix.
-  // Returns false if some pivot is singular: LAPACK reports an exact zero, or a 1x1 pivot or an
+  // Returns false if some pivot is singular: an exact zero column, or a 1x1 pivot or an
   // eigenvalue of a 2x2 pivot block has magnitude <= pivot_tolerance() * scale(), scale being the
   // max abs entry of K. After a false return the factorization must not be used for solve();
   // see zero_eigenvalues() for what the inertia counts mean then. Allocation-free.
@@ -88,7 +89,7 @@ class BlockTridiagonalLdlt {
 
   // y = K x with the original (unfactored) blocks, nrhs columns, leading dimension dimension().
   void multiply(const double* x, double* y, int nrhs = 1) const;
-  // r = b - K x; returns max |r_ij|.
+  // r = b - K x; returns max |r_ij|, or NaN if some r_ij is not finite.
   double residual(const double* x, const double* b, double* r, int nrhs = 1) const;
 
   // x = K^{-1} b followed by up to max_steps iterative-refinement steps, stopping once
@@ -102,6 +103,8 @@ class BlockTridiagonalLdlt {
   bool accumulate_inertia(int s, double threshold);
   // rhs rows of stage s := Delta_s^{-1} rhs (the block-diagonal part of the stage factor).
   void apply_delta_inverse(int s, double* rhs, int ld, int nrhs) const;
+  // The same on rows of X given as the columns of Xt (ldt rows).
+  void apply_delta_inverse_transposed(int s, double* xt, int ldt) const;
   // rhs := L_s^{-1} P_s^T rhs  and its transpose-inverse  rhs := P_s L_s^{-T} rhs.
   void apply_lower_inverse(int s, double* rhs, int ld, int nrhs) const;
   void apply_lower_transpose_inverse(int s, double* rhs, int ld, int nrhs) const;
@@ -109,18 +112,17 @@ class BlockTridiagonalLdlt {
   std::vector<int> sizes_;
   std::vector<int> offsets_;        // row offset of stage s in K, size S+1
   std::vector<std::size_t> a_off_;  // offset of A_s / D_s in a_ / d_
-  std::vector<std::size_t> b_off_;  // offset of B_s / Z_s in b_ / z_
+  std::vector<std::size_t> b_off_;  // offset of B_s in b_
   int dim_ = 0;
 
-  std::vector<double> a_;     // caller diagonal blocks (original)
-  std::vector<double> b_;     // caller coupling blocks (original)
-  std::vector<double> d_;     // factored Schur complements D_s (L and diag(Delta))
-  std::vector<double> e_;     // off-diagonals of the 2x2 blocks of Delta; stage s at offsets_[s]
-  std::vector<int> ipiv_;     // pivots; stage s starts at offsets_[s]
-  std::vector<double> z_;     // Z_s = Delta_s^{-1} L_s^{-1} P_s^T B_s
-  std::vector<double> w_;     // scratch for W_s = L_s^{-1} P_s^T B_s
-  std::vector<double> work_;  // dsytrf_rk workspace
-  int lwork_ = 1;
+  std::vector<double> a_;   // caller diagonal blocks (original)
+  std::vector<double> b_;   // caller coupling blocks (original)
+  std::vector<double> d_;   // factored Schur complements D_s (L and diag(Delta))
+  std::vector<double> e_;   // off-diagonals of the 2x2 blocks of Delta; stage s at offsets_[s]
+  std::vector<int> ipiv_;   // pivots; stage s starts at offsets_[s]
+  std::vector<double> zt_;  // Z_s^T = (Delta_s^{-1} L_s^{-1} P_s^T B_s)^T, m x n, m padded
+  std::vector<std::size_t> zt_off_;  // offset of Z_s^T in zt_
+  std::vector<double> wt_;           // scratch for W_s^T = (L_s^{-1} P_s^T B_s)^T, padded
 
   double pivot_tolerance_ = 1e-14;
   double scale_ = 0.0;

@@ -16,6 +16,7 @@
 #include <IpMumpsSolverInterface.hpp>
 #include <IpSparseSymLinearSolverInterface.hpp>
 
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,6 +81,8 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
  private:
   // Learns the stage of every row and where each triplet lands; false (with the reason) when
   // the system is not the NLP's or not block-tridiagonal in stage order.
+  bool structure_unchanged(Ipopt::Index dim, Ipopt::Index nonzeros, const Ipopt::Index* ia,
+                           const Ipopt::Index* ja) const;
   bool learn_structure(const Ipopt::Index* ia, const Ipopt::Index* ja, std::string& why);
   bool factor_structured();
   // Hands this and every later system of the solve to MUMPS.
@@ -98,6 +101,10 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
   const Ipopt::Index* ja_ = nullptr;
   std::vector<double> values_;  // Ipopt writes the triplet values here
 
+  // What learn_structure() last learned from: a solve whose system has the same stages and
+  // triplet pattern (every re-solve of an mpc flight) keeps ldlt_ and destination_.
+  StageMap learned_stages_;
+  std::vector<Ipopt::Index> learned_ia_, learned_ja_;
   std::unique_ptr<BlockTridiagonalLdlt> ldlt_;
   std::vector<int> stage_position_;   // row of the augmented system -> row in stage order
   std::vector<double*> destination_;  // triplet -> the block entry it adds into
@@ -105,9 +112,28 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
   bool refactor_pending_ = false;  // IncreaseQuality() asks for a stricter factorization
   int negative_eigenvalues_ = 0;
 
+  // Reads MUMPS's options once per solve, when the solve first needs MUMPS.
+  bool initialize_mumps();
+
   Ipopt::SmartPtr<Ipopt::MumpsSolverInterface> mumps_;
   bool mumps_active_ = false;
   bool mumps_structure_known_ = false;
+  bool mumps_initialized_ = false;
+  const Ipopt::OptionsList* options_ = nullptr;  // Ipopt's, valid for the solve
+  std::string prefix_;
+
+  // Debugging aid (environment ICEPLAN_KKT_SHADOW=FILE): every structured system is also
+  // factored and solved by a second MUMPS, and one line per factorization and solve compares
+  // status, inertia and residuals (see shadow_factor / shadow_solve).
+  void shadow_factor(bool structured_ok, bool check_NegEVals, Ipopt::Index numberOfNegEVals);
+  void shadow_solve(const double* rhs_in, const double* structured_x, Ipopt::Index nrhs,
+                    double structured_residual);
+  std::FILE* shadow_file_ = nullptr;
+  Ipopt::SmartPtr<Ipopt::MumpsSolverInterface> shadow_;
+  bool shadow_structure_known_ = false;
+  Ipopt::ESymSolverStatus shadow_status_ = Ipopt::SYMSOLVER_SUCCESS;
+  int shadow_factorizations_ = 0;
+  std::vector<double> shadow_rhs_, shadow_x_, shadow_work_;
 };
 
 }  // namespace iceplan::kkt

@@ -6,9 +6,15 @@
 #include <gtest/gtest.h>
 #include <IpIpoptApplication.hpp>
 
+#include <unistd.h>
+
 #include <Eigen/Dense>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <random>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "iceplan/report.hpp"
@@ -104,6 +110,12 @@ class SolverFixture {
     solver_->start_solve(nlp.stage_map(), settings);
   }
   kkt::KktSolver& solver() { return *solver_; }
+  // What Planner::solve does before the next Ipopt solve (a new TSymLinearSolver passes its
+  // own copy of the same pattern): the structure is learned again or kept.
+  void next_solve(const CollocationNlp& nlp, kkt::KktSolverSettings settings = {}) {
+    solver_->start_solve(nlp.stage_map(), settings);
+    structure_known_ = false;
+  }
 
   Ipopt::ESymSolverStatus factor_and_solve(const AugmentedSystem& system, Eigen::VectorXd& rhs,
                                            int expected_negative) {
@@ -234,6 +246,21 @@ TEST(KktSolver, DuplicatedDefectIsSingularOnceQualityIsRaised) {
     ++raised;
   }
   EXPECT_EQ(status, Ipopt::SYMSOLVER_SINGULAR) << "after " << raised << " IncreaseQuality calls";
+  ASSERT_GT(raised, 0) << "the default tolerance must accept this system for what follows";
+
+  // The next solve keeps the learned structure (same stages, same pattern) but not the quality
+  // raised in this one: the same system is accepted again, with the same solution.
+  for (int solve = 0; solve < 2; ++solve) {
+    fixture.next_solve(nlp, settings);
+    Eigen::VectorXd y = Eigen::VectorXd::Ones(system.dim);
+    EXPECT_EQ(fixture.factor_and_solve(system, y, nlp.layout().num_constraints()),
+              Ipopt::SYMSOLVER_SUCCESS);
+    SolverFixture fresh(nlp, settings);
+    Eigen::VectorXd fresh_y = Eigen::VectorXd::Ones(system.dim);
+    EXPECT_EQ(fresh.factor_and_solve(system, fresh_y, nlp.layout().num_constraints()),
+              Ipopt::SYMSOLVER_SUCCESS);
+    EXPECT_EQ(y, fresh_y) << "a kept structure must factor exactly as a fresh one";
+  }
 }
 
 SolveOptions quiet() {
@@ -305,6 +332,18 @@ TEST(KktSolver, WellConditionedTinyProblemGivesTheSameIteratesWithBothSolvers) {
       1e-6);
 }
 
+TEST(KktSolver, PlannerResolvesExactlyAsAFreshPlanner) {
+  // The second solve of a Planner reuses the structured solver's structure: same iterates.
+  const Scenario s = with_solver(testing::row_b9(), LinearSolverKind::kStructured);
+  Planner planner(s, quiet());
+  const Solution first = planner.solve(s);
+  const Solution second = planner.solve(s);
+  ASSERT_TRUE(first.summary.solved);
+  EXPECT_EQ(second.summary.iterations, first.summary.iterations);
+  EXPECT_EQ(second.summary.structured_factorizations, first.summary.structured_factorizations);
+  EXPECT_EQ(second.z, first.z);
+}
+
 TEST(KktSolver, ForcedFailureFallsBackToMumpsAndKeepsThePlan) {
   const Scenario s = with_solver(testing::row_b9(), LinearSolverKind::kStructured);
   SolveOptions options = quiet();
@@ -337,6 +376,39 @@ TEST(KktSolver, ExtendedLimitedMemorySystemIsHandedToMumpsWithTheReason) {
   EXPECT_EQ(solution.summary.structured_factorizations, 0);
   EXPECT_NE(solution.summary.fallback_reason.find("rows"), std::string::npos)
       << solution.summary.fallback_reason;
+}
+
+// The debugging aid ICEPLAN_KKT_SHADOW factors every structured system with MUMPS too: over a
+// whole solve of row B9 (with its inertia corrections), both report the same status and the
+// same number of negative eigenvalues on every factorization, and the structured solution's
+// residual is at least as small as the tolerance that would hand it to MUMPS.
+TEST(KktSolver, ShadowMumpsAgreesOnInertiaOfEveryFactorizationOfASolve) {
+  const std::string path = ::testing::TempDir() + "kkt_shadow_" + std::to_string(::getpid());
+  std::remove(path.c_str());
+  ::setenv("ICEPLAN_KKT_SHADOW", path.c_str(), 1);
+  const Scenario s = with_solver(testing::row_b9(), LinearSolverKind::kStructured);
+  const Solution solution = solve(s, quiet());
+  ::unsetenv("ICEPLAN_KKT_SHADOW");
+  ASSERT_TRUE(solution.summary.solved);
+  std::ifstream in(path);
+  std::string line;
+  int factorizations = 0, solves = 0, wrong_inertia_requests = 0;
+  while (std::getline(in, line)) {
+    if (line.rfind("F ", 0) == 0) {
+      ++factorizations;
+      EXPECT_EQ(line.find("DIFFERS"), std::string::npos) << line;
+      if (line.find("want -1") == std::string::npos) ++wrong_inertia_requests;
+    } else if (line.rfind("S ", 0) == 0) {
+      ++solves;
+      double structured = 1.0;
+      ASSERT_EQ(std::sscanf(line.c_str(), "S structured residual %lf", &structured), 1) << line;
+      EXPECT_LE(structured, 1e-10) << line;
+    }
+  }
+  std::remove(path.c_str());
+  EXPECT_EQ(factorizations, solution.summary.structured_factorizations);
+  EXPECT_GT(solves, solution.summary.iterations);
+  EXPECT_GT(wrong_inertia_requests, 0);
 }
 
 TEST(KktSolver, RestorationPhaseRunsOnTheStructuredSolver) {
