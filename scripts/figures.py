@@ -53,13 +53,15 @@ import tempfile
 import matplotlib
 
 matplotlib.use("Agg")
+import matplotlib.colors  # noqa: E402
+import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 import yaml  # noqa: E402
 from summary_keys import FILE as SUMMARY_FILE  # noqa: E402
-from summary_keys import Mpc, Planner, Summary, Target, Wind  # noqa: E402
+from summary_keys import Mpc, Planner, Recovery, Summary, Target, Vessel, Wind, Zone  # noqa: E402
 
 SOLVE_KINDS = ("path", "path_vs_sim", "inputs", "states", "uncertainty", "distance")
 MPC_KINDS = ("mpc_path", "mpc_distance", "mpc_solve", "mpc_uncertainty")
@@ -102,6 +104,21 @@ KIND_FILES = {
     "mpc_uncertainty": [SUMMARY_FILE, "flown.csv"],
 }
 TARGET_FIELDS = (Target.NAME, Target.NORTH_M, Target.EAST_M)
+ZONE_KINDS = ("keep_out", "keep_in")
+# summary.json's optional zones, vessel and recovery (docs/outputs.md): (key, type, required)
+# with type "number" (finite), "string", "bool" or "number|null". A missing optional key is
+# drawn as nothing (or as 0 for a zone's margin and drift, the vessel's speed and course).
+ZONE_FIELDS = ((Zone.NAME, "string", True), (Zone.KIND, "string", True),
+               (Zone.CENTRE, "string", False), (Zone.NORTH_M, "number", True),
+               (Zone.EAST_M, "number", True), (Zone.RADIUS_M, "number", True),
+               (Zone.MARGIN_M, "number", False), (Zone.DRIFT_NORTH_MPS, "number", False),
+               (Zone.DRIFT_EAST_MPS, "number", False), (Zone.MIN_CLEARANCE_M, "number", False),
+               (Zone.VIOLATED, "bool", False))
+VESSEL_FIELDS = ((Vessel.NORTH_M, "number", True), (Vessel.EAST_M, "number", True),
+                 (Vessel.SPEED_MPS, "number", False), (Vessel.COURSE_RAD, "number", False))
+RECOVERY_FIELDS = ((Recovery.RADIUS_M, "number", True), (Recovery.NORTH_M, "number", True),
+                   (Recovery.EAST_M, "number", True),
+                   (Recovery.FINAL_DISTANCE_M, "number|null", False))
 
 
 class InputError(Exception):
@@ -220,6 +237,7 @@ class OutputDir:
                         Target.DRIFT_EAST_MPS):
                 if key in t and not _is_number(t[key]):
                     raise InputError(f"{path}: targets[{i}].{key}: not a number")
+        _check_zone_sections(path, data)
         self._cache[SUMMARY_FILE] = data
         return data
 
@@ -228,6 +246,18 @@ class OutputDir:
 
     def targets(self):
         return self.summary()[Summary.TARGETS]
+
+    def zones(self):
+        """The zones of summary.json (validated), [] without any."""
+        return self.summary().get(Summary.ZONES) or []
+
+    def vessel(self):
+        """summary.json's vessel (validated), or None."""
+        return self.summary().get(Summary.VESSEL)
+
+    def recovery(self):
+        """summary.json's recovery (validated), or None."""
+        return self.summary().get(Summary.RECOVERY)
 
     def validate(self, kinds):
         """Reads every file the kinds need, so a broken directory fails before any drawing."""
@@ -243,6 +273,47 @@ class OutputDir:
 
 def _is_number(x):
     return isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+
+
+_TYPE_CHECKS = {
+    "number": (_is_number, "not a number"),
+    "number|null": (lambda x: x is None or _is_number(x), "not a number or null"),
+    "string": (lambda x: isinstance(x, str), "not a string"),
+    "bool": (lambda x: isinstance(x, bool), "not true or false"),
+}
+
+
+def _check_object(path, obj, where, fields):
+    """InputError naming the file and key unless obj is an object with fields' types."""
+    if not isinstance(obj, dict):
+        raise InputError(f"{path}: {where}: not an object")
+    for key, kind, required in fields:
+        if key not in obj:
+            if required:
+                raise InputError(f"{path}: {where}: missing field {key}")
+            continue
+        ok, what = _TYPE_CHECKS[kind]
+        if not ok(obj[key]):
+            raise InputError(f"{path}: {where}.{key}: {what}")
+
+
+def _check_zone_sections(path, data):
+    """The optional zones, vessel and recovery of a summary.json: absent, or well typed."""
+    zones = data.get(Summary.ZONES)
+    if zones is not None:
+        if not isinstance(zones, list):
+            raise InputError(f"{path}: {Summary.ZONES}: not a list")
+        for i, z in enumerate(zones):
+            where = f"{Summary.ZONES}[{i}]"
+            _check_object(path, z, where, ZONE_FIELDS)
+            if z[Zone.KIND] not in ZONE_KINDS:
+                raise InputError(f"{path}: {where}.{Zone.KIND}: expected one of "
+                                 f"{', '.join(ZONE_KINDS)}, got {z[Zone.KIND]!r}")
+            if z[Zone.RADIUS_M] <= 0 or z.get(Zone.MARGIN_M, 0.0) < 0:
+                raise InputError(f"{path}: {where}: expected radius_m > 0 and margin_m >= 0")
+    for key, fields in ((Summary.VESSEL, VESSEL_FIELDS), (Summary.RECOVERY, RECOVERY_FIELDS)):
+        if data.get(key) is not None:
+            _check_object(path, data[key], key, fields)
 
 
 def target_track(target, t):
@@ -303,6 +374,144 @@ def _draw_targets(ax, od, t_end):
                     color="tab:red", fontsize=8, zorder=6)
 
 
+def _zone_centre(zone, t):
+    """A zone's centre at times t (its t = 0 centre plus its drift; the vessel's motion for a
+    zone on the vessel, as summary.json gives it)."""
+    vn = float(zone.get(Zone.DRIFT_NORTH_MPS, 0.0))
+    ve = float(zone.get(Zone.DRIFT_EAST_MPS, 0.0))
+    return float(zone[Zone.NORTH_M]) + vn * t, float(zone[Zone.EAST_M]) + ve * t
+
+
+def _vessel_track(vessel, t):
+    speed = float(vessel.get(Vessel.SPEED_MPS, 0.0))
+    course = float(vessel.get(Vessel.COURSE_RAD, 0.0))
+    return (float(vessel[Vessel.NORTH_M]) + speed * math.cos(course) * t,
+            float(vessel[Vessel.EAST_M]) + speed * math.sin(course) * t)
+
+
+def _ship_marker(course_rad):
+    """A hull outline (bow ahead) turned to the course, clockwise from north, as marker
+    vertices (x east, y north)."""
+    hull = [(0.0, 1.0), (0.4, 0.3), (0.4, -1.0), (-0.4, -1.0), (-0.4, 0.3), (0.0, 1.0)]
+    c, s = math.cos(course_rad), math.sin(course_rad)
+    return [(x * c + y * s, -x * s + y * c) for x, y in hull]
+
+
+ZONE_STYLE = {  # kind: (colour, filled)
+    "keep_out": ("tab:red", True),
+    "keep_in": ("tab:green", False),
+}
+
+
+def _zone_circles(ax, zone, n, e, faded, labels, big):
+    """The zone's circle and its planning-margin circle centred at (n, e); big ones are
+    collected (not yet visible) so that they do not set the axis limits."""
+    kind = zone[Zone.KIND]
+    colour, filled = ZONE_STYLE[kind]
+    fade = 0.35 if faded else 1.0
+    r = float(zone[Zone.RADIUS_M])
+    margin = float(zone.get(Zone.MARGIN_M, 0.0))
+    what = "keep-out zone" if kind == "keep_out" else "keep-in zone"
+    if faded:
+        what += " at the end"
+    label = what if what not in labels else None
+    labels.add(what)
+    if filled:
+        patches = [matplotlib.patches.Circle(
+            (e, n), r, fc=matplotlib.colors.to_rgba(colour, 0.08 if faded else 0.2),
+            ec=matplotlib.colors.to_rgba(colour, fade), lw=1.3, zorder=1, label=label)]
+    else:
+        patches = [matplotlib.patches.Circle((e, n), r, fill=False, ec=colour, lw=1.5, ls="--",
+                                             alpha=fade, zorder=1, label=label)]
+    if margin > 0:
+        planning = r + margin if kind == "keep_out" else r - margin
+        mlabel = "planning margin" if "margin" not in labels else None
+        labels.add("margin")
+        patches.append(matplotlib.patches.Circle((e, n), planning, fill=False, ec=colour, lw=0.8,
+                                                 ls=":", alpha=fade, zorder=1, label=mlabel))
+    for p in patches:
+        ax.add_patch(p)
+        if big:
+            p.set_visible(False)
+    return patches if big else []
+
+
+def _draw_zones(ax, od, t_end):
+    """Every zone of summary.json (at t = 0, and faded at t_end with its centre's track when it
+    moves), the vessel's track to t_end with a ship marker at its end, and the recovery point
+    with its radius. Keep-in circles much larger than everything else drawn are left out of
+    the axis limits (the view stays on the path). Call after everything else is drawn."""
+    zones, vessel, recovery = od.zones(), od.vessel(), od.recovery()
+    if not zones and vessel is None and recovery is None:
+        return
+    labels, hidden, notes = set(), [], 0
+    ax.relim()
+    lim = ax.dataLim
+    span = max(lim.width, lim.height, 1.0) if np.isfinite(lim.width) else 1.0
+    for zone in zones:
+        n0, e0 = _zone_centre(zone, 0.0)
+        n1, e1 = _zone_centre(zone, t_end)
+        moving = math.hypot(n1 - n0, e1 - e0) > 1e-9
+        r_out = float(zone[Zone.RADIUS_M]) + (float(zone.get(Zone.MARGIN_M, 0.0))
+                                              if zone[Zone.KIND] == "keep_out" else 0.0)
+        big = zone[Zone.KIND] == "keep_in" and 2.0 * r_out > 3.0 * span
+        hidden += _zone_circles(ax, zone, n0, e0, False, labels, big)
+        colour = ZONE_STYLE[zone[Zone.KIND]][0]
+        if moving:
+            hidden += _zone_circles(ax, zone, n1, e1, True, labels, big)
+            if zone.get(Zone.CENTRE) != "vessel":  # the vessel's track is drawn anyway
+                ax.plot([e0, e1], [n0, n1], ":", color=colour, lw=1.0, zorder=2,
+                        label=None if "track" in labels else "zone centre track (+ at the end)")
+                ax.plot(e1, n1, "+", color=colour, ms=7, mew=1.2, zorder=2)
+                labels.add("track")
+        text = str(zone[Zone.NAME])
+        clearance = zone.get(Zone.MIN_CLEARANCE_M)
+        if zone.get(Zone.VIOLATED) is True and _is_number(clearance):
+            text += f"\nVIOLATED by {-clearance:.1f} m"
+        elif _is_number(clearance):
+            text += f"\nmin clearance {clearance:.1f} m"
+        if big:  # its centre is likely far off: name it in a corner instead
+            text = text.replace("\n", ", ")
+            ax.text(0.98, 0.98 - 0.06 * notes,
+                    f"keep-in {text} (radius {float(zone[Zone.RADIUS_M]):g} m) encloses the view",
+                    transform=ax.transAxes, ha="right", va="top", fontsize=7, color=colour,
+                    bbox=dict(boxstyle="round", fc="white", alpha=0.7), zorder=8)
+            notes += 1
+        elif zone[Zone.KIND] == "keep_out":  # inside it
+            ax.annotate(text, (e0, n0), ha="center", va="center", fontsize=7, color=colour,
+                        zorder=6)
+        else:  # above its edge (its centre may be the vessel's)
+            ax.annotate(text, (e0, n0 + float(zone[Zone.RADIUS_M])), xytext=(0, 3),
+                        textcoords="offset points", ha="center", va="bottom", fontsize=7,
+                        color=colour, zorder=6)
+    if vessel is not None:
+        tt = np.linspace(0.0, t_end, 50)
+        vn, ve = _vessel_track(vessel, tt)
+        ax.plot(ve, vn, "-", color="navy", lw=1.2, alpha=0.7, zorder=3,
+                label=f"vessel track to {t_end:g} s (o start)")
+        ax.plot(ve[0], vn[0], "o", color="navy", mfc="white", ms=5, zorder=4)
+        ax.plot(ve[-1], vn[-1], marker=_ship_marker(float(vessel.get(Vessel.COURSE_RAD, 0.0))),
+                color="navy", ms=13,
+                mec="black", mew=0.6, ls="none", zorder=6, label="vessel at the end")
+    if recovery is not None:
+        rn, re_ = float(recovery[Recovery.NORTH_M]), float(recovery[Recovery.EAST_M])
+        radius = float(recovery[Recovery.RADIUS_M])
+        final = recovery.get(Recovery.FINAL_DISTANCE_M)
+        label = f"recovery point, radius {radius:g} m"
+        if _is_number(final):
+            label += f" (path ends {final:.1f} m away)"
+        ax.add_patch(matplotlib.patches.Circle((re_, rn), radius, fill=False, ec="darkcyan",
+                                               lw=1.2, ls="-.", zorder=2))
+        ax.plot(re_, rn, "P", color="darkcyan", ms=8, mec="black", mew=0.5, ls="none",
+                zorder=5, label=label)
+    if hidden:  # limits from everything but the big keep-in circles
+        ax.relim(visible_only=True)
+        ax.autoscale_view()
+        ax.set_autoscale_on(False)
+        for p in hidden:
+            p.set_visible(True)
+
+
 def _draw_start(ax, wp):
     ax.plot(wp["east_m"].iloc[0], wp["north_m"].iloc[0], marker="*", color="tab:green", ms=14,
             mec="black", mew=0.6, ls="none", zorder=6, label="start")
@@ -324,6 +533,7 @@ def plot_path(od, caption):
             label=f"planned path ({len(wp)} nodes)")
     _draw_targets(ax, od, float(wp["t_s"].iloc[-1]))
     _draw_start(ax, wp)
+    _draw_zones(ax, od, float(wp["t_s"].iloc[-1]))
     _path_axes(ax)
     _title(fig, od, caption or "Optimal path")
     return fig
@@ -339,6 +549,7 @@ def plot_path_vs_sim(od, caption):
     ax.plot(sim["east_m"].iloc[-1], sim["north_m"].iloc[-1], "s", color="tab:orange", ms=5)
     _draw_targets(ax, od, float(wp["t_s"].iloc[-1]))
     _draw_start(ax, wp)
+    _draw_zones(ax, od, float(wp["t_s"].iloc[-1]))
     _path_axes(ax)
     ax.text(0.02, 0.02, f"max position deviation {rk4_deviation_m(od):.2f} m",
             transform=ax.transAxes, fontsize=8, va="bottom",
@@ -548,6 +759,7 @@ def plot_mpc_path(od, caption):
                     color="tab:red", fontsize=8, zorder=7)
     ax.plot(flown["east_m"].iloc[0], flown["north_m"].iloc[0], marker="*", color="tab:green",
             ms=14, mec="black", mew=0.6, ls="none", zorder=7, label="start")
+    _draw_zones(ax, od, t_end)
     notes = [f"{t_end:g} s flight", "squares: path ends"]
     wind = _wind_text(od.summary())
     if wind:

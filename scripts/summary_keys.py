@@ -24,6 +24,9 @@ class Summary:
     MPC = "mpc"  # iceplan mpc
     STEPS = "steps"  # iceplan mpc
     FAILURES = "failures"  # iceplan mpc
+    ZONES = "zones"  # with zones in the scenario
+    VESSEL = "vessel"  # with a vessel
+    RECOVERY = "recovery"  # with a vessel and a recovery
 
 
 class Horizon:
@@ -47,6 +50,37 @@ class Target:
     DRIFT_EAST_MPS = "drift_east_mps"
 
 
+class Zone:
+    PATH = "zones[]"
+    NAME = "name"
+    KIND = "kind"  # "keep_out" or "keep_in"
+    CENTRE = "centre"  # "fixed" or "vessel"
+    NORTH_M = "north_m"  # centre at t = 0
+    EAST_M = "east_m"
+    RADIUS_M = "radius_m"
+    MARGIN_M = "margin_m"
+    DRIFT_NORTH_MPS = "drift_north_mps"
+    DRIFT_EAST_MPS = "drift_east_mps"
+    MIN_CLEARANCE_M = "min_clearance_m"
+    VIOLATED = "violated"
+
+
+class Vessel:
+    PATH = "vessel"
+    NORTH_M = "north_m"  # at t = 0
+    EAST_M = "east_m"
+    SPEED_MPS = "speed_mps"
+    COURSE_RAD = "course_rad"  # clockwise from north
+
+
+class Recovery:
+    PATH = "recovery"
+    RADIUS_M = "radius_m"
+    NORTH_M = "north_m"  # the vessel at the end: the recovery point
+    EAST_M = "east_m"
+    FINAL_DISTANCE_M = "final_distance_m"  # null when not known
+
+
 class Wind:
     PATH = "wind"
     NORTH_MPS = "north_mps"
@@ -65,7 +99,7 @@ class Mpc:
     MAX_CPU_TIME_S = "max_cpu_time_s"
 
 
-OBJECTS = (Summary, Horizon, Start, Target, Wind, Planner, Mpc)
+OBJECTS = (Summary, Horizon, Start, Target, Zone, Vessel, Recovery, Wind, Planner, Mpc)
 
 
 def names(obj):

@@ -49,6 +49,16 @@ add_test(NAME figures_from_solved_output
          COMMAND ${CMAKE_SOURCE_DIR}/tests/figures/test_figures.sh ${CMAKE_BINARY_DIR}/test-out/b09)
 set_tests_properties(figures_from_solved_output PROPERTIES FIXTURES_REQUIRED solved_b09
                      ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
+# The same on a plan with zones, a vessel and a recovery (drawn on the path kinds).
+add_test(NAME solve_zones_small_for_figures
+         COMMAND $<TARGET_FILE:iceplan> solve ${CMAKE_SOURCE_DIR}/tests/figures/zones_small.yaml
+                 --quiet --out ${CMAKE_BINARY_DIR}/test-out/zones_small)
+set_tests_properties(solve_zones_small_for_figures PROPERTIES FIXTURES_SETUP solved_zones_small)
+add_test(NAME figures_from_zones_plan
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/figures/test_figures.sh
+                 ${CMAKE_BINARY_DIR}/test-out/zones_small)
+set_tests_properties(figures_from_zones_plan PROPERTIES FIXTURES_REQUIRED solved_zones_small
+                     ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
 # The online-planning kinds on a small flown scenario (fixture, with the cold twin of each step).
 add_test(NAME fly_mpc_small_for_figures
          COMMAND $<TARGET_FILE:iceplan> mpc ${CMAKE_SOURCE_DIR}/tests/figures/mpc_small.yaml
@@ -61,9 +71,10 @@ set_tests_properties(figures_from_mpc_output PROPERTIES FIXTURES_REQUIRED flown_
 # The summary.json keys the scripts read (scripts/summary_keys.py) are ones iceplan writes.
 add_test(NAME summary_keys_are_written
          COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_summary_keys.py
-                 ${CMAKE_BINARY_DIR}/test-out/b09 ${CMAKE_BINARY_DIR}/test-out/mpc_small)
+                 ${CMAKE_BINARY_DIR}/test-out/b09 ${CMAKE_BINARY_DIR}/test-out/mpc_small
+                 ${CMAKE_BINARY_DIR}/test-out/zones_small)
 set_tests_properties(summary_keys_are_written PROPERTIES
-                     FIXTURES_REQUIRED "solved_b09;flown_mpc_small")
+                     FIXTURES_REQUIRED "solved_b09;flown_mpc_small;solved_zones_small")
 iceplan_add_gtest(report_test report_test.cpp)
 iceplan_add_gtest(initial_guess_test initial_guess_test.cpp)
 iceplan_add_gtest(summary_json_test summary_json_test.cpp)

@@ -11,6 +11,9 @@
 #   3. a CSV without a column exits 2 naming the column (inputs.csv bank_rad, waypoints.csv east_m)
 #   4. --manifest mode names files after the entry ids and skips unsolved entries
 #   5. thesis_table.py writes a README with every entry's row
+#   6. with zones in summary.json (a plan of tests/figures/zones_small.yaml): a zone's value of
+#      the wrong type, or a vessel that is not an object, exits 2 naming the file and the key;
+#      without the zones, vessel and recovery keys the path kinds still render
 # Prints every failure; exits 1 if any. Uses Debian's python3 (override: ICEPLAN_PYTHON).
 set -u
 
@@ -137,6 +140,53 @@ if out=$(cd "$tmp" && "$PY" "$TABLE" --manifest "$mroot/manifest.yaml" --out "$t
   if [ -z "$missing" ]; then pass "thesis_table.py README has every row"; else fail "README lacks:$missing"; fi
 else
   fail "thesis_table.py exited non-zero:"$'\n'"$out"
+fi
+
+# ---- 6. zones, vessel, recovery ----------------------------------------------------------------
+has_zones=$("$PY" -c 'import json,sys; print(int("zones" in json.load(open(sys.argv[1]))))' \
+            "$tmp/run/summary.json")
+if [ "$has_zones" = 1 ]; then
+  for spec in 'zones:0:radius_m:"big":zones[0].radius_m: not a number' \
+              'zones:0:kind:"keep_off":zones[0].kind: expected one of' \
+              'vessel:-:-:[1, 2]:vessel: not an object' \
+              'recovery:-:north_m:null:recovery.north_m: not a number'; do
+    IFS=: read -r section index key value message <<<"$spec"
+    d="$tmp/badzone_${section}_${key}"
+    cp -r "$tmp/run" "$d"
+    "$PY" - "$d/summary.json" "$section" "$index" "$key" "$value" <<'EOF2' || { fail "could not edit $d"; continue; }
+import json, sys
+path, section, index, key, value = sys.argv[1:]
+s = json.load(open(path))
+obj = s[section] if index == "-" else s[section][int(index)]
+if key == "-":
+    s[section] = json.loads(value)
+else:
+    obj[key] = json.loads(value)
+json.dump(s, open(path, "w"))
+EOF2
+    out=$("$PY" "$FIG" "$d" --out "$tmp/figs_badzone" --kinds path 2>&1); rc=$?
+    if [ $rc -ne 2 ]; then
+      fail "summary.json with a bad $section $key: exit status $rc, not 2: $out"
+    elif ! grep -qF "summary.json: $message" <<<"$out"; then
+      fail "summary.json with a bad $section $key: message does not name the key: $out"
+    else
+      pass "bad $section $key -> exit 2: $out"
+    fi
+  done
+  cp -r "$tmp/run" "$tmp/nozones"
+  "$PY" - "$tmp/nozones/summary.json" <<'EOF2'
+import json, sys
+s = json.load(open(sys.argv[1]))
+for key in ("zones", "vessel", "recovery"):
+    s.pop(key, None)
+json.dump(s, open(sys.argv[1], "w"))
+EOF2
+  if "$PY" "$FIG" "$tmp/nozones" --out "$tmp/figs_nozones" --kinds path,path_vs_sim >/dev/null 2>&1 \
+      && msg=$(check_pngs "$tmp/figs_nozones/nozones_path.png" "$tmp/figs_nozones/nozones_path_vs_sim.png"); then
+    pass "without zones, vessel and recovery the path kinds render"
+  else
+    fail "without zones, vessel and recovery: path kinds not rendered ${msg:-}"
+  fi
 fi
 
 finish "figure"
