@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -451,6 +452,61 @@ TEST(Batch, SummaryHasOneRowPerRunMatchingEachRunsSummaryJson) {
   EXPECT_NE(md.find("| run | run_dir | kind | segments |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 3 | kind=uncertainty_segments=15 |"), std::string::npos) << md;
   fs::remove_all(out);
+}
+
+TEST(Batch, ZoneAndVesselColumnsMatchEachRunsSummaryJson) {
+  const fs::path out = scratch_dir("zones");
+  const CliRun run =
+      run_cli("batch " + kSweepDir + "/zones.sweep.yaml --jobs 2 --out " + out.string());
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const SummaryTable table = read_summary(out);
+  ASSERT_EQ(table.rows.size(), 2u);
+  // After the per-target columns: the zone's two, then the distance to the vessel.
+  const std::vector<std::string> tail(table.columns.end() - 3, table.columns.end());
+  EXPECT_EQ(tail, (std::vector<std::string>{"zone_floe_min_clearance_m", "zone_floe_violated",
+                                            "final_vessel_distance_m"}));
+  for (std::size_t r = 0; r < 2; ++r) {
+    ASSERT_EQ(table.rows[r].size(), table.columns.size());
+    EXPECT_EQ(cell(table, r, "outcome"), "solved");
+    const nlohmann::json s = read_json(out / cell(table, r, "run_dir") / "summary.json");
+    const nlohmann::json& zone = s["zones"][0];
+    const double clearance = number(table, r, "zone_floe_min_clearance_m");
+    EXPECT_EQ(clearance, zone["min_clearance_m"].get<double>());
+    EXPECT_EQ(cell(table, r, "zone_floe_violated"), "false");
+    // The plan keeps the margin; the flown path at least stays out of the real circle, and
+    // no farther from it than the start (sqrt(2) 30 m from its centre).
+    EXPECT_GT(clearance, 0.0);
+    EXPECT_LT(clearance, std::sqrt(2.0) * 30.0 - zone["radius_m"].get<double>());
+    const double final_distance = number(table, r, "final_vessel_distance_m");
+    EXPECT_EQ(final_distance, s["recovery"]["final_distance_m"].get<double>());
+    EXPECT_GE(final_distance, 0.0);
+    EXPECT_LE(final_distance, 90.0 + 0.5);  // within the recovery radius (RK4 tolerance)
+  }
+  // The sweep sorts summary.md by the zone's clearance (check_sort_metric knows the column).
+  const std::string md = read_text(out / "summary.md");
+  EXPECT_NE(md.find("sorted by `zone_floe_min_clearance_m`"), std::string::npos) << md;
+  EXPECT_NE(md.find("| zone_floe_min_clearance_m | zone_floe_violated | final_vessel_distance_m |"),
+            std::string::npos)
+      << md;
+  fs::remove_all(out);
+}
+
+// A batch without zones or a vessel has none of their columns.
+TEST(Batch, NoZoneOrVesselColumnsWithoutThem) {
+  std::vector<nlohmann::json> records = {
+      {{"targets", {"berg-a"}}},
+      {{"targets", {"berg-a"}}, {"zones", nlohmann::json::array()}, {"vessel", false}}};
+  std::vector<const nlohmann::json*> pointers = {&records[0], &records[1]};
+  for (const std::string& column : table_columns({}, pointers)) {
+    EXPECT_EQ(column.rfind("zone_", 0), std::string::npos) << column;
+    EXPECT_NE(column, "final_vessel_distance_m");
+  }
+  records[1]["zones"] = {"floe", 7};  // not a name: ignored
+  records[1]["vessel"] = true;
+  const std::vector<std::string> columns = table_columns({}, pointers);
+  const std::vector<std::string> tail(columns.end() - 3, columns.end());
+  EXPECT_EQ(tail, (std::vector<std::string>{"zone_floe_min_clearance_m", "zone_floe_violated",
+                                            "final_vessel_distance_m"}));
 }
 
 TEST(Batch, JobsDoNotChangeTheSummary) {

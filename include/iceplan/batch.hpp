@@ -105,6 +105,8 @@ struct SweepRun {
   int segments = 0;
   double segment_length_s = 0.0;
   std::vector<std::string> target_names;
+  std::vector<std::string> zone_names;
+  bool has_vessel = false;
 };
 
 // The cartesian product of the axes, every run validated by loading the base scenario with its

@@ -61,7 +61,9 @@ json run_static_json(const SweepRun& run, const Sweep& sweep, const std::string&
       {"hessian", to_string(run.hessian)},
       {"segments", run.segments},
       {"segment_length_s", run.segment_length_s},
-      {"targets", run.target_names}};
+      {"targets", run.target_names},
+      {"zones", run.zone_names},
+      {"vessel", run.has_vessel}};
 }
 
 std::optional<json> read_json(const fs::path& path) {

@@ -35,6 +35,18 @@ const std::vector<std::string>& target_metrics() {
   return metrics;
 }
 
+// Per zone of the scenario, from summary.json's zones (the RK4 re-simulation of the plan).
+std::string zone_column(const std::string& zone, const char* metric) {
+  return "zone_" + zone + "_" + metric;
+}
+
+const std::vector<std::string>& zone_metrics() {
+  static const std::vector<std::string> metrics = {"min_clearance_m", "violated"};
+  return metrics;
+}
+
+constexpr const char* kFinalVesselDistanceColumn = "final_vessel_distance_m";
+
 const std::set<std::string>& timing_columns() {
   static const std::set<std::string> columns = {"solve_wall_ms", "run_wall_ms", "overhead_ms"};
   return columns;
@@ -134,6 +146,15 @@ std::map<std::string, std::string> row_cells(const LoadedRun& run) {
     cells["uncertainty_integral_total_s"] = format_number(integral_sum);
     cells["uncertainty_final_total"] = format_number(final_sum);
   }
+  const json& zones = field(s, "zones");
+  for (const json& z : zones.is_array() ? zones : json::array()) {
+    if (!field(z, "name").is_string()) continue;
+    const std::string name = z["name"].get<std::string>();
+    cells[zone_column(name, "min_clearance_m")] = number_cell(number_of(z, "min_clearance_m"));
+    cells[zone_column(name, "violated")] = cell(field(z, "violated"));
+  }
+  cells[kFinalVesselDistanceColumn] =
+      number_cell(number_of(field(s, "recovery"), "final_distance_m"));
   return cells;
 }
 
@@ -241,6 +262,24 @@ std::vector<std::string> table_columns(const std::vector<std::string>& axis_name
   for (const std::string& target : targets) {
     for (const std::string& metric : target_metrics()) columns.push_back(target + "/" + metric);
   }
+  std::vector<std::string> zones;
+  bool vessel = false;
+  for (const json* record : records) {
+    // run.json of an older iceplan has neither; anything but names and a bool is ignored
+    const json& names = field(*record, "zones");
+    for (const json& name : names.is_array() ? names : json::array()) {
+      if (!name.is_string()) continue;
+      const std::string text = name.get<std::string>();
+      if (std::find(zones.begin(), zones.end(), text) == zones.end()) zones.push_back(text);
+    }
+    const json& has_vessel = field(*record, "vessel");
+    vessel = vessel || (has_vessel.is_boolean() && has_vessel.get<bool>());
+  }
+  for (const std::string& zone : zones) {
+    for (const std::string& metric : zone_metrics())
+      columns.push_back(zone_column(zone, metric.c_str()));
+  }
+  if (vessel) columns.push_back(kFinalVesselDistanceColumn);
   return columns;
 }
 
@@ -346,7 +385,10 @@ std::string to_markdown(const SummaryTable& table, const json& manifest,
 void check_sort_metric(const Sweep& sweep, const std::vector<SweepRun>& runs,
                        const std::string& metric) {
   std::vector<json> records;
-  for (const SweepRun& run : runs) records.push_back({{"targets", run.target_names}});
+  for (const SweepRun& run : runs) {
+    records.push_back(
+        {{"targets", run.target_names}, {"zones", run.zone_names}, {"vessel", run.has_vessel}});
+  }
   std::vector<const json*> pointers;
   for (const json& record : records) pointers.push_back(&record);
   std::vector<std::string> axis_names;

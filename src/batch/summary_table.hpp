@@ -34,7 +34,8 @@ std::string cell(const nlohmann::json& value);
 std::vector<std::string> axis_names_of(const nlohmann::json& manifest);
 
 // The columns of a batch whose runs have these records (their `targets` give the per-target
-// columns).
+// columns, their `zones` the per-zone ones, and `vessel`, when any is true, the final
+// distance to the vessel).
 std::vector<std::string> table_columns(const std::vector<std::string>& axis_names,
                                        const std::vector<const nlohmann::json*>& records);
 

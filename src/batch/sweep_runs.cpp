@@ -203,6 +203,8 @@ std::vector<SweepRun> expand_sweep(const Sweep& sweep, const std::vector<Overrid
     run.segments = scenario.horizon.segments;
     run.segment_length_s = scenario.horizon.segment_length_s;
     for (const Target& target : scenario.targets) run.target_names.push_back(target.name);
+    for (const Zone& zone : scenario.zones) run.zone_names.push_back(zone.name);
+    run.has_vessel = scenario.vessel.has_value();
     if (const auto [it, inserted] = names.emplace(run.name, run.index); !inserted) {
       throw ScenarioError(sweep.file, 0, 0, "axes",
                           "expected distinct run folder names, got " + quote(run.name) +
