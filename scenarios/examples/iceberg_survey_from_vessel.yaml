@@ -3,18 +3,19 @@
 # Two bergs reported ahead of the ship; the UAV launches from the deck, keeps clear of the ship's
 # own superstructure and of a second vessel working nearby, stays inside radio range of the
 # ship (a keep-in circle that moves with it), and is back over the ship at the end of the
-# horizon to be recovered.
+# horizon to be recovered. The bergs come in latitude and longitude, as ice services report
+# them, placed about the geo: origin.
 #
 #   run:     iceplan solve scenarios/examples/iceberg_survey_from_vessel.yaml
-#   draw:    python3 scripts/figures.py out/examples/iceberg_survey_from_vessel
+#   draw:    python3 scripts/figures.py out/examples/iceberg_survey_from_vessel --out figures/ --kinds path
 #   export:  iceplan export out/examples/iceberg_survey_from_vessel --format qgc --end rtl
 name: example-iceberg-survey-from-vessel
 horizon: {segments: 60, segment_length_s: 1.0}
 uav:
   start: {north_m: 0.0, east_m: 40.0, speed_mps: 14.0, heading_rad: 0.3}
 targets:
-  - {name: berg-a, north_m: 380.0, east_m: 160.0}
-  - {name: berg-b, north_m: 260.0, east_m: -60.0}
+  - {name: berg-a, lat_deg: 75.0034, lon_deg: 30.0056}      # as the ice service reports them
+  - {name: berg-b, lat_deg: 75.00233, lon_deg: 29.99792}
 uncertainty: {alpha: 0.0, b: 5.0, k: 0.05, gamma: 100.0, initial: 100.0}
 objective:
   kind: uncertainty
