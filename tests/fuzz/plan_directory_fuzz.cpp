@@ -42,11 +42,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       geo_override.origin_lon_deg = -50.0;
     }
     const GeoReference geo = resolve_geo_reference(plan, geo_override);
+    // The default mission, and the other end action and altitude frame.
+    MissionOptions other;
+    other.end = MissionEnd::kReturnToLaunch;
+    other.altitude_frame = AltitudeFrame::kAmsl;
     for (const Thinning& thinning : {Thinning{1, 0.0}, Thinning{3, 0.0}, Thinning{1, 2.5}}) {
       const GeoMission mission = make_geo_mission(plan, geo, thinning);
       for (const ExportFormat format : {ExportFormat::kQgcPlan, ExportFormat::kWaypointFile,
                                         ExportFormat::kGeoJson, ExportFormat::kKml}) {
-        export_text(mission, format, kDefaultSpeedStep_mps);
+        for (const MissionOptions& options : {MissionOptions{}, other}) {
+          export_text(mission, format, options);
+        }
       }
     }
   });
