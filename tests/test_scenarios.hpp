@@ -37,6 +37,19 @@ inline Scenario small_scenario(ObjectiveKind kind, int segments, int num_targets
   return s;
 }
 
+// A keep-in zone "radio" centred on the vessel, as the loader makes one from `centre: vessel`.
+inline Zone radio_range(const Vessel& vessel, double radius_m, double margin_m) {
+  Zone radio;
+  radio.name = "radio";
+  radio.kind = ZoneKind::kKeepIn;
+  radio.centred_on_vessel = true;
+  radio.north_m = vessel.north_m, radio.east_m = vessel.east_m;
+  radio.drift_north_mps = vessel.velocity_north_mps();
+  radio.drift_east_mps = vessel.velocity_east_mps();
+  radio.radius_m = radius_m, radio.margin_m = margin_m;
+  return radio;
+}
+
 // Zones of both kinds (one static keep-out just off the start's path, one keep-in drifting
 // with the vessel) and a recovery at the vessel: every path row the NLP has, for the
 // derivative tests. The start (0, 0) lies on the allowed side of each.
@@ -46,15 +59,7 @@ inline Scenario with_zones(Scenario s) {
   out.name = "ship";
   out.kind = ZoneKind::kKeepOut;
   out.north_m = 12.0, out.east_m = 22.0, out.radius_m = 8.0, out.margin_m = 1.0;
-  Zone in;
-  in.name = "radio";
-  in.kind = ZoneKind::kKeepIn;
-  in.centred_on_vessel = true;
-  in.north_m = s.vessel->north_m, in.east_m = s.vessel->east_m;
-  in.drift_north_mps = s.vessel->velocity_north_mps();
-  in.drift_east_mps = s.vessel->velocity_east_mps();
-  in.radius_m = 400.0, in.margin_m = 20.0;
-  s.zones = {out, in};
+  s.zones = {out, radio_range(*s.vessel, 400.0, 20.0)};
   s.recovery = Recovery{30.0, std::nullopt};
   return s;
 }

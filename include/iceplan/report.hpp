@@ -51,6 +51,12 @@ std::vector<ZoneReport> zone_clearances(const std::vector<double>& t_s,
                                         const Eigen::MatrixXd& states,
                                         const std::vector<Zone>& zones);
 
+// From the last sample of a path (rows of `states` at times t_s, N, E first) to the vessel at
+// that time; empty without a vessel or samples.
+std::optional<double> final_vessel_distance_m(const std::vector<double>& t_s,
+                                              const Eigen::MatrixXd& states,
+                                              const std::optional<Vessel>& vessel);
+
 struct PlanReport {
   Trajectory simulation;  // the planner's model flown with the plan's inputs (UAV states)
   double rk4_max_position_deviation_m = 0.0;  // simulation vs planned nodes

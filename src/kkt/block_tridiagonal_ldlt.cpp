@@ -173,6 +173,28 @@ void BlockTridiagonalLdlt::apply_lower_transpose_inverse(int s, double* rhs, int
   }
 }
 
+namespace {
+
+// The inverse of a 2x2 pivot [d0 offdiag; offdiag d1] applied to (r0, r1), scaled by the
+// off-diagonal as in LAPACK dsytrs_3, which keeps it free of overflow and of cancellation in the
+// determinant. One owner of that arithmetic for both sweeps below (same operations, same order).
+class ScaledPivot2x2 {
+ public:
+  ScaledPivot2x2(double d0, double d1, double offdiag)
+      : offdiag_(offdiag), a_(d0 / offdiag), c_(d1 / offdiag), denom_(a_ * c_ - 1.0) {}
+  void solve(double& x0, double& x1) const {
+    const double r0 = x0 / offdiag_;
+    const double r1 = x1 / offdiag_;
+    x0 = (c_ * r0 - r1) / denom_;
+    x1 = (a_ * r1 - r0) / denom_;
+  }
+
+ private:
+  double offdiag_, a_, c_, denom_;
+};
+
+}  // namespace
+
 void BlockTridiagonalLdlt::apply_delta_inverse(int s, double* rhs, int ld, int nrhs) const {
   const int n = sizes_[s];
   const double* d = d_.data() + a_off_[s];
@@ -184,18 +206,11 @@ void BlockTridiagonalLdlt::apply_delta_inverse(int s, double* rhs, int ld, int n
       for (int j = 0; j < nrhs; ++j) rhs[k + std::size_t(j) * ld] *= inv;
       k += 1;
     } else {
-      // Scaled by the off-diagonal as in LAPACK dsytrs_3, which keeps the 2x2 inverse free of
-      // overflow and of cancellation in the determinant.
-      const double offdiag = e[k];
-      const double a = d[k + std::size_t(k) * n] / offdiag;
-      const double c = d[k + 1 + std::size_t(k + 1) * n] / offdiag;
-      const double denom = a * c - 1.0;
+      const ScaledPivot2x2 pivot(d[k + std::size_t(k) * n], d[k + 1 + std::size_t(k + 1) * n],
+                                 e[k]);
       for (int j = 0; j < nrhs; ++j) {
         double* r = rhs + k + std::size_t(j) * ld;
-        const double r0 = r[0] / offdiag;
-        const double r1 = r[1] / offdiag;
-        r[0] = (c * r0 - r1) / denom;
-        r[1] = (a * r1 - r0) / denom;
+        pivot.solve(r[0], r[1]);
       }
       k += 2;
     }
@@ -215,17 +230,10 @@ void BlockTridiagonalLdlt::apply_delta_inverse_transposed(int s, double* xt, int
       for (int r = 0; r < ldt; ++r) x0[r] *= inv;
       k += 1;
     } else {
-      const double offdiag = e[k];
-      const double a = d[k + std::size_t(k) * n] / offdiag;
-      const double c = d[k + 1 + std::size_t(k + 1) * n] / offdiag;
-      const double denom = a * c - 1.0;
+      const ScaledPivot2x2 pivot(d[k + std::size_t(k) * n], d[k + 1 + std::size_t(k + 1) * n],
+                                 e[k]);
       double* x1 = x0 + ldt;
-      for (int r = 0; r < ldt; ++r) {
-        const double r0 = x0[r] / offdiag;
-        const double r1 = x1[r] / offdiag;
-        x0[r] = (c * r0 - r1) / denom;
-        x1[r] = (a * r1 - r0) / denom;
-      }
+      for (int r = 0; r < ldt; ++r) pivot.solve(x0[r], x1[r]);
       k += 2;
     }
   }

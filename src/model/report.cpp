@@ -65,6 +65,15 @@ std::vector<ZoneReport> zone_clearances(const std::vector<double>& t_s,
   return reports;
 }
 
+std::optional<double> final_vessel_distance_m(const std::vector<double>& t_s,
+                                              const Eigen::MatrixXd& states,
+                                              const std::optional<Vessel>& vessel) {
+  if (!vessel || t_s.empty()) return std::nullopt;
+  const Eigen::Index last = states.rows() - 1;
+  return std::hypot(states(last, state::kNorth) - vessel->north_at(t_s.back()),
+                    states(last, state::kEast) - vessel->east_at(t_s.back()));
+}
+
 PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
                          double overflight_radius_m) {
   PlanReport report;
@@ -117,13 +126,8 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
     }
     report.zones[z].planned_min_clearance_m = planned;
   }
-  if (scenario.vessel) {
-    const double end_s = solution.time_s(solution.num_nodes() - 1);
-    const Eigen::Index last = flown.states.rows() - 1;
-    report.final_vessel_distance_m =
-        std::hypot(flown.states(last, state::kNorth) - scenario.vessel->north_at(end_s),
-                   flown.states(last, state::kEast) - scenario.vessel->east_at(end_s));
-  }
+  report.final_vessel_distance_m =
+      final_vessel_distance_m(flown.t_s, flown.states, scenario.vessel);
   // The closest approach is the planned nodes', not the re-simulation's: the plan is what is
   // flown, the re-simulation only checks it.
   for (std::size_t t = 0; t < scenario.targets.size(); ++t) {

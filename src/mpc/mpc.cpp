@@ -59,13 +59,7 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
   s.targets = std::move(along.targets);
   for (std::size_t t = 0; t < s.targets.size(); ++t) s.targets[t].name = scenario.targets[t].name;
   s.zones = zone_clearances(flown.t_s, flown.states, scenario.zones);
-  if (scenario.vessel && !flown.t_s.empty()) {
-    const Eigen::Index last = flown.states.rows() - 1;
-    const double end_s = flown.t_s.back();
-    s.final_vessel_distance_m =
-        std::hypot(flown.states(last, state::kNorth) - scenario.vessel->north_at(end_s),
-                   flown.states(last, state::kEast) - scenario.vessel->east_at(end_s));
-  }
+  s.final_vessel_distance_m = final_vessel_distance_m(flown.t_s, flown.states, scenario.vessel);
   for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(flown.t_s.size());
        k += kSimulationSubsteps) {
     s.accel_effort += flown.inputs(k, 0) * flown.inputs(k, 0);

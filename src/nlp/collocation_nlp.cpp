@@ -141,7 +141,9 @@ CollocationNlp::CollocationNlp(const Scenario& scenario)
 }
 
 void CollocationNlp::update(const Scenario& scenario) {
-  if (zone_kinds(scenario) != zone_kinds_ ||
+  const auto same_kind = [](const Zone& zone, ZoneKind kind) { return zone.kind == kind; };
+  if (!std::equal(scenario.zones.begin(), scenario.zones.end(), zone_kinds_.begin(),
+                  zone_kinds_.end(), same_kind) ||
       scenario.recovery.has_value() != layout_.has_recovery()) {
     throw std::invalid_argument("CollocationNlp::update: the zones or the recovery changed");
   }

@@ -184,16 +184,7 @@ TEST(ZoneOnline, ThePlannerEndsTheFlightWithinTheRecoveryRadiusOfTheMovingVessel
   s.horizon.segments = 20;
   s.vessel = Vessel{-30.0, 40.0, 2.0, 0.3};
   s.recovery = Recovery{25.0, std::nullopt};
-  Zone radio;
-  radio.name = "radio";
-  radio.kind = ZoneKind::kKeepIn;
-  radio.centred_on_vessel = true;
-  radio.north_m = s.vessel->north_m, radio.east_m = s.vessel->east_m;
-  radio.drift_north_mps = s.vessel->velocity_north_mps();
-  radio.drift_east_mps = s.vessel->velocity_east_mps();
-  radio.radius_m = 300.0;
-  radio.margin_m = 10.0;
-  s.zones = {radio};
+  s.zones = {testing::radio_range(*s.vessel, 300.0, 10.0)};
   MpcSettings mpc;
   mpc.duration_s = 20.0;  // one horizon: the last re-plan ends at the flight's end
   mpc.replan_every_s = 2.0;
