@@ -55,7 +55,7 @@ if(ICEPLAN_WERROR)
 endif()
 
 # One list per pipeline stage, in pipeline order; each folder of src/ is one stage or command.
-set(ICEPLAN_TEXT_SOURCES src/text.cpp)
+set(ICEPLAN_TEXT_SOURCES src/text.cpp src/input_file.cpp)
 set(ICEPLAN_GEO_SOURCES src/geo/local_frame.cpp)
 set(ICEPLAN_SCENARIO_SOURCES
   src/errors.cpp
@@ -75,6 +75,7 @@ set(ICEPLAN_NLP_SOURCES
   src/nlp/collocation_nlp.cpp
   src/nlp/initial_guess.cpp
   src/nlp/shifted_start.cpp
+  src/nlp/memory_estimate.cpp
   src/nlp/solve.cpp)
 set(ICEPLAN_OUTPUT_SOURCES src/output/csv.cpp src/output/staged_file.cpp
   src/output/writers.cpp src/output/summary_json.cpp)

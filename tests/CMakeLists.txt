@@ -33,6 +33,8 @@ iceplan_add_gtest(solve_test solve_test.cpp)
 iceplan_add_gtest(cli_test cli_test.cpp)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test iceplan)
+iceplan_add_gtest(hostile_input_test cli/hostile_input_test.cpp)
+add_dependencies(hostile_input_test iceplan)
 
 # The committed kernels are what codegen/model.py generates today.
 add_test(NAME codegen_up_to_date

@@ -597,6 +597,10 @@ TEST(Batch, MergeOfADirectoryWithABadManifestIsBadInput) {
       << run.output;
   write_file(dir / "batch.json", "[1, 2]");
   EXPECT_EQ(run_cli("batch merge " + dir.string() + " --out " + (dir / "m").string()).exit_code, 2);
+  write_file(dir / "batch.json", "{\"runs\": [\n  {\"index\": 1e4000}");
+  const CliRun broken = run_cli("batch merge " + dir.string() + " --out " + (dir / "m").string());
+  EXPECT_EQ(broken.exit_code, 2) << broken.output;
+  EXPECT_NE(broken.output.find("batch.json: not valid JSON"), std::string::npos) << broken.output;
   EXPECT_FALSE(fs::exists(dir / "m"));
   fs::remove_all(dir);
 }
@@ -671,6 +675,34 @@ exit 2
   const nlohmann::json record = read_json(batch.run_dir(1) / "run.json");
   EXPECT_EQ(record["stderr_tail"], "about to crash\n");
   EXPECT_NE(read_text(batch.dir / "out" / "summary.md").find("about to crash"), std::string::npos);
+}
+
+TEST(Batch, AnUnreadableSummaryIsRecordedWithWhyAndMergeRefusesIt) {
+  // Exits 0 with a summary.json cut short, as a full disk could leave it.
+  const FakeBatch batch("cut_summary", R"(#!/bin/sh
+printf '{"status": "Solve_Succeeded", "solved": tr' > "$5/summary.json"
+exit 0
+)");
+  const BatchResult result = batch.run();
+  EXPECT_EQ(result.solved, 0);
+  const SummaryTable table = read_summary(batch.dir / "out");
+  ASSERT_EQ(table.rows.size(), 4u);
+  EXPECT_EQ(cell(table, 0, "outcome"), "error");
+  const nlohmann::json record = read_json(batch.run_dir(0) / "run.json");
+  const std::string error = record.value("summary_error", std::string());
+  EXPECT_NE(error.find((batch.run_dir(0) / "summary.json").string()), std::string::npos) << error;
+  EXPECT_NE(error.find("not valid JSON"), std::string::npos) << error;
+  EXPECT_NE(error.find("line 1"), std::string::npos) << error;
+  EXPECT_NE(read_text(batch.dir / "out" / "summary.md").find("could not be read"),
+            std::string::npos);
+
+  // Merging the directory reads those files as outside data: exit 2 naming the one that broke.
+  const fs::path merged = batch.dir / "merged";
+  const CliRun merge =
+      run_cli("batch merge " + (batch.dir / "out").string() + " --out " + merged.string());
+  EXPECT_EQ(merge.exit_code, 2) << merge.output;
+  EXPECT_NE(merge.output.find("summary.json: not valid JSON"), std::string::npos) << merge.output;
+  EXPECT_FALSE(fs::exists(merged));
 }
 
 TEST(Batch, RefusesAUsersOutputDirectoryAndTouchesNothing) {

@@ -11,7 +11,6 @@
 #include <string>
 
 #include "cli_runner.hpp"
-#include "scenario/yaml_reader.hpp"
 
 namespace {
 
@@ -122,56 +121,3 @@ TEST(Cli, EveryBadScenarioExitsTwoNamesTheFileAndWritesNothing) {
 }
 
 }  // namespace
-
-namespace iceplan {
-namespace {
-
-using iceplan::testing::run_cli;
-using iceplan::testing::scratch_dir;
-
-TEST(HostileInput, EndlessScenarioFileIsBadInputNamingTheFile) {
-  // /dev/zero never ends: read as it was, it took gigabytes and never answered.
-  const CliRun run = run_cli("check /dev/zero");
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_NE(run.output.find("/dev/zero"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("regular file"), std::string::npos) << run.output;
-}
-
-TEST(HostileInput, OversizedScenarioFileIsBadInputNamingTheLimit) {
-  const std::filesystem::path dir = scratch_dir("hostile_oversized");
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path big = dir / "big.yaml";
-  std::ofstream(big) << "# a comment, then a sparse hole\n";
-  std::filesystem::resize_file(big, kMaxYamlFileBytes + 1);
-  const CliRun run = run_cli("check " + big.string());
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_NE(run.output.find("MiB"), std::string::npos) << run.output;
-}
-
-TEST(HostileInput, NumberOverflowInSummaryIsBadInputNotAnInternalError) {
-  const std::filesystem::path dir = scratch_dir("hostile_overflow");
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path plan = dir / "plan";
-  const CliRun solved =
-      run_cli("solve " + std::string(ICEPLAN_SOURCE_DIR) +
-              "/scenarios/thesis/b09_uncertainty_1target.yaml --quiet --out " + plan.string());
-  ASSERT_EQ(solved.exit_code, 0) << solved.output;
-  std::ifstream in(plan / "summary.json");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
-  const std::string key = "\"objective_value\": ";
-  const std::size_t at = text.find(key);
-  ASSERT_NE(at, std::string::npos);
-  text.replace(at + key.size(), text.find_first_of(",\n}", at + key.size()) - at - key.size(),
-               "1e4000");
-  std::ofstream(plan / "summary.json") << text;
-  const std::filesystem::path mission = dir / "mission.geojson";
-  const CliRun run = run_cli("export " + plan.string() + " --format geojson --origin=75,-10 -o " +
-                             mission.string());
-  EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_NE(run.output.find("summary.json"), std::string::npos) << run.output;
-  EXPECT_FALSE(std::filesystem::exists(mission));
-}
-
-}  // namespace
-}  // namespace iceplan

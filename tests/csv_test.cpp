@@ -1,5 +1,6 @@
 // The one CSV reader and writer (src/output/csv.hpp).
 #include "output/csv.hpp"
+#include "input_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "iceplan/errors.hpp"
+#include "input_file.hpp"
 
 namespace iceplan {
 namespace {
@@ -78,8 +80,26 @@ TEST(Csv, ReadsAFileAndSaysWhenItCannot) {
   const CsvTable table = read_csv_file(path.string());
   EXPECT_EQ(table.rows, (std::vector<std::vector<std::string>>{{"0", "1"}}));
   std::filesystem::remove(path);
-  EXPECT_EQ(input_error([&] { read_csv_file(path.string()); }),
-            "cannot read '" + path.string() + "'");
+  std::string missing = "'";  // += (GCC 12 -Wrestrict false positive, PR 105329)
+  missing += path.string();
+  missing += "': cannot open file: it does not exist";
+  EXPECT_EQ(input_error([&] { read_csv_file(path.string()); }), missing);
+  EXPECT_EQ(input_error([] { read_csv_file("/dev/zero"); }),
+            "'/dev/zero': expected a regular file, not a device, fifo or socket");
+}
+
+TEST(Csv, LinesLongerThanTheLimitAreRefusedWhereTheyStart) {
+  // Built with += (GCC 12 -Wrestrict false positive on string + string, PR 105329).
+  const std::string longest(kMaxCsvLineBytes - 3, '7');  // with ",8" the line has the limit
+  std::string text = "a,b\n1,2\n";
+  text += longest;
+  text += ",8\n";
+  EXPECT_EQ(parse_csv(text, "t.csv").rows[1], (std::vector<std::string>{longest, "8"}));
+  std::string longer = "a,b\n1,2\n";
+  longer += longest;
+  longer += "7,8\n";
+  EXPECT_EQ(input_error([&] { parse_csv(longer, "t.csv"); }),
+            "t.csv:3: a line longer than 1 MiB; expected lines of an iceplan CSV file");
 }
 
 }  // namespace

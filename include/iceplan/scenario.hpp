@@ -151,6 +151,7 @@ struct SolverSettings {
   LinearSolverKind linear_solver = LinearSolverKind::kStructured;
   double tol = 1e-8;
   int max_iter = 3000;
+  int max_memory_mb = 2048;        // the NLP's estimated memory (src/nlp/memory_estimate) must fit
   std::vector<IpoptOption> ipopt;  // in file order; applied after the settings above
 };
 

@@ -23,6 +23,8 @@
 #include "iceplan/errors.hpp"
 #include "iceplan/exit_codes.hpp"
 #include "iceplan/writers.hpp"
+#include "input_file.hpp"
+#include "output/summary_json.hpp"
 #include "spelling.hpp"
 #include "text.hpp"
 
@@ -66,13 +68,23 @@ json run_static_json(const SweepRun& run, const Sweep& sweep, const std::string&
       {"vessel", run.has_vessel}};
 }
 
-std::optional<json> read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) return std::nullopt;
+// A JSON file a batch reads back (a run's summary.json and run.json, a shard's batch.json):
+// absent (no value, no problem), read, or what is wrong with it, naming the file and, for a
+// syntax error, the line and column.
+struct JsonFile {
+  std::optional<json> value;
+  std::string problem;
+};
+
+JsonFile read_json(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return {};
+  const FileText file = read_regular_file(path.string(), kMaxPlanFileBytes);
+  if (!file.ok()) return {std::nullopt, path.string() + ": " + file.problem};
   try {
-    return json::parse(in);
-  } catch (const json::exception&) {
-    return std::nullopt;
+    return {json::parse(file.text), ""};
+  } catch (const json::exception& e) {  // syntax, and numbers out of range
+    return {std::nullopt, path.string() + ": not valid JSON (" + e.what() + ")"};
   }
 }
 
@@ -117,12 +129,21 @@ json manifest_json(const Sweep& sweep, const std::vector<SweepRun>& runs, const 
           {"runs", run_list}};
 }
 
+// A finished run of a shard, for merge; InputError naming the file when one is damaged.
 LoadedRun load_run(const fs::path& run_dir) {
   LoadedRun run;
-  std::optional<json> record = read_json(run_dir / kRunRecordFile);
-  if (record && record->is_object()) run.record = std::move(*record);
-  run.summary = read_json(run_dir / "summary.json");
-  if (run.summary && !run.summary->is_object()) run.summary.reset();
+  const auto read_object = [](const fs::path& file) -> std::optional<json> {
+    JsonFile read = read_json(file);
+    if (!read.problem.empty()) {
+      throw InputError("merge: " + read.problem + ": the shard directory is damaged; run it again");
+    }
+    if (!read.value || !read.value->is_object()) return std::nullopt;
+    return std::move(read.value);
+  };
+  if (std::optional<json> record = read_object(run_dir / kRunRecordFile)) {
+    run.record = std::move(*record);
+  }
+  run.summary = read_object(run_dir / kSummaryFileName);
   return run;
 }
 
@@ -133,9 +154,10 @@ json read_manifest(const std::string& dir) {
     return InputError("merge: '" + dir + "' is not an iceplan batch directory (" + file.string() +
                       ": " + what + ")");
   };
-  const std::optional<json> read = read_json(file);
-  if (!read) throw bad("missing or not JSON");
-  const json& manifest = *read;
+  const JsonFile read = read_json(file);
+  if (!read.problem.empty()) throw bad(read.problem);
+  if (!read.value) throw bad("missing");
+  const json& manifest = *read.value;
   if (!field(manifest, "runs").is_array() || !field(manifest, "axes").is_array()) {
     throw bad("expected an object with the arrays runs and axes");
   }
@@ -290,7 +312,8 @@ BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
     record.start_error = process.start_error;
     record.wall_ms = process.wall_s * 1000.0;
     record.stderr_tail = read_file_tail((run_dir / "stderr.txt").string(), kStderrTailBytes);
-    std::optional<json> summary = read_json(run_dir / "summary.json");
+    const JsonFile summary_file = read_json(run_dir / kSummaryFileName);
+    std::optional<json> summary = summary_file.value;
     const RunOutcome outcome =
         classify(record, summary, options.stop_requested && options.stop_requested());
     json full = statics[i];
@@ -300,6 +323,7 @@ BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
     full["start_error"] = record.start_error;
     full["wall_ms"] = record.wall_ms;
     full["stderr_tail"] = record.stderr_tail;
+    if (!summary_file.problem.empty()) full["summary_error"] = summary_file.problem;
     OutputDirectory(run_dir.string()).write_files({{kRunRecordFile, full.dump(2) + "\n"}});
     loaded[i] = {full, summary && summary->is_object() ? summary : std::nullopt};
 

@@ -370,6 +370,9 @@ std::string to_markdown(const SummaryTable& table, const json& manifest,
       if (run.summary) md << ", " << run.summary->value("status", std::string());
       md << ")";
     }
+    if (const std::string error = r.value("summary_error", std::string()); !error.empty()) {
+      md << "\n\nIts summary.json could not be read: " << error;
+    }
     const std::string tail = r.value("stderr_tail", std::string());
     if (tail.empty()) {
       md << "\n\nIts stderr is empty; `" << r.value("name", std::string())

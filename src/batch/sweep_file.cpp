@@ -182,9 +182,12 @@ Axis read_axis(const std::string& key_path, const Value& values) {
 }  // namespace
 
 bool is_sweep_file(const std::string& path) {
+  // Unreadable or broken files are not sweeps: the scenario loader then says what is wrong.
   try {
-    const YAML::Node root = YAML::LoadFile(path);
+    const YAML::Node root = parse_document(read_input_file(path), path);
     return root.IsMap() && (root["base"].IsDefined() || root["axes"].IsDefined());
+  } catch (const ScenarioError&) {
+    return false;
   } catch (const YAML::Exception&) {
     return false;
   }

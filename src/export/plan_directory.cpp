@@ -51,15 +51,6 @@ struct NumberTable {
     throw InputError(file + ": no column '" + column + "' (header: " + header +
                      "); the output directory is partial or not iceplan's");
   }
-
-  double finite(std::size_t row, std::size_t column) const {
-    const double value = rows[row][column];
-    if (!std::isfinite(value)) {
-      throw InputError(file + ":" + std::to_string(lines[row]) + ": column '" + columns[column] +
-                       "': expected a finite number, got " + format_number(value));
-    }
-    return value;
-  }
 };
 
 NumberTable read_number_table(const fs::path& path) {
@@ -80,6 +71,11 @@ NumberTable read_number_table(const fs::path& path) {
         throw InputError(table.file + ":" + std::to_string(text.lines[r]) + ": column '" +
                          table.columns[c] + "': expected a number, got '" + fields[c] + "'");
       }
+      if (!std::isfinite(*number)) {
+        throw InputError(table.file + ":" + std::to_string(text.lines[r]) + ": column '" +
+                         table.columns[c] + "': expected a finite number, got '" + fields[c] +
+                         "': the plan is not one iceplan wrote after a solve");
+      }
       row[c] = *number;
     }
     table.rows.push_back(std::move(row));
@@ -99,13 +95,76 @@ std::vector<PlanNode> read_nodes(const NumberTable& table) {
   const std::size_t heading = table.column("heading_rad");
   std::vector<PlanNode> nodes(table.rows.size());
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    nodes[r].t_s = table.finite(r, t);
-    nodes[r].north_m = table.finite(r, north);
-    nodes[r].east_m = table.finite(r, east);
-    nodes[r].speed_mps = table.finite(r, speed);
-    nodes[r].heading_rad = table.finite(r, heading);
+    nodes[r].t_s = table.rows[r][t];
+    nodes[r].north_m = table.rows[r][north];
+    nodes[r].east_m = table.rows[r][east];
+    nodes[r].speed_mps = table.rows[r][speed];
+    nodes[r].heading_rad = table.rows[r][heading];
   }
   return nodes;
+}
+
+// Times a path file's rows: from 0, increasing, as iceplan writes them.
+void require_increasing_time(const NumberTable& table, const std::vector<PlanNode>& nodes) {
+  if (nodes.front().t_s != 0.0) {
+    throw InputError(table.file + ":" + std::to_string(table.lines.front()) +
+                     ": column 't_s': expected the path to start at 0, got " +
+                     format_number(nodes.front().t_s));
+  }
+  for (std::size_t r = 1; r < nodes.size(); ++r) {
+    if (!(nodes[r].t_s > nodes[r - 1].t_s)) {
+      throw InputError(table.file + ":" + std::to_string(table.lines[r]) +
+                       ": column 't_s': expected a time after " + format_number(nodes[r - 1].t_s) +
+                       ", got " + format_number(nodes[r].t_s) +
+                       ": the rows are out of order or not iceplan's");
+    }
+  }
+}
+
+// Relative tolerance of a time written by iceplan and recomputed from summary.json.
+constexpr double kTimeTolerance = 1e-9;
+
+bool same_time(double a, double b) {
+  return std::abs(a - b) <= kTimeTolerance * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
+// waypoints.csv holds every node of the horizon summary.json describes.
+void require_whole_horizon(const NumberTable& table, const std::vector<PlanNode>& nodes,
+                           const SummaryFile& summary) {
+  if (!summary.horizon) {
+    throw InputError(summary.path + ": no horizon (segments, segment_length_s), which " +
+                     table.file + " is read against: the file is not iceplan's");
+  }
+  const SummaryHorizon& horizon = *summary.horizon;
+  const auto expected_rows = static_cast<std::size_t>(horizon.segments) + 1;
+  if (nodes.size() != expected_rows) {
+    throw InputError(table.file + " has " + count_of(nodes.size(), "row") + " but " + summary.path +
+                     " says the plan has " +
+                     count_of(static_cast<std::size_t>(horizon.segments), "segment") + " (" +
+                     std::to_string(expected_rows) +
+                     " nodes): the output directory is partial; solve again");
+  }
+  const double end_s = static_cast<double>(horizon.segments) * horizon.segment_length_s;
+  if (!same_time(nodes.back().t_s, end_s)) {
+    throw InputError(table.file + ":" + std::to_string(table.lines.back()) +
+                     ": column 't_s': expected the horizon's end " + format_number(end_s) +
+                     " s (summary.json), got " + format_number(nodes.back().t_s));
+  }
+}
+
+// flown.csv reaches the end of the flight summary.json reports.
+void require_whole_flight(const NumberTable& table, const std::vector<PlanNode>& nodes,
+                          const SummaryFile& summary) {
+  if (!summary.flown_duration_s) {
+    throw InputError(summary.path + ": no flown_duration_s, which " + table.file +
+                     " is read against: the file is not iceplan mpc's");
+  }
+  const double end_s = *summary.flown_duration_s;
+  if (nodes.back().t_s < end_s && !same_time(nodes.back().t_s, end_s)) {
+    throw InputError(table.file + " ends at t = " + format_number(nodes.back().t_s) + " s but " +
+                     summary.path + " says the flight lasted " + format_number(end_s) +
+                     " s: the file is truncated; fly again");
+  }
 }
 
 // Adds every column of `table` except those in `skip` as extras of the plan's nodes.
@@ -139,8 +198,7 @@ void require_same_nodes(const NumberTable& sibling, const NumberTable& waypoints
 
 // summary.json's scenario name (else the directory's), targets, geo-reference, zones and
 // recovery point.
-void add_summary(const fs::path& path, ExportPlan& plan) {
-  const SummaryFile summary = read_summary(path.string());
+void add_summary(const SummaryFile& summary, ExportPlan& plan) {
   plan.scenario = summary.scenario.value_or(fs::path(plan.directory).filename().string());
   for (const SummaryTarget& t : summary.targets) {
     plan.targets.push_back({t.name, t.north_m, t.east_m, t.drift_north_mps, t.drift_east_mps});
@@ -186,13 +244,16 @@ ExportPlan read_plan_directory(const std::string& directory) {
                      " (written by iceplan solve) nor " + kFlownFile +
                      " (written by iceplan mpc): give a plan's output directory");
   }
-  add_summary(dir / kSummaryFileName, plan);
+  const SummaryFile summary = read_summary((dir / kSummaryFileName).string());
+  add_summary(summary, plan);
 
   if (has_waypoints) {
     plan.path_file = kWaypointsFile;
     const NumberTable waypoints = read_number_table(dir / kWaypointsFile);
     waypoints.column("node");
     plan.nodes = read_nodes(waypoints);
+    require_increasing_time(waypoints, plan.nodes);
+    require_whole_horizon(waypoints, plan.nodes, summary);
     add_extras(plan, waypoints, {"node", "t_s", "north_m", "east_m", "speed_mps", "heading_rad"});
     for (const char* sibling_file : {kInputsFile, kUncertaintyFile}) {
       if (!fs::exists(dir / sibling_file, ec)) continue;
@@ -204,6 +265,8 @@ ExportPlan read_plan_directory(const std::string& directory) {
     plan.path_file = kFlownFile;
     const NumberTable flown = read_number_table(dir / kFlownFile);
     plan.nodes = read_nodes(flown);
+    require_increasing_time(flown, plan.nodes);
+    require_whole_flight(flown, plan.nodes, summary);
     add_extras(plan, flown, {"t_s", "north_m", "east_m", "speed_mps", "heading_rad"});
   }
   return plan;

@@ -14,6 +14,19 @@ Layout::Layout(int num_segments, int num_modelled_targets, int num_zones, bool r
   if (num_zones < 0) throw std::invalid_argument("Layout: negative zone count");
 }
 
+Layout::Size Layout::size_of(double num_segments, double num_modelled_targets, double num_zones,
+                             bool recovery) {
+  const double states = kNumUavStates + num_modelled_targets;
+  const double node = states + kNumInputs;
+  const double path_rows_per_segment = 2 * num_zones + (recovery ? 1 : 0);
+  Size size;
+  size.variables = (num_segments + 1) * node;
+  size.constraints = num_segments * (states + path_rows_per_segment);
+  size.stages = num_segments + 1;
+  size.stage_rows = node + states + path_rows_per_segment;
+  return size;
+}
+
 int Layout::constraint_stage(int g_row) const {
   if (is_defect_row(g_row)) return g_row / num_states() + 1;
   if (recovery_ && g_row >= recovery_row(1)) return g_row - recovery_row(1) + 1;

@@ -33,6 +33,17 @@ class Layout {
 
   Layout(int num_segments, int num_modelled_targets, int num_zones = 0, bool recovery = false);
 
+  // The sizes of the NLP a scenario would give, in floating point so that a scenario too large
+  // for int indices can be measured (and refused) before a Layout is made.
+  struct Size {
+    double variables;
+    double constraints;
+    double stages;
+    double stage_rows;  // KKT rows of one stage: a node's variables, a segment's rows
+  };
+  static Size size_of(double num_segments, double num_modelled_targets, double num_zones,
+                      bool recovery);
+
   int num_segments() const { return num_segments_; }
   int num_nodes() const { return num_segments_ + 1; }
   int num_modelled_targets() const { return num_modelled_targets_; }

@@ -15,6 +15,7 @@
 #include "kkt/kkt_solver.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
+#include "nlp/memory_estimate.hpp"
 #include "nlp/shifted_start.hpp"
 
 namespace iceplan {
@@ -127,6 +128,7 @@ struct Planner::Impl {
 };
 
 Planner::Planner(const Scenario& scenario, SolveOptions options) : impl_(new Impl) {
+  require_memory_within_limit(scenario);  // before the NLP allocates anything
   impl_->options = std::move(options);
   impl_->nlp = new CollocationNlp(scenario);
   impl_->kkt = new kkt::KktSolver(kkt_settings(scenario, impl_->options));

@@ -1,11 +1,10 @@
 #include "output/csv.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <utility>
 
 #include "iceplan/errors.hpp"
+#include "input_file.hpp"
 
 namespace iceplan {
 namespace {
@@ -72,9 +71,17 @@ CsvTable parse_csv(std::string_view text, const std::string& file) {
     }
     row.clear();
   };
+  std::size_t line_start = 0;
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
-    if (c == '\n') ++line;
+    if (i - line_start >= kMaxCsvLineBytes) {
+      throw InputError(where(file, line) + ": a line longer than " + byte_count(kMaxCsvLineBytes) +
+                       "; expected lines of an iceplan CSV file");
+    }
+    if (c == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
     if (quoted) {
       if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
         field += '"';
@@ -111,11 +118,9 @@ CsvTable parse_csv(std::string_view text, const std::string& file) {
 }
 
 CsvTable read_csv_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read '" + path + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_csv(text.str(), path);
+  const FileText file = read_regular_file(path, kMaxPlanFileBytes);
+  if (!file.ok()) throw InputError("'" + path + "': " + file.problem);
+  return parse_csv(file.text, path);
 }
 
 }  // namespace iceplan

@@ -25,11 +25,13 @@ std::string csv_line(const std::vector<std::string>& cells);
 // The header and the rows.
 std::string to_csv(const CsvTable& table);
 
-// `text` as a table; blank lines are skipped. InputError "FILE:LINE: ..." for a row with
+// `text` as a table; blank lines are skipped. InputError "FILE:LINE: ..." for a line longer
+// than kMaxCsvLineBytes (input_file.hpp), a row with
 // another number of fields than the header or a quoted field that never ends.
 CsvTable parse_csv(std::string_view text, const std::string& file);
 
-// The same for a file; InputError when it cannot be read.
+// The same for a file; InputError when it cannot be read, is not a regular file, is larger
+// than kMaxPlanFileBytes or has a line longer than kMaxCsvLineBytes (input_file.hpp).
 CsvTable read_csv_file(const std::string& path);
 
 }  // namespace iceplan

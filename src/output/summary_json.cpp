@@ -1,12 +1,14 @@
 #include "output/summary_json.hpp"
 
 #include <cstddef>
-#include <fstream>
+#include <filesystem>
 #include <string>
+#include <system_error>
 #include <utility>
 
 #include "iceplan/errors.hpp"
 #include "iceplan/geo.hpp"
+#include "input_file.hpp"
 
 namespace iceplan {
 
@@ -353,6 +355,20 @@ SummaryZone read_zone(const SummaryReader& in, const nlohmann::json& entry,
   return z;
 }
 
+SummaryHorizon read_horizon(const SummaryReader& in, const nlohmann::json& object) {
+  const std::string where = key::kHorizon;
+  if (!object.is_object()) throw in.error(where, "expected an object, got " + object.dump());
+  SummaryHorizon h;
+  const std::optional<long long> segments = in.integer(object, key::horizon::kSegments, where);
+  if (!segments || *segments < 1) {
+    throw in.error(where, std::string(key::horizon::kSegments) + ": expected an integer >= 1");
+  }
+  h.segments = *segments;
+  h.segment_length_s = in.required_number_where(object, key::horizon::kSegmentLength_s, where,
+                                                is_positive, "a duration in seconds > 0");
+  return h;
+}
+
 SummaryVessel read_vessel(const SummaryReader& in, const nlohmann::json& object) {
   const std::string where = key::kVessel;
   if (!object.is_object()) throw in.error(where, "expected an object, got " + object.dump());
@@ -381,15 +397,17 @@ SummaryRecovery read_recovery(const SummaryReader& in, const nlohmann::json& obj
 }  // namespace
 
 SummaryFile read_summary(const std::string& path) {
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) {
+  std::error_code missing;
+  if (!std::filesystem::exists(path, missing)) {
     throw InputError("'" + path +
                      "' is missing: the output directory is partial or not iceplan's "
                      "(iceplan solve and iceplan mpc write it)");
   }
+  const FileText file = read_regular_file(path, kMaxPlanFileBytes);
+  if (!file.ok()) throw InputError("'" + path + "': " + file.problem);
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(stream);
+    j = nlohmann::json::parse(file.text);
   } catch (const nlohmann::json::exception& e) {  // syntax, and numbers out of range
     throw InputError(path + ": not valid JSON (" + e.what() + ")");
   }
@@ -412,6 +430,10 @@ SummaryFile read_summary(const std::string& path) {
   s.bank_effort_rad2 = in.number(j, key::kBankEffort_rad2, top);
   s.path_length_m = in.number(j, key::kPathLength_m, top);
   s.overflight_radius_m = in.number(j, key::kOverflightRadius_m, top);
+  if (const nlohmann::json* horizon = in.member(j, key::kHorizon)) {
+    s.horizon = read_horizon(in, *horizon);
+  }
+  s.flown_duration_s = in.number(j, key::kFlownDuration_s, top);
   if (const nlohmann::json* targets = in.member(j, key::kTargets)) {
     if (!targets->is_array()) throw in.error(key::kTargets, "expected an array");
     for (std::size_t i = 0; i < targets->size(); ++i) {

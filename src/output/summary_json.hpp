@@ -273,6 +273,12 @@ struct SummaryRecovery {
   std::optional<double> final_distance_m;
 };
 
+// The horizon a plan was made over: waypoints.csv has segments + 1 rows, segment_length_s apart.
+struct SummaryHorizon {
+  long long segments = 0;       // >= 1
+  double segment_length_s = 0;  // > 0
+};
+
 struct SummaryFile {
   std::string path;
   std::optional<std::string> command;  // "mpc"; absent for iceplan solve
@@ -288,6 +294,8 @@ struct SummaryFile {
   std::optional<double> bank_effort_rad2;
   std::optional<double> path_length_m;
   std::optional<double> overflight_radius_m;
+  std::optional<SummaryHorizon> horizon;
+  std::optional<double> flown_duration_s;  // iceplan mpc: how long the flight lasted
   std::vector<SummaryTarget> targets;  // empty when absent; each entry has name, north_m, east_m
   std::optional<GeoReference> geo;     // origin_lat_deg and origin_lon_deg required in it
   std::vector<SummaryZone> zones;      // empty when absent

@@ -18,7 +18,6 @@
 namespace iceplan {
 namespace fs = std::filesystem;
 
-
 void write_file_atomically(const std::string& path, const std::string& content) {
   const fs::path final_path(path);
   std::error_code ec;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "iceplan/errors.hpp"
+#include "scenario/yaml_reader.hpp"
 #include "text.hpp"
 
 namespace iceplan {
@@ -64,7 +65,9 @@ void apply_override(YAML::Node& root, const Override& override_value, Provenance
   const std::vector<PathStep> steps = parse_key_path(key_path);
   YAML::Node value;
   try {
-    value = YAML::Load(override_value.value);
+    value = load_bounded(override_value.value, kOverrideSource);
+  } catch (const ScenarioError& error) {  // nested too deeply or too many values
+    throw ScenarioError(kOverrideSource, 0, 0, key_path, error.expected());
   } catch (const YAML::ParserException& error) {
     throw ScenarioError(
         kOverrideSource, 0, 0, key_path,

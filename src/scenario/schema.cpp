@@ -113,8 +113,10 @@ constexpr std::array<std::string_view, 2> kTargetsFromKeys = {"file", "name_prop
 constexpr std::array<std::string_view, 4> kObjectiveKeys = {"kind", "weights", "exponential_k",
                                                             "weights_by_kind"};
 constexpr std::array<std::string_view, 3> kWeightKeys = {"target", "accel", "bank"};
-constexpr std::array<std::string_view, 5> kSolverKeys = {"hessian", "linear_solver", "tol",
-                                                         "max_iter", "ipopt"};
+constexpr std::array<std::string_view, 6> kSolverKeys = {"hessian",  "linear_solver", "tol",
+                                                         "max_iter", "max_memory_mb", "ipopt"};
+// Beyond a TiB the estimate's row count would pass int indices (src/nlp/layout.hpp).
+constexpr Limit kMemoryLimit_mb = closed(1.0, 1024.0 * 1024.0);
 constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
 constexpr std::array<std::string_view, 2> kPlannerKeys = {"targets", "wind"};
 constexpr std::array<std::string_view, 4> kGeoKeys = {"origin_lat_deg", "origin_lon_deg",
@@ -363,6 +365,7 @@ SolverSettings read_solver(const Value& value) {
   solver.linear_solver = map["linear_solver"].choice_or(solver.linear_solver, kLinearSolvers);
   solver.tol = map["tol"].number_or(solver.tol, kPositive);
   solver.max_iter = map["max_iter"].integer_or(solver.max_iter, kNonNegative);
+  solver.max_memory_mb = map["max_memory_mb"].integer_or(solver.max_memory_mb, kMemoryLimit_mb);
   const Map ipopt = map["ipopt"].free_map("a map of Ipopt option names to values");
   for (const auto& [name, option] : ipopt.entries()) {
     solver.ipopt.push_back(IpoptOption{name, read_ipopt_value(option)});

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "input_file.hpp"
+
 namespace iceplan {
 namespace {
 
@@ -76,33 +78,65 @@ FilePosition position_of(const YAML::Mark& mark) {
 }
 
 std::string read_input_file(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw ScenarioError(path, 0, 0, "", "cannot open file: it is a directory");
+  FileText file = read_regular_file(path, kMaxYamlFileBytes);
+  if (!file.ok()) throw ScenarioError(path, 0, 0, "", file.problem);
+  return std::move(file.text);
+}
+
+namespace {
+
+// Walks the tree as a reader would, aliases expanded, until a bound is passed.
+class BoundsWalk {
+ public:
+  explicit BoundsWalk(const std::string& origin) : origin_(origin) {}
+
+  void visit(const YAML::Node& node, int depth) {
+    if (depth > kMaxYamlDepth) {
+      fail(node, "nested more than " + std::to_string(kMaxYamlDepth) +
+                     " levels deep; expected at most " + std::to_string(kMaxYamlDepth));
+    }
+    if (++nodes_ > kMaxYamlNodes) {
+      fail(node, "expected at most " + std::to_string(kMaxYamlNodes) +
+                     " values with every alias expanded (aliases that repeat aliases multiply)");
+    }
+    if (node.IsSequence()) {
+      for (const YAML::Node& item : node) visit(item, depth + 1);
+    } else if (node.IsMap()) {
+      for (auto it = node.begin(); it != node.end(); ++it) {
+        visit(it->first, depth + 1);
+        visit(it->second, depth + 1);
+      }
+    }
   }
-  // An endless or huge input (/dev/zero, a fifo, a log by mistake) must not read forever.
-  const auto status = std::filesystem::status(path, error);
-  if (!error && !std::filesystem::is_regular_file(status)) {
-    throw ScenarioError(path, 0, 0, "", "expected a regular file, not a device, fifo or socket");
+
+ private:
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& expected) const {
+    const FilePosition at = position_of(node.Mark());
+    throw ScenarioError(origin_, at.line, at.column, "", expected);
   }
-  const auto size = std::filesystem::file_size(path, error);
-  if (!error && size > kMaxYamlFileBytes) {
-    throw ScenarioError(path, 0, 0, "",
-                        "expected a file of at most " +
-                            std::to_string(kMaxYamlFileBytes / (1024 * 1024)) + " MiB, got " +
-                            std::to_string(size) + " bytes");
+
+  const std::string& origin_;
+  std::size_t nodes_ = 0;
+};
+
+}  // namespace
+
+YAML::Node load_bounded(const std::string& text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& error) {  // yaml-cpp's own guard, deeper than ours
+    throw ScenarioError(origin, error.mark.line + 1, error.mark.column + 1, "",
+                        "nested more than " + std::to_string(kMaxYamlDepth) +
+                            " levels deep; expected at most " + std::to_string(kMaxYamlDepth));
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ScenarioError(path, 0, 0, "", "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ScenarioError(path, 0, 0, "", "cannot read file");
-  return text.str();
+  BoundsWalk(origin).visit(root, 1);
+  return root;
 }
 
 YAML::Node parse_document(const std::string& text, const std::string& origin) {
   try {
-    return YAML::Load(text);
+    return load_bounded(text, origin);
   } catch (const YAML::ParserException& error) {
     throw ScenarioError(origin, error.mark.line + 1, error.mark.column + 1, "",
                         "invalid YAML: " + error.msg);

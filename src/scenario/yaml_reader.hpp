@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "iceplan/errors.hpp"
+#include "input_file.hpp"
 #include "spelling.hpp"
 #include "text.hpp"
 
@@ -42,16 +44,23 @@ FilePosition position_of(const YAML::Mark& mark);
 
 // The whole text of an input file (a scenario, a sweep, the GeoJSON of targets_from);
 // ScenarioError naming the file when it cannot be read. Scenario and sweep files are
-// hand-written and a GeoJSON of targets a short list: anything larger is a mistake.
-inline constexpr std::uintmax_t kMaxYamlFileBytes = 16u * 1024u * 1024u;
+// at most kMaxYamlFileBytes (input_file.hpp).
 std::string read_input_file(const std::string& path);
 // Target, zone and scenario names: letters, digits, '_', '.', '-' and not empty, since names end
 // up in file names and CSV headers.
 inline constexpr const char* kNameRule = "a name of letters, digits, '_', '.' and '-'";
 bool is_valid_name(std::string_view text);
 
-// The tree of a YAML document; ScenarioError at the syntax error otherwise.
+// Every YAML document iceplan reads (scenario, sweep, a --set value) is bounded in nesting and
+// in size with its aliases expanded, since readers walk the expanded tree: ten lines of anchors
+// that each repeat the previous one ten times expand to 10^10 values.
+inline constexpr int kMaxYamlDepth = 64;
+inline constexpr std::size_t kMaxYamlNodes = 1'000'000;
+
+// The tree of a YAML document; ScenarioError at the syntax error or the passed bound otherwise.
 YAML::Node parse_document(const std::string& text, const std::string& origin);
+// The same, leaving yaml-cpp's parse errors (YAML::ParserException) to the caller.
+YAML::Node load_bounded(const std::string& text, const std::string& origin);
 
 // ------------------------------------------------------------------------------------------
 // Scalars under the core schema.

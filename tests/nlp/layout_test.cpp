@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace iceplan {
@@ -95,6 +97,23 @@ TEST_P(LayoutTest, StagesAreNodesAndDefectsGoToTheLaterNode) {
       EXPECT_EQ(stage, s + 1);
       EXPECT_LT(stage, layout.num_stages());
     }
+  }
+}
+
+// The sizes a scenario is measured by before any Layout is made (src/nlp/memory_estimate) are
+// the Layout's own, and stage_rows the largest stage's KKT rows.
+TEST_P(LayoutTest, SizeOfMatchesTheLayoutItEstimates) {
+  const auto [S, K] = GetParam();
+  for (const auto& [zones, recovery] : {std::pair{0, false}, std::pair{2, true}}) {
+    const Layout layout(S, K, zones, recovery);
+    const Layout::Size size = Layout::size_of(S, K, zones, recovery);
+    EXPECT_EQ(size.variables, layout.num_variables());
+    EXPECT_EQ(size.constraints, layout.num_constraints());
+    EXPECT_EQ(size.stages, layout.num_stages());
+    std::vector<int> rows(static_cast<std::size_t>(layout.num_stages()), 0);
+    for (int z = 0; z < layout.num_variables(); ++z) ++rows[layout.variable_stage(z)];
+    for (int g = 0; g < layout.num_constraints(); ++g) ++rows[layout.constraint_stage(g)];
+    EXPECT_EQ(size.stage_rows, *std::max_element(rows.begin(), rows.end()));
   }
 }
 
