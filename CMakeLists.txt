@@ -75,6 +75,8 @@ set(ICEPLAN_NLP_SOURCES
   src/nlp/collocation_nlp.cpp
   src/nlp/initial_guess.cpp
   src/nlp/shifted_start.cpp
+  src/nlp/scaling.cpp
+  src/nlp/coarse_to_fine.cpp
   src/nlp/solve.cpp)
 set(ICEPLAN_OUTPUT_SOURCES src/output/csv.cpp src/output/staged_file.cpp
   src/output/writers.cpp src/output/summary_json.cpp)

@@ -15,6 +15,10 @@ targets overflown (within the overflight radius) by the re-simulated plan.
         [--candidate NAME=key=value,key=value ...]
 
 Candidates default to Ipopt's defaults and mu_strategy adaptive with each of its oracles.
+With solver.coarse_to_fine the iterations and factorizations are both solves' totals.
+After the table, one line per candidate against the first (the baseline), by the rule the
+default is decided by: rows with fewer median iterations, rows whose median objective is worse
+(by more than --objective-tolerance, relative), rows with fewer median overflown targets.
 Timing does not enter the decision; this prints counts and objectives only.
 """
 
@@ -94,6 +98,8 @@ def main():
     parser.add_argument("--rows", default="")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--raw", default="", help="also write every run as one JSON line here")
+    parser.add_argument("--objective-tolerance", type=float, default=1e-6,
+                        help="relative difference of median objectives that counts as worse")
     parser.add_argument("--candidate", action="append", default=[],
                         help="NAME=key=value,key=value (repeatable); replaces the defaults")
     args = parser.parse_args()
@@ -110,6 +116,8 @@ def main():
     print("| " + " | ".join(header) + " |")
     print("|" + "|".join("---" for _ in header) + "|")
     totals = {name: [] for name, _ in candidates}
+    medians = {name: {} for name, _ in candidates}  # row -> (iterations, objective, overflown)
+    unsolved = {name: 0 for name, _ in candidates}
     with tempfile.TemporaryDirectory() as tmp, \
             concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         for row, stem, _, _ in ROWS:
@@ -139,7 +147,12 @@ def main():
                                 "status": r["status"] if r else "failed",
                                 "iterations": r["iterations"] if r else None,
                                 "objective": r["objective_value"] if r else None,
-                                "factorizations": factorizations(r) if r else None}) + "\n")
+                                "factorizations": factorizations(r) if r else None,
+                                "coarse_iterations": r.get("coarse_to_fine", {}).get(
+                                    "coarse_iterations") if r else None,
+                                "overflown_targets": sum(
+                                    1 for t in r["targets"] if t["overflights"] > 0)
+                                if r else None}) + "\n")
                 optimal = sum(1 for r in done if r["status"] == "Solve_Succeeded")
                 acceptable = sum(1 for r in done if r["status"] == "Solved_To_Acceptable_Level")
                 iterations = [r["iterations"] for r in done]
@@ -147,6 +160,11 @@ def main():
                 counts = [factorizations(r) for r in done]
                 objectives = [r["objective_value"] for r in done]
                 overflown = [sum(1 for t in r["targets"] if t["overflights"] > 0) for r in done]
+                unsolved[name] += len(runs) - optimal - acceptable
+                if done:
+                    medians[name][row] = (statistics.median(iterations),
+                                          statistics.median(objectives),
+                                          statistics.median(overflown))
                 print("| %s | %s | %d/%d/%d of %d | %s | %s | %s | %s |" % (
                     row, name, optimal, acceptable, len(runs) - optimal - acceptable, len(runs),
                     spread(iterations, "%d"),
@@ -158,6 +176,46 @@ def main():
         if its:
             print("%s: total iterations %d, median per run %g" % (name, sum(its),
                                                                   statistics.median(its)))
+    print_decision(candidates, medians, totals, unsolved, args.objective_tolerance)
+
+
+def print_medians(candidates, medians):
+    """One line per row, one column per candidate: median iterations / objective / overflown."""
+    print()
+    print("| row | " + " | ".join(name for name, _ in candidates) + " |")
+    print("|---|" + "|".join("---" for _ in candidates) + "|")
+    rows = [row for row, _, _, _ in ROWS if any(row in medians[name] for name, _ in candidates)]
+    for row in rows:
+        cells = []
+        for name, _ in candidates:
+            m = medians[name].get(row)
+            cells.append("%g / %.4g / %g" % m if m else "-")
+        print("| %s | %s |" % (row, " | ".join(cells)))
+
+
+def print_decision(candidates, medians, totals, unsolved, tolerance):
+    """Each candidate against the first, row by row on the medians."""
+    base = candidates[0][0]
+    print_medians(candidates, medians)
+    print()
+    header = ("candidate", "total iterations (vs %s)" % base, "sum of row medians",
+              "rows fewer / more iterations", "rows median objective worse",
+              "rows fewer overflown", "runs not solved")
+    print("| " + " | ".join(header) + " |")
+    print("|" + "|".join("---" for _ in header) + "|")
+    for name, _ in candidates:
+        rows = [r for r in medians[name] if r in medians[base]]
+        fewer = sum(1 for r in rows if medians[name][r][0] < medians[base][r][0])
+        more = sum(1 for r in rows if medians[name][r][0] > medians[base][r][0])
+        worse = [r for r in rows if medians[name][r][1] >
+                 medians[base][r][1] + tolerance * abs(medians[base][r][1])]
+        lost = [r for r in rows if medians[name][r][2] < medians[base][r][2]]
+        total, base_total = sum(totals[name]), sum(totals[base])
+        print("| %s | %d (%.3f) | %g | %d / %d | %s | %s | %d |" % (
+            name, total, total / base_total if base_total else float("nan"),
+            sum(medians[name][r][0] for r in rows), fewer, more,
+            "%d (%s)" % (len(worse), ", ".join(worse)) if worse else "0",
+            "%d (%s)" % (len(lost), ", ".join(lost)) if lost else "0", unsolved[name]))
 
 
 if __name__ == "__main__":

@@ -739,3 +739,31 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace iceplan
+
+namespace iceplan {
+namespace {
+
+TEST(SolverSettings, ScalingAndCoarseToFineDefaultOffAndAreRead) {
+  const Scenario defaults = load_minimal({});
+  EXPECT_EQ(defaults.solver.scaling, NlpScaling::kNone);
+  EXPECT_FALSE(defaults.solver.coarse_to_fine);
+  const Scenario s = load_minimal({"solver.scaling=layout", "solver.coarse_to_fine=true"});
+  EXPECT_EQ(s.solver.scaling, NlpScaling::kLayout);
+  EXPECT_TRUE(s.solver.coarse_to_fine);
+  EXPECT_STREQ(to_string(NlpScaling::kNone), "none");
+  EXPECT_STREQ(to_string(NlpScaling::kLayout), "layout");
+}
+
+TEST(SolverSettings, BadScalingOrCoarseToFineNamesTheKey) {
+  const auto scaling = text_error(std::string(kMinimal) + "solver: {scaling: gradient}\n");
+  ASSERT_TRUE(scaling);
+  EXPECT_EQ(std::string(scaling->what()),
+            "inline.yaml:10:19: solver.scaling: expected one of none, layout, got 'gradient'");
+  const auto coarse = text_error(kMinimal, {"solver.coarse_to_fine=2"});
+  ASSERT_TRUE(coarse);
+  EXPECT_EQ(coarse->key(), "solver.coarse_to_fine");
+  EXPECT_NE(std::string(coarse->what()).find("expected"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace iceplan

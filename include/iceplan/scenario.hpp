@@ -16,6 +16,9 @@ enum class HessianMode { kExact, kLimitedMemory };
 // How Ipopt's KKT systems are factored: by stage (src/kkt/), or by MUMPS (the reference).
 enum class LinearSolverKind { kStructured, kMumps };
 enum class InitialGuessKind { kStraight, kCollocation };
+// How Ipopt scales the NLP: its own gradient-based rule, or each variable and defect row by the
+// size of its quantity (src/nlp/scaling.*), with Ipopt's nlp_scaling_method=user-scaling.
+enum class NlpScaling { kNone, kLayout };
 enum class ZoneKind { kKeepOut, kKeepIn };
 
 // "quadratic", "norm", "exponential", "uncertainty": the spelling of the scenario file.
@@ -23,7 +26,8 @@ const char* to_string(ObjectiveKind kind);
 const char* to_string(HessianMode mode);
 const char* to_string(LinearSolverKind kind);
 const char* to_string(InitialGuessKind kind);
-const char* to_string(ZoneKind kind);  // "keep_out", "keep_in"
+const char* to_string(NlpScaling scaling);  // "none", "layout"
+const char* to_string(ZoneKind kind);       // "keep_out", "keep_in"
 
 // dU/dt = U (alpha - b exp(-k rho)) + gamma, U(0) = initial.
 struct UncertaintyModel {
@@ -151,6 +155,11 @@ struct SolverSettings {
   LinearSolverKind linear_solver = LinearSolverKind::kStructured;
   double tol = 1e-8;
   int max_iter = 3000;
+  NlpScaling scaling = NlpScaling::kNone;
+  // An offline solve first solves the scenario on a grid of half as many segments over the same
+  // horizon and starts from that plan interpolated (src/nlp/coarse_to_fine.*); iceplan mpc's
+  // solves ignore it (hot starts are their own).
+  bool coarse_to_fine = false;
   std::vector<IpoptOption> ipopt;  // in file order; applied after the settings above
 };
 

@@ -3,9 +3,22 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 
 namespace iceplan {
+
+// The first solve of `solver.coarse_to_fine`, on the coarse grid (src/nlp/coarse_to_fine.*).
+struct CoarseSolve {
+  int segments = 0;
+  std::string status;
+  int iterations = 0;
+  int fine_iterations = 0;  // the fine solve's own
+  int factorizations = 0;
+  double wall_time_s = 0.0;
+  bool fine_started_from_coarse = false;  // false: the coarse solve failed, the fine one started
+                                          // from the initial guess
+};
 
 struct SolveSummary {
   std::string status = "Not_Run";  // Ipopt's ApplicationReturnStatus name, e.g. Solve_Succeeded
@@ -31,6 +44,8 @@ struct SolveSummary {
   bool linear_solver_fell_back = false;    // structured handed (part of) the solve to MUMPS
   int fallback_after_factorizations = 0;
   std::string fallback_reason;
+  // With solver.coarse_to_fine the counts and times above are totals over both solves.
+  std::optional<CoarseSolve> coarse_solve;
 };
 
 struct Solution {

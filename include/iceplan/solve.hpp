@@ -64,6 +64,12 @@ class Planner {
   Solution solve(const Scenario& scenario, const WarmStart* warm = nullptr,
                  const std::vector<IpoptOption>& per_solve_options = {});
 
+  // A cold solve as iceplan solve makes it: with scenario.solver.coarse_to_fine (and at least
+  // kMinCoarseToFineSegments segments) the scenario is first solved on the coarse grid by a
+  // Planner of its own, and this one starts from that plan interpolated (primal only; from the
+  // initial guess when the coarse solve failed). Otherwise solve(scenario).
+  Solution solve_offline(const Scenario& scenario);
+
   // The hot start of a receding-horizon re-solve (thesis 3.9.1 / 4.11) of `next` in this
   // Planner's NLP: `previous` (a plan of this shape) shifted by the elapsed_nodes segments
   // (0 .. S) flown since it was solved. `next`'s start state and each modelled target's
@@ -85,7 +91,7 @@ class Planner {
   std::unique_ptr<Impl> impl_;
 };
 
-// One cold solve.
+// One cold solve (Planner::solve_offline).
 Solution solve(const Scenario& scenario, const SolveOptions& options = {});
 
 }  // namespace iceplan

@@ -45,6 +45,8 @@ solver:
   hessian: exact
   tol: 1.0e-8
   max_iter: 3000
+  scaling: none             # pinned to the thesis's settings (with coarse_to_fine),
+  coarse_to_fine: false     # whatever the default (README, "Solver settings and speed")
   ipopt: {}
 initial_guess: straight
 wind: {north_mps: 0.0, east_mps: 0.0}

@@ -72,7 +72,7 @@ Command add_solve_command(CLI::App& app) {
             options.print_log = !args->quiet;
             Planner planner(scenario, options);  // rejects bad Ipopt options before any output
             const OutputDirectory directory(out_dir);
-            const Solution solution = planner.solve(scenario);
+            const Solution solution = planner.solve_offline(scenario);
             const PlanReport report = evaluate_plan(scenario, solution, args->overflight_radius_m);
             directory.write_files(solve_output_files(scenario, solution, report));
             print_summary(scenario, solution, report, out_dir);

@@ -8,6 +8,7 @@
 
 #include "iceplan/dynamics.hpp"
 #include "nlp/blocks.hpp"
+#include "nlp/scaling.hpp"
 
 namespace iceplan {
 namespace {
@@ -133,6 +134,7 @@ CollocationNlp::CollocationNlp(const Scenario& scenario)
               static_cast<int>(scenario.zones.size()), scenario.recovery.has_value()),
       params_(scenario, layout_),
       sparsity_(build_sparsity(layout_, params_)),
+      sizes_(quantity_sizes(scenario)),
       z_lower_(layout_.num_variables()),
       z_upper_(layout_.num_variables()),
       hessian_scratch_(static_cast<std::size_t>(largest_hessian(generated::AllKernels{}))) {
@@ -148,6 +150,7 @@ void CollocationNlp::update(const Scenario& scenario) {
     throw std::invalid_argument("CollocationNlp::update: the zones or the recovery changed");
   }
   params_.assign(scenario);
+  sizes_ = quantity_sizes(scenario);
   variable_bounds(scenario, z_lower_, z_upper_);
 }
 
@@ -279,6 +282,23 @@ bool CollocationNlp::get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::
   std::copy(z_upper_.data(), z_upper_.data() + n, x_u);
   std::copy(g_lower_.data(), g_lower_.data() + m, g_l);
   std::copy(g_upper_.data(), g_upper_.data() + m, g_u);
+  return true;
+}
+
+bool CollocationNlp::get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling,
+                                            Ipopt::Index n, Ipopt::Number* x_scaling,
+                                            bool& use_g_scaling, Ipopt::Index m,
+                                            Ipopt::Number* g_scaling) {
+  const Eigen::VectorXd variables = layout_.variable_scaling(sizes_);
+  const Eigen::VectorXd constraints = layout_.constraint_scaling(sizes_);
+  if (variables.size() != n || constraints.size() != m || start_z_.size() != n) return false;
+  Eigen::VectorXd gradient(n);
+  if (!objective_gradient(start_z_.data(), gradient.data())) return false;
+  obj_scaling = objective_scaling(gradient, variables, z_lower_, z_upper_);
+  use_x_scaling = true;
+  use_g_scaling = true;
+  std::copy(variables.data(), variables.data() + n, x_scaling);
+  std::copy(constraints.data(), constraints.data() + m, g_scaling);
   return true;
 }
 

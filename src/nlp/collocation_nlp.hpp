@@ -67,6 +67,11 @@ class CollocationNlp : public Ipopt::TNLP {
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override;
   bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
                        Ipopt::Number* g_l, Ipopt::Number* g_u) override;
+  // Called by Ipopt only with nlp_scaling_method=user-scaling (`solver.scaling: layout`): the
+  // Layout's scaling of the scenario's quantity sizes; the objective's factor at the start.
+  bool get_scaling_parameters(Ipopt::Number& obj_scaling, bool& use_x_scaling, Ipopt::Index n,
+                              Ipopt::Number* x_scaling, bool& use_g_scaling, Ipopt::Index m,
+                              Ipopt::Number* g_scaling) override;
   bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
                           Ipopt::Number* z_L, Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda,
                           Ipopt::Number* lambda) override;
@@ -93,6 +98,7 @@ class CollocationNlp : public Ipopt::TNLP {
   Layout layout_;
   KernelParameters params_;
   Sparsity sparsity_;
+  QuantitySizes sizes_;
   Eigen::VectorXd z_lower_, z_upper_;
   Eigen::VectorXd g_lower_, g_upper_;
   Eigen::VectorXd start_z_, start_constraint_mult_, start_lower_mult_, start_upper_mult_;

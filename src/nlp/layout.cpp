@@ -25,6 +25,21 @@ int Layout::constraint_stage(int g_row) const {
 
 namespace {
 
+// The size of state i of the model's order (iceplan/dynamics.hpp).
+double state_size(const QuantitySizes& sizes, int i) {
+  switch (i) {
+    case Layout::kNorth:
+    case Layout::kEast:
+      return sizes.position_m;
+    case Layout::kSpeed:
+      return sizes.speed_mps;
+    case Layout::kHeading:
+      return sizes.heading_rad;
+    default:
+      return sizes.uncertainty.at(static_cast<std::size_t>(i - Layout::kNumUavStates));
+  }
+}
+
 // Nodes s and s+1's UAV states and inputs, in the places kernel K names.
 template <class K>
 Locals<K> segment_locals(const Layout& layout, int segment) {
@@ -38,6 +53,24 @@ Locals<K> segment_locals(const Layout& layout, int segment) {
 }
 
 }  // namespace
+
+Eigen::VectorXd Layout::variable_scaling(const QuantitySizes& sizes) const {
+  Eigen::VectorXd scaling(num_variables());
+  for (int j = 0; j < num_nodes(); ++j) {
+    for (int i = 0; i < num_states(); ++i) scaling[state(j, i)] = 1.0 / state_size(sizes, i);
+    scaling[input(j, kAccel)] = 1.0 / sizes.accel_mps2;
+    scaling[input(j, kBank)] = 1.0 / sizes.bank_rad;
+  }
+  return scaling;
+}
+
+Eigen::VectorXd Layout::constraint_scaling(const QuantitySizes& sizes) const {
+  Eigen::VectorXd scaling = Eigen::VectorXd::Ones(num_constraints());
+  for (int s = 0; s < num_segments_; ++s) {
+    for (int i = 0; i < num_states(); ++i) scaling[defect_row(s, i)] = 1.0 / state_size(sizes, i);
+  }
+  return scaling;
+}
 
 Locals<generated::ZoneAtMidpoint> Layout::midpoint_locals(int segment) const {
   return segment_locals<generated::ZoneAtMidpoint>(*this, segment);

@@ -11,12 +11,25 @@
 // This is the only place that does index arithmetic on z and g.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
+#include <vector>
 
 #include "iceplan/dynamics.hpp"
 #include "nlp/kernel.hpp"
 
 namespace iceplan {
+
+// A typical size of each quantity of the model (src/nlp/scaling.* says which): what one unit of
+// the scaled NLP is.
+struct QuantitySizes {
+  double position_m = 1.0;
+  double speed_mps = 1.0;
+  double heading_rad = 1.0;
+  std::vector<double> uncertainty;  // one per modelled target
+  double accel_mps2 = 1.0;
+  double bank_rad = 1.0;
+};
 
 class Layout {
  public:
@@ -73,6 +86,12 @@ class Layout {
   int recovery_row(int node) const {  // node 1..S
     return num_defects() + 2 * num_segments_ * num_zones_ + node - 1;
   }
+
+  // Ipopt's user scaling (the scaled variable is scale * z): every entry of z by 1 / the size of
+  // its quantity; every defect row of g by 1 / the size of the state it integrates (the defect
+  // is a difference of that state); the path rows by 1, as (rho / r)^2 is order one already.
+  Eigen::VectorXd variable_scaling(const QuantitySizes& sizes) const;
+  Eigen::VectorXd constraint_scaling(const QuantitySizes& sizes) const;
 
   // Stages of the KKT system (src/kkt/): node j's variables and the defects of segment j - 1,
   // the last node those rows touch. Ordered by stage the KKT matrix is block-tridiagonal, and

@@ -13,6 +13,7 @@
 
 #include "iceplan/errors.hpp"
 #include "kkt/kkt_solver.hpp"
+#include "nlp/coarse_to_fine.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
 #include "nlp/shifted_start.hpp"
@@ -140,6 +141,9 @@ Planner::Planner(const Scenario& scenario, SolveOptions options) : impl_(new Imp
   o.SetIntegerValue("max_iter", scenario.solver.max_iter);
   o.SetStringValue("hessian_approximation",
                    scenario.solver.hessian == HessianMode::kExact ? "exact" : "limited-memory");
+  if (scenario.solver.scaling == NlpScaling::kLayout) {
+    o.SetStringValue("nlp_scaling_method", "user-scaling");
+  }
   if (!impl_->options.print_log) {
     o.SetIntegerValue("print_level", 0);
     o.SetStringValue("sb", "yes");
@@ -244,6 +248,25 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
   return solution;
 }
 
+Solution Planner::solve_offline(const Scenario& scenario) {
+  if (!scenario.solver.coarse_to_fine || scenario.horizon.segments < kMinCoarseToFineSegments) {
+    return solve(scenario);
+  }
+  const Scenario coarse = coarse_scenario(scenario);
+  const Solution coarse_plan = Planner(coarse, impl_->options).solve(coarse);
+  const bool from_coarse = coarse_plan.summary.solved;
+  Solution fine;
+  if (from_coarse) {
+    WarmStart start;
+    start.z = interpolate_plan(coarse, coarse_plan, scenario, impl_->nlp->layout());
+    fine = solve(scenario, &start);
+  } else {
+    fine = solve(scenario);
+  }
+  add_coarse_solve(coarse, coarse_plan.summary, from_coarse, fine.summary);
+  return fine;
+}
+
 WarmStart Planner::shifted_start(const Solution& previous, int elapsed_nodes, const Scenario& next,
                                  const ShiftSettings& settings) const {
   return shift_plan(*impl_->nlp, previous, elapsed_nodes, next, settings);
@@ -251,7 +274,7 @@ WarmStart Planner::shifted_start(const Solution& previous, int elapsed_nodes, co
 
 Solution solve(const Scenario& scenario, const SolveOptions& options) {
   Planner planner(scenario, options);
-  return planner.solve(scenario);
+  return planner.solve_offline(scenario);
 }
 
 }  // namespace iceplan

@@ -171,6 +171,16 @@ nlohmann::json solve_summary_json(const Scenario& scenario, const Solution& solu
                            {key::kFellBackToMumps, s.linear_solver_fell_back},
                            {key::kFallbackAfterFactorizations, s.fallback_after_factorizations},
                            {key::kFallbackReason, s.fallback_reason}};
+  if (s.coarse_solve) {
+    const CoarseSolve& c = *s.coarse_solve;
+    j[key::kCoarseToFine] = {{key::kCoarseSegments, c.segments},
+                             {key::kCoarseStatus, c.status},
+                             {key::kCoarseIterations, c.iterations},
+                             {key::kFineIterations, c.fine_iterations},
+                             {key::kCoarseFactorizations, c.factorizations},
+                             {key::kCoarseWallTime_s, c.wall_time_s},
+                             {key::kFineStartedFromCoarse, c.fine_started_from_coarse}};
+  }
   j[key::kRk4MaxPositionDeviation_m] = report.rk4_max_position_deviation_m;
   return j;
 }

@@ -68,6 +68,15 @@ inline constexpr const char* kLinearSolveWallTime_s = "solve_wall_time_s";
 inline constexpr const char* kFellBackToMumps = "fell_back_to_mumps";
 inline constexpr const char* kFallbackAfterFactorizations = "fallback_after_factorizations";
 inline constexpr const char* kFallbackReason = "fallback_reason";
+// solver.coarse_to_fine's first solve, an object of these members (only when it ran).
+inline constexpr const char* kCoarseToFine = "coarse_to_fine";
+inline constexpr const char* kCoarseSegments = "coarse_segments";
+inline constexpr const char* kCoarseStatus = "coarse_status";
+inline constexpr const char* kCoarseIterations = "coarse_iterations";
+inline constexpr const char* kFineIterations = "fine_iterations";
+inline constexpr const char* kCoarseFactorizations = "coarse_factorizations";
+inline constexpr const char* kCoarseWallTime_s = "coarse_wall_time_s";
+inline constexpr const char* kFineStartedFromCoarse = "fine_started_from_coarse";
 
 // Written by iceplan mpc only.
 inline constexpr const char* kCommand = "command";

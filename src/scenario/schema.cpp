@@ -50,6 +50,10 @@ constexpr Spelling<InitialGuessKind> kInitialGuesses[] = {
     {"straight", InitialGuessKind::kStraight},
     {"collocation", InitialGuessKind::kCollocation},
 };
+constexpr Spelling<NlpScaling> kNlpScalings[] = {
+    {"none", NlpScaling::kNone},
+    {"layout", NlpScaling::kLayout},
+};
 // planner.targets / planner.wind map onto PlannerModel's flags.
 constexpr Spelling<bool> kPlannerTargetModels[] = {
     {"stationary", false},
@@ -113,8 +117,8 @@ constexpr std::array<std::string_view, 2> kTargetsFromKeys = {"file", "name_prop
 constexpr std::array<std::string_view, 4> kObjectiveKeys = {"kind", "weights", "exponential_k",
                                                             "weights_by_kind"};
 constexpr std::array<std::string_view, 3> kWeightKeys = {"target", "accel", "bank"};
-constexpr std::array<std::string_view, 5> kSolverKeys = {"hessian", "linear_solver", "tol",
-                                                         "max_iter", "ipopt"};
+constexpr std::array<std::string_view, 7> kSolverKeys = {
+    "hessian", "linear_solver", "tol", "max_iter", "scaling", "coarse_to_fine", "ipopt"};
 constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
 constexpr std::array<std::string_view, 2> kPlannerKeys = {"targets", "wind"};
 constexpr std::array<std::string_view, 4> kGeoKeys = {"origin_lat_deg", "origin_lon_deg",
@@ -363,6 +367,8 @@ SolverSettings read_solver(const Value& value) {
   solver.linear_solver = map["linear_solver"].choice_or(solver.linear_solver, kLinearSolvers);
   solver.tol = map["tol"].number_or(solver.tol, kPositive);
   solver.max_iter = map["max_iter"].integer_or(solver.max_iter, kNonNegative);
+  solver.scaling = map["scaling"].choice_or(solver.scaling, kNlpScalings);
+  solver.coarse_to_fine = map["coarse_to_fine"].boolean_or(solver.coarse_to_fine);
   const Map ipopt = map["ipopt"].free_map("a map of Ipopt option names to values");
   for (const auto& [name, option] : ipopt.entries()) {
     solver.ipopt.push_back(IpoptOption{name, read_ipopt_value(option)});
@@ -581,6 +587,7 @@ const char* to_string(ObjectiveKind kind) { return spelling_of(kObjectiveKinds, 
 const char* to_string(HessianMode mode) { return spelling_of(kHessianModes, mode); }
 const char* to_string(LinearSolverKind kind) { return spelling_of(kLinearSolvers, kind); }
 const char* to_string(InitialGuessKind kind) { return spelling_of(kInitialGuesses, kind); }
+const char* to_string(NlpScaling scaling) { return spelling_of(kNlpScalings, scaling); }
 const char* to_string(ZoneKind kind) { return spelling_of(kZoneKinds, kind); }
 
 std::span<const Spelling<ObjectiveKind>> objective_kind_spellings() { return kObjectiveKinds; }
