@@ -155,6 +155,29 @@ recovery: {radius_m: 30.0}
   EXPECT_FALSE(plain.at("zones").at(0).contains("lat_deg"));
 }
 
+TEST(SummaryJson, CoarseToFineIsWrittenOnlyWhenItRan) {
+  const Scenario scenario = testing::row_b9();
+  Solution solution;
+  solution.num_segments = scenario.horizon.segments;
+  solution.segment_length_s = scenario.horizon.segment_length_s;
+  PlanReport report;
+  report.targets.resize(1);
+  EXPECT_FALSE(solve_summary_json(scenario, solution, report).contains("coarse_to_fine"));
+
+  solution.summary.iterations = 230;
+  solution.summary.coarse_solve = CoarseSolve{15, "Solve_Succeeded", 90, 140, 160, 0.05, true};
+  const nlohmann::json j = solve_summary_json(scenario, solution, report);
+  EXPECT_EQ(j.at("iterations"), 230);
+  const nlohmann::json& coarse = j.at("coarse_to_fine");
+  EXPECT_EQ(coarse.at("coarse_segments"), 15);
+  EXPECT_EQ(coarse.at("coarse_status"), "Solve_Succeeded");
+  EXPECT_EQ(coarse.at("coarse_iterations"), 90);
+  EXPECT_EQ(coarse.at("fine_iterations"), 140);
+  EXPECT_EQ(coarse.at("coarse_factorizations"), 160);
+  EXPECT_DOUBLE_EQ(coarse.at("coarse_wall_time_s").get<double>(), 0.05);
+  EXPECT_EQ(coarse.at("fine_started_from_coarse"), true);
+}
+
 TEST(SummaryJson, AbsentKeysAreEmptyAndDefaultsApply) {
   const SummaryFile s = read_summary(write_summary(
       "sparse", R"({"command": "mpc", "targets": [{"name": "a", "north_m": 1, "east_m": 2}],
