@@ -2,6 +2,11 @@
 // satisfies the NLP's own defects.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
 #include "test_scenarios.hpp"
@@ -61,6 +66,41 @@ TEST(InitialGuess, ScenarioKeySelectsTheGuess) {
   EXPECT_LT(max_defect(s, initial_guess(s, layout)), 1e-9);
   s.initial_guess = InitialGuessKind::kStraight;
   EXPECT_EQ(initial_guess(s, layout), straight_flight_guess(s, layout));
+}
+
+TEST(InitialGuess, AlternativeStartsTurnToTheirHeadingThenFlyStraight) {
+  Scenario s = testing::small_scenario(ObjectiveKind::kUncertainty, 30, 2);
+  const Layout layout(s.horizon.segments, s.num_modelled_targets());
+  const int last = layout.num_nodes() - 1;
+  std::vector<double> changes;
+  for (int i = 1; i <= kMaxAlternativeStarts; ++i) {
+    const double change = alternative_start_heading_change_rad(i);
+    changes.push_back(change);
+    const Eigen::VectorXd z = initial_guess(s, layout, i);
+    // A turn of about the change (first-order hold of a tan: within a few degrees), at the
+    // bank bound on its side, then level: heading constant, bank zero, at the end.
+    const double turned = z[layout.state(last, Layout::kHeading)] - s.start.heading_rad;
+    EXPECT_NEAR(turned, change, 0.05) << "start " << i;
+    EXPECT_EQ(z[layout.input(0, Layout::kBank)],
+              change > 0 ? s.bounds.bank_max_rad : s.bounds.bank_min_rad);
+    EXPECT_EQ(z[layout.input(last, Layout::kBank)], 0.0);
+    EXPECT_DOUBLE_EQ(z[layout.state(last - 1, Layout::kHeading)],
+                     z[layout.state(last, Layout::kHeading)]);
+    for (int j = 0; j < layout.num_nodes(); ++j) EXPECT_EQ(z[layout.input(j, Layout::kAccel)], 0.0);
+    // The turn is flown by the one rollout: the guess's defects are as small as straight
+    // flight's (RK4 against Hermite-Simpson).
+    EXPECT_LT(max_defect(s, z), 10 * max_defect(s, straight_flight_guess(s, layout)) + 1e-6);
+  }
+  // Sixteen distinct headings: +-22.5 .. +-180 degrees, right (+) first.
+  std::sort(changes.begin(), changes.end());
+  for (int m = 1; m <= 8; ++m) {
+    EXPECT_NEAR(changes[8 - m], -m * M_PI / 8, 1e-15);
+    EXPECT_NEAR(changes[7 + m], m * M_PI / 8, 1e-15);
+  }
+  EXPECT_GT(alternative_start_heading_change_rad(1), 0.0);
+  EXPECT_EQ(initial_guess(s, layout, 0), initial_guess(s, layout));
+  EXPECT_THROW(initial_guess(s, layout, kMaxAlternativeStarts + 1), std::invalid_argument);
+  EXPECT_THROW(alternative_start_heading_change_rad(0), std::invalid_argument);
 }
 
 }  // namespace

@@ -17,6 +17,9 @@ struct SolveOptions {
   // Tests only: the structured linear solver treats its factorization number N (1-based) as
   // inaccurate and hands the rest of the solve to MUMPS (0: never).
   int fail_structured_factorization_at = 0;
+  // Which start of a multi-start a cold solve makes: 0 the scenario's initial guess, 1 .. 16
+  // a differently shaped one (a turn to another heading first, src/nlp/initial_guess.hpp).
+  int start_index = 0;
 };
 
 // A warm start: the primal point and, optionally, the multipliers of a previous solve in

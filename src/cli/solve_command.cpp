@@ -53,6 +53,7 @@ Command add_solve_command(CLI::App& app) {
     std::string out_dir;
     bool quiet = false;
     double overflight_radius_m = kDefaultOverflightRadius_m;
+    int start_index = 0;
   };
   auto args = std::make_shared<Args>();
   CLI::App* command = app.add_subcommand("solve", "Plan a path for a scenario and write it to CSV");
@@ -65,11 +66,16 @@ Command add_solve_command(CLI::App& app) {
                    "Radius within which a pass counts as an overflight (summary.json)")
       ->check(positive_number("a radius in metres"))
       ->capture_default_str();
+  // Internal (hidden from --help): the benchmark of multi-starts solves each start alone.
+  command->add_option("--start-index", args->start_index, "Start of a multi-start to solve from")
+      ->check(CLI::Range(0, 16))
+      ->group("");
   return {command, [args] {
             const Scenario scenario = args->scenario.load();
             const std::string out_dir = args->out_dir.empty() ? scenario.output_dir : args->out_dir;
             SolveOptions options;
             options.print_log = !args->quiet;
+            options.start_index = args->start_index;
             Planner planner(scenario, options);  // rejects bad Ipopt options before any output
             const OutputDirectory directory(out_dir);
             const Solution solution = planner.solve(scenario);

@@ -3,6 +3,8 @@
 #include <Eigen/Dense>
 #include <array>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "iceplan/dynamics.hpp"
 #include "iceplan/simulate.hpp"
@@ -122,18 +124,56 @@ void move_nodes_out_of_zones(const Scenario& scenario, const Layout& layout, Eig
   }
 }
 
-}  // namespace
-
-Eigen::VectorXd straight_flight_guess(const Scenario& scenario, const Layout& layout) {
-  const Eigen::MatrixXd level = Eigen::MatrixXd::Zero(layout.num_nodes(), Layout::kNumInputs);
+// Node-wise inputs (one row [a, phi] per node) flown by the one rollout from the start state:
+// the states and the inputs of z.
+Eigen::VectorXd rollout_guess(const Scenario& scenario, const Layout& layout,
+                              const Eigen::MatrixXd& inputs) {
   const Trajectory flown =
       simulate_inputs(planner_model(scenario), start_state(scenario, layout.num_modelled_targets()),
-                      level, scenario.horizon.segment_length_s);
+                      inputs, scenario.horizon.segment_length_s);
   Eigen::VectorXd z = Eigen::VectorXd::Zero(layout.num_variables());
   for (int j = 0; j < layout.num_nodes(); ++j) {
     set_node_states(layout, j, flown.states.row(j * kSimulationSubsteps).transpose(), z);
+    for (int i = 0; i < Layout::kNumInputs; ++i) z[layout.input(j, i)] = inputs(j, i);
   }
   return z;
+}
+
+}  // namespace
+
+Eigen::VectorXd straight_flight_guess(const Scenario& scenario, const Layout& layout) {
+  return rollout_guess(scenario, layout,
+                       Eigen::MatrixXd::Zero(layout.num_nodes(), Layout::kNumInputs));
+}
+
+Eigen::VectorXd turn_then_straight_guess(const Scenario& scenario, const Layout& layout,
+                                         double heading_change_rad) {
+  const double bank =
+      heading_change_rad >= 0.0 ? scenario.bounds.bank_max_rad : scenario.bounds.bank_min_rad;
+  // The turn lasts tau segments at the start speed's turn rate. Under first-order hold, node
+  // weights w = 1 for nodes 0 .. m-1, f at node m and 0 after integrate to m - 0.5 + f
+  // segments of full bank.
+  const double turn_rate = kGravity_mps2 * std::abs(std::tan(bank)) / scenario.start.speed_mps;
+  const double tau = std::abs(heading_change_rad) / turn_rate / scenario.horizon.segment_length_s;
+  Eigen::MatrixXd inputs = Eigen::MatrixXd::Zero(layout.num_nodes(), Layout::kNumInputs);
+  if (tau < 0.5) {
+    inputs(0, Layout::kBank) = 2.0 * tau * bank;
+  } else {
+    const int m = static_cast<int>(std::floor(tau + 0.5));
+    for (int j = 0; j < std::min(m, layout.num_nodes()); ++j) inputs(j, Layout::kBank) = bank;
+    if (m < layout.num_nodes()) inputs(m, Layout::kBank) = (tau + 0.5 - m) * bank;
+  }
+  return rollout_guess(scenario, layout, inputs);
+}
+
+double alternative_start_heading_change_rad(int start_index) {
+  if (start_index < 1 || start_index > kMaxAlternativeStarts) {
+    throw std::invalid_argument("alternative start " + std::to_string(start_index) +
+                                " is not in 1 .. " + std::to_string(kMaxAlternativeStarts));
+  }
+  constexpr int kEighthsOfHalfTurn[] = {4, 8, 2, 6, 1, 3, 5, 7};  // coarsest first
+  const double magnitude = kEighthsOfHalfTurn[(start_index - 1) / 2] * M_PI / 8.0;
+  return start_index % 2 == 1 ? magnitude : -magnitude;
 }
 
 Eigen::VectorXd collocation_guess(const Scenario& scenario, const Layout& layout) {
@@ -161,8 +201,11 @@ Eigen::VectorXd collocation_guess(const Scenario& scenario, const Layout& layout
   return z;
 }
 
-Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout) {
-  Eigen::VectorXd z = scenario.initial_guess == InitialGuessKind::kCollocation
+Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout, int start_index) {
+  Eigen::VectorXd z = start_index != 0
+                          ? turn_then_straight_guess(
+                                scenario, layout, alternative_start_heading_change_rad(start_index))
+                      : scenario.initial_guess == InitialGuessKind::kCollocation
                           ? collocation_guess(scenario, layout)
                           : straight_flight_guess(scenario, layout);
   move_nodes_out_of_zones(scenario, layout, z);

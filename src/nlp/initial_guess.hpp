@@ -17,8 +17,22 @@ Eigen::VectorXd straight_flight_guess(const Scenario& scenario, const Layout& la
 // satisfies every defect (to 1e-12) instead of only approximately (RK4).
 Eigen::VectorXd collocation_guess(const Scenario& scenario, const Layout& layout);
 
-// The guess scenario.initial_guess names, its nodes then moved to the allowed side of every
-// zone (radially, to 1.1 times a keep-out planning radius or 0.9 times a keep-in one).
-Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout);
+// Differently shaped starts of a multi-start: a turn at the bank bound (right for a positive
+// change) until the heading has changed by about heading_change_rad, then straight and level
+// flight; zero acceleration throughout, flown by the one rollout. Local optima of the NLP are
+// mostly "which way round the targets": a start heading elsewhere can land in another one.
+Eigen::VectorXd turn_then_straight_guess(const Scenario& scenario, const Layout& layout,
+                                         double heading_change_rad);
+
+// The heading change of alternative start i = 1 .. kMaxAlternativeStarts: multiples of 22.5
+// degrees, the coarsest first (+-90, +-180, +-45, +-135, then the odd multiples), right first.
+inline constexpr int kMaxAlternativeStarts = 16;
+double alternative_start_heading_change_rad(int start_index);
+
+// The guess of start `start_index` of a multi-start: 0 is the one scenario.initial_guess names,
+// i >= 1 the turn of alternative_start_heading_change_rad(i). Its nodes are then moved to the
+// allowed side of every zone (radially, to 1.1 times a keep-out planning radius or 0.9 times a
+// keep-in one). Throws std::invalid_argument for an index outside 0 .. kMaxAlternativeStarts.
+Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout, int start_index = 0);
 
 }  // namespace iceplan
