@@ -82,6 +82,7 @@ set(ICEPLAN_BATCH_SOURCES
   src/batch/sweep_file.cpp
   src/batch/sweep_runs.cpp
   src/batch/process_pool.cpp
+  src/batch/multi_start.cpp
   src/batch/summary_table.cpp
   src/batch/batch.cpp)
 set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/plant.cpp src/mpc/beliefs.cpp src/mpc/failure_policy.cpp

@@ -31,6 +31,7 @@ iceplan_add_gtest(oracle_test oracle_test.cpp)
 iceplan_add_gtest(derivative_checker_test derivative_checker_test.cpp)
 iceplan_add_gtest(solve_test solve_test.cpp)
 iceplan_add_gtest(cli_test cli_test.cpp)
+iceplan_add_gtest(multi_start_test multi_start_test.cpp)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test iceplan)
 

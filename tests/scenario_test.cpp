@@ -224,6 +224,7 @@ TEST(LoadScenario, DefaultsApplyWhenOptionalSectionsAreAbsent) {
   EXPECT_DOUBLE_EQ(s.solver.tol, 1e-8);
   EXPECT_EQ(s.solver.max_iter, 3000);
   EXPECT_TRUE(s.solver.ipopt.empty());
+  EXPECT_EQ(s.solver.starts, 1);
   EXPECT_EQ(s.initial_guess, InitialGuessKind::kStraight);
   EXPECT_EQ(s.output_dir, "out/minimal");
   EXPECT_DOUBLE_EQ(s.wind.north_mps, 0.0);
@@ -424,6 +425,30 @@ TEST(ScenarioValidation, IpoptIntegerOutOfRange) {
   ASSERT_TRUE(error);
   EXPECT_EQ(error->key(), "solver.ipopt.max_iter");
   EXPECT_NE(std::string(error->what()).find("within the range of int"), std::string::npos);
+}
+
+TEST(LoadScenario, SolverStartsIsRead) {
+  EXPECT_EQ(load_minimal({"solver.starts=4"}).solver.starts, 4);
+  EXPECT_EQ(load_scenario_text(std::string(kMinimal) + "solver: {starts: 16}\n", "inline.yaml")
+                .solver.starts,
+            kMaxSolverStarts);
+}
+
+TEST(ScenarioValidation, SolverStartsOutOfRangeNamesTheKey) {
+  for (const char* bad : {"0", "-3", "17", "1000000", "99999999999", "2.5", "many"}) {
+    const auto error = text_error(kMinimal, {std::string("solver.starts=") + bad});
+    ASSERT_TRUE(error) << bad;
+    EXPECT_EQ(error->key(), "solver.starts") << bad;
+    EXPECT_NE(std::string(error->what()).find("expected an integer"), std::string::npos)
+        << error->what();
+  }
+  const auto in_file = text_error(std::string(kMinimal) + "solver: {starts: 0}\n", {});
+  ASSERT_TRUE(in_file);
+  EXPECT_EQ(std::string(in_file->what()).rfind("inline.yaml:", 0), 0u) << in_file->what();
+  EXPECT_NE(
+      std::string(in_file->what()).find("solver.starts: expected an integer in [1, 16], got 0"),
+      std::string::npos)
+      << in_file->what();
 }
 
 TEST(ScenarioValidation, NegativeUncertaintyRateOverride) {

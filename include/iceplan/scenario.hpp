@@ -146,12 +146,19 @@ struct IpoptOption {
   std::variant<std::string, int, double> value;
 };
 
+// `solver.starts` is at most this: a multi-start beyond it costs more than it has been seen to
+// find (README, "Solver settings and speed").
+inline constexpr int kMaxSolverStarts = 16;
+
 struct SolverSettings {
   HessianMode hessian = HessianMode::kExact;
   LinearSolverKind linear_solver = LinearSolverKind::kStructured;
   double tol = 1e-8;
   int max_iter = 3000;
   std::vector<IpoptOption> ipopt;  // in file order; applied after the settings above
+  // iceplan solve: this many differently shaped starts, solved in parallel child processes, the
+  // best plan kept (1 .. kMaxSolverStarts; 1 is a single solve).
+  int starts = 1;
 };
 
 // Air velocity over ground, added to the position rates.

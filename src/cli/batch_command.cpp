@@ -16,6 +16,7 @@
 #include "batch/process_pool.hpp"
 #include "cli/command.hpp"
 #include "cli/positive_option.hpp"
+#include "cli/stop_on_signals.hpp"
 #include "iceplan/batch.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/writers.hpp"
@@ -140,32 +141,6 @@ std::string shell_quoted(const std::string& word) {
   for (const char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
 }
-
-// While alive, SIGINT and SIGTERM (Ctrl-C, Slurm's time limit, kill) ask the batch to stop
-// instead of killing it: no new run starts, running ones get SIGTERM, and the summary of what
-// finished is still written. The previous handlers come back when it goes.
-class StopOnSignals {
- public:
-  StopOnSignals() {
-    struct sigaction action {};
-    action.sa_handler = [](int) { flag_ = 1; };
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &previous_int_);
-    sigaction(SIGTERM, &action, &previous_term_);
-  }
-  ~StopOnSignals() {
-    sigaction(SIGINT, &previous_int_, nullptr);
-    sigaction(SIGTERM, &previous_term_, nullptr);
-  }
-  StopOnSignals(const StopOnSignals&) = delete;
-  StopOnSignals& operator=(const StopOnSignals&) = delete;
-  static bool requested() { return flag_ != 0; }
-
- private:
-  static inline volatile std::sig_atomic_t flag_ = 0;
-  struct sigaction previous_int_ {};
-  struct sigaction previous_term_ {};
-};
 
 // Names the summary files and gives the exit code: 0 when every run solved, 3 otherwise.
 int finish(const BatchResult& result) {

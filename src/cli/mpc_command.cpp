@@ -85,6 +85,15 @@ Command add_mpc_command(CLI::App& app) {
                                "or give --set mpc.duration_s=30");
             }
             check_mpc_settings(scenario);
+            if (scenario.solver.starts > 1) {
+              // Every plan after the first is hot-started from its predecessor with its
+              // multipliers, which a start in a child process does not hand back (README,
+              // "Solver settings and speed").
+              fmt::print(stderr,
+                         "iceplan mpc: solver.starts = {} ignored: the online planner makes each "
+                         "plan with one solve\n",
+                         scenario.solver.starts);
+            }
             const std::string out_dir = args->out_dir.empty() ? scenario.output_dir : args->out_dir;
             {
               SolveOptions options;

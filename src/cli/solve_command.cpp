@@ -1,10 +1,16 @@
 // `iceplan solve` and `iceplan check`.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <memory>
+#include <stdexcept>
 
+#include "batch/multi_start.hpp"
+#include "batch/process_pool.hpp"
 #include "cli/command.hpp"
 #include "cli/positive_option.hpp"
+#include "cli/stop_on_signals.hpp"
 #include "cli/zone_lines.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/solve.hpp"
@@ -45,6 +51,50 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
   fmt::print("  wrote       {}/\n", out_dir);
 }
 
+// Everything but the last line, the child's "wrote" line (print_summary ends with it).
+std::string without_last_line(const std::string& text) {
+  const std::size_t end = text.find_last_of('\n', text.size() >= 2 ? text.size() - 2 : 0);
+  return end == std::string::npos ? std::string() : text.substr(0, end + 1);
+}
+
+std::string describe_start(const StartOutcome& start) {
+  const std::string guess =
+      start.index == 0 ? start.initial_guess
+                       : fmt::format("turn {:+.1f} deg", start.heading_change_rad * 180.0 / M_PI);
+  const std::string ending =
+      start.status ? fmt::format("{} after {} iterations, objective {:.6g}", *start.status,
+                                 start.iterations.value_or(0), start.objective_value.value_or(NAN))
+      : !start.signal.empty() ? "ended by " + start.signal
+                              : fmt::format("exit {}, no summary", start.exit_code);
+  return fmt::format("{:>2} {:<16} {}", start.index, guess, ending);
+}
+
+// solver.starts > 1: the starts as child processes, the best plan written as a single solve
+// writes its own, and its report printed with a line per start.
+int solve_from_starts(const MultiStartRequest& request, const OutputDirectory& directory) {
+  const StopOnSignals stop;
+  MultiStartRequest with_stop = request;
+  with_stop.stop_requested = [] { return StopOnSignals::requested(); };
+  const MultiStartResult result = run_multi_start(with_stop);
+  if (result.interrupted) {
+    fmt::print(stderr, "iceplan solve: interrupted; no plan written\n");
+    return kExitInterrupted;
+  }
+  if (result.kept < 0) {
+    std::string starts;
+    for (const StartOutcome& start : result.starts) starts += "\n  " + describe_start(start);
+    throw std::runtime_error("no start of the multi-start wrote a plan:" + starts);
+  }
+  directory.write_files(result.files);
+  std::fputs(result.kept_stderr.c_str(), stderr);
+  fmt::print("{}", without_last_line(result.kept_stdout));
+  fmt::print("  starts      {} ({} at a time, {:.3f} s wall), kept {}\n", result.starts.size(),
+             request.jobs, result.wall_time_s, result.kept);
+  for (const StartOutcome& start : result.starts) fmt::print("    {}\n", describe_start(start));
+  fmt::print("  wrote       {}/\n", directory.path());
+  return result.starts[result.kept].passed ? kExitSolved : kExitSolverFailed;
+}
+
 }  // namespace
 
 Command add_solve_command(CLI::App& app) {
@@ -78,6 +128,18 @@ Command add_solve_command(CLI::App& app) {
             options.start_index = args->start_index;
             Planner planner(scenario, options);  // rejects bad Ipopt options before any output
             const OutputDirectory directory(out_dir);
+            if (scenario.solver.starts > 1) {
+              MultiStartRequest request;
+              request.program = current_executable();
+              request.scenario_path = args->scenario.path;
+              request.overrides = args->scenario.overrides;
+              request.initial_guess = scenario.initial_guess;
+              request.starts = scenario.solver.starts;
+              request.jobs = std::min(scenario.solver.starts, available_cpus());
+              request.quiet = args->quiet;
+              request.overflight_radius_m = args->overflight_radius_m;
+              return solve_from_starts(request, directory);
+            }
             const Solution solution = planner.solve(scenario);
             const PlanReport report = evaluate_plan(scenario, solution, args->overflight_radius_m);
             directory.write_files(solve_output_files(scenario, solution, report));

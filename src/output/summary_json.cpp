@@ -380,6 +380,35 @@ SummaryRecovery read_recovery(const SummaryReader& in, const nlohmann::json& obj
 
 }  // namespace
 
+std::string summary_with_starts(const std::string& summary_text,
+                                const std::vector<StartOutcome>& starts, int kept, int jobs,
+                                double wall_time_s) {
+  nlohmann::json j = nlohmann::json::parse(summary_text);
+  nlohmann::json runs = nlohmann::json::array();
+  for (const StartOutcome& start : starts) {
+    const auto or_null = [](const auto& optional) {
+      return optional ? nlohmann::json(*optional) : nlohmann::json();
+    };
+    runs.push_back(nlohmann::json{
+        {key::kIndex, start.index},
+        {key::kInitialGuess, start.initial_guess},
+        {key::kHeadingChange_rad, start.heading_change_rad},
+        {key::kExitCode, start.exit_code},
+        {key::kSignal, start.signal.empty() ? nlohmann::json() : nlohmann::json(start.signal)},
+        {key::kStatus, or_null(start.status)},
+        {key::kIterations, or_null(start.iterations)},
+        {key::kObjectiveValue, or_null(start.objective_value)},
+        {key::kWallTime_s, start.wall_time_s},
+        {key::kPassed, start.passed}});
+  }
+  j[key::kStarts] = {{key::kCount, starts.size()},
+                     {key::kJobs, jobs},
+                     {key::kKept, kept},
+                     {key::kWallTime_s, wall_time_s},
+                     {key::kRuns, runs}};
+  return j.dump(2) + "\n";
+}
+
 SummaryFile read_summary(const std::string& path) {
   std::ifstream stream(path, std::ios::binary);
   if (!stream) {

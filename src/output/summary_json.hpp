@@ -68,6 +68,19 @@ inline constexpr const char* kLinearSolveWallTime_s = "solve_wall_time_s";
 inline constexpr const char* kFellBackToMumps = "fell_back_to_mumps";
 inline constexpr const char* kFallbackAfterFactorizations = "fallback_after_factorizations";
 inline constexpr const char* kFallbackReason = "fallback_reason";
+// A multi-start (solver.starts > 1), an object of these members; each entry of runs has
+// kIndex, kInitialGuess, kHeadingChange_rad, kExitCode, kSignal, kStatus, kIterations,
+// kObjectiveValue, kWallTime_s and kPassed.
+inline constexpr const char* kStarts = "starts";
+inline constexpr const char* kCount = "count";
+inline constexpr const char* kKept = "kept";
+inline constexpr const char* kJobs = "jobs";
+inline constexpr const char* kRuns = "runs";
+inline constexpr const char* kIndex = "index";
+inline constexpr const char* kHeadingChange_rad = "heading_change_rad";
+inline constexpr const char* kExitCode = "exit_code";
+inline constexpr const char* kSignal = "signal";
+inline constexpr const char* kPassed = "passed";
 
 // Written by iceplan mpc only.
 inline constexpr const char* kCommand = "command";
@@ -294,6 +307,27 @@ struct SummaryFile {
   std::optional<SummaryVessel> vessel;
   std::optional<SummaryRecovery> recovery;
 };
+
+// One start of a multi-start, as its `iceplan solve` child process ended.
+struct StartOutcome {
+  int index = 0;
+  std::string initial_guess;  // the scenario's own ("straight", "collocation") or "turn"
+  double heading_change_rad = 0.0;
+  int exit_code = -1;                 // -1 when it did not exit normally
+  std::string signal;                 // what ended it ("SIGSEGV"), "" when it exited
+  std::optional<std::string> status;  // from its summary.json; absent when it wrote none
+  std::optional<long long> iterations;
+  std::optional<double> objective_value;
+  double wall_time_s = 0.0;  // from spawn to exit
+  bool passed = false;       // exit 0: Optimal or Acceptable, re-simulated, outputs written
+};
+
+// `summary_text` (a summary.json of iceplan solve) with the starts record of a multi-start
+// added: the count, the jobs run at a time, the kept start's index, the total wall time and
+// every start.
+std::string summary_with_starts(const std::string& summary_text,
+                                const std::vector<StartOutcome>& starts, int kept, int jobs,
+                                double wall_time_s);
 
 // Reads `path`; InputError when it is missing, not a JSON object, or has a key of the wrong type
 // or a value out of its range (a zone's radius <= 0, an unknown zone kind).

@@ -113,8 +113,8 @@ constexpr std::array<std::string_view, 2> kTargetsFromKeys = {"file", "name_prop
 constexpr std::array<std::string_view, 4> kObjectiveKeys = {"kind", "weights", "exponential_k",
                                                             "weights_by_kind"};
 constexpr std::array<std::string_view, 3> kWeightKeys = {"target", "accel", "bank"};
-constexpr std::array<std::string_view, 5> kSolverKeys = {"hessian", "linear_solver", "tol",
-                                                         "max_iter", "ipopt"};
+constexpr std::array<std::string_view, 6> kSolverKeys = {"hessian",  "linear_solver", "tol",
+                                                         "max_iter", "ipopt",         "starts"};
 constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
 constexpr std::array<std::string_view, 2> kPlannerKeys = {"targets", "wind"};
 constexpr std::array<std::string_view, 4> kGeoKeys = {"origin_lat_deg", "origin_lon_deg",
@@ -363,6 +363,7 @@ SolverSettings read_solver(const Value& value) {
   solver.linear_solver = map["linear_solver"].choice_or(solver.linear_solver, kLinearSolvers);
   solver.tol = map["tol"].number_or(solver.tol, kPositive);
   solver.max_iter = map["max_iter"].integer_or(solver.max_iter, kNonNegative);
+  solver.starts = map["starts"].integer_or(solver.starts, closed(1, kMaxSolverStarts));
   const Map ipopt = map["ipopt"].free_map("a map of Ipopt option names to values");
   for (const auto& [name, option] : ipopt.entries()) {
     solver.ipopt.push_back(IpoptOption{name, read_ipopt_value(option)});
