@@ -61,6 +61,17 @@ def perturbed(value, relative, bounds=(float("-inf"), float("inf"))):
     return v
 
 
+def wanted_rows(wanted, seed):
+    """Each reference row in `wanted` (all when empty): its name, scenario file, start speed and
+    heading, speed bounds, and a random generator seeded by the row and `seed`."""
+    for row, stem, _, _ in ROWS:
+        if wanted and row not in wanted:
+            continue
+        scenario = os.path.join(REPO, "scenarios", "thesis", stem + ".yaml")
+        speed, heading, speed_bounds = start_of(scenario)
+        yield row, scenario, speed, heading, speed_bounds, random.Random("%s-%d" % (row, seed))
+
+
 def factorizations(summary):
     ls = summary.get("linear_solver", {})
     return ls.get("structured_factorizations", 0) + ls.get("mumps_factorizations", 0)
@@ -112,12 +123,7 @@ def main():
     totals = {name: [] for name, _ in candidates}
     with tempfile.TemporaryDirectory() as tmp, \
             concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for row, stem, _, _ in ROWS:
-            if wanted and row not in wanted:
-                continue
-            scenario = os.path.join(REPO, "scenarios", "thesis", stem + ".yaml")
-            speed, heading, speed_bounds = start_of(scenario)
-            rng = random.Random("%s-%d" % (row, args.seed))
+        for row, scenario, speed, heading, speed_bounds, rng in wanted_rows(wanted, args.seed):
             starts = [(perturbed(speed, args.noise * rng.uniform(-1, 1), speed_bounds),
                        perturbed(heading, args.noise * rng.uniform(-1, 1)))
                       for _ in range(args.starts)]

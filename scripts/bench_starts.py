@@ -40,8 +40,8 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from bench import REPO, ROWS  # noqa: E402  (the one list of reference rows)
-from bench_iterations import perturbed, start_of  # noqa: E402
+from bench import REPO  # noqa: E402
+from bench_iterations import perturbed, wanted_rows  # noqa: E402  (the one list of rows)
 
 KS = (1, 2, 4, 8)
 SHAPED_STARTS = 16  # iceplan's kMaxAlternativeStarts
@@ -116,12 +116,7 @@ def main():
     totals = {k: [0.0, 0.0] for k in KS}  # CPU s, wall s of the ladder over all rows
     with tempfile.TemporaryDirectory() as tmp, \
             concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for row, stem, _, _ in ROWS:
-            if wanted and row not in wanted:
-                continue
-            scenario = os.path.join(REPO, "scenarios", "thesis", stem + ".yaml")
-            speed, heading, speed_bounds = start_of(scenario)
-            rng = random.Random("%s-%d" % (row, args.seed))
+        for row, scenario, speed, heading, speed_bounds, rng in wanted_rows(wanted, args.seed):
 
             def noise():
                 return rng.choice((-1, 1)) * 10 ** rng.uniform(-12, -6)

@@ -4,16 +4,15 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "batch/multi_start.hpp"
 #include "cli_runner.hpp"
+#include "file_snapshot.hpp"
 
 namespace iceplan {
 namespace {
@@ -26,15 +25,8 @@ using testing::run_cli;
 const std::string kRowB3 =
     std::string(ICEPLAN_SOURCE_DIR) + "/scenarios/thesis/b03_quadratic_1target_t2.yaml";
 
-std::string read_text(const fs::path& path) {
-  std::ifstream stream(path, std::ios::binary);
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return text.str();
-}
-
 nlohmann::json read_summary_json(const fs::path& dir) {
-  return nlohmann::json::parse(read_text(dir / "summary.json"));
+  return nlohmann::json::parse(testing::text_of(dir / "summary.json"));
 }
 
 fs::path scratch(const std::string& name) { return testing::scratch_dir("multi_start_" + name); }
@@ -90,7 +82,7 @@ TEST(MultiStart, KeepsTheBestOfItsStartsAndWritesItsPlan) {
                 .exit_code,
             0);
   for (const char* file : {"waypoints.csv", "inputs.csv", "simulation.csv"}) {
-    EXPECT_EQ(read_text(out / file), read_text(alone / file)) << file;
+    EXPECT_EQ(testing::text_of(out / file), testing::text_of(alone / file)) << file;
   }
   const nlohmann::json alone_summary = read_summary_json(alone);
   EXPECT_EQ(alone_summary.at("objective_value"), summary.at("objective_value"));
@@ -102,7 +94,7 @@ TEST(MultiStart, KeepsTheBestOfItsStartsAndWritesItsPlan) {
                 .exit_code,
             0);
   EXPECT_EQ(read_summary_json(again).at("starts").at("kept"), kept);
-  EXPECT_EQ(read_text(again / "waypoints.csv"), read_text(out / "waypoints.csv"));
+  EXPECT_EQ(testing::text_of(again / "waypoints.csv"), testing::text_of(out / "waypoints.csv"));
 }
 
 TEST(MultiStart, AllStartsFailingReportsAFailedSolve) {
@@ -144,8 +136,8 @@ TEST(MultiStart, OnlinePlannerIgnoresItAndSaysSo) {
       run_cli("mpc " + scenario + " --quiet --set solver.starts=4 --out " + starts.string());
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("solver.starts = 4 ignored"), std::string::npos) << run.output;
-  EXPECT_EQ(read_text(starts / "flown.csv"), read_text(single / "flown.csv"));
-  EXPECT_EQ(read_text(starts / "plans.csv"), read_text(single / "plans.csv"));
+  EXPECT_EQ(testing::text_of(starts / "flown.csv"), testing::text_of(single / "flown.csv"));
+  EXPECT_EQ(testing::text_of(starts / "plans.csv"), testing::text_of(single / "plans.csv"));
 }
 
 }  // namespace
