@@ -15,8 +15,8 @@ A multi-start of k is the default start plus k - 1 others. From each pool, DRAWS
 of k - 1 starts give the best objective's median and range per k (so a row costs the pools'
 solves, not a run per draw); "ladder" is the shaped starts in their fixed order 1 .. k - 1 (what
 a deterministic `solver.starts: k` would solve). A start counts when it passed (exit 0: Optimal
-or Acceptable). Objectives are printed relative to the default start's: -35% is a plan 35%
-cheaper. "hit" is the share of draws reaching the best objective any start of the row found
+or Acceptable). Objectives are printed relative to the default start's, (J - J0) / |J0|: -35% is
+a plan 35% cheaper. "hit" is the share of draws reaching the best objective any start of the row found
 (within 0.1%).
 
 Cost: CPU seconds (user + system of the child processes, wait4's rusage) summed over the k
@@ -76,7 +76,8 @@ def best(runs):
 
 
 def relative(value, base):
-    return "-" if value is None or base is None else "%+.1f%%" % (100 * (value / base - 1))
+    # By |base|: lower is better for negative objectives (B8's exponential) too.
+    return "-" if value is None or base is None else "%+.1f%%" % (100 * (value - base) / abs(base))
 
 
 def spread(values, base):
@@ -95,7 +96,7 @@ def draws_of(base_run, pool, k, draws, rng):
 
 
 def hit_share(values, target):
-    hits = sum(1 for v in values if v is not None and v <= target * (1 + HIT_TOLERANCE))
+    hits = sum(1 for v in values if v is not None and v <= target + HIT_TOLERANCE * abs(target))
     return "%d/%d" % (hits, len(values))
 
 
