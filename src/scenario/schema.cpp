@@ -117,9 +117,9 @@ constexpr std::array<std::string_view, 2> kTargetsFromKeys = {"file", "name_prop
 constexpr std::array<std::string_view, 4> kObjectiveKeys = {"kind", "weights", "exponential_k",
                                                             "weights_by_kind"};
 constexpr std::array<std::string_view, 3> kWeightKeys = {"target", "accel", "bank"};
-constexpr std::array<std::string_view, 8> kSolverKeys = {
-    "hessian", "linear_solver",  "tol",  "max_iter", "max_memory_mb",
-    "scaling", "coarse_to_fine", "ipopt"};
+constexpr std::array<std::string_view, 9> kSolverKeys = {
+    "hessian", "linear_solver",  "tol",    "max_iter", "max_memory_mb",
+    "scaling", "coarse_to_fine", "starts", "ipopt"};
 // Beyond a TiB the estimate's row count would pass int indices (src/nlp/layout.hpp).
 constexpr Limit kMemoryLimit_mb = closed(1.0, 1024.0 * 1024.0);
 constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
@@ -373,6 +373,7 @@ SolverSettings read_solver(const Value& value) {
   solver.max_memory_mb = map["max_memory_mb"].integer_or(solver.max_memory_mb, kMemoryLimit_mb);
   solver.scaling = map["scaling"].choice_or(solver.scaling, kNlpScalings);
   solver.coarse_to_fine = map["coarse_to_fine"].boolean_or(solver.coarse_to_fine);
+  solver.starts = map["starts"].integer_or(solver.starts, closed(1, kMaxSolverStarts));
   const Map ipopt = map["ipopt"].free_map("a map of Ipopt option names to values");
   for (const auto& [name, option] : ipopt.entries()) {
     solver.ipopt.push_back(IpoptOption{name, read_ipopt_value(option)});
