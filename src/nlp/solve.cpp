@@ -180,7 +180,8 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
                            warm->upper_bound_multipliers);
     o.SetStringValue("warm_start_init_point", "yes");
   } else {
-    nlp.set_starting_point(warm != nullptr ? warm->z : initial_guess(scenario, layout, impl_->options.start_index));
+    nlp.set_starting_point(
+        warm != nullptr ? warm->z : initial_guess(scenario, layout, impl_->options.start_index));
     o.SetStringValue("warm_start_init_point", "no");
   }
   for (const IpoptOption& option : per_solve_options) set_option(o, option, "<solve options>");
@@ -237,7 +238,8 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
     summary.max_constraint_violation = nlp.max_constraint_violation(result.g);
   } else {
     // Ipopt stopped before it had a point (invalid option, setup failure): report the start.
-    solution.z = warm != nullptr ? warm->z : initial_guess(scenario, layout, impl_->options.start_index);
+    solution.z =
+        warm != nullptr ? warm->z : initial_guess(scenario, layout, impl_->options.start_index);
   }
   solution.states.resize(layout.num_nodes(), layout.num_states());
   solution.inputs.resize(layout.num_nodes(), Layout::kNumInputs);
