@@ -6,12 +6,12 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "file_snapshot.hpp"
 #include "input_file.hpp"
 #include "scenario/yaml_reader.hpp"
 
@@ -31,11 +31,6 @@ fs::path fresh_dir(const std::string& name) {
   const fs::path dir = testing::scratch_dir("hostile_" + name);
   fs::create_directories(dir);
   return dir;
-}
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 void write_text(const fs::path& path, const std::string& text) {
@@ -109,7 +104,7 @@ TEST(HostileInput, NumberOverflowInSummaryIsBadInputNotAnInternalError) {
   const fs::path plan = dir / "plan";
   const CliRun solved = run_cli("solve " + kScenario + " --quiet --out " + plan.string());
   ASSERT_EQ(solved.exit_code, 0) << solved.output;
-  std::string text = read_text(plan / "summary.json");
+  std::string text = testing::text_of(plan / "summary.json");
   const std::string key = "\"objective_value\": ";
   const std::size_t at = text.find(key);
   ASSERT_NE(at, std::string::npos);
@@ -209,19 +204,19 @@ TEST(HostileInput, MemoryLimitIsTheScenariosToSet) {
 // ---- Plan directories ------------------------------------------------------------------------
 
 TEST(HostileInput, PlanCsvLineLongerThanTheLimitIsRefused) {
-  std::string waypoints = read_text(kOfflinePlan / "waypoints.csv");
+  std::string waypoints = testing::text_of(kOfflinePlan / "waypoints.csv");
   waypoints.insert(waypoints.find('\n') + 1, std::string(kMaxCsvLineBytes + 10, '1'));
   const fs::path plan = edited_plan("long_line", kOfflinePlan, "waypoints.csv", waypoints);
   expect_export_refused(plan, {"waypoints.csv:2", "longer than 1 MiB"});
 }
 
 TEST(HostileInput, PlanFileLargerThanTheLimitIsRefusedUnread) {
-  const fs::path plan =
-      edited_plan("large_csv", kOfflinePlan, "inputs.csv", read_text(kOfflinePlan / "inputs.csv"));
+  const fs::path plan = edited_plan("large_csv", kOfflinePlan, "inputs.csv",
+                                    testing::text_of(kOfflinePlan / "inputs.csv"));
   fs::resize_file(plan / "inputs.csv", kMaxPlanFileBytes + 1);  // a sparse hole
   expect_export_refused(plan, {"inputs.csv", "at most 256 MiB"});
   const fs::path summary = edited_plan("large_json", kOfflinePlan, "summary.json",
-                                       read_text(kOfflinePlan / "summary.json"));
+                                       testing::text_of(kOfflinePlan / "summary.json"));
   fs::resize_file(summary / "summary.json", kMaxPlanFileBytes + 1);
   expect_export_refused(summary, {"summary.json", "at most 256 MiB"});
 }
@@ -236,7 +231,7 @@ TEST(HostileInput, PlanFileThatIsAFifoIsRefusedWithoutBlocking) {
 
 TEST(HostileInput, WaypointsCutAtARowBoundaryDoNotExport) {
   // 19 of 31 rows, cut exactly after a line: every row is whole, summary.json says 30 segments.
-  std::istringstream full(read_text(kOfflinePlan / "waypoints.csv"));
+  std::istringstream full(testing::text_of(kOfflinePlan / "waypoints.csv"));
   std::string cut;
   std::string line;
   for (int i = 0; i < 20 && std::getline(full, line); ++i) cut += line + "\n";
@@ -247,7 +242,7 @@ TEST(HostileInput, WaypointsCutAtARowBoundaryDoNotExport) {
 }
 
 TEST(HostileInput, FlownPathCutShortOfTheFlightDoesNotExport) {
-  std::istringstream full(read_text(kFlownPlan / "flown.csv"));
+  std::istringstream full(testing::text_of(kFlownPlan / "flown.csv"));
   std::string cut;
   std::string line;
   std::getline(full, line);
@@ -261,14 +256,15 @@ TEST(HostileInput, FlownPathCutShortOfTheFlightDoesNotExport) {
 
 TEST(HostileInput, NotANumberInAnyExportedColumnIsRefused) {
   // Line 5's acceleration (after node and t_s) becomes nan.
-  const std::string inputs = with_field(read_text(kOfflinePlan / "inputs.csv"), 5, 2, "nan");
+  const std::string inputs = with_field(testing::text_of(kOfflinePlan / "inputs.csv"), 5, 2, "nan");
   const fs::path plan = edited_plan("nan_input", kOfflinePlan, "inputs.csv", inputs);
   expect_export_refused(plan, {"inputs.csv:5", "finite number", "nan"});
 }
 
 TEST(HostileInput, RowsOutOfTimeOrderAreRefused) {
   // Node 3's time (line 5) becomes node 1's.
-  const std::string waypoints = with_field(read_text(kOfflinePlan / "waypoints.csv"), 5, 1, "1");
+  const std::string waypoints =
+      with_field(testing::text_of(kOfflinePlan / "waypoints.csv"), 5, 1, "1");
   const fs::path plan = edited_plan("time_order", kOfflinePlan, "waypoints.csv", waypoints);
   expect_export_refused(plan, {"waypoints.csv:5", "t_s", "expected a time after 2"});
 }
