@@ -82,12 +82,20 @@ WarmStartRecipe parse_recipe(const std::string& spec, const Scenario& scenario) 
         throw iceplan::InputError("recipe guess '" + value + "': copy, translate or rollout");
       }
     } else if (key.rfind("ipopt.", 0) == 0) {
-      // Any other Ipopt option for the warm solves: a number if it reads as one.
+      // Any other Ipopt option for the warm solves: an integer or a number if it reads as one
+      // (Ipopt refuses a number for an integer option such as min_refinement_steps).
       char* parsed_end = nullptr;
+      const long integer = std::strtol(value.c_str(), &parsed_end, 10);
+      const bool is_integer = parsed_end != value.c_str() && *parsed_end == '\0';
       const double number = std::strtod(value.c_str(), &parsed_end);
+      const bool is_number = parsed_end != value.c_str() && *parsed_end == '\0';
       WarmStartRecipe::Option option;
       option.warm = {key.substr(6), value};
-      if (parsed_end != value.c_str() && *parsed_end == '\0') option.warm.value = number;
+      if (is_integer) {
+        option.warm.value = static_cast<int>(integer);
+      } else if (is_number) {
+        option.warm.value = number;
+      }
       option.cold = option.warm;  // set for the cold twin too: what the option does to both
       recipe.options.push_back(option);
     } else {
@@ -113,13 +121,16 @@ std::vector<std::string> split(const std::string& text) {
 
 int run(int argc, char** argv) {
   if (argc < 2) {
-    fmt::print(stderr, "usage: {} SCENARIO [--budget-s B] [--recipes a,b] [--set k=v ...]\n",
+    fmt::print(stderr,
+               "usage: {} SCENARIO [--budget-s B] [--recipes a,b] [--solvers structured,mumps] "
+               "[--set k=v ...]\n",
                argv[0]);
     return 2;
   }
   std::string path = argv[1];
   double budget_s = 10.0;
   std::vector<std::string> names;
+  std::vector<std::string> solvers;  // solver.linear_solver values; empty: the scenario's own
   std::vector<iceplan::Override> overrides;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -127,6 +138,8 @@ int run(int argc, char** argv) {
       budget_s = std::atof(argv[++i]);
     } else if (arg == "--recipes" && i + 1 < argc) {
       names = split(argv[++i]);
+    } else if (arg == "--solvers" && i + 1 < argc) {
+      solvers = split(argv[++i]);
     } else if (arg == "--set" && i + 1 < argc) {
       overrides.push_back(iceplan::parse_override(argv[++i]));
     } else {
@@ -134,48 +147,62 @@ int run(int argc, char** argv) {
       return 2;
     }
   }
-  Scenario scenario = iceplan::load_scenario(path, overrides);
-  if (!scenario.mpc) throw iceplan::InputError(path + ": no mpc: section");
-  scenario.mpc->max_cpu_time_s = budget_s;
+  // One scenario per linear solver, each read through the loader so a bad name is bad input.
+  std::vector<Scenario> scenarios;
+  if (solvers.empty()) scenarios.push_back(iceplan::load_scenario(path, overrides));
+  for (const std::string& solver : solvers) {
+    std::vector<iceplan::Override> with_solver = overrides;
+    with_solver.push_back(iceplan::parse_override("solver.linear_solver=" + solver));
+    scenarios.push_back(iceplan::load_scenario(path, with_solver));
+  }
+  for (Scenario& each : scenarios) {
+    if (!each.mpc) throw iceplan::InputError(path + ": no mpc: section");
+    each.mpc->max_cpu_time_s = budget_s;
+  }
+  const Scenario& first = scenarios.front();
   if (names.empty()) names = {"default", "mult=0", "mult=0;mu=0.01", "mult=1;mu=0.1"};
   fmt::print("# {}: S = {}, T = {} s, replan every {} s, {} s flight, budget {} s per solve\n",
-             scenario.name, scenario.horizon.segments, scenario.horizon.segment_length_s,
-             scenario.mpc->replan_every_s, scenario.mpc->duration_s, budget_s);
+             first.name, first.horizon.segments, first.horizon.segment_length_s,
+             first.mpc->replan_every_s, first.mpc->duration_s, budget_s);
   fmt::print(
       "# warm columns: the hot-started steps of the recipe's own flight; cold columns: the "
       "same steps solved cold from the same state\n");
   fmt::print(
-      "| {:<24} | {:>5} | {:>6} | {:>9} | {:>9} | {:>7} | {:>7} | {:>9} | {:>9} | {:>7} | "
-      "{:>10} |\n",
-      "recipe", "steps", "failed", "warm ms50", "warm ms95", "warm it50", "warm it95", "cold ms50",
-      "cold ms95", "cold it50", "it ratio");
+      "| {:<24} | {:<10} | {:>5} | {:>6} | {:>9} | {:>9} | {:>7} | {:>7} | {:>9} | {:>9} | {:>7} "
+      "| {:>10} |\n",
+      "recipe", "solver", "steps", "failed", "warm ms50", "warm ms95", "warm it50", "warm it95",
+      "cold ms50", "cold ms95", "cold it50", "it ratio");
   fmt::print(
-      "|{:-<26}|{:->7}|{:->8}|{:->11}|{:->11}|{:->9}|{:->9}|{:->11}|{:->11}|{:->9}|{:->12}|\n", "",
-      "", "", "", "", "", "", "", "", "", "");
-  for (const std::string& name : names) {
-    MpcOptions options;
-    options.recipe = parse_recipe(name, scenario);
-    options.compare_cold = true;
-    const iceplan::MpcResult result = iceplan::run_mpc(scenario, options);
-    std::vector<double> warm_ms, warm_it, cold_ms, cold_it;
-    long warm_total = 0, cold_total = 0;
-    for (const iceplan::MpcStep& step : result.log) {
-      if (!step.warm_start || step.attempts == 0) continue;
-      warm_ms.push_back(step.solve_wall_ms);
-      warm_it.push_back(step.iterations);
-      cold_ms.push_back(step.cold_solve_wall_ms);
-      cold_it.push_back(step.cold_iterations);
-      warm_total += step.iterations;
-      cold_total += step.cold_iterations;
+      "|{:-<26}|{:-<12}|{:->7}|{:->8}|{:->11}|{:->11}|{:->9}|{:->9}|{:->11}|{:->11}|{:->9}|{:->12}|"
+      "\n",
+      "", "", "", "", "", "", "", "", "", "", "", "");
+  for (const Scenario& scenario : scenarios) {
+    for (const std::string& name : names) {
+      MpcOptions options;
+      options.recipe = parse_recipe(name, scenario);
+      options.compare_cold = true;
+      const iceplan::MpcResult result = iceplan::run_mpc(scenario, options);
+      std::vector<double> warm_ms, warm_it, cold_ms, cold_it;
+      long warm_total = 0, cold_total = 0;
+      for (const iceplan::MpcStep& step : result.log) {
+        if (!step.warm_start || step.attempts == 0) continue;
+        warm_ms.push_back(step.solve_wall_ms);
+        warm_it.push_back(step.iterations);
+        cold_ms.push_back(step.cold_solve_wall_ms);
+        cold_it.push_back(step.cold_iterations);
+        warm_total += step.iterations;
+        cold_total += step.cold_iterations;
+      }
+      fmt::print(
+          "| {:<24} | {:<10} | {:>5} | {:>6} | {:>9.1f} | {:>9.1f} | {:>9.0f} | {:>9.0f} | "
+          "{:>9.1f} | {:>9.1f} | {:>9.0f} | {:>10.2f} |\n",
+          name, iceplan::to_string(scenario.solver.linear_solver), result.summary.steps,
+          result.summary.failed_attempts, percentile(warm_ms, 0.5), percentile(warm_ms, 0.95),
+          percentile(warm_it, 0.5), percentile(warm_it, 0.95), percentile(cold_ms, 0.5),
+          percentile(cold_ms, 0.95), percentile(cold_it, 0.5),
+          warm_total > 0 ? static_cast<double>(cold_total) / static_cast<double>(warm_total) : NAN);
+      std::fflush(stdout);
     }
-    fmt::print(
-        "| {:<24} | {:>5} | {:>6} | {:>9.1f} | {:>9.1f} | {:>9.0f} | {:>9.0f} | {:>9.1f} | "
-        "{:>9.1f} | {:>9.0f} | {:>10.2f} |\n",
-        name, result.summary.steps, result.summary.failed_attempts, percentile(warm_ms, 0.5),
-        percentile(warm_ms, 0.95), percentile(warm_it, 0.5), percentile(warm_it, 0.95),
-        percentile(cold_ms, 0.5), percentile(cold_ms, 0.95), percentile(cold_it, 0.5),
-        warm_total > 0 ? static_cast<double>(cold_total) / static_cast<double>(warm_total) : NAN);
-    std::fflush(stdout);
   }
   return 0;
 }

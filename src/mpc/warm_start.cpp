@@ -38,9 +38,16 @@ WarmStartRecipe::Option warm_option(const Scenario& scenario, const std::string&
 //   multipliers, mu_init 0.1, pushes 1e-9    16 / 44, 21x         34 / 115, 7.8x
 //     the same, pushes 1e-6 / 1e-3           16 / 42 / 52, 21x / 18x
 //     the same, guess = rollout              15 / 44, 22x         32 / 76, 9.7x
-//   multipliers, mu_init 1, rollout          13 / 37, 24x         24 / 63, 11.5x   <- chosen
+//   multipliers, mu_init 1, rollout          13 / 37, 24x         24 / 63, 11.5x
 //   multipliers, mu_init 10, rollout         15 / 39, 25x         22 / 63, 12.2x
 //   chosen, with mu_strategy adaptive        16 / 37, no fewer iterations, 2x the time each
+//   chosen, min_refinement_steps 0           14 / 37, 24.8x       26 / 63, 12.5x   <- chosen
+//
+// The last row (structured KKT solver): warm median 11.8 -> 9.5 ms and 27.9 -> 22.2 ms in one
+// run, and fewer warm iterations in all (the ratios). Ipopt's compulsory refinement step repeats
+// a solve and a residual that the structured solver has already refined to 1e-14, and Ipopt
+// still refines any solve whose residual ratio exceeds residual_ratio_max. Offline it is not
+// chosen: over B1-B15 from 10 perturbed starts it took 2% more iterations (README).
 //
 // The small mu_init that warm-start folklore recommends is what fails here: the shifted point
 // is not the new problem's central path (the start state and the targets moved), and started
@@ -61,6 +68,7 @@ WarmStartRecipe default_warm_start_recipe(const Scenario& scenario) {
       warm_option(scenario, "warm_start_slack_bound_push", 1e-9, 1e-3),
       warm_option(scenario, "warm_start_slack_bound_frac", 1e-9, 1e-3),
       warm_option(scenario, "warm_start_mult_bound_push", 1e-9, 1e-3),
+      warm_option(scenario, "min_refinement_steps", 0, 1),
   };
   return recipe;
 }
