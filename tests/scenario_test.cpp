@@ -381,6 +381,20 @@ TEST(ScenarioValidation, QuotedNumberIsAString) {
             "--set: horizon.segments: expected an integer > 0, got '30'");
 }
 
+TEST(ScenarioValidation, MehrotraAlgorithmIsRefusedBecauseIpoptCrashesWithIt) {
+  const auto error = text_error(kMinimal, {"solver.ipopt.mehrotra_algorithm=yes"});
+  ASSERT_TRUE(error);
+  EXPECT_EQ(error->key(), "solver.ipopt.mehrotra_algorithm");
+  EXPECT_NE(std::string(error->what()).find("crashes in its restoration phase"), std::string::npos)
+      << error->what();
+  const auto in_file =
+      text_error(std::string(kMinimal) + "solver:\n  ipopt: {mehrotra_algorithm: \"yes\"}\n");
+  ASSERT_TRUE(in_file);
+  EXPECT_EQ(std::string(in_file->what()).rfind("inline.yaml:", 0), 0u) << in_file->what();
+  const Scenario off = load_minimal({"solver.ipopt.mehrotra_algorithm=no"});
+  ASSERT_NE(find_option(off.solver, "mehrotra_algorithm"), nullptr);
+}
+
 TEST(ScenarioValidation, BooleanMustBeTrueOrFalse) {
   const auto error = text_error(std::string(kMinimal) + "mpc:\n  warm_start: sometimes\n");
   ASSERT_TRUE(error);

@@ -377,6 +377,14 @@ SolverSettings read_solver(const Value& value) {
   const Map ipopt = map["ipopt"].free_map("a map of Ipopt option names to values");
   for (const auto& [name, option] : ipopt.entries()) {
     solver.ipopt.push_back(IpoptOption{name, read_ipopt_value(option)});
+    const auto* text = std::get_if<std::string>(&solver.ipopt.back().value);
+    if (name == "mehrotra_algorithm" && text != nullptr && *text == "yes") {
+      // Ipopt 3.11.9 dereferences a null pointer (the affine step it never computed) when a
+      // solve with it enters the restoration phase: measured, an iceplan mpc flight crashed.
+      option.fail_expected(
+          "no: mehrotra_algorithm is meant for LPs and convex QPs, and Ipopt 3.11.9 crashes in "
+          "its restoration phase with it");
+    }
   }
   return solver;
 }
