@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "kkt/block_tridiagonal_ldlt.hpp"
@@ -43,28 +44,41 @@ double MinMicros(int reps, F&& f) {
   return *std::min_element(t.begin(), t.end());
 }
 
+// One factor/solve timing row for the given stage sizes.
+void Row(const char* label, const std::vector<int>& sizes) {
+  iceplan::kkt::BlockTridiagonalLdlt ldlt(sizes);
+  std::mt19937_64 rng(42);
+  FillRandom(ldlt, rng);
+  std::vector<double> rhs(static_cast<std::size_t>(ldlt.dimension()) * 8, 1.0);
+  bool ok = true;
+  const int reps = ldlt.dimension() > 1000 ? 201 : 2001;
+  const double tf = MinMicros(reps, [&] { ok = ldlt.factor() && ok; });
+  const double ts = MinMicros(reps, [&] { ldlt.solve(rhs.data(), 1); });
+  const double t8 = MinMicros(reps, [&] { ldlt.solve(rhs.data(), 8); });
+  std::printf("%-10s %7d %6d | %12.1f %12.1f %14.1f%s\n", label, static_cast<int>(sizes.size()),
+              ldlt.dimension(), tf, ts, t8, ok ? "" : "  (factor failed!)");
+}
+
 }  // namespace
 
 int main() {
-  std::printf("%6s %7s %6s | %12s %12s %14s\n", "n_s", "stages", "dim", "factor [us]", "solve [us]",
-              "solve x8 [us]");
-  for (int n : {12, 25, 55}) {
+  std::printf("%-10s %7s %6s | %12s %12s %14s\n", "n_s", "stages", "dim", "factor [us]",
+              "solve [us]", "solve x8 [us]");
+  for (int n : {12, 14, 25, 28, 55}) {
     for (int stages : {30, 60}) {
       std::vector<int> sizes(stages, n);
       sizes.front() = n / 2;  // First and last stages are smaller in collocation.
       sizes.back() = (2 * n) / 3;
-      iceplan::kkt::BlockTridiagonalLdlt ldlt(sizes);
-      std::mt19937_64 rng(42);
-      FillRandom(ldlt, rng);
-      std::vector<double> rhs(static_cast<std::size_t>(ldlt.dimension()) * 8, 1.0);
-      bool ok = true;
-      const int reps = n > 30 ? 31 : 101;
-      const double tf = MinMicros(reps, [&] { ok = ldlt.factor() && ok; });
-      const double ts = MinMicros(reps, [&] { ldlt.solve(rhs.data(), 1); });
-      const double t8 = MinMicros(reps, [&] { ldlt.solve(rhs.data(), 8); });
-      std::printf("%6d %7d %6d | %12.1f %12.1f %14.1f%s\n", n, stages, ldlt.dimension(), tf, ts, t8,
-                  ok ? "" : "  (factor failed!)");
+      Row(std::to_string(n).c_str(), sizes);
     }
   }
+  // The stage sizes of the online KKT system (mpc_targets_1s: 2 + 30 x 14 = 422 rows) and of B15's
+  // (2 + 60 x 28).
+  std::vector<int> online(31, 14);
+  online.front() = 2;
+  Row("online", online);
+  std::vector<int> b15(61, 28);
+  b15.front() = 2;
+  Row("b15", b15);
   return 0;
 }

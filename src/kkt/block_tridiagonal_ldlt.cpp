@@ -4,8 +4,10 @@
 #include "kkt/small_kernels.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -13,34 +15,52 @@
 namespace iceplan::kkt {
 namespace {
 
-// The largest |v_i|, or NaN when some v_i is not finite, so that a NaN or infinite entry of a
-// matrix, residual or solution fails every "<= tolerance" test (std::max alone drops a NaN).
+// |v| by its IEEE-754 bits. For non-negative doubles the integer order is the numeric order,
+// and every infinity or NaN lies at or above the bits of +inf, so a single integer max gives
+// both the largest |v_i| and whether some v_i is not finite. Unlike a floating-point max that
+// has to keep NaNs, it compiles to branch-free (and, with SSE4.2 or later, vector) code.
+using AbsBits = std::int64_t;
+constexpr AbsBits kInfinityBits = 0x7ff0'0000'0000'0000;
+
+inline AbsBits abs_bits(double v) {
+  return std::bit_cast<AbsBits>(v) & AbsBits{0x7fff'ffff'ffff'ffff};
+}
+
+// The largest |v_i| given max abs_bits, or NaN when some v_i is not finite, so that a NaN or
+// infinite entry of a matrix, residual or solution fails every "<= tolerance" test.
+inline double max_abs_from_bits(AbsBits largest) {
+  return largest < kInfinityBits ? std::bit_cast<double>(largest)
+                                 : std::numeric_limits<double>::quiet_NaN();
+}
+
 double MaxAbs(const double* v, std::size_t n) {
-  constexpr double kLargest = std::numeric_limits<double>::max();
-  double m = 0.0;
-  bool finite = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a = std::abs(v[i]);
-    m = std::max(m, a);
-    finite &= a <= kLargest;  // false for NaN and inf
-  }
-  return finite ? m : std::numeric_limits<double>::quiet_NaN();
+  AbsBits largest = 0;
+  for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, abs_bits(v[i]));
+  return max_abs_from_bits(largest);
 }
 
 // The same over the lower triangle of an n x n block.
 double MaxAbsLower(const double* a, int n) {
-  constexpr double kLargest = std::numeric_limits<double>::max();
-  double m = 0.0;
-  bool finite = true;
+  AbsBits largest = 0;
   for (int j = 0; j < n; ++j) {
     const double* column = a + std::size_t(j) * n;
+    for (int i = j; i < n; ++i) largest = std::max(largest, abs_bits(column[i]));
+  }
+  return max_abs_from_bits(largest);
+}
+
+// MaxAbsLower(a, n) while copying that lower triangle into d: one pass over the block.
+double CopyLowerMaxAbs(const double* __restrict a, double* __restrict d, int n) {
+  AbsBits largest = 0;
+  for (int j = 0; j < n; ++j) {
+    const std::size_t column = std::size_t(j) * n;
     for (int i = j; i < n; ++i) {
-      const double v = std::abs(column[i]);
-      m = std::max(m, v);
-      finite &= v <= kLargest;
+      const double v = a[column + i];
+      d[column + i] = v;
+      largest = std::max(largest, abs_bits(v));
     }
   }
-  return finite ? m : std::numeric_limits<double>::quiet_NaN();
+  return max_abs_from_bits(largest);
 }
 
 // max(a, b) that keeps a NaN of either.
@@ -255,12 +275,13 @@ bool BlockTridiagonalLdlt::factor() {
   num_pos_ = 0;
   growth_ = 0.0;
 
+  // The factorization reads only the lower triangles of d_, so only those are copied.
   scale_ = MaxAbs(b_.data(), b_.size());
   for (int s = 0; s < S; ++s) {
-    scale_ = MaxKeepNaN(scale_, MaxAbsLower(diagonal_block(s), sizes_[s]));
+    scale_ =
+        MaxKeepNaN(scale_, CopyLowerMaxAbs(diagonal_block(s), d_.data() + a_off_[s], sizes_[s]));
   }
   const double threshold = pivot_tolerance_ * scale_;
-  std::copy(a_.begin(), a_.end(), d_.begin());
 
   for (int s = 0; s < S; ++s) {
     const int n = sizes_[s];
