@@ -2,6 +2,7 @@
 
 #include "kkt/rook_ldlt.hpp"
 #include "kkt/small_kernels.hpp"
+#include "kkt/vector_clones.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -267,6 +268,7 @@ void BlockTridiagonalLdlt::apply_delta_inverse_transposed(int s, double* xt, int
 // B_s^T D_s^{-1} B_s = W_s^T Delta^{-1} W_s = W_s^T Z_s. Forming it this way costs one
 // triangular solve plus a lower-triangle-only product (about n^3 + n^3 flops for square
 // blocks) instead of a full D_s^{-1} B_s solve plus a full product (2n^3 + 2n^3).
+ICEPLAN_KKT_VECTOR_CLONES
 bool BlockTridiagonalLdlt::factor() {
   const int S = num_stages();
   factored_ = false;
@@ -332,6 +334,7 @@ bool BlockTridiagonalLdlt::factor() {
 // Forward:  y_s = L_s^{-1} P^T w_s and w_{s+1} = b_{s+1} - Z_s^T y_s (= B_s^T D_s^{-1} w_s).
 // Backward: x_s = P L_s^{-T} (Delta^{-1} y_s - Z_s x_{s+1}) (= D_s^{-1} (w_s - B_s x_{s+1})).
 // Each stage factor is split across the two sweeps, so no D_s^{-1} B_s is ever needed.
+ICEPLAN_KKT_VECTOR_CLONES
 void BlockTridiagonalLdlt::solve(double* rhs, int nrhs) const {
   assert(factored_);
   if (dim_ == 0 || nrhs <= 0) return;
@@ -359,6 +362,7 @@ void BlockTridiagonalLdlt::solve(double* rhs, int nrhs) const {
   }
 }
 
+ICEPLAN_KKT_VECTOR_CLONES
 void BlockTridiagonalLdlt::multiply(const double* x, double* y, int nrhs) const {
   if (dim_ == 0 || nrhs <= 0) return;
   const int S = num_stages();

@@ -1,5 +1,7 @@
 #include "kkt/rook_ldlt.hpp"
 
+#include "kkt/vector_clones.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -38,6 +40,7 @@ void symmetric_rank1_lower(int count, double alpha, const double* __restrict x,
 
 // Comments give the Fortran statements of dsytf2_rk.f (LAPACK 3.11.0, UPLO = 'L'), whose
 // indices are 1-based; the code is 0-based.
+ICEPLAN_KKT_VECTOR_CLONES
 int rook_ldlt_lower(int n, double* a, int lda, double* e, int* ipiv) {
   if (n <= 0) return 0;
   const double alpha = (1.0 + std::sqrt(17.0)) / 8.0;

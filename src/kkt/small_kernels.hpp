@@ -21,58 +21,101 @@ namespace iceplan::kkt::kernels {
 constexpr int kRows = 4;
 inline int padded(int m) { return (m + kRows - 1) / kRows * kRows; }
 
-// Column j of X (mp rows, mp a multiple of kRows) -= f * column k. Helper of the transposed
-// triangular solve below.
-inline void column_axpy(int mp, double f, const double* __restrict xk, double* __restrict xj) {
-  for (int r = 0; r < mp; r += kRows) {
-    for (int q = 0; q < kRows; ++q) xj[r + q] -= f * xk[r + q];
+// kRows doubles as one GCC vector: one AVX register, two SSE2 registers on baseline x86-64.
+// Element-wise arithmetic on it is the same IEEE arithmetic as on each double; it only stops
+// the compiler from vectorizing these kernels across the wrong index.
+typedef double Vec __attribute__((vector_size(kRows * sizeof(double))));
+
+// By reference: a Vec returned by value would change the ABI between the AVX2 and baseline
+// versions of a caller (GCC's -Wpsabi).
+inline void load(Vec& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); }
+
+inline void store(double* p, const Vec& v) { __builtin_memcpy(p, &v, sizeof v); }
+
+// Rows r0..r0 + groups * kRows - 1 of X := X L^{-T} (see below), x pointing at X(r0, 0).
+// Left-looking and two columns at a time: column i of X is read and written once, and
+// 2 * groups independent accumulators hide the add latency.
+template <int groups>
+inline void unit_lower_solve_transposed_rows(int n, const double* l, int ldl, double* x, int ldx) {
+  int i = 0;
+  for (; i + 1 < n; i += 2) {
+    double* x0 = x + std::size_t(i) * ldx;
+    double* x1 = x0 + ldx;
+    Vec acc0[groups];
+    Vec acc1[groups];
+    for (int g = 0; g < groups; ++g) {
+      load(acc0[g], x0 + g * kRows);
+      load(acc1[g], x1 + g * kRows);
+    }
+    for (int k = 0; k < i; ++k) {
+      const double* xk = x + std::size_t(k) * ldx;
+      const double l0 = l[i + std::size_t(k) * ldl];
+      const double l1 = l[i + 1 + std::size_t(k) * ldl];
+      for (int g = 0; g < groups; ++g) {
+        Vec v;
+        load(v, xk + g * kRows);
+        acc0[g] -= l0 * v;
+        acc1[g] -= l1 * v;
+      }
+    }
+    const double l10 = l[i + 1 + std::size_t(i) * ldl];
+    for (int g = 0; g < groups; ++g) {
+      store(x0 + g * kRows, acc0[g]);
+      acc1[g] -= l10 * acc0[g];
+      store(x1 + g * kRows, acc1[g]);
+    }
+  }
+  if (i < n) {
+    double* x0 = x + std::size_t(i) * ldx;
+    Vec acc0[groups];
+    for (int g = 0; g < groups; ++g) load(acc0[g], x0 + g * kRows);
+    for (int k = 0; k < i; ++k) {
+      const double* xk = x + std::size_t(k) * ldx;
+      const double l0 = l[i + std::size_t(k) * ldl];
+      for (int g = 0; g < groups; ++g) {
+        Vec v;
+        load(v, xk + g * kRows);
+        acc0[g] -= l0 * v;
+      }
+    }
+    for (int g = 0; g < groups; ++g) store(x0 + g * kRows, acc0[g]);
   }
 }
 
-// X := X L^{-T}, i.e. (L^{-1} X^T)^T, X mp x n padded, L unit lower triangular n x n: the
-// same operations on each element, in the same order, as unit_lower_solve on X^T (dtrsm
-// 'L','L','N','U'), but along rows of length mp instead of columns of length n - k. A zero
-// L(i,k) is skipped (reference BLAS skips a zero X^T(k,j) instead: for finite values both
-// subtract an exact zero, so the results are the same).
+// X := X L^{-T}, i.e. (L^{-1} X^T)^T, X mp x n padded, L unit lower triangular n x n: each
+// element gets the subtractions x_i -= L(i,k) x_k for k = 0..i-1 in that order, as in
+// unit_lower_solve on X^T (dtrsm 'L','L','N','U'), but along rows of length mp instead of
+// columns of length n - k. Reference BLAS skips a zero X^T(k,j); this subtracts 0 * x_k
+// instead, which changes nothing for finite values.
 inline void unit_lower_solve_transposed(int mp, int n, const double* l, int ldl, double* x,
                                         int ldx) {
-  for (int k = 0; k < n; ++k) {
-    const double* lk = l + std::size_t(k) * ldl;
-    const double* xk = x + std::size_t(k) * ldx;
-    for (int i = k + 1; i < n; ++i) {
-      if (lk[i] != 0.0) column_axpy(mp, lk[i], xk, x + std::size_t(i) * ldx);
-    }
+  int r0 = 0;
+  for (; r0 + 2 * kRows <= mp; r0 += 2 * kRows) {
+    unit_lower_solve_transposed_rows<2>(n, l, ldl, x + r0, ldx);
   }
+  if (r0 < mp) unit_lower_solve_transposed_rows<1>(n, l, ldl, x + r0, ldx);
 }
 
 // The lower triangle (diagonal included) of C := C - W^T Z, W and Z n x m, both given
 // transposed and padded (Wt, Zt mp x n, mp = padded(m)). The Schur update of a block LDL^T,
-// in tiles of kRows x 2 entries accumulated over p = 0..n-1 in order (the dot products of
-// dgemm 'T','N'), so each tile's 8 sums stay in registers. Writes nothing above the diagonal.
+// in tiles of kRows x kRows entries accumulated over p = 0..n-1 in order (the dot products of
+// dgemm 'T','N'), so each tile's sums stay in registers. Writes nothing above the diagonal.
 inline void schur_lower_update_transposed(int m, int n, const double* wt, const double* zt, int ldt,
                                           double* c, int ldc) {
   for (int i0 = 0; i0 < m; i0 += kRows) {
-    for (int j0 = 0; j0 < m && j0 < i0 + kRows; j0 += 2) {
-      double acc0[kRows] = {};
-      double acc1[kRows] = {};
+    const int rows = m - i0 < kRows ? m - i0 : kRows;
+    for (int j0 = 0; j0 <= i0; j0 += kRows) {
+      Vec acc[kRows] = {};  // acc[col]: rows i0.. of column j0 + col
       for (int p = 0; p < n; ++p) {
-        const double* w = wt + std::size_t(p) * ldt + i0;
-        const double z0 = zt[std::size_t(p) * ldt + j0];
-        const double z1 = zt[std::size_t(p) * ldt + j0 + 1];  // row j0 + 1 < ldt: padded
-        for (int q = 0; q < kRows; ++q) {
-          acc0[q] += w[q] * z0;
-          acc1[q] += w[q] * z1;
-        }
+        Vec w;
+        load(w, wt + std::size_t(p) * ldt + i0);
+        const double* z = zt + std::size_t(p) * ldt + j0;  // rows j0..j0+kRows-1 < ldt: padded
+        for (int col = 0; col < kRows; ++col) acc[col] += w * z[col];
       }
-      const int rows = m - i0 < kRows ? m - i0 : kRows;
-      double* c0 = c + std::size_t(j0) * ldc;
-      for (int q = 0; q < rows; ++q) {
-        if (i0 + q >= j0) c0[i0 + q] = -acc0[q] + c0[i0 + q];
-      }
-      if (j0 + 1 < m) {
-        double* c1 = c0 + ldc;
+      for (int col = 0; col < kRows && j0 + col < m; ++col) {
+        double* cj = c + std::size_t(j0 + col) * ldc;
         for (int q = 0; q < rows; ++q) {
-          if (i0 + q >= j0 + 1) c1[i0 + q] = -acc1[q] + c1[i0 + q];
+          if (i0 + q >= j0 + col) cj[i0 + q] = -acc[col][q] + cj[i0 + q];
         }
       }
     }

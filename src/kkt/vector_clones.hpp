@@ -1,0 +1,14 @@
+// ICEPLAN_KKT_VECTOR_CLONES, put before a function definition of the KKT kernels' callers.
+//
+// The factorization's and solve's entry points are compiled twice, for AVX2 and for baseline
+// x86-64, and the loader picks one (GCC function multiversioning): the inlined kernels then run
+// 4 doubles per instruction where the CPU has AVX2. Deliberately not "fma": a fused multiply-add
+// rounds once instead of twice, so results would differ between machines; with AVX2 alone both
+// versions do the same IEEE operations in the same order and give bit-identical results.
+#pragma once
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define ICEPLAN_KKT_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define ICEPLAN_KKT_VECTOR_CLONES
+#endif
