@@ -32,6 +32,37 @@ void FillRandom(iceplan::kkt::BlockTridiagonalLdlt& ldlt, std::mt19937_64& rng) 
   }
 }
 
+// A KKT-shaped system like the collocation NLP's: per stage `primal` variables (an indefinite
+// Hessian part) then multiplier rows with a zero diagonal; the coupling block has the
+// collocation's pattern (only the variables of stage s couple to stage s+1). The stage LDL^T
+// then pivots as on real systems (interchanges and 2x2 pivots), which FillRandom never does.
+void FillKkt(iceplan::kkt::BlockTridiagonalLdlt& ldlt, int primal, std::mt19937_64& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (int s = 0; s < ldlt.num_stages(); ++s) {
+    const int n = ldlt.stage_size(s);
+    const int nx = std::min(primal, n);
+    double* a = ldlt.diagonal_block(s);
+    for (int j = 0; j < n; ++j) {
+      for (int i = j; i < n; ++i) {
+        double v = 0.0;
+        if (i < nx) {
+          v = g(rng) * (i == j ? 3.0 : 0.5);
+        } else if (j < nx) {
+          v = g(rng);
+        }
+        a[i + j * n] = v;
+      }
+    }
+    if (s + 1 < ldlt.num_stages()) {
+      double* b = ldlt.coupling_block(s);
+      const int m = ldlt.stage_size(s + 1);
+      for (int c = 0; c < m; ++c) {
+        for (int r = 0; r < nx; ++r) b[r + c * n] = (c < primal ? 0.2 : 1.0) * g(rng);
+      }
+    }
+  }
+}
+
 // Minimum of `reps` timings of f, in microseconds: robust against a noisy shared machine.
 template <class F>
 double MinMicros(int reps, F&& f) {
@@ -45,10 +76,15 @@ double MinMicros(int reps, F&& f) {
 }
 
 // One factor/solve timing row for the given stage sizes.
-void Row(const char* label, const std::vector<int>& sizes) {
+// primal > 0: FillKkt with that many variables per stage, else FillRandom.
+void Row(const char* label, const std::vector<int>& sizes, int primal = 0) {
   iceplan::kkt::BlockTridiagonalLdlt ldlt(sizes);
   std::mt19937_64 rng(42);
-  FillRandom(ldlt, rng);
+  if (primal > 0) {
+    FillKkt(ldlt, primal, rng);
+  } else {
+    FillRandom(ldlt, rng);
+  }
   std::vector<double> rhs(static_cast<std::size_t>(ldlt.dimension()) * 8, 1.0);
   bool ok = true;
   const int reps = ldlt.dimension() > 1000 ? 201 : 2001;
@@ -80,5 +116,8 @@ int main() {
   std::vector<int> b15(61, 28);
   b15.front() = 2;
   Row("b15", b15);
+  // The same sizes with KKT-shaped values: 8 of 14 and 15 of 28 rows are variables.
+  Row("online kkt", online, 8);
+  Row("b15 kkt", b15, 15);
   return 0;
 }

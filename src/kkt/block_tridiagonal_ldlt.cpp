@@ -239,6 +239,7 @@ void BlockTridiagonalLdlt::apply_delta_inverse(int s, double* rhs, int ld, int n
 }
 
 // The same arithmetic as apply_delta_inverse on X = Xt^T: row k of X is column k of Xt.
+ICEPLAN_KKT_VECTOR_CLONES
 void BlockTridiagonalLdlt::apply_delta_inverse_transposed(int s, double* xt, int ldt) const {
   const int n = sizes_[s];
   const double* d = d_.data() + a_off_[s];
@@ -334,7 +335,6 @@ bool BlockTridiagonalLdlt::factor() {
 // Forward:  y_s = L_s^{-1} P^T w_s and w_{s+1} = b_{s+1} - Z_s^T y_s (= B_s^T D_s^{-1} w_s).
 // Backward: x_s = P L_s^{-T} (Delta^{-1} y_s - Z_s x_{s+1}) (= D_s^{-1} (w_s - B_s x_{s+1})).
 // Each stage factor is split across the two sweeps, so no D_s^{-1} B_s is ever needed.
-ICEPLAN_KKT_VECTOR_CLONES
 void BlockTridiagonalLdlt::solve(double* rhs, int nrhs) const {
   assert(factored_);
   if (dim_ == 0 || nrhs <= 0) return;
@@ -362,7 +362,6 @@ void BlockTridiagonalLdlt::solve(double* rhs, int nrhs) const {
   }
 }
 
-ICEPLAN_KKT_VECTOR_CLONES
 void BlockTridiagonalLdlt::multiply(const double* x, double* y, int nrhs) const {
   if (dim_ == 0 || nrhs <= 0) return;
   const int S = num_stages();

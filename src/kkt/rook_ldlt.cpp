@@ -36,6 +36,10 @@ void symmetric_rank1_lower(int count, double alpha, const double* __restrict x,
   }
 }
 
+// Rows of a 2x2 pivot's update whose multipliers fit the stack buffer (larger blocks divide
+// per element, as dsytf2_rk does).
+constexpr int kQuotientRows = 64;
+
 }  // namespace
 
 // Comments give the Fortran statements of dsytf2_rk.f (LAPACK 3.11.0, UPLO = 'L'), whose
@@ -145,14 +149,32 @@ int rook_ldlt_lower(int n, double* a, int lda, double* e, int* ipiv) {
           const double d11 = at(k + 1, k + 1) / d21;
           const double d22 = at(k, k) / d21;
           const double t = 1.0 / (d11 * d22 - 1.0);
-          for (int j = k + 2; j < n; ++j) {
-            const double wk = t * (d11 * at(j, k) - at(j, k + 1));
-            const double wkp1 = t * (d22 * at(j, k + 1) - at(j, k));
-            for (int i = j; i < n; ++i) {
-              at(i, j) = at(i, j) - (at(i, k) / d21) * wk - (at(i, k + 1) / d21) * wkp1;
+          // quotient0(i) = A(i,k) / D21 and quotient1(i) = A(i,k+1) / D21 are the same for
+          // every column j; rows i >= j of columns k, k+1 are still the originals when column j
+          // is updated, so dividing once per row gives the same values as dividing per element.
+          const auto update = [&](const auto& quotient0, const auto& quotient1) {
+            for (int j = k + 2; j < n; ++j) {
+              const double wk = t * (d11 * at(j, k) - at(j, k + 1));
+              const double wkp1 = t * (d22 * at(j, k + 1) - at(j, k));
+              double* aj = &at(0, j);
+              for (int i = j; i < n; ++i) aj[i] = aj[i] - quotient0(i) * wk - quotient1(i) * wkp1;
+              at(j, k) = wk / d21;
+              at(j, k + 1) = wkp1 / d21;
             }
-            at(j, k) = wk / d21;
-            at(j, k + 1) = wkp1 / d21;
+          };
+          const int rows = n - k - 2;
+          if (rows <= kQuotientRows) {
+            double q0[kQuotientRows];
+            double q1[kQuotientRows];
+            const int first = k + 2;
+            for (int i = first; i < n; ++i) {
+              q0[i - first] = at(i, k) / d21;
+              q1[i - first] = at(i, k + 1) / d21;
+            }
+            update([&](int i) { return q0[i - first]; }, [&](int i) { return q1[i - first]; });
+          } else {
+            update([&](int i) { return at(i, k) / d21; },
+                   [&](int i) { return at(i, k + 1) / d21; });
           }
         }
         e[k] = at(k + 1, k);

@@ -1,6 +1,6 @@
 // ICEPLAN_KKT_VECTOR_CLONES, put before a function definition of the KKT kernels' callers.
 //
-// The factorization's and solve's entry points are compiled twice, for AVX2 and for baseline
+// The factorization's and solve's functions are compiled twice, for AVX2 and for baseline
 // x86-64, and the loader picks one (GCC function multiversioning): the inlined kernels then run
 // 4 doubles per instruction where the CPU has AVX2. Deliberately not "fma": a fused multiply-add
 // rounds once instead of twice, so results would differ between machines; with AVX2 alone both

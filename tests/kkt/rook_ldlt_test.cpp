@@ -84,7 +84,7 @@ void expect_same(int n, const Factors& got, const Factors& want) {
 TEST(RookLdlt, MatchesLapackOnKktBlocks) {
   std::mt19937 rng(17);
   int two_by_two = 0;
-  for (int n : {1, 2, 3, 5, 8, 12, 14, 28, 40, 64}) {
+  for (int n : {1, 2, 3, 5, 8, 12, 14, 28, 40, 64, 67, 80}) {
     for (int trial = 0; trial < 6; ++trial) {
       const int primal = trial % 3 == 0 ? n : (n * 7) / 12;
       const double diagonal = trial % 2 == 0 ? 0.0 : -1e-9;
