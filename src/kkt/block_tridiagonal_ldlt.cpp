@@ -101,6 +101,8 @@ BlockTridiagonalLdlt::BlockTridiagonalLdlt(std::vector<int> stage_sizes)
   }
   zt_.assign(zt_off_[S], 0.0);
   wt_.assign(max_coupling, 0.0);
+  row_order_.assign(
+      sizes_.empty() ? 1 : std::size_t(*std::max_element(sizes_.begin(), sizes_.end())) + 1, 0);
 }
 
 double* BlockTridiagonalLdlt::coupling_block(int s) {
@@ -308,18 +310,12 @@ bool BlockTridiagonalLdlt::factor() {
     const int mp = kernels::padded(m);
     double* wt = wt_.data();
     double* zt = zt_.data() + zt_off_[s];
-    kernels::transpose(n, m, b_.data() + b_off_[s], n, wt, mp);
-    if (mp > m) {  // the scratch served other sizes before: its padding rows must be zeros
-      for (int k = 0; k < n; ++k) std::fill_n(wt + std::size_t(k) * mp + m, mp - m, 0.0);
-    }
+    // P_s^T B_s: the interchanges in formation order, applied to the row indices.
     const int* piv = ipiv_.data() + offsets_[s];
-    for (int k = 0; k < n; ++k) {
-      const int kp = std::abs(piv[k]) - 1;
-      if (kp != k) {
-        std::swap_ranges(wt + std::size_t(k) * mp, wt + std::size_t(k + 1) * mp,
-                         wt + std::size_t(kp) * mp);
-      }
-    }
+    int* rows = row_order_.data();
+    for (int k = 0; k < n; ++k) rows[k] = k;
+    for (int k = 0; k < n; ++k) std::swap(rows[k], rows[std::abs(piv[k]) - 1]);
+    kernels::gather_rows_transposed(n, rows, m, b_.data() + b_off_[s], n, wt, mp);
     kernels::unit_lower_solve_transposed(mp, n, d, n, wt, mp);
     std::copy(wt, wt + std::size_t(mp) * n, zt);
     apply_delta_inverse_transposed(s, zt, mp);

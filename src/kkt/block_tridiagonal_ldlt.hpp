@@ -123,6 +123,7 @@ class BlockTridiagonalLdlt {
   std::vector<double> zt_;  // Z_s^T = (Delta_s^{-1} L_s^{-1} P_s^T B_s)^T, m x n, m padded
   std::vector<std::size_t> zt_off_;  // offset of Z_s^T in zt_
   std::vector<double> wt_;           // scratch for W_s^T = (L_s^{-1} P_s^T B_s)^T, padded
+  std::vector<int> row_order_;       // scratch: the rows of B_s in the order of P_s^T B_s
 
   double pivot_tolerance_ = 1e-14;
   double scale_ = 0.0;

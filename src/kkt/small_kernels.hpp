@@ -249,12 +249,16 @@ inline void symm_lower(int n, int nrhs, const double* __restrict a, int lda,
   }
 }
 
-// At := A^T, A m x n.
-inline void transpose(int m, int n, const double* __restrict a, int lda, double* __restrict at,
-                      int ldat) {
-  for (int j = 0; j < n; ++j) {
-    const double* aj = a + std::size_t(j) * lda;
-    for (int i = 0; i < m; ++i) at[j + std::size_t(i) * ldat] = aj[i];
+// At := (P A)^T, padded: column k of At (ldat >= m rows) is row rows[k] of A (m columns,
+// leading dimension lda), followed by ldat - m zeros; k = 0..count-1. A transpose and a row
+// permutation in one pass, writing along At's columns.
+inline void gather_rows_transposed(int count, const int* rows, int m, const double* __restrict a,
+                                   int lda, double* __restrict at, int ldat) {
+  for (int k = 0; k < count; ++k) {
+    const double* row = a + rows[k];
+    double* column = at + std::size_t(k) * ldat;
+    for (int c = 0; c < m; ++c) column[c] = row[std::size_t(c) * lda];
+    for (int c = m; c < ldat; ++c) column[c] = 0.0;
   }
 }
 

@@ -152,13 +152,16 @@ TEST(SmallKernels, SymmetricProductReadsOnlyTheLowerTriangle) {
   }
 }
 
-TEST(SmallKernels, TransposeCopiesIntoALargerLeadingDimension) {
+TEST(SmallKernels, GatherRowsTransposedPermutesAndPadsWithZeros) {
   std::mt19937 rng(5);
   const Matrix a = random_matrix(5, 3, rng);
+  const int rows[] = {3, 0, 4, 1, 2};
   Matrix at = Matrix::Constant(kernels::padded(3), 5, -1.0);
-  kernels::transpose(5, 3, a.data(), 5, at.data(), static_cast<int>(at.rows()));
-  EXPECT_EQ(Matrix(at.topRows(3)), Matrix(a.transpose()));
-  EXPECT_TRUE((at.bottomRows(at.rows() - 3).array() == -1.0).all()) << "padding left alone";
+  kernels::gather_rows_transposed(5, rows, 3, a.data(), 5, at.data(), static_cast<int>(at.rows()));
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(Matrix(at.col(k).head(3)), Matrix(a.row(rows[k]).transpose())) << "column " << k;
+  }
+  EXPECT_TRUE(at.bottomRows(at.rows() - 3).isZero(0.0)) << "padding rows are zeros";
 }
 
 }  // namespace
