@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <utility>
 
 namespace iceplan::kkt {
@@ -168,6 +169,20 @@ bool KktSolver::learn_structure(const Ipopt::Index* ia, const Ipopt::Index* ja, 
       return false;
     }
   }
+  std::vector<int> by_destination(static_cast<std::size_t>(nonzeros_));
+  for (int k = 0; k < nonzeros_; ++k) by_destination[k] = k;
+  std::stable_sort(by_destination.begin(), by_destination.end(), [this](int a, int b) {
+    return std::less<>{}(destination_[a], destination_[b]);
+  });
+  assigned_triplets_.clear();
+  added_triplets_.clear();
+  for (std::size_t i = 0; i < by_destination.size(); ++i) {
+    const int k = by_destination[i];
+    const bool first = i == 0 || destination_[by_destination[i - 1]] != destination_[k];
+    (first ? assigned_triplets_ : added_triplets_).push_back(k);
+  }
+  // Each entry's additions in triplet order.
+  std::sort(added_triplets_.begin(), added_triplets_.end());
   return true;
 }
 
@@ -185,8 +200,9 @@ double* KktSolver::GetValuesArrayPtr() {
 
 bool KktSolver::factor_structured() {
   const auto start = Clock::now();
-  ldlt_->set_zero();
-  for (int k = 0; k < nonzeros_; ++k) *destination_[k] += values_[k];
+  // The same sums as zeroing and adding every triplet in order: 0 + v1, then + v2, ...
+  for (int k : assigned_triplets_) *destination_[k] = 0.0 + values_[k];
+  for (int k : added_triplets_) *destination_[k] += values_[k];
   const bool ok = ldlt_->factor();
   record_.factor_wall_s += seconds_since(start);
   ++record_.structured_factorizations;

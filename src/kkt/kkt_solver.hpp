@@ -108,6 +108,10 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
   std::unique_ptr<BlockTridiagonalLdlt> ldlt_;
   std::vector<int> stage_position_;   // row of the augmented system -> row in stage order
   std::vector<double*> destination_;  // triplet -> the block entry it adds into
+  // The triplets by destination: each entry's first triplet is assigned, the others added in
+  // triplet order, so no factorization has to zero the blocks first (entries no triplet
+  // reaches stay zero from learn_structure()).
+  std::vector<int> assigned_triplets_, added_triplets_;
   std::vector<double> rhs_, solution_, work_;
   bool refactor_pending_ = false;  // IncreaseQuality() asks for a stricter factorization
   int negative_eigenvalues_ = 0;
