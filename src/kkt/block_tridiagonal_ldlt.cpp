@@ -34,32 +34,79 @@ inline double max_abs_from_bits(AbsBits largest) {
                                  : std::numeric_limits<double>::quiet_NaN();
 }
 
-double MaxAbs(const double* v, std::size_t n) {
-  AbsBits largest = 0;
-  for (std::size_t i = 0; i < n; ++i) largest = std::max(largest, abs_bits(v[i]));
+// abs_bits of kRows doubles at once; kept as the lane-wise max of groups.
+typedef AbsBits BitsVec __attribute__((vector_size(kernels::kRows * sizeof(AbsBits))));
+
+inline void max_bits(BitsVec& largest, const double* p, const BitsVec& keep) {
+  kernels::Vec v;
+  kernels::load(v, p);
+  BitsVec bits;
+  __builtin_memcpy(&bits, &v, sizeof bits);
+  bits &= keep & AbsBits{0x7fff'ffff'ffff'ffff};
+  largest = bits > largest ? bits : largest;
+}
+
+inline AbsBits lane_max(const BitsVec& v) {
+  AbsBits m = v[0];
+  for (int q = 1; q < kernels::kRows; ++q) m = std::max(m, v[q]);
+  return m;
+}
+
+constexpr BitsVec kKeepAll = {-1, -1, -1, -1};
+constexpr BitsVec kLane = {0, 1, 2, 3};
+static_assert(kernels::kRows == 4);
+
+ICEPLAN_KKT_VECTOR_CLONES double MaxAbs(const double* v, std::size_t n) {
+  constexpr std::size_t kGroup = kernels::kRows;
+  BitsVec largest0 = {};
+  BitsVec largest1 = {};  // two accumulators: the compare/blend latency is the bound
+  std::size_t i = 0;
+  for (; i + 2 * kGroup <= n; i += 2 * kGroup) {
+    max_bits(largest0, v + i, kKeepAll);
+    max_bits(largest1, v + i + kGroup, kKeepAll);
+  }
+  AbsBits largest = std::max(lane_max(largest0), lane_max(largest1));
+  for (; i < n; ++i) largest = std::max(largest, abs_bits(v[i]));
   return max_abs_from_bits(largest);
 }
 
+// Largest abs_bits of rows j..n-1 of a column (and, with copy, copies those rows into `to`):
+// whole groups of kRows from row j rounded down, masked below row j, then the last rows one by
+// one. A group may copy rows above j too, the same entries to the same places: the blocks'
+// strict upper triangles are never read.
+template <bool copy>
+inline AbsBits column_max_bits(const double* column, double* to, int j, int n) {
+  BitsVec largest = {};
+  int g = j & ~(kernels::kRows - 1);
+  for (; g + kernels::kRows <= n; g += kernels::kRows) {
+    const BitsVec lane = kLane + g;
+    max_bits(largest, column + g, lane >= j);
+    if constexpr (copy) __builtin_memcpy(to + g, column + g, kernels::kRows * sizeof(double));
+  }
+  AbsBits m = lane_max(largest);
+  for (int i = std::max(g, j); i < n; ++i) {
+    m = std::max(m, abs_bits(column[i]));
+    if constexpr (copy) to[i] = column[i];
+  }
+  return m;
+}
+
 // The same over the lower triangle of an n x n block.
-double MaxAbsLower(const double* a, int n) {
+ICEPLAN_KKT_VECTOR_CLONES double MaxAbsLower(const double* a, int n) {
   AbsBits largest = 0;
   for (int j = 0; j < n; ++j) {
-    const double* column = a + std::size_t(j) * n;
-    for (int i = j; i < n; ++i) largest = std::max(largest, abs_bits(column[i]));
+    largest = std::max(largest, column_max_bits<false>(a + std::size_t(j) * n, nullptr, j, n));
   }
   return max_abs_from_bits(largest);
 }
 
 // MaxAbsLower(a, n) while copying that lower triangle into d: one pass over the block.
-double CopyLowerMaxAbs(const double* __restrict a, double* __restrict d, int n) {
+ICEPLAN_KKT_VECTOR_CLONES double CopyLowerMaxAbs(const double* __restrict a, double* __restrict d,
+                                                 int n) {
   AbsBits largest = 0;
   for (int j = 0; j < n; ++j) {
     const std::size_t column = std::size_t(j) * n;
-    for (int i = j; i < n; ++i) {
-      const double v = a[column + i];
-      d[column + i] = v;
-      largest = std::max(largest, abs_bits(v));
-    }
+    largest = std::max(largest, column_max_bits<true>(a + column, d + column, j, n));
   }
   return max_abs_from_bits(largest);
 }
