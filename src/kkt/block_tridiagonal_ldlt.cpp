@@ -58,14 +58,17 @@ static_assert(kernels::kRows == 4);
 
 ICEPLAN_KKT_VECTOR_CLONES double MaxAbs(const double* v, std::size_t n) {
   constexpr std::size_t kGroup = kernels::kRows;
-  BitsVec largest0 = {};
-  BitsVec largest1 = {};  // two accumulators: the compare/blend latency is the bound
+  AbsBits largest = 0;
   std::size_t i = 0;
-  for (; i + 2 * kGroup <= n; i += 2 * kGroup) {
-    max_bits(largest0, v + i, kKeepAll);
-    max_bits(largest1, v + i + kGroup, kKeepAll);
+  if (wide_vectors()) {
+    BitsVec largest0 = {};
+    BitsVec largest1 = {};  // two accumulators: the compare/blend latency is the bound
+    for (; i + 2 * kGroup <= n; i += 2 * kGroup) {
+      max_bits(largest0, v + i, kKeepAll);
+      max_bits(largest1, v + i + kGroup, kKeepAll);
+    }
+    largest = std::max(lane_max(largest0), lane_max(largest1));
   }
-  AbsBits largest = std::max(lane_max(largest0), lane_max(largest1));
   for (; i < n; ++i) largest = std::max(largest, abs_bits(v[i]));
   return max_abs_from_bits(largest);
 }
@@ -76,14 +79,17 @@ ICEPLAN_KKT_VECTOR_CLONES double MaxAbs(const double* v, std::size_t n) {
 // strict upper triangles are never read.
 template <bool copy>
 inline AbsBits column_max_bits(const double* column, double* to, int j, int n) {
-  BitsVec largest = {};
-  int g = j & ~(kernels::kRows - 1);
-  for (; g + kernels::kRows <= n; g += kernels::kRows) {
-    const BitsVec lane = kLane + g;
-    max_bits(largest, column + g, lane >= j);
-    if constexpr (copy) __builtin_memcpy(to + g, column + g, kernels::kRows * sizeof(double));
+  AbsBits m = 0;
+  int g = j;
+  if (wide_vectors()) {
+    BitsVec largest = {};
+    for (g = j & ~(kernels::kRows - 1); g + kernels::kRows <= n; g += kernels::kRows) {
+      const BitsVec lane = kLane + g;
+      max_bits(largest, column + g, lane >= j);
+      if constexpr (copy) __builtin_memcpy(to + g, column + g, kernels::kRows * sizeof(double));
+    }
+    m = lane_max(largest);
   }
-  AbsBits m = lane_max(largest);
   for (int i = std::max(g, j); i < n; ++i) {
     m = std::max(m, abs_bits(column[i]));
     if constexpr (copy) to[i] = column[i];
@@ -334,6 +340,7 @@ bool BlockTridiagonalLdlt::factor() {
         MaxKeepNaN(scale_, CopyLowerMaxAbs(diagonal_block(s), d_.data() + a_off_[s], sizes_[s]));
   }
   const double threshold = pivot_tolerance_ * scale_;
+  const bool wide = wide_vectors();
 
   for (int s = 0; s < S; ++s) {
     const int n = sizes_[s];
@@ -363,12 +370,21 @@ bool BlockTridiagonalLdlt::factor() {
     for (int k = 0; k < n; ++k) rows[k] = k;
     for (int k = 0; k < n; ++k) std::swap(rows[k], rows[std::abs(piv[k]) - 1]);
     kernels::gather_rows_transposed(n, rows, m, b_.data() + b_off_[s], n, wt, mp);
-    kernels::unit_lower_solve_transposed(mp, n, d, n, wt, mp);
+    if (wide) {
+      kernels::unit_lower_solve_transposed(mp, n, d, n, wt, mp);
+    } else {
+      kernels::unit_lower_solve_transposed_scalar(mp, n, d, n, wt, mp);
+    }
     std::copy(wt, wt + std::size_t(mp) * n, zt);
     apply_delta_inverse_transposed(s, zt, mp);
     // D_{s+1} = A_{s+1} - W^T Z, lower triangle only: the stage LDL^T reads nothing else, so the
     // result is symmetric by construction.
-    kernels::schur_lower_update_transposed(m, n, wt, zt, mp, d_.data() + a_off_[s + 1], m);
+    double* next = d_.data() + a_off_[s + 1];
+    if (wide) {
+      kernels::schur_lower_update_transposed(m, n, wt, zt, mp, next, m);
+    } else {
+      kernels::schur_lower_update_transposed_scalar(m, n, wt, zt, mp, next, m);
+    }
   }
   factored_ = true;
   return true;

@@ -122,6 +122,66 @@ inline void schur_lower_update_transposed(int m, int n, const double* wt, const 
   }
 }
 
+// Column j of X (mp rows, mp a multiple of kRows) -= f * column k. Helper of the transposed
+// triangular solve below.
+inline void column_axpy(int mp, double f, const double* __restrict xk, double* __restrict xj) {
+  for (int r = 0; r < mp; r += kRows) {
+    for (int q = 0; q < kRows; ++q) xj[r + q] -= f * xk[r + q];
+  }
+}
+
+// unit_lower_solve_transposed without GCC vectors, for CPUs without AVX2 (where a Vec is two
+// SSE2 halves that GCC keeps in memory): X := X L^{-T}, X mp x n padded, L unit lower triangular n
+// x n: the same operations on each element, in the same order, as unit_lower_solve on X^T (dtrsm
+// 'L','L','N','U'), but along rows of length mp instead of columns of length n - k. A zero
+// L(i,k) is skipped (reference BLAS skips a zero X^T(k,j) instead: for finite values both
+// subtract an exact zero, so the results are the same).
+inline void unit_lower_solve_transposed_scalar(int mp, int n, const double* l, int ldl, double* x,
+                                               int ldx) {
+  for (int k = 0; k < n; ++k) {
+    const double* lk = l + std::size_t(k) * ldl;
+    const double* xk = x + std::size_t(k) * ldx;
+    for (int i = k + 1; i < n; ++i) {
+      if (lk[i] != 0.0) column_axpy(mp, lk[i], xk, x + std::size_t(i) * ldx);
+    }
+  }
+}
+
+// schur_lower_update_transposed without GCC vectors, for CPUs without AVX2: the lower
+// triangle of C := C - W^T Z, W and Z n x m, both given transposed and padded (Wt, Zt mp x n, mp =
+// padded(m)). The Schur update of a block LDL^T, in tiles of kRows x 2 entries accumulated over p =
+// 0..n-1 in order (the dot products of dgemm 'T','N'), so each tile's 8 sums stay in registers.
+// Writes nothing above the diagonal.
+inline void schur_lower_update_transposed_scalar(int m, int n, const double* wt, const double* zt,
+                                                 int ldt, double* c, int ldc) {
+  for (int i0 = 0; i0 < m; i0 += kRows) {
+    for (int j0 = 0; j0 < m && j0 < i0 + kRows; j0 += 2) {
+      double acc0[kRows] = {};
+      double acc1[kRows] = {};
+      for (int p = 0; p < n; ++p) {
+        const double* w = wt + std::size_t(p) * ldt + i0;
+        const double z0 = zt[std::size_t(p) * ldt + j0];
+        const double z1 = zt[std::size_t(p) * ldt + j0 + 1];  // row j0 + 1 < ldt: padded
+        for (int q = 0; q < kRows; ++q) {
+          acc0[q] += w[q] * z0;
+          acc1[q] += w[q] * z1;
+        }
+      }
+      const int rows = m - i0 < kRows ? m - i0 : kRows;
+      double* c0 = c + std::size_t(j0) * ldc;
+      for (int q = 0; q < rows; ++q) {
+        if (i0 + q >= j0) c0[i0 + q] = -acc0[q] + c0[i0 + q];
+      }
+      if (j0 + 1 < m) {
+        double* c1 = c0 + ldc;
+        for (int q = 0; q < rows; ++q) {
+          if (i0 + q >= j0 + 1) c1[i0 + q] = -acc1[q] + c1[i0 + q];
+        }
+      }
+    }
+  }
+}
+
 // B := L^{-1} B, L unit lower triangular n x n (dtrsm 'L','L','N','U', alpha = 1).
 inline void unit_lower_solve(int n, int nrhs, const double* l, int ldl, double* b, int ldb) {
   for (int j = 0; j < nrhs; ++j) {

@@ -12,3 +12,19 @@
 #else
 #define ICEPLAN_KKT_VECTOR_CLONES
 #endif
+
+namespace iceplan::kkt {
+
+// Whether the AVX2 versions run. The kernels written on GCC vectors (kernels::Vec) pay only
+// there: without AVX a 4-wide Vec is two SSE2 halves that GCC keeps in memory, so the baseline
+// versions call the kernels' _scalar forms (the same sums in the same order) instead.
+inline bool wide_vectors() {
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2;
+#else
+  return false;
+#endif
+}
+
+}  // namespace iceplan::kkt

@@ -135,6 +135,35 @@ TEST(SmallKernels, SchurUpdateWritesExactlyTheLowerTriangle) {
   }
 }
 
+// The _scalar forms (the baseline-x86-64 path) against the GCC-vector forms (the AVX2 path):
+// the same sums in the same order, so the same bits, including exact zeros in L.
+TEST(SmallKernels, ScalarFormsMatchTheVectorForms) {
+  std::mt19937 rng(6);
+  for (int m : kSizes) {
+    for (int n : {1, 2, 6, 13, 14, 28}) {
+      SCOPED_TRACE(::testing::Message() << "m " << m << " n " << n);
+      const Matrix l = unit_lower(n, rng);
+      const Matrix xt0 = padded_rows(random_matrix(m, n, rng));
+      const int mp = static_cast<int>(xt0.rows());
+      Matrix vector_form = xt0;
+      Matrix scalar_form = xt0;
+      kernels::unit_lower_solve_transposed(mp, n, l.data(), n, vector_form.data(), mp);
+      kernels::unit_lower_solve_transposed_scalar(mp, n, l.data(), n, scalar_form.data(), mp);
+      EXPECT_EQ(vector_form, scalar_form);
+
+      const Matrix wt = padded_rows(random_matrix(m, n, rng));
+      const Matrix zt = padded_rows(random_matrix(m, n, rng));
+      const Matrix c0 = random_matrix(m, m, rng);
+      Matrix c_vector = c0;
+      Matrix c_scalar = c0;
+      kernels::schur_lower_update_transposed(m, n, wt.data(), zt.data(), mp, c_vector.data(), m);
+      kernels::schur_lower_update_transposed_scalar(m, n, wt.data(), zt.data(), mp, c_scalar.data(),
+                                                    m);
+      EXPECT_EQ(c_vector, c_scalar);
+    }
+  }
+}
+
 TEST(SmallKernels, SymmetricProductReadsOnlyTheLowerTriangle) {
   std::mt19937 rng(4);
   for (int n : kSizes) {
