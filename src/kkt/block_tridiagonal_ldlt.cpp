@@ -2,10 +2,13 @@
 
 #include "kkt/rook_ldlt.hpp"
 #include "kkt/small_kernels.hpp"
+#include "kkt/vector_clones.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <utility>
@@ -13,34 +16,105 @@
 namespace iceplan::kkt {
 namespace {
 
-// The largest |v_i|, or NaN when some v_i is not finite, so that a NaN or infinite entry of a
-// matrix, residual or solution fails every "<= tolerance" test (std::max alone drops a NaN).
-double MaxAbs(const double* v, std::size_t n) {
-  constexpr double kLargest = std::numeric_limits<double>::max();
-  double m = 0.0;
-  bool finite = true;
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a = std::abs(v[i]);
-    m = std::max(m, a);
-    finite &= a <= kLargest;  // false for NaN and inf
+// |v| by its IEEE-754 bits. For non-negative doubles the integer order is the numeric order,
+// and every infinity or NaN lies at or above the bits of +inf, so a single integer max gives
+// both the largest |v_i| and whether some v_i is not finite. Unlike a floating-point max that
+// has to keep NaNs, it compiles to branch-free (and, with SSE4.2 or later, vector) code.
+using AbsBits = std::int64_t;
+constexpr AbsBits kInfinityBits = 0x7ff0'0000'0000'0000;
+
+inline AbsBits abs_bits(double v) {
+  return std::bit_cast<AbsBits>(v) & AbsBits{0x7fff'ffff'ffff'ffff};
+}
+
+// The largest |v_i| given max abs_bits, or NaN when some v_i is not finite, so that a NaN or
+// infinite entry of a matrix, residual or solution fails every "<= tolerance" test.
+inline double max_abs_from_bits(AbsBits largest) {
+  return largest < kInfinityBits ? std::bit_cast<double>(largest)
+                                 : std::numeric_limits<double>::quiet_NaN();
+}
+
+// abs_bits of kRows doubles at once; kept as the lane-wise max of groups.
+typedef AbsBits BitsVec __attribute__((vector_size(kernels::kRows * sizeof(AbsBits))));
+
+inline void max_bits(BitsVec& largest, const double* p, const BitsVec& keep) {
+  kernels::Vec v;
+  kernels::load(v, p);
+  BitsVec bits;
+  __builtin_memcpy(&bits, &v, sizeof bits);
+  bits &= keep & AbsBits{0x7fff'ffff'ffff'ffff};
+  largest = bits > largest ? bits : largest;
+}
+
+inline AbsBits lane_max(const BitsVec& v) {
+  AbsBits m = v[0];
+  for (int q = 1; q < kernels::kRows; ++q) m = std::max(m, v[q]);
+  return m;
+}
+
+constexpr BitsVec kKeepAll = {-1, -1, -1, -1};
+constexpr BitsVec kLane = {0, 1, 2, 3};
+static_assert(kernels::kRows == 4);
+
+ICEPLAN_KKT_VECTOR_CLONES double MaxAbs(const double* v, std::size_t n) {
+  constexpr std::size_t kGroup = kernels::kRows;
+  AbsBits largest = 0;
+  std::size_t i = 0;
+  if (wide_vectors()) {
+    BitsVec largest0 = {};
+    BitsVec largest1 = {};  // two accumulators: the compare/blend latency is the bound
+    for (; i + 2 * kGroup <= n; i += 2 * kGroup) {
+      max_bits(largest0, v + i, kKeepAll);
+      max_bits(largest1, v + i + kGroup, kKeepAll);
+    }
+    largest = std::max(lane_max(largest0), lane_max(largest1));
   }
-  return finite ? m : std::numeric_limits<double>::quiet_NaN();
+  for (; i < n; ++i) largest = std::max(largest, abs_bits(v[i]));
+  return max_abs_from_bits(largest);
+}
+
+// Largest abs_bits of rows j..n-1 of a column (and, with copy, copies those rows into `to`):
+// whole groups of kRows from row j rounded down, masked below row j, then the last rows one by
+// one. A group may copy rows above j too, the same entries to the same places: the blocks'
+// strict upper triangles are never read.
+template <bool copy>
+inline AbsBits column_max_bits(const double* column, double* to, int j, int n) {
+  AbsBits m = 0;
+  int g = j;
+  if (wide_vectors()) {
+    BitsVec largest = {};
+    for (g = j & ~(kernels::kRows - 1); g + kernels::kRows <= n; g += kernels::kRows) {
+      const BitsVec lane = kLane + g;
+      max_bits(largest, column + g, lane >= j);
+      if constexpr (copy) __builtin_memcpy(to + g, column + g, kernels::kRows * sizeof(double));
+    }
+    m = lane_max(largest);
+  }
+  for (int i = std::max(g, j); i < n; ++i) {
+    m = std::max(m, abs_bits(column[i]));
+    if constexpr (copy) to[i] = column[i];
+  }
+  return m;
 }
 
 // The same over the lower triangle of an n x n block.
-double MaxAbsLower(const double* a, int n) {
-  constexpr double kLargest = std::numeric_limits<double>::max();
-  double m = 0.0;
-  bool finite = true;
+ICEPLAN_KKT_VECTOR_CLONES double MaxAbsLower(const double* a, int n) {
+  AbsBits largest = 0;
   for (int j = 0; j < n; ++j) {
-    const double* column = a + std::size_t(j) * n;
-    for (int i = j; i < n; ++i) {
-      const double v = std::abs(column[i]);
-      m = std::max(m, v);
-      finite &= v <= kLargest;
-    }
+    largest = std::max(largest, column_max_bits<false>(a + std::size_t(j) * n, nullptr, j, n));
   }
-  return finite ? m : std::numeric_limits<double>::quiet_NaN();
+  return max_abs_from_bits(largest);
+}
+
+// MaxAbsLower(a, n) while copying that lower triangle into d: one pass over the block.
+ICEPLAN_KKT_VECTOR_CLONES double CopyLowerMaxAbs(const double* __restrict a, double* __restrict d,
+                                                 int n) {
+  AbsBits largest = 0;
+  for (int j = 0; j < n; ++j) {
+    const std::size_t column = std::size_t(j) * n;
+    largest = std::max(largest, column_max_bits<true>(a + column, d + column, j, n));
+  }
+  return max_abs_from_bits(largest);
 }
 
 // max(a, b) that keeps a NaN of either.
@@ -80,6 +154,8 @@ BlockTridiagonalLdlt::BlockTridiagonalLdlt(std::vector<int> stage_sizes)
   }
   zt_.assign(zt_off_[S], 0.0);
   wt_.assign(max_coupling, 0.0);
+  row_order_.assign(
+      sizes_.empty() ? 1 : std::size_t(*std::max_element(sizes_.begin(), sizes_.end())) + 1, 0);
 }
 
 double* BlockTridiagonalLdlt::coupling_block(int s) {
@@ -218,6 +294,7 @@ void BlockTridiagonalLdlt::apply_delta_inverse(int s, double* rhs, int ld, int n
 }
 
 // The same arithmetic as apply_delta_inverse on X = Xt^T: row k of X is column k of Xt.
+ICEPLAN_KKT_VECTOR_CLONES
 void BlockTridiagonalLdlt::apply_delta_inverse_transposed(int s, double* xt, int ldt) const {
   const int n = sizes_[s];
   const double* d = d_.data() + a_off_[s];
@@ -247,6 +324,7 @@ void BlockTridiagonalLdlt::apply_delta_inverse_transposed(int s, double* xt, int
 // B_s^T D_s^{-1} B_s = W_s^T Delta^{-1} W_s = W_s^T Z_s. Forming it this way costs one
 // triangular solve plus a lower-triangle-only product (about n^3 + n^3 flops for square
 // blocks) instead of a full D_s^{-1} B_s solve plus a full product (2n^3 + 2n^3).
+ICEPLAN_KKT_VECTOR_CLONES
 bool BlockTridiagonalLdlt::factor() {
   const int S = num_stages();
   factored_ = false;
@@ -255,12 +333,14 @@ bool BlockTridiagonalLdlt::factor() {
   num_pos_ = 0;
   growth_ = 0.0;
 
+  // The factorization reads only the lower triangles of d_, so only those are copied.
   scale_ = MaxAbs(b_.data(), b_.size());
   for (int s = 0; s < S; ++s) {
-    scale_ = MaxKeepNaN(scale_, MaxAbsLower(diagonal_block(s), sizes_[s]));
+    scale_ =
+        MaxKeepNaN(scale_, CopyLowerMaxAbs(diagonal_block(s), d_.data() + a_off_[s], sizes_[s]));
   }
   const double threshold = pivot_tolerance_ * scale_;
-  std::copy(a_.begin(), a_.end(), d_.begin());
+  const bool wide = wide_vectors();
 
   for (int s = 0; s < S; ++s) {
     const int n = sizes_[s];
@@ -284,24 +364,27 @@ bool BlockTridiagonalLdlt::factor() {
     const int mp = kernels::padded(m);
     double* wt = wt_.data();
     double* zt = zt_.data() + zt_off_[s];
-    kernels::transpose(n, m, b_.data() + b_off_[s], n, wt, mp);
-    if (mp > m) {  // the scratch served other sizes before: its padding rows must be zeros
-      for (int k = 0; k < n; ++k) std::fill_n(wt + std::size_t(k) * mp + m, mp - m, 0.0);
-    }
+    // P_s^T B_s: the interchanges in formation order, applied to the row indices.
     const int* piv = ipiv_.data() + offsets_[s];
-    for (int k = 0; k < n; ++k) {
-      const int kp = std::abs(piv[k]) - 1;
-      if (kp != k) {
-        std::swap_ranges(wt + std::size_t(k) * mp, wt + std::size_t(k + 1) * mp,
-                         wt + std::size_t(kp) * mp);
-      }
+    int* rows = row_order_.data();
+    for (int k = 0; k < n; ++k) rows[k] = k;
+    for (int k = 0; k < n; ++k) std::swap(rows[k], rows[std::abs(piv[k]) - 1]);
+    kernels::gather_rows_transposed(n, rows, m, b_.data() + b_off_[s], n, wt, mp);
+    if (wide) {
+      kernels::unit_lower_solve_transposed(mp, n, d, n, wt, mp);
+    } else {
+      kernels::unit_lower_solve_transposed_scalar(mp, n, d, n, wt, mp);
     }
-    kernels::unit_lower_solve_transposed(mp, n, d, n, wt, mp);
     std::copy(wt, wt + std::size_t(mp) * n, zt);
     apply_delta_inverse_transposed(s, zt, mp);
     // D_{s+1} = A_{s+1} - W^T Z, lower triangle only: the stage LDL^T reads nothing else, so the
     // result is symmetric by construction.
-    kernels::schur_lower_update_transposed(m, n, wt, zt, mp, d_.data() + a_off_[s + 1], m);
+    double* next = d_.data() + a_off_[s + 1];
+    if (wide) {
+      kernels::schur_lower_update_transposed(m, n, wt, zt, mp, next, m);
+    } else {
+      kernels::schur_lower_update_transposed_scalar(m, n, wt, zt, mp, next, m);
+    }
   }
   factored_ = true;
   return true;

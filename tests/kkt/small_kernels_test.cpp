@@ -135,6 +135,35 @@ TEST(SmallKernels, SchurUpdateWritesExactlyTheLowerTriangle) {
   }
 }
 
+// The _scalar forms (the baseline-x86-64 path) against the GCC-vector forms (the AVX2 path):
+// the same sums in the same order, so the same bits, including exact zeros in L.
+TEST(SmallKernels, ScalarFormsMatchTheVectorForms) {
+  std::mt19937 rng(6);
+  for (int m : kSizes) {
+    for (int n : {1, 2, 6, 13, 14, 28}) {
+      SCOPED_TRACE(::testing::Message() << "m " << m << " n " << n);
+      const Matrix l = unit_lower(n, rng);
+      const Matrix xt0 = padded_rows(random_matrix(m, n, rng));
+      const int mp = static_cast<int>(xt0.rows());
+      Matrix vector_form = xt0;
+      Matrix scalar_form = xt0;
+      kernels::unit_lower_solve_transposed(mp, n, l.data(), n, vector_form.data(), mp);
+      kernels::unit_lower_solve_transposed_scalar(mp, n, l.data(), n, scalar_form.data(), mp);
+      EXPECT_EQ(vector_form, scalar_form);
+
+      const Matrix wt = padded_rows(random_matrix(m, n, rng));
+      const Matrix zt = padded_rows(random_matrix(m, n, rng));
+      const Matrix c0 = random_matrix(m, m, rng);
+      Matrix c_vector = c0;
+      Matrix c_scalar = c0;
+      kernels::schur_lower_update_transposed(m, n, wt.data(), zt.data(), mp, c_vector.data(), m);
+      kernels::schur_lower_update_transposed_scalar(m, n, wt.data(), zt.data(), mp, c_scalar.data(),
+                                                    m);
+      EXPECT_EQ(c_vector, c_scalar);
+    }
+  }
+}
+
 TEST(SmallKernels, SymmetricProductReadsOnlyTheLowerTriangle) {
   std::mt19937 rng(4);
   for (int n : kSizes) {
@@ -152,13 +181,16 @@ TEST(SmallKernels, SymmetricProductReadsOnlyTheLowerTriangle) {
   }
 }
 
-TEST(SmallKernels, TransposeCopiesIntoALargerLeadingDimension) {
+TEST(SmallKernels, GatherRowsTransposedPermutesAndPadsWithZeros) {
   std::mt19937 rng(5);
   const Matrix a = random_matrix(5, 3, rng);
+  const int rows[] = {3, 0, 4, 1, 2};
   Matrix at = Matrix::Constant(kernels::padded(3), 5, -1.0);
-  kernels::transpose(5, 3, a.data(), 5, at.data(), static_cast<int>(at.rows()));
-  EXPECT_EQ(Matrix(at.topRows(3)), Matrix(a.transpose()));
-  EXPECT_TRUE((at.bottomRows(at.rows() - 3).array() == -1.0).all()) << "padding left alone";
+  kernels::gather_rows_transposed(5, rows, 3, a.data(), 5, at.data(), static_cast<int>(at.rows()));
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(Matrix(at.col(k).head(3)), Matrix(a.row(rows[k]).transpose())) << "column " << k;
+  }
+  EXPECT_TRUE(at.bottomRows(at.rows() - 3).isZero(0.0)) << "padding rows are zeros";
 }
 
 }  // namespace
