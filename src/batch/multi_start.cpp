@@ -6,14 +6,13 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "batch/process_pool.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/exit_codes.hpp"
 #include "iceplan/writers.hpp"
+#include "input_file.hpp"
 #include "nlp/initial_guess.hpp"
 #include "text.hpp"
 
@@ -48,11 +47,9 @@ class PrivateDirectory {
   fs::path path_;
 };
 
-std::string read_whole_file(const fs::path& path) {
-  std::ifstream stream(path, std::ios::binary);
-  std::ostringstream text;
-  text << stream.rdbuf();
-  return text.str();
+// A start's output or log file ("" when it cannot be read, as for a start that wrote none).
+std::string read_start_file(const fs::path& path) {
+  return read_regular_file(path.string(), kMaxPlanFileBytes).text;
 }
 
 ProcessSpec start_spec(const MultiStartRequest& request, int index, const fs::path& dir) {
@@ -103,7 +100,7 @@ std::vector<std::pair<std::string, std::string>> files_of(const fs::path& dir) {
   for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
     const std::string name = entry.path().filename().string();
     if (!entry.is_regular_file() || name == OutputDirectory::kMarker) continue;
-    files.emplace_back(name, read_whole_file(entry.path()));
+    files.emplace_back(name, read_start_file(entry.path()));
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -155,8 +152,8 @@ MultiStartResult run_multi_start(const MultiStartRequest& request) {
                                     result.wall_time_s);
     }
   }
-  result.kept_stdout = read_whole_file(specs[result.kept].stdout_path);
-  result.kept_stderr = read_whole_file(specs[result.kept].stderr_path);
+  result.kept_stdout = read_start_file(specs[result.kept].stdout_path);
+  result.kept_stderr = read_start_file(specs[result.kept].stderr_path);
   return result;
 }
 

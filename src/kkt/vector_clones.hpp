@@ -8,8 +8,10 @@
 #pragma once
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#define ICEPLAN_KKT_HAS_VECTOR_CLONES 1
 #define ICEPLAN_KKT_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
 #else
+#define ICEPLAN_KKT_HAS_VECTOR_CLONES 0
 #define ICEPLAN_KKT_VECTOR_CLONES
 #endif
 
@@ -19,7 +21,7 @@ namespace iceplan::kkt {
 // there: without AVX a 4-wide Vec is two SSE2 halves that GCC keeps in memory, so the baseline
 // versions call the kernels' _scalar forms (the same sums in the same order) instead.
 inline bool wide_vectors() {
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+#if ICEPLAN_KKT_HAS_VECTOR_CLONES
   static const bool avx2 = __builtin_cpu_supports("avx2");
   return avx2;
 #else

@@ -259,14 +259,9 @@ Solution Planner::solve_offline(const Scenario& scenario) {
   const Scenario coarse = coarse_scenario(scenario);
   const Solution coarse_plan = Planner(coarse, impl_->options).solve(coarse);
   const bool from_coarse = coarse_plan.summary.solved;
-  Solution fine;
-  if (from_coarse) {
-    WarmStart start;
-    start.z = interpolate_plan(coarse, coarse_plan, scenario, impl_->nlp->layout());
-    fine = solve(scenario, &start);
-  } else {
-    fine = solve(scenario);
-  }
+  WarmStart start;
+  if (from_coarse) start.z = interpolate_plan(coarse, coarse_plan, scenario, impl_->nlp->layout());
+  Solution fine = solve(scenario, from_coarse ? &start : nullptr);
   add_coarse_solve(coarse, coarse_plan.summary, from_coarse, fine.summary);
   return fine;
 }

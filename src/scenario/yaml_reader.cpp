@@ -85,6 +85,11 @@ std::string read_input_file(const std::string& path) {
 
 namespace {
 
+std::string too_deep() {
+  return "nested more than " + std::to_string(kMaxYamlDepth) + " levels deep; expected at most " +
+         std::to_string(kMaxYamlDepth);
+}
+
 // Walks the tree as a reader would, aliases expanded, until a bound is passed.
 class BoundsWalk {
  public:
@@ -92,8 +97,7 @@ class BoundsWalk {
 
   void visit(const YAML::Node& node, int depth) {
     if (depth > kMaxYamlDepth) {
-      fail(node, "nested more than " + std::to_string(kMaxYamlDepth) +
-                     " levels deep; expected at most " + std::to_string(kMaxYamlDepth));
+      fail(node, too_deep());
     }
     if (++nodes_ > kMaxYamlNodes) {
       fail(node, "expected at most " + std::to_string(kMaxYamlNodes) +
@@ -126,9 +130,7 @@ YAML::Node load_bounded(const std::string& text, const std::string& origin) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::DeepRecursion& error) {  // yaml-cpp's own guard, deeper than ours
-    throw ScenarioError(origin, error.mark.line + 1, error.mark.column + 1, "",
-                        "nested more than " + std::to_string(kMaxYamlDepth) +
-                            " levels deep; expected at most " + std::to_string(kMaxYamlDepth));
+    throw ScenarioError(origin, error.mark.line + 1, error.mark.column + 1, "", too_deep());
   }
   BoundsWalk(origin).visit(root, 1);
   return root;
