@@ -67,6 +67,8 @@ set(ICEPLAN_SCENARIO_SOURCES
   src/scenario/scenario.cpp)
 set(ICEPLAN_MODEL_SOURCES src/model/dynamics.cpp src/model/simulate.cpp src/model/report.cpp
     src/model/zones.cpp)
+set(ICEPLAN_ROUTE_SOURCES src/route/dubins.cpp src/route/tour.cpp src/route/route.cpp
+    src/route/guidance.cpp)
 set(ICEPLAN_KKT_SOURCES src/kkt/block_tridiagonal_ldlt.cpp src/kkt/kkt_solver.cpp src/kkt/rook_ldlt.cpp)
 set(ICEPLAN_NLP_SOURCES
   src/nlp/layout.cpp
@@ -105,6 +107,7 @@ add_library(iceplan_core STATIC
   ${ICEPLAN_GEO_SOURCES}
   ${ICEPLAN_SCENARIO_SOURCES}
   ${ICEPLAN_MODEL_SOURCES}
+  ${ICEPLAN_ROUTE_SOURCES}
   ${ICEPLAN_KKT_SOURCES}
   ${ICEPLAN_NLP_SOURCES}
   ${ICEPLAN_OUTPUT_SOURCES}

@@ -20,6 +20,8 @@ quantity as a zero-order-hold "stair" plot against time, a circle at every node)
     states       speed (m/s) and heading (rad, deg on the right axis)
     uncertainty  information uncertainty of each target (uncertainty.csv)
     distance     distance from the planned nodes to each target's true position p0 + v t
+    field        the field: the route (route.csv) with its visit numbers, the flown (RK4) path,
+                 each target's sensor footprint 1/k, green where the flight observed it
 
 Online-planning kinds (output of `iceplan mpc`, thesis 4.10-4.11; the flight is drawn as the
 continuous line it is, sampled every RK4 step):
@@ -63,7 +65,7 @@ import yaml  # noqa: E402
 from summary_keys import FILE as SUMMARY_FILE  # noqa: E402
 from summary_keys import Mpc, Planner, Recovery, Summary, Target, Vessel, Wind, Zone  # noqa: E402
 
-SOLVE_KINDS = ("path", "path_vs_sim", "inputs", "states", "uncertainty", "distance")
+SOLVE_KINDS = ("path", "path_vs_sim", "inputs", "states", "uncertainty", "distance", "field")
 MPC_KINDS = ("mpc_path", "mpc_distance", "mpc_solve", "mpc_uncertainty")
 KINDS = SOLVE_KINDS + MPC_KINDS
 FORMATS = ("png", "pdf", "svg")
@@ -83,10 +85,13 @@ CSV_COLUMNS = {
     "plans.csv": ["plan", "step", "node", "t_s", "north_m", "east_m", "speed_mps", "heading_rad",
                   "accel_mps2", "bank_rad"],  # plus U_<target name> of the modelled targets
     "mpc_log.csv": ["step", "t_s", "iterations", "solve_wall_ms", "warm_start"],
+    "route.csv": ["visit", "t_s", "north_m", "east_m", "heading_rad"],  # plus the text target
 }
+# Files that may hold a header only (a route that reaches no target).
+MAY_BE_EMPTY = {"route.csv"}
 # Required text columns (kept as strings), and optional ones: read where present, an empty
 # field is NaN (mpc_log.csv leaves the cold_* fields of a step without a cold twin empty).
-TEXT_COLUMNS = {"mpc_log.csv": ["status", "fallback"]}
+TEXT_COLUMNS = {"mpc_log.csv": ["status", "fallback"], "route.csv": ["target"]}
 OPTIONAL_COLUMNS = {"mpc_log.csv": ["solved", "cold_iterations", "cold_solve_wall_ms"]}
 OPTIONAL_TEXT_COLUMNS = {"mpc_log.csv": ["cold_status", "event"]}
 TARGET_COLUMNS = {"flown.csv": ("{}_north_m", "{}_east_m", "U_{}"),
@@ -98,6 +103,7 @@ KIND_FILES = {
     "states": [SUMMARY_FILE, "waypoints.csv"],
     "uncertainty": [SUMMARY_FILE, "uncertainty.csv"],
     "distance": [SUMMARY_FILE, "waypoints.csv"],
+    "field": [SUMMARY_FILE, "simulation.csv", "route.csv"],
     "mpc_path": [SUMMARY_FILE, "plans.csv", "flown.csv", "open_loop.csv"],
     "mpc_distance": [SUMMARY_FILE, "flown.csv"],
     "mpc_solve": [SUMMARY_FILE, "mpc_log.csv"],
@@ -176,7 +182,7 @@ class OutputDir:
         for col in required + text:
             if col not in df.columns:
                 raise InputError(f"{path}: missing column {col}")
-        if len(df) == 0:
+        if len(df) == 0 and name not in MAY_BE_EMPTY:
             raise InputError(f"{path}: no data rows")
         out = pd.DataFrame(index=df.index)
         optional = [c for c in OPTIONAL_COLUMNS.get(name, []) if c in df.columns]
@@ -887,7 +893,43 @@ def plot_mpc_uncertainty(od, caption):
     return fig
 
 
+def plot_field(od, caption):
+    """The field: route with visit numbers, flown path, footprints (observed or not)."""
+    sim, route, summary = od.simulation(), od.csv("route.csv"), od.summary()
+    fig, ax = plt.subplots(figsize=(7.0, 6.4))
+    start = summary.get("start", {})
+    rn = [start.get("north_m", 0.0)] + list(route["north_m"])
+    re_ = [start.get("east_m", 0.0)] + list(route["east_m"])
+    ax.plot(re_, rn, "--", color="0.55", lw=1.0, label=f"route ({len(route)} visits)")
+    for _, row in route.iterrows():
+        ax.annotate(str(int(row["visit"])), (row["east_m"], row["north_m"]), xytext=(6, 6),
+                    textcoords="offset points", fontsize=8, color="0.3")
+    ax.plot(sim["east_m"], sim["north_m"], "-", color="tab:blue", lw=1.4, label="flown (RK4)")
+    t_end = float(sim["t_s"].iloc[-1])
+    observed = 0
+    for tg in summary.get("targets", []):
+        n1, e1 = target_track(tg, t_end)
+        seen = bool(tg.get("observed", False))
+        observed += seen
+        colour = "tab:green" if seen else "tab:red"
+        footprint = tg.get("sensor_footprint_m")
+        if footprint:
+            ax.add_patch(plt.Circle((e1, n1), footprint, fill=False, color=colour, lw=0.8))
+        ax.plot(e1, n1, "x", color=colour, ms=6)
+    ax.plot([], [], "x", color="tab:green", label="observed (within 1/k)")
+    ax.plot([], [], "x", color="tab:red", label="not observed")
+    _draw_zones(ax, od, t_end)
+    ax.plot(start.get("east_m", 0.0), start.get("north_m", 0.0), "k^", ms=7, label="start")
+    _path_axes(ax)
+    ax.text(0.02, 0.02, f"{observed} of {len(summary.get('targets', []))} observed",
+            transform=ax.transAxes, fontsize=8, va="bottom",
+            bbox=dict(boxstyle="round", fc="white", alpha=0.8))
+    _title(fig, od, caption or "Field: route, flown path and observations")
+    return fig
+
+
 PLOTTERS = {
+    "field": plot_field,
     "path": plot_path,
     "path_vs_sim": plot_path_vs_sim,
     "inputs": plot_inputs,
@@ -1079,6 +1121,9 @@ def run_dirs(args):
                           "mpc_uncertainty plot skipped")
             else:
                 these = list(SOLVE_KINDS)
+                if not od.has("route.csv"):
+                    these.remove("field")
+                    print(f"{d}: no route.csv (no route start): field plot skipped")
                 if not od.has("uncertainty.csv"):
                     these.remove("uncertainty")
                     print(f"{d}: no uncertainty.csv (objective is not uncertainty): "

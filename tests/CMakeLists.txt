@@ -116,3 +116,8 @@ iceplan_add_gtest(zones_test nlp/zones_test.cpp)
 iceplan_add_gtest(geo_local_frame_test geo/local_frame_test.cpp)
 iceplan_add_gtest(geo_positions_test scenario/geo_positions_test.cpp)
 add_dependencies(geo_positions_test iceplan)
+
+# The route stage (src/route/): Dubins legs, the orienteering tour, the start that flies it.
+iceplan_add_gtest(dubins_test route/dubins_test.cpp)
+iceplan_add_gtest(tour_test route/tour_test.cpp)
+iceplan_add_gtest(route_start_test route/route_start_test.cpp)

@@ -211,8 +211,9 @@ TEST_F(ShiftedWarmStart, EveryBoundedValueIsStrictlyInsideItsBounds) {
               << "z[" << i << "] margin " << margin;
         }
       }
-      // Speed, accel and bank at every node but node 0's speed.
-      EXPECT_EQ(bounded, 3 * (kSegments + 1) - 1);
+      // Speed, accel and bank at every node but node 0's speed; U >= 0 of both targets at every
+      // node but node 0.
+      EXPECT_EQ(bounded, 3 * (kSegments + 1) - 1 + 2 * kSegments);
     }
   }
 }

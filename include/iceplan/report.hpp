@@ -23,6 +23,11 @@ struct TargetReport {
   int overflights = 0;  // separate entries into the overflight radius along the simulated path
   double uncertainty_integral = 0.0;  // int_0^{S T} U dt along the simulated path (trapezoid)
   double uncertainty_final = 0.0;     // U at the end of the horizon
+  // The field yardstick: a target is observed when the sampled (flown) path comes within its
+  // sensor footprint 1/k, where the observation rate b exp(-k rho) has fallen to b/e.
+  double flown_min_distance_m = 0.0;
+  double sensor_footprint_m = 0.0;
+  bool observed = false;
 };
 
 // How near a path comes to a zone's real edge (radius_m, without the planning margin).
@@ -68,7 +73,21 @@ struct PlanReport {
   std::vector<ZoneReport> zones;  // along the simulated path
   // From the simulated path's end to the vessel at the end of the horizon (with a vessel).
   std::optional<double> final_vessel_distance_m;
+  // The field yardstick over all targets, along the simulated path.
+  int observed = 0;                   // targets observed (within 1/k)
+  int overflown = 0;                  // targets with at least one overflight
+  double uncertainty_integral = 0.0;  // sum of the targets' int U dt
+  // With a route start: the same sum along the start's own flight, before the NLP improved it.
+  std::optional<double> route_start_uncertainty_integral;
 };
+
+// Counts of a scored path: observed and overflown targets, and the summed int U dt.
+struct FieldCounts {
+  int observed = 0;
+  int overflown = 0;
+  double uncertainty_integral = 0.0;
+};
+FieldCounts field_counts(const std::vector<TargetReport>& targets);
 
 // The yardstick along a sampled path (an RK4 re-simulation, or an online flight): `states`
 // has one row per time of `t_s`, columns [N, E, V, psi, U_0 ..] with one U per target of

@@ -15,7 +15,8 @@ enum class ObjectiveKind { kQuadratic, kNorm, kExponential, kUncertainty };
 enum class HessianMode { kExact, kLimitedMemory };
 // How Ipopt's KKT systems are factored: by stage (src/kkt/), or by MUMPS (the reference).
 enum class LinearSolverKind { kStructured, kMumps };
-enum class InitialGuessKind { kStraight, kCollocation };
+// kRoute: the tour of src/route/ flown by its guidance law (the default for two targets or more).
+enum class InitialGuessKind { kStraight, kCollocation, kRoute };
 // How Ipopt scales the NLP: its own gradient-based rule, or each variable and defect row by the
 // size of its quantity (src/nlp/scaling.*), with Ipopt's nlp_scaling_method=user-scaling.
 enum class NlpScaling { kNone, kLayout };
@@ -169,6 +170,10 @@ struct SolverSettings {
   // iceplan solve: this many differently shaped starts, solved in parallel child processes, the
   // best plan kept (1 .. kMaxSolverStarts; 1 is a single solve).
   int starts = 1;
+  // U >= 0 as a bound on every uncertainty state: U is an uncertainty, and without the bound a
+  // long horizon lets the NLP drive it negative (objective -1e9). The thesis had no bound; its
+  // files pin false.
+  bool uncertainty_nonnegative = true;
 };
 
 // Air velocity over ground, added to the position rates.
@@ -212,6 +217,7 @@ struct Scenario {
   Objective objective;
   double exponential_k = 0.007;  // scenario-wide default (already applied to each target)
   SolverSettings solver;
+  // The loader makes kRoute the default for two targets or more; scenarios built in code say.
   InitialGuessKind initial_guess = InitialGuessKind::kStraight;
   std::string output_dir;  // default "out/<name>"
   Wind wind;

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "iceplan/route.hpp"
+
 namespace iceplan {
 
 // The first solve of `solver.coarse_to_fine`, on the coarse grid (src/nlp/coarse_to_fine.*).
@@ -59,6 +61,9 @@ struct Solution {
   Eigen::VectorXd lower_bound_multipliers;
   Eigen::VectorXd upper_bound_multipliers;
   SolveSummary summary;
+  // The tour the start flew (initial_guess: route, a cold solve).
+  std::optional<Route> route;
+  Eigen::MatrixXd route_start_inputs;  // the inputs of that start, (S + 1) x 2; empty otherwise
 
   int num_nodes() const { return num_segments + 1; }
   double time_s(int node) const { return node * segment_length_s; }

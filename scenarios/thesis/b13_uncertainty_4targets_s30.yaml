@@ -45,6 +45,7 @@ solver:
   max_iter: 3000
   scaling: none             # pinned to the thesis's settings (with coarse_to_fine),
   coarse_to_fine: false     # whatever the default (README, "Solver settings and speed")
+  uncertainty_nonnegative: false  # the thesis bounded no U (docs/formulation.md)
   ipopt: {}
 initial_guess: straight
 output: out/thesis/b13_uncertainty_4targets_s30

@@ -136,6 +136,10 @@ std::map<std::string, std::string> row_cells(const LoadedRun& run) {
     }
   }
   cells["targets_overflown"] = std::to_string(overflown);
+  // The field yardstick (summary.json `field`): observed within 1/k, and the route's visits.
+  const json& field_counts = field(s, "field");
+  cells["targets_observed"] = cell(field(field_counts, "observed"));
+  cells["route_visits"] = cell(field(field_counts, "route_visits"));
   cells["overflights_total"] = std::to_string(overflights);
   if (distances) {
     cells["min_distance_worst_m"] = format_number(worst);
@@ -428,6 +432,8 @@ const std::vector<std::string>& summary_metric_columns() {
                                                    "path_length_m",
                                                    "overflight_radius_m",
                                                    "targets_overflown",
+                                                   "targets_observed",
+                                                   "route_visits",
                                                    "overflights_total",
                                                    "min_distance_worst_m",
                                                    "min_distance_mean_m",

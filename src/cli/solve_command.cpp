@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -28,6 +29,39 @@ std::string describe_problem(const Scenario& s) {
                      s.solver.hessian == HessianMode::kExact ? "exact" : "BFGS");
 }
 
+// The route and the field yardstick: what was planned to be visited, what the flight observed.
+void print_field_lines(const Scenario& scenario, const Solution& solution,
+                       const PlanReport& report) {
+  if (const std::optional<Route>& route = solution.route) {
+    std::string order;
+    for (const RouteVisit& v : route->visits) {
+      order +=
+          (order.empty() ? "" : " ") + scenario.targets[static_cast<std::size_t>(v.target)].name;
+    }
+    fmt::print(
+        "  route       {} of {} targets in {} s at {} m/s ({} m, {:.0f}% above the bound): {}\n",
+        route->visits.size(), scenario.targets.size(),
+        format_number(std::round(route->tour_time_s)),
+        format_number(std::round(route->cruise_airspeed_mps * 10) / 10),
+        format_number(std::round(route->tour_length_m)), 100.0 * route->gap_to_bound(),
+        order.empty() ? "(none)" : order);
+    for (const RouteSkip& skip : route->skipped) {
+      fmt::print(
+          "  not routed  {}: {}\n", scenario.targets[static_cast<std::size_t>(skip.target)].name,
+          skip.why == RouteExclusion::kOutOfReach   ? "no tour reaches it within the horizon"
+          : skip.why == RouteExclusion::kInsideZone ? "it lies in a zone the UAV may not enter"
+                                                    : "not reachable together with the others");
+    }
+  }
+  std::string field = fmt::format("{} of {} targets observed (within 1/k), {} overflown",
+                                  report.observed, scenario.targets.size(), report.overflown);
+  fmt::print("  field       {}; flown sum of int U dt {:.6g}", field, report.uncertainty_integral);
+  if (report.route_start_uncertainty_integral) {
+    fmt::print(" (route start {:.6g})", *report.route_start_uncertainty_integral);
+  }
+  fmt::print("\n");
+}
+
 void print_summary(const Scenario& scenario, const Solution& solution, const PlanReport& report,
                    const std::string& out_dir) {
   const SolveSummary& s = solution.summary;
@@ -48,6 +82,7 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
                format_number(t.min_distance_t_s));
   }
   print_zone_lines(scenario, report.zones, report.final_vessel_distance_m);
+  print_field_lines(scenario, solution, report);
   fmt::print("  wrote       {}/\n", out_dir);
 }
 

@@ -37,6 +37,9 @@ PathScore score_sampled_path(const std::vector<double>& t_s, const Eigen::Matrix
       }
     }
     target.uncertainty_final = rows > 0 ? states(rows - 1, u) : 0.0;
+    target.flown_min_distance_m = target.min_distance_m;
+    target.sensor_footprint_m = 1.0 / motion.uncertainty.k;
+    target.observed = target.flown_min_distance_m <= target.sensor_footprint_m;
     score.targets.push_back(target);
   }
   return score;
@@ -72,6 +75,16 @@ std::optional<double> final_vessel_distance_m(const std::vector<double>& t_s,
   const Eigen::Index last = states.rows() - 1;
   return std::hypot(states(last, state::kNorth) - vessel->north_at(t_s.back()),
                     states(last, state::kEast) - vessel->east_at(t_s.back()));
+}
+
+FieldCounts field_counts(const std::vector<TargetReport>& targets) {
+  FieldCounts counts;
+  for (const TargetReport& t : targets) {
+    counts.observed += t.observed ? 1 : 0;
+    counts.overflown += t.overflights > 0 ? 1 : 0;
+    counts.uncertainty_integral += t.uncertainty_integral;
+  }
+  return counts;
 }
 
 PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
@@ -128,6 +141,19 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
   }
   report.final_vessel_distance_m =
       final_vessel_distance_m(flown.t_s, flown.states, scenario.vessel);
+  const FieldCounts counts = field_counts(report.targets);
+  report.observed = counts.observed;
+  report.overflown = counts.overflown;
+  report.uncertainty_integral = counts.uncertainty_integral;
+  if (solution.route_start_inputs.size() > 0) {
+    const Trajectory start_flight =
+        simulate_inputs(scoring, x0, solution.route_start_inputs, solution.segment_length_s);
+    report.route_start_uncertainty_integral =
+        field_counts(score_sampled_path(start_flight.t_s, start_flight.states, scoring.targets,
+                                        overflight_radius_m)
+                         .targets)
+            .uncertainty_integral;
+  }
   // The closest approach is the planned nodes', not the re-simulation's: the plan is what is
   // flown, the re-simulation only checks it.
   for (std::size_t t = 0; t < scenario.targets.size(); ++t) {

@@ -187,6 +187,13 @@ void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& 
     lower[layout_.input(j, Layout::kBank)] = b.bank_min_rad;
     upper[layout_.input(j, Layout::kBank)] = b.bank_max_rad;
   }
+  if (scenario.solver.uncertainty_nonnegative) {
+    for (int j = 0; j < layout_.num_nodes(); ++j) {
+      for (int t = 0; t < layout_.num_modelled_targets(); ++t) {
+        lower[layout_.uncertainty(j, t)] = 0.0;
+      }
+    }
+  }
   const Eigen::VectorXd x0 = start_state(scenario, layout_.num_modelled_targets());
   for (int i = 0; i < layout_.num_states(); ++i) {
     lower[layout_.state(0, i)] = x0[i];

@@ -10,6 +10,7 @@
 #include "iceplan/simulate.hpp"
 #include "nlp/kernel.hpp"
 #include "nlp/kernel_params.hpp"
+#include "route/guidance.hpp"
 
 namespace iceplan {
 namespace {
@@ -201,13 +202,23 @@ Eigen::VectorXd collocation_guess(const Scenario& scenario, const Layout& layout
   return z;
 }
 
-Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout, int start_index) {
-  Eigen::VectorXd z = start_index != 0
-                          ? turn_then_straight_guess(
-                                scenario, layout, alternative_start_heading_change_rad(start_index))
-                      : scenario.initial_guess == InitialGuessKind::kCollocation
-                          ? collocation_guess(scenario, layout)
-                          : straight_flight_guess(scenario, layout);
+Eigen::VectorXd route_guess(const Scenario& scenario, const Layout& layout, const Route& route) {
+  return rollout_guess(scenario, layout, route::guided_inputs(scenario, route));
+}
+
+Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout, int start_index,
+                              const Route* route) {
+  Eigen::VectorXd z;
+  if (start_index != 0) {
+    z = turn_then_straight_guess(scenario, layout,
+                                 alternative_start_heading_change_rad(start_index));
+  } else if (scenario.initial_guess == InitialGuessKind::kCollocation) {
+    z = collocation_guess(scenario, layout);
+  } else if (scenario.initial_guess == InitialGuessKind::kRoute) {
+    z = route_guess(scenario, layout, route != nullptr ? *route : plan_route(scenario));
+  } else {
+    z = straight_flight_guess(scenario, layout);
+  }
   move_nodes_out_of_zones(scenario, layout, z);
   return z;
 }

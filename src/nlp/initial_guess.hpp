@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include "iceplan/route.hpp"
 #include "iceplan/scenario.hpp"
 #include "nlp/layout.hpp"
 
@@ -29,10 +30,16 @@ Eigen::VectorXd turn_then_straight_guess(const Scenario& scenario, const Layout&
 inline constexpr int kMaxAlternativeStarts = 16;
 double alternative_start_heading_change_rad(int start_index);
 
-// The guess of start `start_index` of a multi-start: 0 is the one scenario.initial_guess names,
+// The guess of start `start_index` of a multi-start: 0 is the one scenario.initial_guess names
+// (straight, collocation or route),
 // i >= 1 the turn of alternative_start_heading_change_rad(i). Its nodes are then moved to the
 // allowed side of every zone (radially, to 1.1 times a keep-out planning radius or 0.9 times a
 // keep-in one). Throws std::invalid_argument for an index outside 0 .. kMaxAlternativeStarts.
-Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout, int start_index = 0);
+// With initial_guess: route, `route` is the tour to fly (planned here when null).
+Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout, int start_index = 0,
+                              const Route* route = nullptr);
+
+// The route flown by its guidance law (src/route/guidance.hpp) through the one rollout.
+Eigen::VectorXd route_guess(const Scenario& scenario, const Layout& layout, const Route& route);
 
 }  // namespace iceplan

@@ -105,6 +105,25 @@ kkt::KktSolverSettings kkt_settings(const Scenario& scenario, const SolveOptions
   return settings;
 }
 
+// Ipopt options a cold solve from the route start changes from Ipopt's defaults, unless the
+// scenario's solver.ipopt sets them: on the field rows (scenarios/field/, bench_field.py in
+// docs/benchmarks/) the monotone barrier update from a start that already flies the tour spends
+// thousands of iterations where the adaptive one converges. They are put back to Ipopt's
+// defaults after that solve, so that the hot starts of iceplan mpc keep their own recipe.
+struct RouteStartOption {
+  const char* name;
+  const char* value;
+  const char* ipopt_default;
+};
+constexpr RouteStartOption kRouteStartOptions[] = {{"mu_strategy", "adaptive", "monotone"}};
+
+bool scenario_sets(const Scenario& scenario, const char* name) {
+  for (const IpoptOption& option : scenario.solver.ipopt) {
+    if (option.name == name) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 struct Planner::Impl {
@@ -175,14 +194,30 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
   nlp.update(scenario);
   const Layout& layout = nlp.layout();
   Ipopt::OptionsList& o = *impl_->app->Options();
+  // A cold start is made once: Ipopt's starting point, and the point reported when Ipopt stops
+  // before it has one of its own.
+  std::optional<Route> route;
+  Eigen::VectorXd cold_start;
+  if (warm == nullptr) {
+    if (impl_->options.start_index == 0 && scenario.initial_guess == InitialGuessKind::kRoute) {
+      route = plan_route(scenario);
+    }
+    cold_start =
+        initial_guess(scenario, layout, impl_->options.start_index, route ? &*route : nullptr);
+  }
+  const Eigen::VectorXd& start_z = warm != nullptr ? warm->z : cold_start;
   if (warm != nullptr && warm->constraint_multipliers.size() > 0) {
     nlp.set_starting_point(warm->z, warm->constraint_multipliers, warm->lower_bound_multipliers,
                            warm->upper_bound_multipliers);
     o.SetStringValue("warm_start_init_point", "yes");
   } else {
-    nlp.set_starting_point(
-        warm != nullptr ? warm->z : initial_guess(scenario, layout, impl_->options.start_index));
+    nlp.set_starting_point(start_z);
     o.SetStringValue("warm_start_init_point", "no");
+  }
+  if (route) {
+    for (const RouteStartOption& option : kRouteStartOptions) {
+      if (!scenario_sets(scenario, option.name)) o.SetStringValue(option.name, option.value);
+    }
   }
   for (const IpoptOption& option : per_solve_options) set_option(o, option, "<solve options>");
 
@@ -191,8 +226,22 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
   const Ipopt::ApplicationReturnStatus status = impl_->optimize(scenario);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (route) {
+    for (const RouteStartOption& option : kRouteStartOptions) {
+      if (!scenario_sets(scenario, option.name))
+        o.SetStringValue(option.name, option.ipopt_default);
+    }
+  }
 
   Solution solution;
+  if (route) {
+    solution.route = std::move(route);
+    solution.route_start_inputs.resize(layout.num_nodes(), Layout::kNumInputs);
+    for (int j = 0; j < layout.num_nodes(); ++j) {
+      for (int i = 0; i < Layout::kNumInputs; ++i)
+        solution.route_start_inputs(j, i) = cold_start[layout.input(j, i)];
+    }
+  }
   solution.num_segments = layout.num_segments();
   solution.segment_length_s = scenario.horizon.segment_length_s;
   SolveSummary& summary = solution.summary;
@@ -238,8 +287,7 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
     summary.max_constraint_violation = nlp.max_constraint_violation(result.g);
   } else {
     // Ipopt stopped before it had a point (invalid option, setup failure): report the start.
-    solution.z =
-        warm != nullptr ? warm->z : initial_guess(scenario, layout, impl_->options.start_index);
+    solution.z = start_z;
   }
   solution.states.resize(layout.num_nodes(), layout.num_states());
   solution.inputs.resize(layout.num_nodes(), Layout::kNumInputs);
@@ -263,6 +311,9 @@ Solution Planner::solve_offline(const Scenario& scenario) {
   if (from_coarse) start.z = interpolate_plan(coarse, coarse_plan, scenario, impl_->nlp->layout());
   Solution fine = solve(scenario, from_coarse ? &start : nullptr);
   add_coarse_solve(coarse, coarse_plan.summary, from_coarse, fine.summary);
+  if (!fine.route && coarse_plan.route) {  // the route was flown by the coarse solve's start
+    fine.route = coarse_plan.route;
+  }
   return fine;
 }
 

@@ -69,12 +69,20 @@ nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardst
                             {key::target::kMinDistanceTime_s, r.min_distance_t_s},
                             {key::target::kOverflights, r.overflights},
                             {key::target::kUncertaintyIntegral, r.uncertainty_integral},
-                            {key::target::kUncertaintyFinal, r.uncertainty_final}};
+                            {key::target::kUncertaintyFinal, r.uncertainty_final},
+                            {key::target::kFlownMinDistance_m, r.flown_min_distance_m},
+                            {key::target::kSensorFootprint_m, r.sensor_footprint_m},
+                            {key::target::kObserved, r.observed}};
     add_degrees(entry, scenario.geo, target.north_m, target.east_m,
                 {key::target::kLat_deg, key::target::kLon_deg});
     targets.push_back(std::move(entry));
   }
   j[key::kTargets] = targets;
+  const FieldCounts counts = field_counts(yardstick.targets);
+  j[key::kField] = {{key::field::kTargets, scenario.targets.size()},
+                    {key::field::kObserved, counts.observed},
+                    {key::field::kOverflown, counts.overflown},
+                    {key::field::kUncertaintyIntegral, counts.uncertainty_integral}};
 
   j[key::kWind] = {{key::wind::kNorth_mps, scenario.wind.north_mps},
                    {key::wind::kEast_mps, scenario.wind.east_mps}};
@@ -184,6 +192,39 @@ nlohmann::json solve_summary_json(const Scenario& scenario, const Solution& solu
                              {key::kFineStartedFromCoarse, c.fine_started_from_coarse}};
   }
   j[key::kRk4MaxPositionDeviation_m] = report.rk4_max_position_deviation_m;
+  if (solution.route) {
+    const Route& r = *solution.route;
+    nlohmann::json visits = nlohmann::json::array(), skipped = nlohmann::json::array();
+    for (const RouteVisit& v : r.visits) {
+      visits.push_back(
+          {{key::route::kName, scenario.targets[static_cast<std::size_t>(v.target)].name},
+           {key::route::kTime_s, v.time_s},
+           {key::target::kNorth_m, v.north_m},
+           {key::target::kEast_m, v.east_m}});
+    }
+    for (const RouteSkip& skip : r.skipped) {
+      skipped.push_back(
+          {{key::route::kName, scenario.targets[static_cast<std::size_t>(skip.target)].name},
+           {key::route::kWhy, to_string(skip.why)}});
+    }
+    j[key::kRoute] = {{key::route::kCruiseAirspeed_mps, r.cruise_airspeed_mps},
+                      {key::route::kTurnRadius_m, r.turn_radius_m},
+                      {key::route::kTourLength_m, r.tour_length_m},
+                      {key::route::kTourTime_s, r.tour_time_s},
+                      {key::route::kLengthLowerBound_m, r.length_lower_bound_m},
+                      {key::route::kGapToBound, r.gap_to_bound()},
+                      {key::route::kReturnsToVessel, r.returns_to_vessel},
+                      {key::route::kReachableAlone, r.reachable_alone},
+                      {key::route::kEstimatedUncertaintyIntegral, r.estimated_uncertainty_integral},
+                      {key::route::kPlanningTime_s, r.planning_time_s},
+                      {key::route::kVisits, visits},
+                      {key::route::kSkipped, skipped}};
+    j[key::kField][key::field::kRouteVisits] = r.visits.size();
+  }
+  if (report.route_start_uncertainty_integral) {
+    j[key::kField][key::field::kRouteStartUncertaintyIntegral] =
+        *report.route_start_uncertainty_integral;
+  }
   return j;
 }
 

@@ -139,7 +139,39 @@ inline constexpr const char* kMinDistanceTime_s = "min_distance_t_s";
 inline constexpr const char* kOverflights = "overflights";
 inline constexpr const char* kUncertaintyIntegral = "uncertainty_integral";
 inline constexpr const char* kUncertaintyFinal = "uncertainty_final";
+inline constexpr const char* kFlownMinDistance_m = "flown_min_distance_m";
+inline constexpr const char* kSensorFootprint_m = "sensor_footprint_m";  // 1/k
+inline constexpr const char* kObserved = "observed";  // flown_min_distance_m <= 1/k
 }  // namespace target
+// The field yardstick over all targets, along the flown path (an object of these members).
+inline constexpr const char* kField = "field";
+namespace field {
+inline constexpr const char* kObserved = "observed";
+inline constexpr const char* kOverflown = "overflown";
+inline constexpr const char* kTargets = "targets";
+inline constexpr const char* kRouteVisits = "route_visits";  // with a route: its count
+inline constexpr const char* kUncertaintyIntegral = "uncertainty_integral";
+inline constexpr const char* kRouteStartUncertaintyIntegral = "route_start_uncertainty_integral";
+}  // namespace field
+// iceplan solve with initial_guess: route: the tour its start flew (an object of these members).
+inline constexpr const char* kRoute = "route";
+namespace route {
+inline constexpr const char* kCruiseAirspeed_mps = "cruise_airspeed_mps";
+inline constexpr const char* kTurnRadius_m = "turn_radius_m";
+inline constexpr const char* kTourLength_m = "tour_length_m";
+inline constexpr const char* kTourTime_s = "tour_time_s";
+inline constexpr const char* kLengthLowerBound_m = "length_lower_bound_m";
+inline constexpr const char* kGapToBound = "gap_to_bound";
+inline constexpr const char* kReturnsToVessel = "returns_to_vessel";
+inline constexpr const char* kReachableAlone = "reachable_alone";
+inline constexpr const char* kEstimatedUncertaintyIntegral = "estimated_uncertainty_integral";
+inline constexpr const char* kPlanningTime_s = "planning_time_s";
+inline constexpr const char* kVisits = "visits";    // entries: kName, kTime_s, north_m, east_m
+inline constexpr const char* kSkipped = "skipped";  // entries: kName, kWhy
+inline constexpr const char* kName = "name";
+inline constexpr const char* kTime_s = "t_s";
+inline constexpr const char* kWhy = "why";
+}  // namespace route
 namespace wind {
 inline constexpr const char* kNorth_mps = "north_mps";
 inline constexpr const char* kEast_mps = "east_mps";

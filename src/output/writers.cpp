@@ -141,6 +141,17 @@ std::vector<std::pair<std::string, std::string>> solve_output_files(const Scenar
     sim += csv_row({trajectory.t_s[k], x[0], x[1], x[2], x[3]});
   }
   files.emplace_back("simulation.csv", std::move(sim));
+  if (solution.route) {
+    std::string route = "visit,target,t_s,north_m,east_m,heading_rad\n";
+    for (std::size_t k = 0; k < solution.route->visits.size(); ++k) {
+      const RouteVisit& v = solution.route->visits[k];
+      route += csv_line({std::to_string(k + 1),
+                         scenario.targets[static_cast<std::size_t>(v.target)].name,
+                         format_number(v.time_s), format_number(v.north_m), format_number(v.east_m),
+                         format_number(v.heading_rad)});
+    }
+    files.emplace_back("route.csv", std::move(route));
+  }
   files.emplace_back(kSummaryFileName,
                      solve_summary_json(scenario, solution, report).dump(2) + "\n");
   return files;

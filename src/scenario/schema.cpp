@@ -49,6 +49,7 @@ constexpr Spelling<LinearSolverKind> kLinearSolvers[] = {
 constexpr Spelling<InitialGuessKind> kInitialGuesses[] = {
     {"straight", InitialGuessKind::kStraight},
     {"collocation", InitialGuessKind::kCollocation},
+    {"route", InitialGuessKind::kRoute},
 };
 constexpr Spelling<NlpScaling> kNlpScalings[] = {
     {"none", NlpScaling::kNone},
@@ -117,9 +118,11 @@ constexpr std::array<std::string_view, 2> kTargetsFromKeys = {"file", "name_prop
 constexpr std::array<std::string_view, 4> kObjectiveKeys = {"kind", "weights", "exponential_k",
                                                             "weights_by_kind"};
 constexpr std::array<std::string_view, 3> kWeightKeys = {"target", "accel", "bank"};
-constexpr std::array<std::string_view, 9> kSolverKeys = {
-    "hessian", "linear_solver",  "tol",    "max_iter", "max_memory_mb",
-    "scaling", "coarse_to_fine", "starts", "ipopt"};
+constexpr std::array<std::string_view, 10> kSolverKeys = {
+    "hessian",        "linear_solver", "tol",
+    "max_iter",       "max_memory_mb", "scaling",
+    "coarse_to_fine", "starts",        "uncertainty_nonnegative",
+    "ipopt"};
 // Beyond a TiB the estimate's row count would pass int indices (src/nlp/layout.hpp).
 constexpr Limit kMemoryLimit_mb = closed(1.0, 1024.0 * 1024.0);
 constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
@@ -374,6 +377,8 @@ SolverSettings read_solver(const Value& value) {
   solver.scaling = map["scaling"].choice_or(solver.scaling, kNlpScalings);
   solver.coarse_to_fine = map["coarse_to_fine"].boolean_or(solver.coarse_to_fine);
   solver.starts = map["starts"].integer_or(solver.starts, closed(1, kMaxSolverStarts));
+  solver.uncertainty_nonnegative =
+      map["uncertainty_nonnegative"].boolean_or(solver.uncertainty_nonnegative);
   const Map ipopt = map["ipopt"].free_map("a map of Ipopt option names to values");
   for (const auto& [name, option] : ipopt.entries()) {
     solver.ipopt.push_back(IpoptOption{name, read_ipopt_value(option)});
@@ -561,7 +566,10 @@ Scenario read_scenario(const Value& root) {
   }
 
   scenario.solver = read_solver(top["solver"]);
-  scenario.initial_guess = top["initial_guess"].choice_or(scenario.initial_guess, kInitialGuesses);
+  // Two targets or more make an order of visits to choose: the route decides it.
+  const InitialGuessKind default_guess =
+      scenario.targets.size() >= 2 ? InitialGuessKind::kRoute : InitialGuessKind::kStraight;
+  scenario.initial_guess = top["initial_guess"].choice_or(default_guess, kInitialGuesses);
   scenario.output_dir = top["output"].text_or("out/" + scenario.name, "an output directory path");
   scenario.wind = read_wind(top["wind"]);
   scenario.planner = read_planner(top["planner"]);

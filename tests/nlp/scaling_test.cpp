@@ -116,6 +116,9 @@ void expect_same_optimum(const Solution& a, const Solution& b) {
 
 TEST(LayoutScaling, ScaledSolveReachesTheUnscaledOptimumSmallUncertainty) {
   Scenario s = testing::small_scenario(ObjectiveKind::kUncertainty, 12, 1);
+  // The thesis's NLP, without the U >= 0 bound: with it the two scalings end in two local optima
+  // 0.4% apart (10 361 scaled, 10 407 unscaled), which says nothing about the scaling.
+  s.solver.uncertainty_nonnegative = false;
   const Solution plain = solve(s, kQuiet);
   s.solver.scaling = NlpScaling::kLayout;
   const Solution scaled = solve(s, kQuiet);

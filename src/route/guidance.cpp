@@ -1,0 +1,259 @@
+#include "route/guidance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "iceplan/dynamics.hpp"
+#include "iceplan/simulate.hpp"
+#include "route/dubins.hpp"
+#include "route/tour.hpp"
+
+namespace iceplan::route {
+namespace {
+
+// Inputs stay this share of their range inside the bounds, so that Ipopt starts strictly inside.
+constexpr double kInteriorShare = 0.05;
+// The guidance's bank limit, as the route planned its turn radius with (route.cpp).
+constexpr double kBankShare = 0.8;
+// Heading and speed loops: first order, with time constants no shorter than two segments so
+// that first-order hold between nodes does not make them ring.
+constexpr double kHeadingGain_per_s = 0.8;
+constexpr double kSpeedGain_per_s = 0.5;
+constexpr double kMinLoopSegments = 2.0;
+// The way home is started when the time left is this factor over the straight-line estimate
+// (and a turn), plus time to settle into the loiter over the vessel.
+constexpr double kHomeTimeFactor = 1.5;
+constexpr double kHomeSettle_s = 10.0;
+// Keep-out circles are passed this much wider than their planning radius.
+constexpr double kZoneClearanceFactor = 1.3;
+// The fixed point of a segment: node j+1's input depends on the state it reaches.
+constexpr int kSegmentIterations = 3;
+
+struct Aim {
+  double north_m = 0.0;
+  double east_m = 0.0;
+  double speed_mps = 0.0;
+};
+
+class Guide {
+ public:
+  Guide(const Scenario& scenario, const Route& route)
+      : scenario_(scenario),
+        route_(route),
+        model_(planner_model(scenario)),
+        beliefs_(planner_targets(scenario)) {
+    const UavBounds& b = scenario.bounds;
+    const double bank = kBankShare * std::min(std::abs(b.bank_min_rad), std::abs(b.bank_max_rad));
+    bank_lo_ = std::max(-bank, b.bank_min_rad + kInteriorShare * (b.bank_max_rad - b.bank_min_rad));
+    bank_hi_ = std::min(bank, b.bank_max_rad - kInteriorShare * (b.bank_max_rad - b.bank_min_rad));
+    accel_lo_ = b.accel_min_mps2 + kInteriorShare * (b.accel_max_mps2 - b.accel_min_mps2);
+    accel_hi_ = b.accel_max_mps2 - kInteriorShare * (b.accel_max_mps2 - b.accel_min_mps2);
+    speed_lo_ = b.speed_min_mps + kInteriorShare * (b.speed_max_mps - b.speed_min_mps);
+    speed_hi_ = b.speed_max_mps - kInteriorShare * (b.speed_max_mps - b.speed_min_mps);
+    const double T = scenario.horizon.segment_length_s;
+    heading_gain_ = std::min(kHeadingGain_per_s, 1.0 / (kMinLoopSegments * T));
+    speed_gain_ = std::min(kSpeedGain_per_s, 1.0 / (kMinLoopSegments * T));
+    last_seen_s_.assign(scenario.targets.size(), -std::numeric_limits<double>::infinity());
+    on_route_.assign(scenario.targets.size(), 0);
+    for (const RouteVisit& v : route.visits) on_route_[static_cast<std::size_t>(v.target)] = 1;
+    model_.targets.clear();  // the UAV alone: the guidance needs no uncertainty states
+  }
+
+  const ContinuousModel& model() const { return model_; }
+
+  Input command(const Eigen::VectorXd& x, double t_s) const {
+    const Aim aim = current_aim(x, t_s);
+    const double pn = x[state::kNorth], pe = x[state::kEast];
+    const double speed = x[state::kSpeed], heading = x[state::kHeading];
+    const double course =
+        avoid_zones(pn, pe, std::atan2(aim.east_m - pe, aim.north_m - pn), aim, t_s);
+    // Wind triangle: the air heading whose ground track is the course.
+    const double cross_wind =
+        -model_.wind.north_mps * std::sin(course) + model_.wind.east_mps * std::cos(course);
+    const double wanted = course - std::asin(std::clamp(cross_wind / speed, -0.95, 0.95));
+    const double error = wrap_to_pi(wanted - heading);
+    const double turn_rate = heading_gain_ * error;
+    Input u;
+    u.bank_rad = std::clamp(std::atan(speed * turn_rate / kGravity_mps2), bank_lo_, bank_hi_);
+    u.accel_mps2 = std::clamp(speed_gain_ * (aim.speed_mps - speed), accel_lo_, accel_hi_);
+    return u;
+  }
+
+  // After a segment ending at t_s in state x, with the closest approach to the current goal
+  // during it: moves on to the next goal when this one is reached.
+  void advance(const Eigen::VectorXd& x, double t_s, double closest_m, double end_distance_m) {
+    if (phase_ == Phase::kRoute || phase_ == Phase::kRevisit) {
+      const int target = goal_target();
+      const double footprint =
+          1.0 / scenario_.targets[static_cast<std::size_t>(target)].uncertainty.k;
+      const double capture = kVisitReachShareOfFootprint * footprint;  // as the route plans
+      const bool passed = closest_m <= footprint && end_distance_m > closest_m;
+      if (closest_m <= capture || passed) {
+        last_seen_s_[static_cast<std::size_t>(target)] = t_s;
+        if (phase_ == Phase::kRoute) ++next_visit_;
+        choose_goal(x, t_s);
+      } else if (must_head_home(x, t_s)) {
+        phase_ = Phase::kHome;
+      }
+    }
+  }
+
+  // Distance from (north, east) at t_s to the current goal.
+  double goal_distance(double north, double east, double t_s) const {
+    const Aim aim = goal_position(t_s);
+    return std::hypot(aim.north_m - north, aim.east_m - east);
+  }
+
+  void start(const Eigen::VectorXd& x) { choose_goal(x, 0.0); }
+
+ private:
+  enum class Phase { kRoute, kRevisit, kHome };
+
+  int goal_target() const {
+    return phase_ == Phase::kRoute ? route_.visits[next_visit_].target : revisit_target_;
+  }
+
+  Aim goal_position(double t_s) const {
+    if (phase_ == Phase::kHome) {
+      const Vessel& v = *scenario_.vessel;
+      return {v.north_at(t_s), v.east_at(t_s), speed_lo_};
+    }
+    const TargetMotion& m = beliefs_[static_cast<std::size_t>(goal_target())];
+    return {m.north_at(t_s), m.east_at(t_s), route_.cruise_airspeed_mps};
+  }
+
+  Aim current_aim(const Eigen::VectorXd& x, double t_s) const {
+    Aim aim = goal_position(t_s);
+    aim.speed_mps = std::clamp(aim.speed_mps, speed_lo_, speed_hi_);
+    if (phase_ == Phase::kHome) {
+      const double d = std::hypot(aim.north_m - x[state::kNorth], aim.east_m - x[state::kEast]);
+      // Cruise home, slow down for the loiter once near.
+      if (d > 4.0 * route_.turn_radius_m)
+        aim.speed_mps = std::clamp(route_.cruise_airspeed_mps, speed_lo_, speed_hi_);
+    }
+    return aim;
+  }
+
+  bool recovering() const { return scenario_.recovery.has_value() && scenario_.vessel.has_value(); }
+
+  // With recovery: the time left is only just enough to fly home at the cruise speed.
+  bool must_head_home(const Eigen::VectorXd& x, double t_s) const {
+    if (!recovering()) return false;
+    const double horizon_s = scenario_.horizon.segments * scenario_.horizon.segment_length_s;
+    const Vessel& v = *scenario_.vessel;
+    const double d =
+        std::hypot(v.north_at(t_s) - x[state::kNorth], v.east_at(t_s) - x[state::kEast]);
+    const double needed =
+        kHomeTimeFactor * (d + M_PI * route_.turn_radius_m) / route_.cruise_airspeed_mps +
+        kHomeSettle_s;
+    return horizon_s - t_s < needed;
+  }
+
+  void choose_goal(const Eigen::VectorXd& x, double t_s) {
+    if (must_head_home(x, t_s)) {
+      phase_ = Phase::kHome;
+      return;
+    }
+    if (next_visit_ < route_.visits.size()) {
+      phase_ = Phase::kRoute;
+      return;
+    }
+    // The planned tour is done: revisit the target on it unseen for longest (not the one just
+    // left), or go home.
+    int best = -1;
+    for (std::size_t t = 0; t < on_route_.size(); ++t) {
+      if (!on_route_[t] || last_seen_s_[t] >= t_s) continue;
+      if (best < 0 || last_seen_s_[t] < last_seen_s_[static_cast<std::size_t>(best)])
+        best = static_cast<int>(t);
+    }
+    if (best < 0) {  // one target on the tour (or none, when recovering): circle it
+      phase_ = route_.visits.empty() ? Phase::kHome : Phase::kRevisit;
+      if (!route_.visits.empty()) revisit_target_ = route_.visits.back().target;
+      return;
+    }
+    phase_ = Phase::kRevisit;
+    revisit_target_ = best;
+  }
+
+  // The course to fly from (pn, pe) towards the aim, bent onto the tangent of a keep-out circle
+  // that the straight line would cross.
+  double avoid_zones(double pn, double pe, double course, const Aim& aim, double t_s) const {
+    for (const Zone& zone : scenario_.zones) {
+      if (zone.kind != ZoneKind::kKeepOut) continue;
+      const double radius = kZoneClearanceFactor * zone.planning_radius_m();
+      const double cn = zone.north_at(t_s) - pn, ce = zone.east_at(t_s) - pe;
+      const double an = aim.north_m - pn, ae = aim.east_m - pe;
+      const double aim_distance = std::hypot(an, ae);
+      const double centre_distance = std::hypot(cn, ce);
+      if (aim_distance <= 0.0) continue;
+      const double along = (cn * an + ce * ae) / aim_distance;
+      const double off = std::abs(cn * ae - ce * an) / aim_distance;
+      const bool crosses = along > 0.0 && along < aim_distance + radius && off < radius;
+      if (!crosses && centre_distance >= radius) continue;
+      const double side = (cn * ae - ce * an) >= 0.0 ? 1.0 : -1.0;  // aim left or right of centre
+      const double to_centre = std::atan2(ce, cn);
+      if (centre_distance <= radius) {
+        course = to_centre + side * (0.5 * M_PI + 0.3);
+      } else {
+        course = to_centre + side * std::asin(radius / centre_distance);
+      }
+    }
+    return course;
+  }
+
+  const Scenario& scenario_;
+  const Route& route_;
+  ContinuousModel model_;
+  std::vector<TargetMotion> beliefs_;
+  double bank_lo_, bank_hi_, accel_lo_, accel_hi_, speed_lo_, speed_hi_;
+  double heading_gain_, speed_gain_;
+  Phase phase_ = Phase::kRoute;
+  std::size_t next_visit_ = 0;
+  int revisit_target_ = -1;
+  std::vector<double> last_seen_s_;
+  std::vector<char> on_route_;
+};
+
+}  // namespace
+
+Eigen::MatrixXd guided_inputs(const Scenario& scenario, const Route& route) {
+  const int segments = scenario.horizon.segments;
+  const double T = scenario.horizon.segment_length_s;
+  Eigen::MatrixXd inputs = Eigen::MatrixXd::Zero(segments + 1, input::kCount);
+  const bool recovering = scenario.recovery.has_value() && scenario.vessel.has_value();
+  if (route.visits.empty() && !recovering) return inputs;  // nothing to fly to: straight flight
+  Guide guide(scenario, route);
+  const FirstOrderHoldFlight flight(guide.model(), inputs, T, segments * T);
+  Eigen::VectorXd x(state::kNumUav);
+  x << scenario.start.north_m, scenario.start.east_m, scenario.start.speed_mps,
+      scenario.start.heading_rad;
+  guide.start(x);
+  auto set_input = [&](int node, const Input& u) {
+    inputs(node, input::kAccel) = u.accel_mps2;
+    inputs(node, input::kBank) = u.bank_rad;
+  };
+  set_input(0, guide.command(x, 0.0));
+  for (int s = 0; s < segments; ++s) {
+    Eigen::VectorXd end = x;
+    double closest = std::numeric_limits<double>::infinity();
+    inputs.row(s + 1) = inputs.row(s);
+    for (int iteration = 0; iteration <= kSegmentIterations; ++iteration) {
+      end = x;
+      closest = guide.goal_distance(end[state::kNorth], end[state::kEast], s * T);
+      for (int k = s * kSimulationSubsteps; k < (s + 1) * kSimulationSubsteps; ++k) {
+        end = flight.step(k, end);
+        closest = std::min(closest, guide.goal_distance(end[state::kNorth], end[state::kEast],
+                                                        flight.time_s(k + 1)));
+      }
+      if (iteration < kSegmentIterations) set_input(s + 1, guide.command(end, (s + 1) * T));
+    }
+    guide.advance(end, (s + 1) * T, closest,
+                  guide.goal_distance(end[state::kNorth], end[state::kEast], (s + 1) * T));
+    // Node s+1's input was chosen for the goal before; the next segment starts from the new one.
+    x = end;
+  }
+  return inputs;
+}
+
+}  // namespace iceplan::route
