@@ -61,3 +61,40 @@ TEST(Report, DriftingTargetIsMeasuredAtItsTruePosition) {
 
 }  // namespace
 }  // namespace iceplan
+
+namespace iceplan {
+namespace {
+
+// The field yardstick on a hand-made flight: due north at 10 m/s past four targets at known
+// lateral offsets, k = 0.05 (footprint 20 m), overflight radius 5 m.
+TEST(Report, FieldCountsOnAHandMadeFlight) {
+  std::vector<double> t_s;
+  Eigen::MatrixXd states(101, 4 + 4);
+  for (int k = 0; k <= 100; ++k) {
+    t_s.push_back(k * 0.5);
+    states.row(k) << 5.0 * k, 0.0, 10.0, 0.0, 100.0, 100.0, 100.0, 100.0;
+  }
+  std::vector<TargetMotion> targets(4);
+  const double offsets_m[] = {0.0, 4.0, 19.0, 21.0};  // over, over, observed only, missed
+  for (int t = 0; t < 4; ++t) {
+    targets[t].north_m = 100.0 + 50.0 * t;
+    targets[t].east_m = offsets_m[t];
+    targets[t].uncertainty.k = 0.05;
+  }
+  const PathScore score = score_sampled_path(t_s, states, targets, 5.0);
+  const bool observed[] = {true, true, true, false};
+  const int overflights[] = {1, 1, 0, 0};
+  for (int t = 0; t < 4; ++t) {
+    EXPECT_NEAR(score.targets[t].flown_min_distance_m, offsets_m[t], 1e-12);
+    EXPECT_DOUBLE_EQ(score.targets[t].sensor_footprint_m, 20.0);
+    EXPECT_EQ(score.targets[t].observed, observed[t]) << t;
+    EXPECT_EQ(score.targets[t].overflights, overflights[t]) << t;
+  }
+  const FieldCounts counts = field_counts(score.targets);
+  EXPECT_EQ(counts.observed, 3);
+  EXPECT_EQ(counts.overflown, 2);
+  EXPECT_NEAR(counts.uncertainty_integral, 4 * 100.0 * 50.0, 1e-9);  // U = 100 for 50 s each
+}
+
+}  // namespace
+}  // namespace iceplan

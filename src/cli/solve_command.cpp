@@ -62,6 +62,29 @@ void print_field_lines(const Scenario& scenario, const Solution& solution,
   fmt::print("\n");
 }
 
+// How far the RK4 flight of a plan may lie from its nodes before the segments are called too
+// long for the model (the mesh refinement issue makes it horizon.max_deviation_m).
+constexpr double kFlownDeviationTolerance_m = 1.0;
+
+// Hermite-Simpson's local error shrinks as T^4: the segment length that would bring the flight
+// within the tolerance, rounded down to two significant digits.
+void warn_if_segments_too_long(const Scenario& scenario, const PlanReport& report) {
+  const double deviation = report.rk4_max_position_deviation_m;
+  if (!(deviation > kFlownDeviationTolerance_m)) return;
+  const double T = scenario.horizon.segment_length_s;
+  double suggested = T * std::pow(kFlownDeviationTolerance_m / deviation, 0.25);
+  const double unit = std::pow(10.0, std::floor(std::log10(suggested)) - 1.0);
+  suggested = std::max(unit, std::floor(suggested / unit) * unit);
+  const double horizon_s = scenario.horizon.segments * T;
+  fmt::print(
+      stderr,
+      "iceplan: warning: the RK4 flight of the plan lies up to {:.3g} m from its waypoints (more "
+      "than {} m): segments of {} s are too long for this model; try "
+      "horizon.segment_length_s: {} (segments: {}, the same horizon)\n",
+      deviation, format_number(kFlownDeviationTolerance_m), format_number(T),
+      format_number(suggested), static_cast<long long>(std::ceil(horizon_s / suggested - 1e-9)));
+}
+
 void print_summary(const Scenario& scenario, const Solution& solution, const PlanReport& report,
                    const std::string& out_dir) {
   const SolveSummary& s = solution.summary;
@@ -179,6 +202,7 @@ Command add_solve_command(CLI::App& app) {
             const PlanReport report = evaluate_plan(scenario, solution, args->overflight_radius_m);
             directory.write_files(solve_output_files(scenario, solution, report));
             print_summary(scenario, solution, report, out_dir);
+            warn_if_segments_too_long(scenario, report);
             return solution.summary.solved ? kExitSolved : kExitSolverFailed;
           }};
 }
