@@ -1,11 +1,22 @@
 #!/usr/bin/env bash
-# Sets up (installs, builds) and runs the whole test suite with ctest; then builds the suite once
-# more under AddressSanitizer + UndefinedBehaviorSanitizer in build-asan/ and runs it there
-# (without the figure scripts and the code generator's check: Python, not C++), and last runs
-# every fuzz target for a short smoke (scripts/fuzz.sh, from the same build). Arguments go to
-# the first ctest. ICEPLAN_TEST_QUICK=1 runs the first suite only. Each phase prints its time.
+# scripts/test.sh [--full] [CTEST ARGS...]
+#   scripts/test.sh          sets up (installs, builds) and runs the test suite with ctest: what
+#                            to run after a change (a few minutes on a fresh machine).
+#   scripts/test.sh --full   the same, then builds the suite once more under AddressSanitizer +
+#                            UndefinedBehaviorSanitizer in build-asan/ and runs it there (without
+#                            the figure scripts and the code generator's check: Python, not C++),
+#                            and last runs every fuzz target for a short smoke (scripts/fuzz.sh,
+#                            from the same build). What CI runs (.ci/run).
+# Other arguments go to the first ctest. ICEPLAN_TEST_QUICK=1 (older callers) stops after the
+# first suite even with --full. Each phase prints its time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+full=false
+if [ "${1:-}" = --full ]; then
+  full=true
+  shift
+fi
+if [ "${ICEPLAN_TEST_QUICK:-0}" = 1 ]; then full=false; fi
 jobs="$(nproc)"
 # Seconds per fuzz target: a smoke on every submission, not a campaign (scripts/fuzz.sh 600).
 fuzz_smoke_s=20
@@ -20,7 +31,7 @@ scripts/setup.sh
 phase_done "setup and build"
 (cd build && ctest --output-on-failure -j "$jobs" "$@")
 phase_done "test suite"
-if [ "${ICEPLAN_TEST_QUICK:-0}" = 1 ]; then exit 0; fi
+if ! "$full"; then exit 0; fi
 
 # One sanitized build serves the suite and the fuzz targets (ICEPLAN_FUZZ: clang, ASan and UBSan,
 # any report fatal; a CLI child's report ends it with exit 1, which fails its test): on CI's
