@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/fixed.hpp"
 #include "cli/zone_lines.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/mpc.hpp"
@@ -45,8 +46,9 @@ void print_summary(const Scenario& scenario, const MpcResult& result, const std:
       s.solve_ms_median, s.solve_ms_p95, s.solve_ms_max, format_number(s.iterations_median),
       s.warm_steps);
   for (const MpcTargetSummary& t : s.targets) {
-    fmt::print("  {:<11} closest {:.2f} m at t = {} s; int U dt = {:.6g}\n", t.name,
-               t.min_distance_m, format_number(t.min_distance_t_s), t.uncertainty_integral);
+    fmt::print("  {:<11} closest {} m at t = {} s; int U dt = {:.6g}\n", t.name,
+               fixed(t.min_distance_m, 2), format_number(t.min_distance_t_s),
+               t.uncertainty_integral);
   }
   print_zone_lines(scenario, s.zones, s.final_vessel_distance_m);
   fmt::print("  wrote       {}/\n", out);

@@ -9,6 +9,7 @@
 #include "batch/multi_start.hpp"
 #include "batch/process_pool.hpp"
 #include "cli/command.hpp"
+#include "cli/fixed.hpp"
 #include "cli/positive_option.hpp"
 #include "cli/stop_on_signals.hpp"
 #include "cli/zone_lines.hpp"
@@ -41,10 +42,10 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
              s.max_constraint_violation);
   fmt::print("  time        {:.3f} s wall; Ipopt {:.3f} s CPU, function evaluations {:.3f} s CPU\n",
              s.wall_time_s, s.ipopt_cpu_time_s, s.function_evaluation_cpu_time_s);
-  fmt::print("  RK4 check   max position deviation {:.3f} m\n",
-             report.rk4_max_position_deviation_m);
+  fmt::print("  RK4 check   max position deviation {} m\n",
+             fixed(report.rk4_max_position_deviation_m, 3));
   for (const TargetReport& t : report.targets) {
-    fmt::print("  {:<11} closest {:.2f} m at t = {} s\n", t.name, t.min_distance_m,
+    fmt::print("  {:<11} closest {} m at t = {} s\n", t.name, fixed(t.min_distance_m, 2),
                format_number(t.min_distance_t_s));
   }
   print_zone_lines(scenario, report.zones, report.final_vessel_distance_m);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "cli/fixed.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
 #include "text.hpp"
@@ -18,23 +19,22 @@ inline void print_zone_lines(const Scenario& scenario, const std::vector<ZoneRep
     const ZoneReport& r = zones[z];
     const char* kind = to_string(scenario.zones[z].kind);
     if (r.violated) {
-      fmt::print(
-          "  {:<11} VIOLATED ({}): the flown path is {:.2f} m past its edge at t = {:.1f} s\n",
-          r.name, kind, -r.min_clearance_m, r.min_clearance_t_s);
+      fmt::print("  {:<11} VIOLATED ({}): the flown path is {} m past its edge at t = {} s\n",
+                 r.name, kind, fixed(-r.min_clearance_m, 2), fixed(r.min_clearance_t_s, 1));
     } else {
-      fmt::print("  {:<11} {} clear by {:.2f} m (closest at t = {:.1f} s)\n", r.name, kind,
-                 r.min_clearance_m, r.min_clearance_t_s);
+      fmt::print("  {:<11} {} clear by {} m (closest at t = {} s)\n", r.name, kind,
+                 fixed(r.min_clearance_m, 2), fixed(r.min_clearance_t_s, 1));
     }
   }
   if (final_vessel_distance_m) {
     if (scenario.recovery) {
       const bool inside =
           *final_vessel_distance_m <= scenario.recovery->radius_m + kRecoveryTolerance_m;
-      fmt::print("  recovery    ends {:.2f} m from the vessel ({} the {} m recovery radius)\n",
-                 *final_vessel_distance_m, inside ? "within" : "OUTSIDE",
+      fmt::print("  recovery    ends {} m from the vessel ({} the {} m recovery radius)\n",
+                 fixed(*final_vessel_distance_m, 2), inside ? "within" : "OUTSIDE",
                  format_number(scenario.recovery->radius_m));
     } else {
-      fmt::print("  vessel      ends {:.2f} m from the vessel\n", *final_vessel_distance_m);
+      fmt::print("  vessel      ends {} m from the vessel\n", fixed(*final_vessel_distance_m, 2));
     }
   }
 }
