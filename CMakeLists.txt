@@ -63,6 +63,7 @@ set(ICEPLAN_SCENARIO_SOURCES
   src/scenario/position.cpp
   src/scenario/geojson_targets.cpp
   src/scenario/schema.cpp
+  src/scenario/validate.cpp
   src/scenario/overrides.cpp
   src/scenario/scenario.cpp)
 set(ICEPLAN_MODEL_SOURCES src/model/dynamics.cpp src/model/simulate.cpp src/model/report.cpp

@@ -156,8 +156,9 @@ int run(int argc, char** argv) {
     scenarios.push_back(iceplan::load_scenario(path, with_solver));
   }
   for (Scenario& each : scenarios) {
-    if (!each.mpc) throw iceplan::InputError(path + ": no mpc: section");
+    iceplan::require_mpc_section(each);
     each.mpc->max_cpu_time_s = budget_s;
+    iceplan::validate(each);  // the budget too
   }
   const Scenario& first = scenarios.front();
   if (names.empty()) names = {"default", "mult=0", "mult=0;mu=0.01", "mult=1;mu=0.1"};

@@ -606,7 +606,7 @@ INSTANTIATE_TEST_SUITE_P(
                                  "mpc.replan_every_s",
                                  "expected at most the planning horizon of 10 s"},
                       BadMpcFile{"bad_negative_duration.yaml", "12:15", "mpc.duration_s",
-                                 "expected a number > 0, got -4.0"},
+                                 "expected a number in (0, 86400], got -4.0"},
                       BadMpcFile{"bad_unknown_key.yaml", "13:3", "mpc.replan_evry_s",
                                  "unknown key, did you mean 'replan_every_s'?"}),
     [](const ::testing::TestParamInfo<BadMpcFile>& fixture) {
@@ -641,18 +641,19 @@ TEST(MpcCli, FailureInjectedPastTheLastStepIsBadInputNamingFileAndKey) {
       testing::run_cli("mpc " + path + " --quiet --out " + out.string() +
                        " --set mpc.duration_s=60 --set mpc.inject_failures_at_steps=[3,100]");
   EXPECT_EQ(run.exit_code, 2) << run.output;
-  EXPECT_NE(run.output.find(path + ": mpc.inject_failures_at_steps[1]: expected a step of this "
-                                   "flight, 0 to 29 (30 steps"),
+  // The value came from --set, so the message says so (as for every value an override gives).
+  EXPECT_NE(run.output.find("--set: mpc.inject_failures_at_steps[1]: expected a step of this "
+                            "flight, 0 to 29 (30 steps"),
             std::string::npos)
       << run.output;
   EXPECT_NE(run.output.find("got 100"), std::string::npos) << run.output;
   EXPECT_FALSE(fs::exists(out)) << "wrote " << out;
 
-  const Scenario last_step = load("still_air.yaml", {"mpc.inject_failures_at_steps=[4]"});
-  EXPECT_NO_THROW(check_mpc_settings(last_step));
-  const Scenario past_end = load("still_air.yaml", {"mpc.inject_failures_at_steps=[5]"});
+  EXPECT_NO_THROW(load("still_air.yaml", {"mpc.inject_failures_at_steps=[4]"}));
+  Scenario past_end = load("still_air.yaml");
+  past_end.mpc->inject_failures_at_steps = {5};
   try {
-    check_mpc_settings(past_end);
+    validate(past_end);
     ADD_FAILURE() << "no ScenarioError";
   } catch (const ScenarioError& e) {
     EXPECT_EQ(e.file(), path);

@@ -315,9 +315,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_unknown_key_far.yaml", 10, 3, "objective.colour",
                 "unknown key, expected one of: kind, weights, exponential_k"},
         BadFile{"bad_wrong_type.yaml", 4, 21, "horizon.segment_length_s",
-                "expected a number > 0, got 'fast'"},
+                "expected a number, got 'fast'"},
         BadFile{"bad_float_for_int.yaml", 3, 13, "horizon.segments",
-                "expected an integer > 0, got 30.5"},
+                "expected an integer, got 30.5"},
         BadFile{"bad_scalar_for_map.yaml", 3, 6, "uav",
                 "expected a map with keys start, bounds, got 'fast'"},
         BadFile{"bad_missing_key.yaml", 4, 10, "uav.start.heading_rad",
@@ -325,9 +325,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_missing_section.yaml", 1, 1, "horizon",
                 "expected a map with keys segments, segment_length_s (required key is missing)"},
         BadFile{"bad_segments_zero.yaml", 3, 13, "horizon.segments",
-                "expected an integer > 0, got 0"},
+                "expected an integer >= 1, got 0"},
         BadFile{"bad_negative_length.yaml", 4, 21, "horizon.segment_length_s",
-                "expected a number > 0, got -1.0"},
+                "expected a number in [0.001, 600], got -1.0"},
         BadFile{"bad_bounds_order.yaml", 6, 16, "uav.bounds.speed_mps",
                 "expected [lower, upper] with lower < upper, got [26.8, 11.2]"},
         BadFile{"bad_bank.yaml", 6, 16, "uav.bounds.bank_deg[0]",
@@ -342,7 +342,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "expected each key at most once"},
         BadFile{"bad_nan.yaml", 7, 29, "targets[1].north_m", "expected a finite number, got .nan"},
         BadFile{"bad_inf.yaml", 9, 35, "objective.weights.accel",
-                "expected a finite number >= 0, got -.inf"},
+                "expected a finite number, got -.inf"},
         BadFile{"bad_enum.yaml", 8, 9, "objective.kind",
                 "expected one of quadratic, norm, exponential, uncertainty, got 'quadratc'; "
                 "did you mean 'quadratic'?"},
@@ -352,7 +352,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_mpc_replan_long.yaml", 12, 19, "mpc.replan_every_s",
                 "expected at most the planning horizon of 30 s"},
         BadFile{"bad_mpc_duration.yaml", 11, 15, "mpc.duration_s",
-                "expected a number > 0, got -5.0"},
+                "expected a number in (0, 86400], got -5.0"},
         BadFile{"bad_latitude.yaml", 10, 23, "geo.origin_lat_deg",
                 "expected a number in [-90, 90], got 95.0"},
         BadFile{"bad_ipopt_nested.yaml", 13, 18, "solver.ipopt.print_level",
@@ -377,8 +377,7 @@ TEST(ScenarioValidation, CaseInsensitiveMatchIsSuggested) {
 TEST(ScenarioValidation, QuotedNumberIsAString) {
   const auto error = text_error(kMinimal, {"horizon.segments='30'"});
   ASSERT_TRUE(error);
-  EXPECT_EQ(std::string(error->what()),
-            "--set: horizon.segments: expected an integer > 0, got '30'");
+  EXPECT_EQ(std::string(error->what()), "--set: horizon.segments: expected an integer, got '30'");
 }
 
 TEST(ScenarioValidation, MehrotraAlgorithmIsRefusedBecauseIpoptCrashesWithIt) {
@@ -468,7 +467,8 @@ TEST(ScenarioValidation, SolverStartsOutOfRangeNamesTheKey) {
 TEST(ScenarioValidation, NegativeUncertaintyRateOverride) {
   const auto error = text_error(kMinimal, {"targets[0].k=-1"});
   ASSERT_TRUE(error);
-  EXPECT_EQ(std::string(error->what()), "--set: targets[0].k: expected a number >= 0, got -1");
+  EXPECT_EQ(std::string(error->what()),
+            "--set: targets[0].k: expected a number in [0, 10], got -1");
 }
 
 // --set overrides.
@@ -569,8 +569,7 @@ TEST(Overrides, BadValueReportsSetAndTheKey) {
   EXPECT_EQ(error->line(), 0);
   EXPECT_EQ(error->column(), 0);
   EXPECT_EQ(error->key(), "horizon.segments");
-  EXPECT_EQ(std::string(error->what()),
-            "--set: horizon.segments: expected an integer > 0, got 'abc'");
+  EXPECT_EQ(std::string(error->what()), "--set: horizon.segments: expected an integer, got 'abc'");
 }
 
 TEST(Overrides, BadValueInsideAnOverriddenMap) {
@@ -752,7 +751,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "zones[0].kind", "keep_out"},
         BadZone{"ZeroRadius",
                 "zones:\n  - {name: a, kind: keep_out, north_m: 50.0, east_m: 0.0, radius_m: 0}\n",
-                "zones[0].radius_m", "> 0"},
+                "zones[0].radius_m", "expected a number in (0, 1e+06], got 0"},
         BadZone{"DuplicateName",
                 "zones:\n  - {name: a, kind: keep_out, north_m: 50.0, east_m: 0.0, radius_m: 1}\n"
                 "  - {name: a, kind: keep_out, north_m: 80.0, east_m: 0.0, radius_m: 1}\n",
@@ -771,7 +770,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "30.0, at_end: false}\n",
                 "recovery.at_end", "expected true"},
         BadZone{"NegativeVesselSpeed", "vessel: {north_m: 0.0, east_m: 0.0, speed_mps: -1.0}\n",
-                "vessel.speed_mps", ">= 0"}),
+                "vessel.speed_mps", "expected a number in [0, 25], got -1.0"}),
     [](const ::testing::TestParamInfo<BadZone>& param_info) {
       return std::string(param_info.param.name);
     });

@@ -145,13 +145,8 @@ struct MpcOptions {
   std::function<void(const MpcStep&)> on_step;
 };
 
-// The mpc settings checked against the flight they describe: InputError when the scenario has
-// no `mpc:` section, ScenarioError naming the file and key for a failure injected at a step
-// past the flight's last. (The loader checks each key alone; this needs the flight's length.)
-void check_mpc_settings(const Scenario& scenario);
-
-// Flies scenario.mpc (check_mpc_settings() first). Throws only for set-up problems
-// (ScenarioError for a bad Ipopt option); solver failures are logged steps.
+// Flies scenario.mpc of a validated scenario (require_mpc_section() first). Throws only for
+// set-up problems (ScenarioError for a bad Ipopt option); solver failures are logged steps.
 MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options = {});
 
 }  // namespace iceplan

@@ -254,4 +254,13 @@ std::string read_scenario_file(const std::string& path);
 Scenario load_scenario_text(const std::string& yaml_text, const std::string& origin,
                             const std::vector<Override>& overrides = {});
 
+// Every value of `scenario` in its range and in step with the others (the ranges and their
+// reasons: src/scenario/validate.hpp); ScenarioError naming the file, key, value and range.
+// load_scenario() has run it; code that builds or changes a Scenario runs it itself.
+void validate(const Scenario& scenario);
+
+// What flying a scenario online (iceplan mpc, run_mpc) needs beyond validate(): an mpc: section;
+// ScenarioError at key mpc otherwise.
+void require_mpc_section(const Scenario& scenario);
+
 }  // namespace iceplan

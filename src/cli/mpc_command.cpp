@@ -81,12 +81,7 @@ Command add_mpc_command(CLI::App& app) {
                     "log its iterations and time in mpc_log.csv (cold_* columns)");
   return {command, [args] {
             const Scenario scenario = args->scenario.load();
-            if (!scenario.mpc) {
-              throw InputError(args->scenario.path +
-                               ": no mpc: section; add one (see docs/outputs.md, Online planning) "
-                               "or give --set mpc.duration_s=30");
-            }
-            check_mpc_settings(scenario);
+            require_mpc_section(scenario);  // the rest of mpc: is validated as loaded
             if (scenario.solver.starts > 1) {
               // Every plan after the first is hot-started from its predecessor with its
               // multipliers, which a start in a child process does not hand back (README,

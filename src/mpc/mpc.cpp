@@ -70,26 +70,8 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
 
 }  // namespace
 
-void check_mpc_settings(const Scenario& scenario) {
-  if (!scenario.mpc) {
-    throw InputError("scenario '" + scenario.name +
-                     "' has no mpc: section (add one, or --set mpc.duration_s=30)");
-  }
-  const MpcSettings& mpc = *scenario.mpc;
-  const ReplanPeriods periods(scenario);
-  for (std::size_t i = 0; i < mpc.inject_failures_at_steps.size(); ++i) {
-    const int step = mpc.inject_failures_at_steps[i];
-    if (step < periods.count) continue;
-    throw ScenarioError(
-        scenario.source_path, 0, 0, fmt::format("mpc.inject_failures_at_steps[{}]", i),
-        fmt::format("expected a step of this flight, 0 to {} ({} steps: duration_s {} re-planned "
-                    "every {} s), got {}",
-                    periods.count - 1, periods.count, mpc.duration_s, periods.period_s, step));
-  }
-}
-
 MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
-  check_mpc_settings(scenario);
+  require_mpc_section(scenario);
   const int S = scenario.horizon.segments;
   const double T = scenario.horizon.segment_length_s;
   const ReplanPeriods periods(scenario);

@@ -3,15 +3,15 @@
 #include <cmath>
 
 #include "iceplan/simulate.hpp"
+#include "scenario/validate.hpp"
 
 namespace iceplan {
 
-ReplanPeriods::ReplanPeriods(const Scenario& scenario)
-    : period_s(static_cast<int>(
-                   std::lround(scenario.mpc->replan_every_s / scenario.horizon.segment_length_s)) *
-               scenario.horizon.segment_length_s),
-      duration_s(scenario.mpc->duration_s) {
-  count = std::max(1, static_cast<int>(std::ceil(duration_s / period_s - kFlightTimeTolerance_s)));
+ReplanPeriods::ReplanPeriods(const Scenario& scenario) : duration_s(scenario.mpc->duration_s) {
+  // The schedule validate() measures mpc.inject_failures_at_steps against.
+  const ReplanSchedule schedule = replan_schedule(scenario.horizon, *scenario.mpc);
+  count = schedule.count;
+  period_s = schedule.period_s;
 }
 
 Plant::Plant(const Scenario& scenario, const ReplanPeriods& periods)

@@ -9,12 +9,10 @@
 #include <string_view>
 
 #include "iceplan/scenario.hpp"
+#include "scenario/validate.hpp"  // kLatitudeRange, kLongitudeRange
 #include "scenario/yaml_reader.hpp"
 
 namespace iceplan {
-
-inline constexpr Limit kLatitudeRange = closed(-90.0, 90.0);
-inline constexpr Limit kLongitudeRange = closed(-180.0, 180.0);
 
 // The keys a section spells a position with.
 struct PositionKeys {

@@ -1,7 +1,8 @@
 // The scenario schema: the allowed keys of every section, one reader per section, and the
 // spellings of the enums a scenario names. Each reader opens its map with the complete list of
 // allowed keys (so unknown keys are caught before any value is read) and then reads every key
-// with its type, limits and default.
+// with its type and default. What the values may be (ranges, and how they depend on each other)
+// is validate.cpp's, which the loader runs on what is read here.
 #include "scenario/schema.hpp"
 
 #include <algorithm>
@@ -29,8 +30,6 @@ namespace {
 // A grid expands into rows * cols targets, each with its own NLP states: a typo such as
 // `rows: 10000` should be a clear error, not an out-of-memory solve.
 constexpr long long kMaxGridTargets = 10000;
-// replan_every_s must be a whole number of segments; decimal inputs like 0.1 are not exact.
-constexpr double kMultipleTolerance = 1e-9;
 
 constexpr Spelling<ObjectiveKind> kObjectiveKinds[] = {
     {"quadratic", ObjectiveKind::kQuadratic},
@@ -87,14 +86,13 @@ constexpr std::array<std::string_view, 3> kBoundsKeys = {"speed_mps", "accel_mps
 struct UncertaintyField {
   std::string_view key;
   double UncertaintyModel::*member;
-  Limit limit;
 };
 constexpr std::array<UncertaintyField, 5> kUncertaintyFields = {{
-    {"alpha", &UncertaintyModel::alpha, kAnyNumber},
-    {"b", &UncertaintyModel::b, kNonNegative},
-    {"k", &UncertaintyModel::k, kNonNegative},
-    {"gamma", &UncertaintyModel::gamma, kAnyNumber},
-    {"initial", &UncertaintyModel::initial, kNonNegative},
+    {"alpha", &UncertaintyModel::alpha},
+    {"b", &UncertaintyModel::b},
+    {"k", &UncertaintyModel::k},
+    {"gamma", &UncertaintyModel::gamma},
+    {"initial", &UncertaintyModel::initial},
 }};
 constexpr std::array<std::string_view, kUncertaintyFields.size()> kUncertaintyKeys = [] {
   std::array<std::string_view, kUncertaintyFields.size()> keys{};
@@ -120,8 +118,6 @@ constexpr std::array<std::string_view, 3> kWeightKeys = {"target", "accel", "ban
 constexpr std::array<std::string_view, 9> kSolverKeys = {
     "hessian", "linear_solver",  "tol",    "max_iter", "max_memory_mb",
     "scaling", "coarse_to_fine", "starts", "ipopt"};
-// Beyond a TiB the estimate's row count would pass int indices (src/nlp/layout.hpp).
-constexpr Limit kMemoryLimit_mb = closed(1.0, 1024.0 * 1024.0);
 constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
 constexpr std::array<std::string_view, 2> kPlannerKeys = {"targets", "wind"};
 constexpr std::array<std::string_view, 4> kGeoKeys = {"origin_lat_deg", "origin_lon_deg",
@@ -152,27 +148,21 @@ double degrees_to_radians(double degrees) { return degrees * std::numbers::pi / 
 Horizon read_horizon(const Value& value) {
   const Map map = value.required_map(kHorizonKeys);
   Horizon horizon;
-  horizon.segments = map["segments"].integer(kPositive);
-  horizon.segment_length_s = map["segment_length_s"].number(kPositive);
+  horizon.segments = map["segments"].integer(kAnyNumber);
+  horizon.segment_length_s = map["segment_length_s"].number();
   return horizon;
 }
 
-// [lower, upper] with lower < upper, each end within `each`; nullopt when absent.
-std::optional<std::pair<double, double>> read_interval(const Value& value, const Limit& each) {
+// [lower, upper]; nullopt when absent.
+std::optional<std::pair<double, double>> read_interval(const Value& value) {
   if (!value.present()) return std::nullopt;
-  const std::string what = "a list [lower, upper] of two numbers" + each.describe();
+  const std::string what = "a list [lower, upper] of two numbers";
   const std::vector<Value> ends = value.list(what);
   if (ends.size() != 2) {
     if (!value.node().IsSequence()) value.fail_expected(what);
     value.fail("expected " + what + ", got a list of " + count_of(ends.size(), "element"));
   }
-  const double lower = ends[0].number(each);
-  const double upper = ends[1].number(each);
-  if (!(lower < upper)) {
-    value.fail("expected [lower, upper] with lower < upper, got [" + format_number(lower) + ", " +
-               format_number(upper) + "]");
-  }
-  return std::make_pair(lower, upper);
+  return std::make_pair(ends[0].number(), ends[1].number());
 }
 
 void read_uav(const Value& value, Scenario& scenario) {
@@ -187,39 +177,30 @@ void read_uav(const Value& value, Scenario& scenario) {
 
   const Map bounds = uav["bounds"].map(kBoundsKeys);
   UavBounds& b = scenario.bounds;
-  if (const auto speed = read_interval(bounds["speed_mps"], kPositive)) {
+  if (const auto speed = read_interval(bounds["speed_mps"])) {
     std::tie(b.speed_min_mps, b.speed_max_mps) = *speed;
   }
-  if (const auto accel = read_interval(bounds["accel_mps2"], kAnyNumber)) {
+  if (const auto accel = read_interval(bounds["accel_mps2"])) {
     std::tie(b.accel_min_mps2, b.accel_max_mps2) = *accel;
   }
-  // A bank of +-90 degrees is a knife edge: the turn-rate term g tan(phi) / V blows up.
-  if (const auto bank = read_interval(bounds["bank_deg"], open(-90.0, 90.0))) {
+  if (const auto bank = read_interval(bounds["bank_deg"])) {
     b.bank_min_rad = degrees_to_radians(bank->first);
     b.bank_max_rad = degrees_to_radians(bank->second);
-  }
-
-  // The start is node 0 of the NLP, whose speed is bounded: outside the bounds is infeasible.
-  const double speed = scenario.start.speed_mps;
-  if (speed < b.speed_min_mps || speed > b.speed_max_mps) {
-    start["speed_mps"].fail("expected a speed within uav.bounds.speed_mps [" +
-                            format_number(b.speed_min_mps) + ", " + format_number(b.speed_max_mps) +
-                            "], got " + format_number(speed));
   }
 }
 
 void read_uncertainty_fields(const Map& map, UncertaintyModel& model) {
   for (const UncertaintyField& field : kUncertaintyFields) {
-    model.*field.member = map[field.key].number_or(model.*field.member, field.limit);
+    model.*field.member = map[field.key].number_or(model.*field.member);
   }
 }
 
 Weights read_weights(const Value& value) {
   const Map weights = value.required_map(kWeightKeys);
   Weights result;
-  result.target = weights["target"].number(kNonNegative);
-  result.accel = weights["accel"].number(kNonNegative);
-  result.bank = weights["bank"].number(kNonNegative);
+  result.target = weights["target"].number();
+  result.accel = weights["accel"].number();
+  result.bank = weights["bank"].number();
   return result;
 }
 
@@ -233,7 +214,7 @@ void read_objective(const Value& value, Scenario& scenario) {
       scenario.objective.weights_by_kind[kind.value] = read_weights(by_kind[kind.text]);
     }
   }
-  scenario.exponential_k = map["exponential_k"].number_or(scenario.exponential_k, kPositive);
+  scenario.exponential_k = map["exponential_k"].number_or(scenario.exponential_k);
 }
 
 // The keys a target and a grid share, read over the scenario-wide values in `base`.
@@ -242,23 +223,25 @@ Target read_target_options(const Map& map, const Target& base) {
   target.drift_north_mps = map["drift_north_mps"].number_or(target.drift_north_mps);
   target.drift_east_mps = map["drift_east_mps"].number_or(target.drift_east_mps);
   read_uncertainty_fields(map, target.uncertainty);
-  target.exponential_k = map["exponential_k"].number_or(target.exponential_k, kPositive);
+  target.exponential_k = map["exponential_k"].number_or(target.exponential_k);
   return target;
 }
 
 // `first_use`: target name -> where it was defined, shared with targets_from (names are unique
-// across both).
+// across both). `entries` gains, for each target, the key path of the entry it was read from.
 std::vector<Target> read_targets(const Value& value, const Target& base,
                                  const std::optional<GeoReference>& geo,
-                                 std::map<std::string, std::string>& first_use) {
+                                 std::map<std::string, std::string>& first_use,
+                                 std::vector<std::string>& entries) {
   std::vector<Target> targets;
-  auto add = [&](Target target, const Value& where) {
+  auto add = [&](Target target, const Value& where, const Value& entry) {
     const auto [it, inserted] = first_use.emplace(target.name, where.path());
     if (!inserted) {
       where.fail("expected unique target names, got " + quote(target.name) + " again (first at " +
                  it->second + ")");
     }
     targets.push_back(std::move(target));
+    entries.push_back(entry.path());
   };
 
   for (const Value& entry : value.list("a list of targets")) {
@@ -270,7 +253,7 @@ std::vector<Target> read_targets(const Value& value, const Target& base,
       target.name = name;
       target.north_m = position.north_m;
       target.east_m = position.east_m;
-      add(std::move(target), map["name"]);
+      add(std::move(target), map["name"], entry);
       continue;
     }
 
@@ -297,7 +280,7 @@ std::vector<Target> read_targets(const Value& value, const Target& base,
         target.name = prefix + std::to_string(r) + "_" + std::to_string(c);
         target.north_m = origin.north_m + r * spacing_m;
         target.east_m = origin.east_m + c * spacing_m;
-        add(std::move(target), grid_value);
+        add(std::move(target), grid_value, grid_value);
       }
     }
   }
@@ -368,12 +351,12 @@ SolverSettings read_solver(const Value& value) {
   SolverSettings solver;
   solver.hessian = map["hessian"].choice_or(solver.hessian, kHessianModes);
   solver.linear_solver = map["linear_solver"].choice_or(solver.linear_solver, kLinearSolvers);
-  solver.tol = map["tol"].number_or(solver.tol, kPositive);
-  solver.max_iter = map["max_iter"].integer_or(solver.max_iter, kNonNegative);
-  solver.max_memory_mb = map["max_memory_mb"].integer_or(solver.max_memory_mb, kMemoryLimit_mb);
+  solver.tol = map["tol"].number_or(solver.tol);
+  solver.max_iter = map["max_iter"].integer_or(solver.max_iter, kAnyNumber);
+  solver.max_memory_mb = map["max_memory_mb"].integer_or(solver.max_memory_mb, kAnyNumber);
   solver.scaling = map["scaling"].choice_or(solver.scaling, kNlpScalings);
   solver.coarse_to_fine = map["coarse_to_fine"].boolean_or(solver.coarse_to_fine);
-  solver.starts = map["starts"].integer_or(solver.starts, closed(1, kMaxSolverStarts));
+  solver.starts = map["starts"].integer_or(solver.starts, kAnyNumber);
   const Map ipopt = map["ipopt"].free_map("a map of Ipopt option names to values");
   for (const auto& [name, option] : ipopt.entries()) {
     solver.ipopt.push_back(IpoptOption{name, read_ipopt_value(option)});
@@ -411,7 +394,8 @@ GeoReference read_geo(const Value& value) {
   GeoReference geo;
   geo.origin_lat_deg = map["origin_lat_deg"].number(kLatitudeRange);
   geo.origin_lon_deg = map["origin_lon_deg"].number(kLongitudeRange);
-  geo.origin_alt_m = map["origin_alt_m"].number_or(geo.origin_alt_m);
+  // The origin is checked as it is read: positions in degrees are placed about it.
+  geo.origin_alt_m = map["origin_alt_m"].number_or(geo.origin_alt_m, kOriginAltitude_m);
   geo.altitude_m = map["altitude_m"].number_or(geo.altitude_m);
   return geo;
 }
@@ -422,16 +406,15 @@ Vessel read_vessel(const Value& value, const std::optional<GeoReference>& geo) {
   const PlanePosition position = read_position(map, geo);
   vessel.north_m = position.north_m;
   vessel.east_m = position.east_m;
-  vessel.speed_mps = map["speed_mps"].number_or(vessel.speed_mps, kNonNegative);
+  vessel.speed_mps = map["speed_mps"].number_or(vessel.speed_mps);
   vessel.course_rad = map["course_rad"].number_or(vessel.course_rad);
   return vessel;
 }
 
-Recovery read_recovery(const Value& value, const std::optional<Vessel>& vessel) {
+Recovery read_recovery(const Value& value) {
   const Map map = value.required_map(kRecoveryKeys);
-  if (!vessel) value.fail("expected a `vessel:` section to recover at (recovery needs a vessel)");
   Recovery recovery;
-  recovery.radius_m = map["radius_m"].number(kPositive);
+  recovery.radius_m = map["radius_m"].number();
   const Value at_end = map["at_end"];
   if (!at_end.boolean_or(true)) {
     at_end.fail("expected true: recovery is planned at the end of the horizon (at_end: true)");
@@ -439,9 +422,7 @@ Recovery read_recovery(const Value& value, const std::optional<Vessel>& vessel) 
   return recovery;
 }
 
-// Zones are read after the start and the vessel: a zone on the vessel takes its motion, and a
-// start on the forbidden side of a zone is bad input (node 0 is fixed, so the NLP could only
-// report it as infeasible, or not at all).
+// Zones are read after the vessel: a zone on the vessel takes its motion.
 std::vector<Zone> read_zones(const Value& value, const Scenario& scenario) {
   std::vector<Zone> zones;
   std::map<std::string, std::string> first_use;
@@ -474,65 +455,30 @@ std::vector<Zone> read_zones(const Value& value, const Scenario& scenario) {
       zone.drift_north_mps = map["drift_north_mps"].number_or(0.0);
       zone.drift_east_mps = map["drift_east_mps"].number_or(0.0);
     }
-    zone.radius_m = map["radius_m"].number(kPositive);
-    const Value margin = map["margin_m"];
-    zone.margin_m = margin.number_or(0.0, kNonNegative);
-    if (zone.kind == ZoneKind::kKeepIn && zone.margin_m >= zone.radius_m) {
-      margin.fail("expected a margin below the keep-in radius of " + format_number(zone.radius_m) +
-                  " m, got " + format_number(zone.margin_m));
-    }
-    const double from_centre =
-        std::hypot(scenario.start.north_m - zone.north_m, scenario.start.east_m - zone.east_m);
-    const double planned = zone.planning_radius_m();
-    const bool start_forbidden =
-        zone.kind == ZoneKind::kKeepOut ? from_centre < planned : from_centre > planned;
-    if (start_forbidden) {
-      entry.fail("the UAV's start (uav.start) is " + format_number(from_centre) +
-                 " m from the centre of zone " + quote(zone.name) + ", " +
-                 (zone.kind == ZoneKind::kKeepOut ? "inside" : "outside") + " its " +
-                 to_string(zone.kind) + " radius of " + format_number(planned) +
-                 " m (radius_m + margin_m for keep_out, radius_m - margin_m for keep_in)");
-    }
+    zone.radius_m = map["radius_m"].number();
+    zone.margin_m = map["margin_m"].number_or(0.0);
     zones.push_back(std::move(zone));
   }
   return zones;
 }
 
-MpcSettings read_mpc(const Value& value, const Horizon& horizon) {
+MpcSettings read_mpc(const Value& value) {
   const Map map = value.map(kMpcKeys);
   MpcSettings mpc;
-  mpc.duration_s = map["duration_s"].number_or(mpc.duration_s, kPositive);
-  const Value replan = map["replan_every_s"];
-  mpc.replan_every_s = replan.number_or(mpc.replan_every_s, kPositive);
-  mpc.target_update_every_s =
-      map["target_update_every_s"].number_or(mpc.target_update_every_s, kPositive);
+  mpc.duration_s = map["duration_s"].number_or(mpc.duration_s);
+  mpc.replan_every_s = map["replan_every_s"].number_or(mpc.replan_every_s);
+  mpc.target_update_every_s = map["target_update_every_s"].number_or(mpc.target_update_every_s);
   mpc.warm_start = map["warm_start"].boolean_or(mpc.warm_start);
-  mpc.max_cpu_time_s = map["max_cpu_time_s"].number_or(mpc.max_cpu_time_s, kPositive);
+  mpc.max_cpu_time_s = map["max_cpu_time_s"].number_or(mpc.max_cpu_time_s);
   for (const Value& step : map["inject_failures_at_steps"].list("a list of solve indices >= 0")) {
-    mpc.inject_failures_at_steps.push_back(step.integer(kNonNegative));
-  }
-
-  // The plant flies whole segments of each plan, and never past its end.
-  const std::string given =
-      format_number(mpc.replan_every_s) + (replan.present() ? "" : " (the default)");
-  const double segment_s = horizon.segment_length_s;
-  const double steps = std::round(mpc.replan_every_s / segment_s);
-  if (steps < 1.0 ||
-      std::abs(mpc.replan_every_s - steps * segment_s) > kMultipleTolerance * mpc.replan_every_s) {
-    replan.fail("expected a multiple of horizon.segment_length_s (" + format_number(segment_s) +
-                " s), got " + given);
-  }
-  const double horizon_s = horizon.segments * segment_s;
-  if (mpc.replan_every_s > horizon_s * (1.0 + kMultipleTolerance)) {
-    replan.fail("expected at most the planning horizon of " + format_number(horizon_s) +
-                " s (horizon.segments * horizon.segment_length_s), got " + given);
+    mpc.inject_failures_at_steps.push_back(step.integer(kAnyNumber));
   }
   return mpc;
 }
 
 }  // namespace
 
-Scenario read_scenario(const Value& root) {
+Scenario read_scenario(const Value& root, std::vector<std::string>* target_entries) {
   const Map top = root.map(kTopKeys);
   Scenario scenario;
   // First: every position may be given in degrees about its origin.
@@ -548,12 +494,15 @@ Scenario read_scenario(const Value& root) {
   base.exponential_k = scenario.exponential_k;
   const Value targets = top["targets"];
   std::map<std::string, std::string> target_names;  // -> where each was defined
-  scenario.targets = read_targets(targets, base, scenario.geo, target_names);
+  std::vector<std::string> entries;
+  scenario.targets = read_targets(targets, base, scenario.geo, target_names, entries);
   if (const Value targets_from = top["targets_from"]; targets_from.present()) {
     for (Target& target : read_targets_from(targets_from, base, scenario.geo, target_names)) {
       scenario.targets.push_back(std::move(target));
+      entries.push_back(targets_from.path());
     }
   }
+  if (target_entries != nullptr) *target_entries = std::move(entries);
   // Every objective kind measures the UAV against targets: without one there is no problem.
   if (scenario.targets.empty()) {
     targets.fail(std::string("expected at least one target (objective.kind ") +
@@ -565,10 +514,10 @@ Scenario read_scenario(const Value& root) {
   scenario.output_dir = top["output"].text_or("out/" + scenario.name, "an output directory path");
   scenario.wind = read_wind(top["wind"]);
   scenario.planner = read_planner(top["planner"]);
-  if (top["mpc"].present()) scenario.mpc = read_mpc(top["mpc"], scenario.horizon);
+  if (top["mpc"].present()) scenario.mpc = read_mpc(top["mpc"]);
   if (top["vessel"].present()) scenario.vessel = read_vessel(top["vessel"], scenario.geo);
   if (top["recovery"].present()) {
-    scenario.recovery = read_recovery(top["recovery"], scenario.vessel);
+    scenario.recovery = read_recovery(top["recovery"]);
   }
   scenario.zones = read_zones(top["zones"], scenario);
   return scenario;

@@ -190,18 +190,6 @@ ScalarValue classify(const YAML::Node& node) {
   return value;
 }
 
-std::string Limit::describe() const {
-  const bool has_lower = lower > -kInf;
-  const bool has_upper = upper < kInf;
-  if (has_lower && has_upper) {
-    return std::string(" in ") + (lower_open ? "(" : "[") + format_number(lower) + ", " +
-           format_number(upper) + (upper_open ? ")" : "]");
-  }
-  if (has_lower) return (lower_open ? " > " : " >= ") + format_number(lower);
-  if (has_upper) return (upper_open ? " < " : " <= ") + format_number(upper);
-  return "";
-}
-
 bool Provenance::from_override(std::string_view path) const {
   for (std::size_t i = 1; i <= path.size(); ++i) {
     if (i == path.size() || path[i] == '.' || path[i] == '[') {

@@ -22,6 +22,7 @@
 
 #include "iceplan/errors.hpp"
 #include "input_file.hpp"
+#include "scenario/limit.hpp"
 #include "spelling.hpp"
 #include "text.hpp"
 
@@ -75,33 +76,6 @@ struct ScalarValue {
 };
 
 ScalarValue classify(const YAML::Node& node);
-
-// ------------------------------------------------------------------------------------------
-// Limits on numbers, which also describe themselves for error messages.
-
-inline constexpr double kInf = std::numeric_limits<double>::infinity();
-
-struct Limit {
-  double lower = -kInf;
-  double upper = kInf;
-  bool lower_open = false;
-  bool upper_open = false;
-
-  bool contains(double value) const {
-    const bool above = lower_open ? value > lower : value >= lower;
-    const bool below = upper_open ? value < upper : value <= upper;
-    return above && below;
-  }
-
-  // " > 0", " >= 0", " in [-90, 90]", or "" when any finite number will do.
-  std::string describe() const;
-};
-
-inline constexpr Limit kAnyNumber{};
-inline constexpr Limit kPositive{0.0, kInf, true, false};
-inline constexpr Limit kNonNegative{0.0, kInf, false, false};
-constexpr Limit closed(double lower, double upper) { return {lower, upper, false, false}; }
-constexpr Limit open(double lower, double upper) { return {lower, upper, true, true}; }
 
 // ------------------------------------------------------------------------------------------
 // Provenance: nodes parsed from --set text carry marks into that text, not into the file, so

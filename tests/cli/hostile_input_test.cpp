@@ -176,9 +176,11 @@ TEST(HostileInput, AliasBombInASetOverrideNamesTheKey) {
 
 TEST(HostileInput, ProblemTooLargeForMemoryIsRefusedBeforeAnythingIsAllocated) {
   const fs::path out = fresh_dir("too_large") / "out";
+  // Millisecond segments: the horizon stays within its range (a day), the NLP does not.
   for (const char* segments : {"100000", "10000000"}) {
     const CliRun run = run_cli("solve " + kScenario + " --out " + out.string() +
-                               " --set horizon.segments=" + std::string(segments));
+                               " --set horizon.segments=" + std::string(segments) +
+                               " --set horizon.segment_length_s=0.001");
     expect_bad_input(
         run, {kScenario, "solver.max_memory_mb", "horizon.segments = " + std::string(segments)});
     EXPECT_FALSE(fs::exists(out));

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "iceplan/mpc.hpp"
 #include "iceplan/scenario.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -21,8 +20,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   fuzz::expect_only_input_errors([&] {
-    const Scenario scenario = load_scenario_text(sections.front().body, "fuzz.yaml", overrides);
-    if (scenario.mpc) check_mpc_settings(scenario);
+    // The loader validates every value, the mpc: section's against the flight included.
+    load_scenario_text(sections.front().body, "fuzz.yaml", overrides);
   });
   return 0;
 }

@@ -1,0 +1,320 @@
+// validate(): every value of a Scenario in its range and in step with the others, in the order a
+// reader of the file meets them; a value is checked only after those it is measured against.
+#include "scenario/validate.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+#include <string>
+#include <string_view>
+
+#include "iceplan/errors.hpp"
+#include "text.hpp"
+
+namespace iceplan {
+namespace {
+
+// A re-planning period is a whole number of segments: 0.3 s / 0.1 s is not exactly 3 in binary,
+// and a flight's length in periods is counted with the same slack.
+constexpr double kMultipleTolerance = 1e-9;
+
+double radians_to_degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
+
+std::string index_key(const std::string& parent, std::size_t index) {
+  return parent + "[" + std::to_string(index) + "]";
+}
+
+// The uncertainty keys, as `uncertainty:`, a target and a grid spell them.
+struct UncertaintyField {
+  std::string_view key;
+  double UncertaintyModel::*member;
+  Limit limit;
+};
+constexpr std::array<UncertaintyField, 5> kUncertaintyFields = {{
+    {"alpha", &UncertaintyModel::alpha, kUncertaintyAlpha_per_s},
+    {"b", &UncertaintyModel::b, kUncertaintyB_per_s},
+    {"k", &UncertaintyModel::k, kUncertaintyK_per_m},
+    {"gamma", &UncertaintyModel::gamma, kUncertaintyGamma_per_s},
+    {"initial", &UncertaintyModel::initial, kUncertaintyInitial},
+}};
+
+class Checker {
+ public:
+  explicit Checker(const SiteOf& site_of) : site_of_(site_of) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+    fail_at(site_of_(key), message);
+  }
+
+  // `expected` about the value at `key`, with how it reads.
+  [[noreturn]] void fail_got(const std::string& key, double value,
+                             const std::string& expected) const {
+    const ValueSite site = site_of_(key);
+    fail_at(site, expected + ", got " + got(site, value));
+  }
+
+  void number(const std::string& key, double value, const Limit& limit) const {
+    if (limit.contains(value)) return;
+    const ValueSite site = site_of_(key);
+    fail_at(site, "expected a number" + limit.describe() + ", got " + got(site, value));
+  }
+
+  void integer(const std::string& key, int value, const Limit& limit) const {
+    if (limit.contains(value)) return;
+    const ValueSite site = site_of_(key);
+    fail_at(site, "expected an integer" + limit.describe() + ", got " + got(site, value));
+  }
+
+  // [lower, upper], each end within `each` and lower < upper.
+  void interval(const std::string& key, double lower, double upper, const Limit& each) const {
+    number(index_key(key, 0), lower, each);
+    number(index_key(key, 1), upper, each);
+    if (lower < upper) return;
+    const ValueSite site = site_of_(key);
+    std::string given;  // (appended: GCC 12 warns of "[" + a string, falsely)
+    if (site.written) {
+      given = *site.written;
+    } else {
+      given.append("[").append(format_number(lower)).append(", ").append(format_number(upper));
+      given.append("]");
+    }
+    fail_at(site, "expected [lower, upper] with lower < upper, got " + given);
+  }
+
+  // north_m and east_m of the position at `key`.
+  void position(const std::string& key, double north_m, double east_m) const {
+    number(key + ".north_m", north_m, kPosition_m);
+    number(key + ".east_m", east_m, kPosition_m);
+  }
+
+  // How a value reads in a message: as written, or as the Scenario holds it.
+  static std::string got(const ValueSite& site, double value) {
+    if (site.written) return *site.written;
+    return format_number(value) + (site.is_default ? " (the default)" : "");
+  }
+
+ private:
+  [[noreturn]] static void fail_at(const ValueSite& site, const std::string& message) {
+    throw ScenarioError(site.file, site.line, site.column, site.key, message);
+  }
+
+  const SiteOf& site_of_;
+};
+
+void check_uncertainty(const Checker& check, const std::string& parent,
+                       const UncertaintyModel& model, double horizon_s) {
+  for (const UncertaintyField& field : kUncertaintyFields) {
+    check.number(parent + std::string(field.key), model.*field.member, field.limit);
+  }
+  if (model.alpha * horizon_s > kMaxUncertaintyGrowth) {
+    check.fail(parent + "alpha",
+               "expected alpha * the horizon (horizon.segments * horizon.segment_length_s) of at "
+               "most " +
+                   format_number(kMaxUncertaintyGrowth) + ", got " + format_number(model.alpha) +
+                   " * " + format_number(horizon_s) +
+                   " s = " + format_number(model.alpha * horizon_s) +
+                   ": unobserved, the uncertainty grows as exp(alpha t) and passes what the "
+                   "solver can represent");
+  }
+}
+
+void check_horizon(const Checker& check, const Horizon& horizon) {
+  check.integer("horizon.segments", horizon.segments, kSegments);
+  check.number("horizon.segment_length_s", horizon.segment_length_s, kSegmentLength_s);
+  const double horizon_s = horizon.segments * horizon.segment_length_s;
+  if (horizon_s > kMaxHorizon_s) {
+    check.fail("horizon.segments",
+               "expected a horizon (horizon.segments * horizon.segment_length_s) of at most " +
+                   format_number(kMaxHorizon_s) + " s, got " + std::to_string(horizon.segments) +
+                   " * " + format_number(horizon.segment_length_s) +
+                   " s = " + format_number(horizon_s) + " s");
+  }
+}
+
+void check_uav(const Checker& check, const Scenario& scenario) {
+  const UavBounds& b = scenario.bounds;
+  check.interval("uav.bounds.speed_mps", b.speed_min_mps, b.speed_max_mps, kAirspeed_mps);
+  check.interval("uav.bounds.accel_mps2", b.accel_min_mps2, b.accel_max_mps2, kAcceleration_mps2);
+  check.interval("uav.bounds.bank_deg", radians_to_degrees(b.bank_min_rad),
+                 radians_to_degrees(b.bank_max_rad), kBank_deg);
+
+  const UavState& start = scenario.start;
+  check.position("uav.start", start.north_m, start.east_m);
+  // The start is node 0 of the NLP, whose speed is bounded: outside the bounds is infeasible.
+  if (start.speed_mps < b.speed_min_mps || start.speed_mps > b.speed_max_mps) {
+    check.fail_got("uav.start.speed_mps", start.speed_mps,
+                   "expected a speed within uav.bounds.speed_mps [" +
+                       format_number(b.speed_min_mps) + ", " + format_number(b.speed_max_mps) +
+                       "]");
+  }
+  check.number("uav.start.heading_rad", start.heading_rad, kAngle_rad);
+}
+
+void check_objective(const Checker& check, const Scenario& scenario) {
+  const auto weights = [&](const std::string& parent, const Weights& w) {
+    check.number(parent + ".target", w.target, kWeight);
+    check.number(parent + ".accel", w.accel, kWeight);
+    check.number(parent + ".bank", w.bank, kWeight);
+  };
+  weights("objective.weights", scenario.objective.weights);
+  for (const auto& [kind, w] : scenario.objective.weights_by_kind) {
+    weights(std::string("objective.weights_by_kind.") + to_string(kind), w);
+  }
+  check.number("objective.exponential_k", scenario.exponential_k, kExponentialK_per_m);
+}
+
+void check_targets(const Checker& check, const Scenario& scenario, double horizon_s) {
+  for (std::size_t i = 0; i < scenario.targets.size(); ++i) {
+    const Target& target = scenario.targets[i];
+    const std::string key = index_key("targets", i);
+    check.position(key, target.north_m, target.east_m);
+    check.number(key + ".drift_north_mps", target.drift_north_mps, kDrift_mps);
+    check.number(key + ".drift_east_mps", target.drift_east_mps, kDrift_mps);
+    check_uncertainty(check, key + ".", target.uncertainty, horizon_s);
+    check.number(key + ".exponential_k", target.exponential_k, kExponentialK_per_m);
+  }
+}
+
+void check_solver(const Checker& check, const SolverSettings& solver) {
+  check.number("solver.tol", solver.tol, kSolverTolerance);
+  check.integer("solver.max_iter", solver.max_iter, kSolverMaxIterations);
+  check.integer("solver.max_memory_mb", solver.max_memory_mb, kSolverMemory_mb);
+  check.integer("solver.starts", solver.starts, kSolverStarts);
+}
+
+void check_geo(const Checker& check, const GeoReference& geo) {
+  check.number("geo.origin_lat_deg", geo.origin_lat_deg, kLatitudeRange);
+  check.number("geo.origin_lon_deg", geo.origin_lon_deg, kLongitudeRange);
+  check.number("geo.origin_alt_m", geo.origin_alt_m, kOriginAltitude_m);
+  check.number("geo.altitude_m", geo.altitude_m, kFlightAltitude_m);
+}
+
+void check_mpc(const Checker& check, const Horizon& horizon, const MpcSettings& mpc) {
+  check.number("mpc.duration_s", mpc.duration_s, kFlightDuration_s);
+  check.number("mpc.replan_every_s", mpc.replan_every_s, kMpcPeriod_s);
+  // The plant flies whole segments of each plan, and never past its end.
+  const double segment_s = horizon.segment_length_s;
+  const double steps = std::round(mpc.replan_every_s / segment_s);
+  if (steps < 1.0 ||
+      std::abs(mpc.replan_every_s - steps * segment_s) > kMultipleTolerance * mpc.replan_every_s) {
+    check.fail_got(
+        "mpc.replan_every_s", mpc.replan_every_s,
+        "expected a multiple of horizon.segment_length_s (" + format_number(segment_s) + " s)");
+  }
+  const double horizon_s = horizon.segments * segment_s;
+  if (mpc.replan_every_s > horizon_s * (1.0 + kMultipleTolerance)) {
+    check.fail_got("mpc.replan_every_s", mpc.replan_every_s,
+                   "expected at most the planning horizon of " + format_number(horizon_s) +
+                       " s (horizon.segments * horizon.segment_length_s)");
+  }
+  check.number("mpc.target_update_every_s", mpc.target_update_every_s, kMpcPeriod_s);
+  check.number("mpc.max_cpu_time_s", mpc.max_cpu_time_s, kSolveCpuTime_s);
+
+  const ReplanSchedule schedule = replan_schedule(horizon, mpc);
+  const Limit steps_of_flight = closed(0.0, schedule.count - 1);
+  for (std::size_t i = 0; i < mpc.inject_failures_at_steps.size(); ++i) {
+    const int step = mpc.inject_failures_at_steps[i];
+    if (steps_of_flight.contains(step)) continue;
+    check.fail_got(index_key("mpc.inject_failures_at_steps", i), step,
+                   "expected a step of this flight, 0 to " + std::to_string(schedule.count - 1) +
+                       " (" + std::to_string(schedule.count) + " steps: duration_s " +
+                       format_number(mpc.duration_s) + " re-planned every " +
+                       format_number(schedule.period_s) + " s)");
+  }
+}
+
+void check_vessel(const Checker& check, const Vessel& vessel) {
+  check.position("vessel", vessel.north_m, vessel.east_m);
+  check.number("vessel.speed_mps", vessel.speed_mps, kVesselSpeed_mps);
+  check.number("vessel.course_rad", vessel.course_rad, kAngle_rad);
+}
+
+// A start on the forbidden side of a zone is bad input: node 0 is fixed, so the NLP could only
+// report it as infeasible, or not at all.
+void check_zones(const Checker& check, const Scenario& scenario) {
+  for (std::size_t z = 0; z < scenario.zones.size(); ++z) {
+    const Zone& zone = scenario.zones[z];
+    const std::string key = index_key("zones", z);
+    check.position(key, zone.north_m, zone.east_m);
+    check.number(key + ".drift_north_mps", zone.drift_north_mps, kDrift_mps);
+    check.number(key + ".drift_east_mps", zone.drift_east_mps, kDrift_mps);
+    check.number(key + ".radius_m", zone.radius_m, kZoneRadius_m);
+    check.number(key + ".margin_m", zone.margin_m, kZoneMargin_m);
+    if (zone.kind == ZoneKind::kKeepIn && zone.margin_m >= zone.radius_m) {
+      check.fail_got(
+          key + ".margin_m", zone.margin_m,
+          "expected a margin below the keep-in radius of " + format_number(zone.radius_m) + " m");
+    }
+    const double from_centre =
+        std::hypot(scenario.start.north_m - zone.north_m, scenario.start.east_m - zone.east_m);
+    const double planned = zone.planning_radius_m();
+    const bool start_forbidden =
+        zone.kind == ZoneKind::kKeepOut ? from_centre < planned : from_centre > planned;
+    if (start_forbidden) {
+      check.fail(key, "the UAV's start (uav.start) is " + format_number(from_centre) +
+                          " m from the centre of zone " + quote(zone.name) + ", " +
+                          (zone.kind == ZoneKind::kKeepOut ? "inside" : "outside") + " its " +
+                          to_string(zone.kind) + " radius of " + format_number(planned) +
+                          " m (radius_m + margin_m for keep_out, radius_m - margin_m for keep_in)");
+    }
+  }
+}
+
+}  // namespace
+
+ReplanSchedule replan_schedule(const Horizon& horizon, const MpcSettings& mpc) {
+  ReplanSchedule schedule;
+  schedule.period_s =
+      static_cast<double>(std::lround(mpc.replan_every_s / horizon.segment_length_s)) *
+      horizon.segment_length_s;
+  schedule.count = std::max(
+      1, static_cast<int>(std::ceil(mpc.duration_s / schedule.period_s - kMultipleTolerance)));
+  return schedule;
+}
+
+void validate(const Scenario& scenario, const SiteOf& site_of) {
+  const Checker check(site_of);
+  // First what the others are measured against: the horizon, the origin, the UAV's bounds.
+  check_horizon(check, scenario.horizon);
+  const double horizon_s = scenario.horizon.segments * scenario.horizon.segment_length_s;
+  if (scenario.geo) check_geo(check, *scenario.geo);
+  check_uav(check, scenario);
+  check_uncertainty(check, "uncertainty.", scenario.uncertainty, horizon_s);
+  check_objective(check, scenario);
+  check_targets(check, scenario, horizon_s);
+  check_solver(check, scenario.solver);
+  check.number("wind.north_mps", scenario.wind.north_mps, kWind_mps);
+  check.number("wind.east_mps", scenario.wind.east_mps, kWind_mps);
+  if (scenario.mpc) check_mpc(check, scenario.horizon, *scenario.mpc);
+  if (scenario.vessel) check_vessel(check, *scenario.vessel);
+  if (scenario.recovery) {
+    if (!scenario.vessel) {
+      check.fail("recovery",
+                 "expected a `vessel:` section to recover at (recovery needs a vessel)");
+    }
+    check.number("recovery.radius_m", scenario.recovery->radius_m, kRecoveryRadius_m);
+  }
+  check_zones(check, scenario);
+}
+
+void validate(const Scenario& scenario) {
+  const std::string file = scenario.source_path.empty() ? "<scenario>" : scenario.source_path;
+  validate(scenario, [&](const std::string& key) {
+    ValueSite site;
+    site.file = file;
+    site.key = key;
+    return site;
+  });
+}
+
+void require_mpc_section(const Scenario& scenario) {
+  if (scenario.mpc) return;
+  const std::string file = scenario.source_path.empty() ? "<scenario>" : scenario.source_path;
+  throw ScenarioError(file, 0, 0, "mpc",
+                      "expected an mpc: section to fly the scenario online (add one: "
+                      "docs/usage.md, online planning; or give --set mpc.duration_s=30)");
+}
+
+}  // namespace iceplan
