@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cli/command.hpp"
+#include "cli/fixed.hpp"
 #include "cli/zone_lines.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/mpc.hpp"
@@ -45,8 +46,9 @@ void print_summary(const Scenario& scenario, const MpcResult& result, const std:
       s.solve_ms_median, s.solve_ms_p95, s.solve_ms_max, format_number(s.iterations_median),
       s.warm_steps);
   for (const MpcTargetSummary& t : s.targets) {
-    fmt::print("  {:<11} closest {:.2f} m at t = {} s; int U dt = {:.6g}\n", t.name,
-               t.min_distance_m, format_number(t.min_distance_t_s), t.uncertainty_integral);
+    fmt::print("  {:<11} closest {} m at t = {} s; int U dt = {:.6g}\n", t.name,
+               fixed(t.min_distance_m, 2), format_number(t.min_distance_t_s),
+               t.uncertainty_integral);
   }
   print_zone_lines(scenario, s.zones, s.final_vessel_distance_m);
   fmt::print("  wrote       {}/\n", out);
@@ -79,12 +81,7 @@ Command add_mpc_command(CLI::App& app) {
                     "log its iterations and time in mpc_log.csv (cold_* columns)");
   return {command, [args] {
             const Scenario scenario = args->scenario.load();
-            if (!scenario.mpc) {
-              throw InputError(args->scenario.path +
-                               ": no mpc: section; add one (see docs/outputs.md, Online planning) "
-                               "or give --set mpc.duration_s=30");
-            }
-            check_mpc_settings(scenario);
+            require_mpc_section(scenario);  // the rest of mpc: is validated as loaded
             if (scenario.solver.starts > 1) {
               // Every plan after the first is hot-started from its predecessor with its
               // multipliers, which a start in a child process does not hand back (README,
