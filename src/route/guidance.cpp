@@ -14,8 +14,6 @@ namespace {
 
 // Inputs stay this share of their range inside the bounds, so that Ipopt starts strictly inside.
 constexpr double kInteriorShare = 0.05;
-// The guidance's bank limit, as the route planned its turn radius with (route.cpp).
-constexpr double kBankShare = 0.8;
 // Heading and speed loops: first order, with time constants no shorter than two segments so
 // that first-order hold between nodes does not make them ring.
 constexpr double kHeadingGain_per_s = 0.8;
@@ -44,7 +42,8 @@ class Guide {
         model_(planner_model(scenario)),
         beliefs_(planner_targets(scenario)) {
     const UavBounds& b = scenario.bounds;
-    const double bank = kBankShare * std::min(std::abs(b.bank_min_rad), std::abs(b.bank_max_rad));
+    const double bank =
+        kGuidanceBankShare * std::min(std::abs(b.bank_min_rad), std::abs(b.bank_max_rad));
     bank_lo_ = std::max(-bank, b.bank_min_rad + kInteriorShare * (b.bank_max_rad - b.bank_min_rad));
     bank_hi_ = std::min(bank, b.bank_max_rad - kInteriorShare * (b.bank_max_rad - b.bank_min_rad));
     accel_lo_ = b.accel_min_mps2 + kInteriorShare * (b.accel_max_mps2 - b.accel_min_mps2);

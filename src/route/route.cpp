@@ -11,10 +11,8 @@
 namespace iceplan {
 namespace {
 
-// The guidance that flies the route (route/guidance.cpp) banks at most this share of the bank
-// bound and reaches its turns late; the tour is planned with the radius at that bank and must
-// end by this share of the horizon, so that the flight keeps to it.
-constexpr double kGuidanceBankShare = 0.8;
+// The guidance reaches its turns late (a first-order loop): the tour must end by this share of
+// the horizon, so that the flight keeps to it.
 constexpr double kScheduleShare = 0.9;
 // Cruise airspeeds tried, as shares of the speed range: slow turns tight, fast covers ground.
 constexpr double kAirspeedShares[] = {0.05, 0.15, 0.3, 0.5, 0.75, 0.95};
@@ -25,7 +23,7 @@ route::MovingPoint in_air_frame(double north_m, double east_m, double vn, double
 }
 
 double guidance_bank_rad(const UavBounds& bounds) {
-  return kGuidanceBankShare *
+  return route::kGuidanceBankShare *
          std::min(std::abs(bounds.bank_min_rad), std::abs(bounds.bank_max_rad));
 }
 

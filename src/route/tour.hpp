@@ -31,6 +31,9 @@ struct AirCircle {
 // (docs/formulation.md: the observation rate b exp(-k rho) is then above b e^-1/2): on a dense
 // field the tour passes beside targets instead of looping back over each.
 inline constexpr double kVisitReachShareOfFootprint = 0.5;
+// The guidance that flies the route banks at most this share of the bank bound; the tour is
+// planned with the turn radius at that bank.
+inline constexpr double kGuidanceBankShare = 0.9;
 
 struct TourProblem {
   Pose start;  // air frame = ground frame at t = 0
