@@ -204,6 +204,14 @@ Command add_solve_command(CLI::App& app) {
             directory.write_files(solve_output_files(scenario, solution, report));
             print_summary(scenario, solution, report, out_dir);
             warn_if_segments_too_long(scenario, report);
+            if (solution.route && solution.route->visits.empty()) {
+              fmt::print(
+                  stderr,
+                  "iceplan: warning: no target can be reached within the {} s horizon{}; "
+                  "the plan starts from the flight without visits\n",
+                  format_number(scenario.horizon.segments * scenario.horizon.segment_length_s),
+                  scenario.recovery ? " and back to the vessel" : "");
+            }
             return solution.summary.solved ? kExitSolved : kExitSolverFailed;
           }};
 }
