@@ -1,7 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per module test file; every TEST becomes its own ctest entry.
+# The tests mirror src/: tests/<stage>/ holds the tests of src/<stage>/ (model: dynamics, the
+# rollout, the yardstick), support/ the helpers they share, data/ their input files, figures/
+# the figure scripts' checks and fuzz/ the libFuzzer targets. One executable per test file or
+# per stage (a stage's files of one idea each); every TEST becomes its own ctest entry.
 function(iceplan_add_gtest name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_SOURCE_DIR}/tests)
@@ -16,37 +19,93 @@ function(iceplan_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-iceplan_add_gtest(scenario_test scenario_test.cpp)
-iceplan_add_gtest(csv_test csv_test.cpp)
-iceplan_add_gtest(kernel_test kernel_test.cpp)
+# ---- scenario/ -------------------------------------------------------------------------------
+iceplan_add_gtest(scenario_test scenario/scenario_test.cpp)
+iceplan_add_gtest(geo_positions_test scenario/geo_positions_test.cpp)
+add_dependencies(geo_positions_test iceplan)
+iceplan_add_gtest(scenario_validate_test scenario/ranges_test.cpp scenario/check_refuses_test.cpp)
+add_dependencies(scenario_validate_test iceplan)
+# Every scenario shipped under scenarios/ passes `iceplan check`.
+add_test(NAME scenarios_pass_check
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/scenario/check_scenarios.sh $<TARGET_FILE:iceplan>
+                 ${CMAKE_SOURCE_DIR})
+
+# ---- geo/ ------------------------------------------------------------------------------------
+iceplan_add_gtest(geo_local_frame_test geo/local_frame_test.cpp)
+
+# ---- model/ ----------------------------------------------------------------------------------
+iceplan_add_gtest(simulate_test model/simulate_test.cpp)
+iceplan_add_gtest(report_test model/report_test.cpp)
+
+# ---- kkt/ ------------------------------------------------------------------------------------
 iceplan_add_gtest(block_tridiagonal_ldlt_test kkt/block_tridiagonal_ldlt_test.cpp)
 iceplan_add_gtest(kkt_solver_test kkt/kkt_solver_test.cpp)
 iceplan_add_gtest(small_kernels_test kkt/small_kernels_test.cpp)
 iceplan_add_gtest(rook_ldlt_test kkt/rook_ldlt_test.cpp)
+
+# ---- nlp/ ------------------------------------------------------------------------------------
+# The committed kernels are what codegen/model.py generates today.
+add_test(NAME codegen_up_to_date
+         COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/codegen/generate.py --check
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+iceplan_add_gtest(kernel_test nlp/kernel_test.cpp)
+iceplan_add_gtest(oracle_test nlp/oracle_test.cpp)
 iceplan_add_gtest(layout_test nlp/layout_test.cpp)
 iceplan_add_gtest(sparsity_test nlp/sparsity_test.cpp)
+iceplan_add_gtest(nlp_test nlp/nlp_test.cpp)
+iceplan_add_gtest(derivative_checker_test nlp/derivative_checker_test.cpp)
+iceplan_add_gtest(initial_guess_test nlp/initial_guess_test.cpp)
 iceplan_add_gtest(scaling_test nlp/scaling_test.cpp)
 iceplan_add_gtest(coarse_to_fine_test nlp/coarse_to_fine_test.cpp)
+iceplan_add_gtest(zones_test nlp/zones_test.cpp)
+iceplan_add_gtest(solve_test nlp/solve_test.cpp)
+iceplan_add_gtest(shifted_start_test nlp/shifted_start_test.cpp)
+
+# ---- output/ ---------------------------------------------------------------------------------
+iceplan_add_gtest(csv_test output/csv_test.cpp)
+iceplan_add_gtest(summary_json_test output/summary_json_test.cpp)
+target_link_libraries(summary_json_test PRIVATE nlohmann_json::nlohmann_json)
+iceplan_add_gtest(safe_write_test output/safe_write_test.cpp)
+add_dependencies(safe_write_test iceplan)
+
+# ---- batch/ ----------------------------------------------------------------------------------
 iceplan_add_gtest(process_pool_test batch/process_pool_test.cpp)
-iceplan_add_gtest(nlp_test nlp_test.cpp)
-iceplan_add_gtest(oracle_test oracle_test.cpp)
-iceplan_add_gtest(derivative_checker_test derivative_checker_test.cpp)
-iceplan_add_gtest(solve_test solve_test.cpp)
-iceplan_add_gtest(cli_test cli_test.cpp)
-iceplan_add_gtest(multi_start_test multi_start_test.cpp)
+iceplan_add_gtest(batch_test batch/batch_test.cpp)
+target_link_libraries(batch_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(batch_test iceplan)
+iceplan_add_gtest(multi_start_test batch/multi_start_test.cpp)
+
+# ---- mpc/ ------------------------------------------------------------------------------------
+iceplan_add_gtest(mpc_parts_test mpc/mpc_parts_test.cpp)
+iceplan_add_gtest(mpc_test mpc/mpc_test.cpp)
+target_link_libraries(mpc_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(mpc_test iceplan)
+iceplan_add_gtest(mpc_fault_campaign_test mpc/fault_campaign_test.cpp)
+target_link_libraries(mpc_fault_campaign_test PRIVATE nlohmann_json::nlohmann_json)
+
+# ---- export/ ---------------------------------------------------------------------------------
+iceplan_add_gtest(export_test export/export_test.cpp)
+target_link_libraries(export_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(export_test iceplan)
+iceplan_add_gtest(export_mission_test export/mission_options_test.cpp export/zones_test.cpp)
+target_link_libraries(export_mission_test PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(export_mission_test iceplan)
+# docs/outputs.md's ogr2ogr commands (GeoJSON/KML to GPX and Shapefile), run as written; skipped
+# where GDAL's tools are not installed (Debian's gdal-bin is not one of scripts/setup.sh's).
+add_test(NAME export_ogr2ogr_conversions
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/export/ogr2ogr_conversions.sh $<TARGET_FILE:iceplan>
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(export_ogr2ogr_conversions PROPERTIES SKIP_RETURN_CODE 77
+                     ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
+
+# ---- cli/ ------------------------------------------------------------------------------------
+iceplan_add_gtest(cli_test cli/cli_test.cpp)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test iceplan)
 iceplan_add_gtest(hostile_input_test cli/hostile_input_test.cpp)
 add_dependencies(hostile_input_test iceplan)
 
-# The committed kernels are what codegen/model.py generates today.
-add_test(NAME codegen_up_to_date
-         COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/codegen/generate.py --check
-         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-
-add_test(NAME scenarios_pass_check
-         COMMAND ${CMAKE_SOURCE_DIR}/tests/check_scenarios.sh $<TARGET_FILE:iceplan> ${CMAKE_SOURCE_DIR})
-
+# ---- figures/ (scripts/figures.py on real outputs) and the summary.json keys scripts read ------
 # The figure script on a really solved scenario (fixture) and on broken directories.
 add_test(NAME solve_b09_for_figures
          COMMAND $<TARGET_FILE:iceplan> solve ${CMAKE_SOURCE_DIR}/scenarios/thesis/b09_uncertainty_1target.yaml
@@ -77,44 +136,8 @@ set_tests_properties(figures_from_mpc_output PROPERTIES FIXTURES_REQUIRED flown_
                      ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
 # The summary.json keys the scripts read (scripts/summary_keys.py) are ones iceplan writes.
 add_test(NAME summary_keys_are_written
-         COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_summary_keys.py
+         COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/tests/output/check_summary_keys.py
                  ${CMAKE_BINARY_DIR}/test-out/b09 ${CMAKE_BINARY_DIR}/test-out/mpc_small
                  ${CMAKE_BINARY_DIR}/test-out/zones_small)
 set_tests_properties(summary_keys_are_written PROPERTIES
                      FIXTURES_REQUIRED "solved_b09;flown_mpc_small;solved_zones_small")
-iceplan_add_gtest(report_test report_test.cpp)
-iceplan_add_gtest(initial_guess_test initial_guess_test.cpp)
-iceplan_add_gtest(summary_json_test summary_json_test.cpp)
-target_link_libraries(summary_json_test PRIVATE nlohmann_json::nlohmann_json)
-iceplan_add_gtest(export_test export_test.cpp)
-target_link_libraries(export_test PRIVATE nlohmann_json::nlohmann_json)
-add_dependencies(export_test iceplan)
-iceplan_add_gtest(export_mission_test export/mission_options_test.cpp export/zones_test.cpp)
-target_link_libraries(export_mission_test PRIVATE nlohmann_json::nlohmann_json)
-add_dependencies(export_mission_test iceplan)
-# docs/outputs.md's ogr2ogr commands (GeoJSON/KML to GPX and Shapefile), run as written; skipped
-# where GDAL's tools are not installed (Debian's gdal-bin is not one of scripts/setup.sh's).
-add_test(NAME export_ogr2ogr_conversions
-         COMMAND ${CMAKE_SOURCE_DIR}/tests/export/ogr2ogr_conversions.sh $<TARGET_FILE:iceplan>
-                 ${CMAKE_SOURCE_DIR})
-set_tests_properties(export_ogr2ogr_conversions PROPERTIES SKIP_RETURN_CODE 77
-                     ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
-iceplan_add_gtest(batch_test batch_test.cpp)
-target_link_libraries(batch_test PRIVATE nlohmann_json::nlohmann_json)
-add_dependencies(batch_test iceplan)
-iceplan_add_gtest(simulate_test simulate_test.cpp)
-iceplan_add_gtest(warm_start_test warm_start_test.cpp)
-iceplan_add_gtest(mpc_parts_test mpc_parts_test.cpp)
-iceplan_add_gtest(mpc_test mpc_test.cpp)
-target_link_libraries(mpc_test PRIVATE nlohmann_json::nlohmann_json)
-add_dependencies(mpc_test iceplan)
-iceplan_add_gtest(safe_write_test output/safe_write_test.cpp)
-add_dependencies(safe_write_test iceplan)
-iceplan_add_gtest(mpc_fault_campaign_test mpc/fault_campaign_test.cpp)
-target_link_libraries(mpc_fault_campaign_test PRIVATE nlohmann_json::nlohmann_json)
-iceplan_add_gtest(zones_test nlp/zones_test.cpp)
-iceplan_add_gtest(geo_local_frame_test geo/local_frame_test.cpp)
-iceplan_add_gtest(geo_positions_test scenario/geo_positions_test.cpp)
-add_dependencies(geo_positions_test iceplan)
-iceplan_add_gtest(scenario_validate_test scenario/ranges_test.cpp scenario/check_refuses_test.cpp)
-add_dependencies(scenario_validate_test iceplan)

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "cli_runner.hpp"
-#include "file_snapshot.hpp"
 #include "input_file.hpp"
 #include "scenario/yaml_reader.hpp"
+#include "support/cli_runner.hpp"
+#include "support/file_snapshot.hpp"
 
 namespace iceplan {
 namespace {

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "cli_runner.hpp"
 #include "export/format_checks.hpp"
 #include "export/plan_fixtures.hpp"
-#include "file_snapshot.hpp"
 #include "iceplan/export.hpp"
+#include "support/cli_runner.hpp"
+#include "support/file_snapshot.hpp"
 
 namespace iceplan::testing {
 namespace {

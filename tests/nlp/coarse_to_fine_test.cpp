@@ -12,7 +12,7 @@
 #include "iceplan/report.hpp"
 #include "iceplan/solve.hpp"
 #include "nlp/collocation_nlp.hpp"
-#include "test_scenarios.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan {
 namespace {

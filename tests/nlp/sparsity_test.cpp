@@ -12,7 +12,7 @@
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/kernel_params.hpp"
 #include "nlp/layout.hpp"
-#include "test_scenarios.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan {
 namespace {

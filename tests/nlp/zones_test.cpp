@@ -15,7 +15,7 @@
 #include "iceplan/solve.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/layout.hpp"
-#include "test_scenarios.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan {
 namespace {

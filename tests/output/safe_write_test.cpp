@@ -10,10 +10,10 @@
 #include <fstream>
 #include <string>
 
-#include "cli_runner.hpp"
-#include "file_snapshot.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/writers.hpp"
+#include "support/cli_runner.hpp"
+#include "support/file_snapshot.hpp"
 
 namespace {
 

@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "cli_runner.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/geo.hpp"
 #include "iceplan/scenario.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
 #include "scenario/yaml_reader.hpp"
+#include "support/cli_runner.hpp"
 #include "text.hpp"
 
 namespace iceplan {

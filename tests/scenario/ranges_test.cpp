@@ -11,7 +11,7 @@
 
 #include "iceplan/errors.hpp"
 #include "iceplan/scenario.hpp"
-#include "test_scenarios.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan {
 namespace {

@@ -1,4 +1,4 @@
-# A short online flight for tests/mpc_test.cpp: the two stationary icebergs of Fig. 4.7
+# A short online flight for tests/mpc/mpc_test.cpp: the two stationary icebergs of Fig. 4.7
 # (berg-a at (100, 100) m, berg-b at (100, 150) m), the uncertainty objective with Fig. 4.7's
 # parameters, no wind, and a planner whose model is the world's (targets stationary, no wind):
 # whatever the plant flies is exactly what the planner predicted, up to RK4 against

@@ -1,4 +1,4 @@
-# scenarios/thesis/mpc_wind.yaml made small for tests/mpc_test.cpp: the same world (two
+# scenarios/thesis/mpc_wind.yaml made small for tests/mpc/mpc_test.cpp: the same world (two
 # stationary targets, a constant 5 m/s wind from the north that the planner does not know) and
 # the same re-planning every 2 s, but a 15-segment horizon over a 16 s flight (8 solves)
 # instead of 30 segments over 30 s, so the test runs in seconds. Still a real wind flight: the

@@ -9,7 +9,7 @@
 
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
-#include "test_scenarios.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan {
 namespace {

@@ -8,7 +8,7 @@
 #include "iceplan/report.hpp"
 #include "iceplan/simulate.hpp"
 #include "iceplan/solve.hpp"
-#include "test_scenarios.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan {
 namespace {

@@ -16,12 +16,12 @@
 #include <string>
 #include <vector>
 
-#include "cli_runner.hpp"
 #include "export/format_checks.hpp"
-#include "file_snapshot.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
 #include "iceplan/writers.hpp"
+#include "support/cli_runner.hpp"
+#include "support/file_snapshot.hpp"
 
 namespace {
 

@@ -24,10 +24,10 @@
 
 #include "batch/process_pool.hpp"
 #include "batch/summary_table.hpp"
-#include "cli_runner.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/writers.hpp"
 #include "output/csv.hpp"
+#include "support/cli_runner.hpp"
 
 namespace iceplan {
 namespace {

@@ -11,7 +11,7 @@
 #include "iceplan/solve.hpp"
 #include "nlp/initial_guess.hpp"
 #include "nlp/layout.hpp"
-#include "test_scenarios.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan {
 namespace {

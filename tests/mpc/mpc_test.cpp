@@ -15,13 +15,13 @@
 #include <string>
 #include <vector>
 
-#include "cli_runner.hpp"
 #include "iceplan/dynamics.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/mpc.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
 #include "mpc/mpc_writers.hpp"
+#include "support/cli_runner.hpp"
 
 namespace iceplan {
 namespace {

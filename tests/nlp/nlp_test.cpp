@@ -8,11 +8,11 @@
 #include <string>
 #include <utility>
 
-#include "finite_difference.hpp"
 #include "nlp/blocks.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
-#include "test_scenarios.hpp"
+#include "support/finite_difference.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan {
 namespace {

@@ -9,10 +9,10 @@
 #include <random>
 #include <vector>
 
-#include "finite_difference.hpp"
 #include "iceplan/dynamics.hpp"
 #include "nlp/generated/kernel_list.hpp"
 #include "nlp/kernel.hpp"
+#include "support/finite_difference.hpp"
 
 namespace iceplan {
 namespace {

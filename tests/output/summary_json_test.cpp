@@ -12,7 +12,7 @@
 
 #include "iceplan/errors.hpp"
 #include "output/summary_json.hpp"
-#include "test_scenarios.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan {
 namespace {

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "iceplan/dynamics.hpp"
-#include "test_scenarios.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan {
 namespace {

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "batch/multi_start.hpp"
-#include "cli_runner.hpp"
-#include "file_snapshot.hpp"
+#include "support/cli_runner.hpp"
+#include "support/file_snapshot.hpp"
 
 namespace iceplan {
 namespace {

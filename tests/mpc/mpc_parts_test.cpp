@@ -8,7 +8,7 @@
 #include "mpc/beliefs.hpp"
 #include "mpc/failure_policy.hpp"
 #include "mpc/plant.hpp"
-#include "test_scenarios.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan {
 namespace {

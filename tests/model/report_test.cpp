@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "iceplan/report.hpp"
-#include "test_scenarios.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan {
 namespace {
