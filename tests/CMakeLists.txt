@@ -70,7 +70,10 @@ add_dependencies(safe_write_test iceplan)
 
 # ---- batch/ ----------------------------------------------------------------------------------
 iceplan_add_gtest(process_pool_test batch/process_pool_test.cpp)
-iceplan_add_gtest(batch_test batch/batch_test.cpp)
+# One executable, a file per idea; batch/batch_fixtures.hpp is what they share.
+iceplan_add_gtest(batch_test batch/sweep_test.cpp batch/summary_test.cpp batch/shards_test.cpp
+                  batch/run_outcomes_test.cpp batch/output_dir_test.cpp
+                  batch/batch_command_test.cpp batch/stop_test.cpp)
 target_link_libraries(batch_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(batch_test iceplan)
 iceplan_add_gtest(multi_start_test batch/multi_start_test.cpp)

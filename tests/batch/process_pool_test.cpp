@@ -1,4 +1,5 @@
-// run_processes: the concurrency limit, exit codes and signal deaths, and output redirection.
+// run_processes: the concurrency limit, exit codes and signal deaths, output redirection, the
+// default environment, and a program that cannot start.
 #include "batch/process_pool.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -144,6 +146,71 @@ TEST_F(ProcessPoolTest, StdoutAndStderrGoToTheirFiles) {
   EXPECT_EQ(read_file_tail(both.stderr_path, 100), "to err\n");
   EXPECT_FALSE(fs::exists(dir_ / "quiet.out"));
   EXPECT_FALSE(fs::exists(dir_ / "quiet.err"));
+}
+
+// Every outcome of a child at once: exit codes, a signal death, both outputs, a program that
+// cannot start; each reported once.
+TEST_F(ProcessPoolTest, RecordsExitCodesSignalsOutputAndStartFailures) {
+  std::vector<ProcessSpec> specs = {shell("echo hello", "ok"),
+                                    shell("echo oops >&2; exit 3", "fails"),
+                                    shell("kill -SEGV $$", "crashes")};
+  ProcessSpec missing;
+  missing.program = (dir_ / "no_such_program").string();
+  specs.push_back(missing);
+  std::vector<std::size_t> finished;
+  PoolCallbacks callbacks;
+  callbacks.on_finish = [&](std::size_t index, const ProcessResult&) { finished.push_back(index); };
+  const std::vector<ProcessResult> results = run_processes(specs, 2, callbacks);
+  ASSERT_EQ(results.size(), 4u);
+  EXPECT_TRUE(results[0].started);
+  EXPECT_EQ(results[0].exit_code, 0);
+  EXPECT_EQ(read_text(dir_ / "ok.out"), "hello\n");
+  EXPECT_EQ(results[1].exit_code, 3);
+  EXPECT_EQ(read_text(dir_ / "fails.err"), "oops\n");
+  EXPECT_EQ(read_file_tail((dir_ / "fails.err").string(), 100), "oops\n");
+  EXPECT_EQ(results[2].signal, 11);
+  EXPECT_EQ(results[2].exit_code, -1);
+  EXPECT_EQ(signal_name(results[2].signal), "SIGSEGV");
+  EXPECT_FALSE(results[3].started);
+  EXPECT_NE(results[3].start_error.find("no_such_program"), std::string::npos);
+  std::sort(finished.begin(), finished.end());
+  EXPECT_EQ(finished, (std::vector<std::size_t>{0, 1, 2, 3}));  // each reported once
+}
+
+TEST_F(ProcessPoolTest, RunsAtMostJobsAtOnceAndEveryChildRuns) {
+  const fs::path log = dir_ / "log";
+  std::vector<ProcessSpec> specs;
+  for (int i = 0; i < 5; ++i) {
+    specs.push_back(shell(
+        "echo start >> '" + log.string() + "'; sleep 0.05; echo end >> '" + log.string() + "'",
+        std::to_string(i)));
+  }
+  int active = 0;
+  int most = 0;
+  PoolCallbacks callbacks;
+  callbacks.on_start = [&](std::size_t) { most = std::max(most, ++active); };
+  callbacks.on_finish = [&](std::size_t, const ProcessResult&) { --active; };
+  const std::vector<ProcessResult> results = run_processes(specs, 2, callbacks);
+  EXPECT_EQ(most, 2);
+  EXPECT_EQ(active, 0);
+  for (const ProcessResult& result : results) EXPECT_EQ(result.exit_code, 0);
+  // The children's own record: never more than two between a start and its end.
+  std::istringstream lines(read_text(log));
+  int inside = 0;
+  int starts = 0;
+  for (std::string line; std::getline(lines, line);) {
+    inside += line == "start" ? 1 : -1;
+    starts += line == "start" ? 1 : 0;
+    EXPECT_LE(inside, 2);
+  }
+  EXPECT_EQ(starts, 5);
+}
+
+TEST_F(ProcessPoolTest, DefaultEnvironmentOnlyWhereUnset) {
+  ProcessSpec spec = shell("echo \"$ICEPLAN_POOL_A $HOME\"", "env");
+  spec.default_env = {{"ICEPLAN_POOL_A", "one"}, {"HOME", "not-home"}};
+  run_processes({spec}, 1);
+  EXPECT_EQ(read_text(dir_ / "env.out"), "one " + std::string(std::getenv("HOME")) + "\n");
 }
 
 }  // namespace
