@@ -20,7 +20,11 @@ function(iceplan_add_gtest name)
 endfunction()
 
 # ---- scenario/ -------------------------------------------------------------------------------
-iceplan_add_gtest(scenario_test scenario/scenario_test.cpp)
+# One executable, a file per idea; scenario/scenario_fixtures.hpp is what they share.
+iceplan_add_gtest(scenario_test scenario/load_test.cpp scenario/bad_files_test.cpp
+                  scenario/bad_values_test.cpp scenario/solver_settings_test.cpp
+                  scenario/overrides_test.cpp scenario/weights_by_kind_test.cpp
+                  scenario/zones_test.cpp)
 iceplan_add_gtest(geo_positions_test scenario/geo_positions_test.cpp)
 add_dependencies(geo_positions_test iceplan)
 iceplan_add_gtest(scenario_validate_test scenario/ranges_test.cpp scenario/check_refuses_test.cpp)
