@@ -11,7 +11,7 @@
 
 #include "iceplan/route.hpp"
 #include "route/tour.hpp"
-#include "test_scenarios.hpp"
+#include "support/test_scenarios.hpp"
 
 namespace iceplan::route {
 namespace {
