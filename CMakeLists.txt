@@ -170,7 +170,10 @@ install(PROGRAMS scripts/figures.py scripts/compare.py scripts/thesis_table.py
 install(FILES scripts/summary_keys.py DESTINATION ${CMAKE_INSTALL_DATADIR}/iceplan/scripts)
 install(DIRECTORY scenarios/examples scenarios/thesis scenarios/sweeps
         DESTINATION ${CMAKE_INSTALL_DATADIR}/iceplan/scenarios)
-install(FILES README.md docs/outputs.md docs/formulation.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES docs/usage.md docs/solver.md docs/architecture.md docs/outputs.md docs/formulation.md
+        DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+install(DIRECTORY docs/benchmarks DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 # `cd build && cpack -G DEB`: a .deb whose dependencies are the runtime halves of the Debian
 # packages scripts/setup.sh installs (dpkg-shlibdeps finds the libraries; Python for scripts).

@@ -1,4 +1,6 @@
-// Scenario -> Solution: builds the collocation NLP once and solves it with Ipopt (MUMPS).
+// Scenario -> Solution: builds the collocation NLP once and solves it with Ipopt, whose KKT
+// systems the structured block-tridiagonal LDLT of src/kkt/ factors by stage (MUMPS is the
+// reference and the fallback; solver.linear_solver: mumps uses it alone).
 #pragma once
 
 #include <memory>
