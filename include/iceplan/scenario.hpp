@@ -151,7 +151,7 @@ struct IpoptOption {
 };
 
 // `solver.starts` is at most this: a multi-start beyond it costs more than it has been seen to
-// find (README, "Solver settings and speed").
+// find (docs/benchmarks/2026-12-16-multi-start.md).
 inline constexpr int kMaxSolverStarts = 16;
 
 struct SolverSettings {

@@ -1,4 +1,4 @@
-# Example: iceberg reports in degrees (README, "Positions in latitude and longitude").
+# Example: iceberg reports in degrees (docs/usage.md, "Positions in latitude and longitude").
 #
 # Positions are latitude/longitude about the geo: origin, placed on the tangent plane there; two
 # of the three bergs come from a GeoJSON FeatureCollection, as QGIS or an ice service exports

@@ -41,7 +41,7 @@ solver:
   tol: 1.0e-8
   max_iter: 3000
   scaling: none             # pinned to the thesis's settings (with coarse_to_fine),
-  coarse_to_fine: false     # whatever the default (README, "Solver settings and speed")
+  coarse_to_fine: false     # whatever the default (docs/solver.md)
   ipopt: {}
 initial_guess: straight
 output: out/thesis/b06q_quadratic_4targets_bfgs

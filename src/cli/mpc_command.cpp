@@ -84,8 +84,8 @@ Command add_mpc_command(CLI::App& app) {
             require_mpc_section(scenario);  // the rest of mpc: is validated as loaded
             if (scenario.solver.starts > 1) {
               // Every plan after the first is hot-started from its predecessor with its
-              // multipliers, which a start in a child process does not hand back (README,
-              // "Solver settings and speed").
+              // multipliers, which a start in a child process does not hand back
+              // (docs/solver.md).
               fmt::print(stderr,
                          "iceplan mpc: solver.starts = {} ignored: the online planner makes each "
                          "plan with one solve\n",

@@ -47,7 +47,8 @@ WarmStartRecipe::Option warm_option(const Scenario& scenario, const std::string&
 // run, and fewer warm iterations in all (the ratios). Ipopt's compulsory refinement step repeats
 // a solve and a residual that the structured solver has already refined to 1e-14, and Ipopt
 // still refines any solve whose residual ratio exceeds residual_ratio_max. Offline it is not
-// chosen: over B1-B15 from 10 perturbed starts it took 2% more iterations (README).
+// chosen: over B1-B15 from 10 perturbed starts it took 2% more iterations
+// (docs/benchmarks/2026-12-16-online-warm-step.md).
 //
 // The small mu_init that warm-start folklore recommends is what fails here: the shifted point
 // is not the new problem's central path (the start state and the targets moved), and started

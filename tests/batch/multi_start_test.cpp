@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 using testing::CliRun;
 using testing::run_cli;
 
-// B3: a row whose starts end in local optima far apart (README, "Solver settings and speed").
+// B3: a row whose starts end in local optima far apart (docs/benchmarks/2026-12-16-multi-start.md).
 const std::string kRowB3 =
     std::string(ICEPLAN_SOURCE_DIR) + "/scenarios/thesis/b03_quadratic_1target_t2.yaml";
 
