@@ -41,6 +41,12 @@ iceplan_add_gtest(geo_local_frame_test geo/local_frame_test.cpp)
 iceplan_add_gtest(simulate_test model/simulate_test.cpp)
 iceplan_add_gtest(report_test model/report_test.cpp)
 
+# ---- route/ (Dubins legs, the orienteering tour, the start that flies it) ------------------
+iceplan_add_gtest(dubins_test route/dubins_test.cpp)
+iceplan_add_gtest(tour_test route/tour_test.cpp)
+iceplan_add_gtest(route_start_test route/route_start_test.cpp)
+iceplan_add_gtest(field_row_test route/field_row_test.cpp)
+
 # ---- kkt/ ------------------------------------------------------------------------------------
 iceplan_add_gtest(block_tridiagonal_ldlt_test kkt/block_tridiagonal_ldlt_test.cpp)
 iceplan_add_gtest(kkt_solver_test kkt/kkt_solver_test.cpp)

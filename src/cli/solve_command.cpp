@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -29,6 +30,62 @@ std::string describe_problem(const Scenario& s) {
                      s.solver.hessian == HessianMode::kExact ? "exact" : "BFGS");
 }
 
+// The route and the field yardstick: what was planned to be visited, what the flight observed.
+void print_field_lines(const Scenario& scenario, const Solution& solution,
+                       const PlanReport& report) {
+  if (const std::optional<Route>& route = solution.route) {
+    std::string order;
+    for (const RouteVisit& v : route->visits) {
+      order +=
+          (order.empty() ? "" : " ") + scenario.targets[static_cast<std::size_t>(v.target)].name;
+    }
+    fmt::print(
+        "  route       {} of {} targets in {} s at {} m/s ({} m, {:.0f}% above the bound): {}\n",
+        route->visits.size(), scenario.targets.size(),
+        format_number(std::round(route->tour_time_s)),
+        format_number(std::round(route->cruise_airspeed_mps * 10) / 10),
+        format_number(std::round(route->tour_length_m)), 100.0 * route->gap_to_bound(),
+        order.empty() ? "(none)" : order);
+    for (const RouteSkip& skip : route->skipped) {
+      fmt::print(
+          "  not routed  {}: {}\n", scenario.targets[static_cast<std::size_t>(skip.target)].name,
+          skip.why == RouteExclusion::kOutOfReach   ? "no tour reaches it within the horizon"
+          : skip.why == RouteExclusion::kInsideZone ? "it lies in a zone the UAV may not enter"
+                                                    : "not reachable together with the others");
+    }
+  }
+  std::string field = fmt::format("{} of {} targets observed (within 1/k), {} overflown",
+                                  report.observed, scenario.targets.size(), report.overflown);
+  fmt::print("  field       {}; flown sum of int U dt {:.6g}", field, report.uncertainty_integral);
+  if (report.route_start_uncertainty_integral) {
+    fmt::print(" (route start {:.6g})", *report.route_start_uncertainty_integral);
+  }
+  fmt::print("\n");
+}
+
+// How far the RK4 flight of a plan may lie from its nodes before the segments are called too
+// long for the model (the mesh refinement issue makes it horizon.max_deviation_m).
+constexpr double kFlownDeviationTolerance_m = 1.0;
+
+// Hermite-Simpson's local error shrinks as T^4: the segment length that would bring the flight
+// within the tolerance, rounded down to two significant digits.
+void warn_if_segments_too_long(const Scenario& scenario, const PlanReport& report) {
+  const double deviation = report.rk4_max_position_deviation_m;
+  if (!(deviation > kFlownDeviationTolerance_m)) return;
+  const double T = scenario.horizon.segment_length_s;
+  double suggested = T * std::pow(kFlownDeviationTolerance_m / deviation, 0.25);
+  const double unit = std::pow(10.0, std::floor(std::log10(suggested)) - 1.0);
+  suggested = std::max(unit, std::floor(suggested / unit) * unit);
+  const double horizon_s = scenario.horizon.segments * T;
+  fmt::print(
+      stderr,
+      "iceplan: warning: the RK4 flight of the plan lies up to {:.3g} m from its waypoints (more "
+      "than {} m): segments of {} s are too long for this model; try "
+      "horizon.segment_length_s: {} (segments: {}, the same horizon)\n",
+      deviation, format_number(kFlownDeviationTolerance_m), format_number(T),
+      format_number(suggested), static_cast<long long>(std::ceil(horizon_s / suggested - 1e-9)));
+}
+
 void print_summary(const Scenario& scenario, const Solution& solution, const PlanReport& report,
                    const std::string& out_dir) {
   const SolveSummary& s = solution.summary;
@@ -49,6 +106,7 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
                format_number(t.min_distance_t_s));
   }
   print_zone_lines(scenario, report.zones, report.final_vessel_distance_m);
+  print_field_lines(scenario, solution, report);
   fmt::print("  wrote       {}/\n", out_dir);
 }
 
@@ -145,6 +203,15 @@ Command add_solve_command(CLI::App& app) {
             const PlanReport report = evaluate_plan(scenario, solution, args->overflight_radius_m);
             directory.write_files(solve_output_files(scenario, solution, report));
             print_summary(scenario, solution, report, out_dir);
+            warn_if_segments_too_long(scenario, report);
+            if (solution.route && solution.route->visits.empty()) {
+              fmt::print(
+                  stderr,
+                  "iceplan: warning: no target can be reached within the {} s horizon{}; "
+                  "the plan starts from the flight without visits\n",
+                  format_number(scenario.horizon.segments * scenario.horizon.segment_length_s),
+                  scenario.recovery ? " and back to the vessel" : "");
+            }
             return solution.summary.solved ? kExitSolved : kExitSolverFailed;
           }};
 }
