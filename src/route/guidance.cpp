@@ -42,8 +42,7 @@ class Guide {
         model_(planner_model(scenario)),
         beliefs_(planner_targets(scenario)) {
     const UavBounds& b = scenario.bounds;
-    const double bank =
-        kGuidanceBankShare * std::min(std::abs(b.bank_min_rad), std::abs(b.bank_max_rad));
+    const double bank = guidance_bank_limit_rad(b);
     bank_lo_ = std::max(-bank, b.bank_min_rad + kInteriorShare * (b.bank_max_rad - b.bank_min_rad));
     bank_hi_ = std::min(bank, b.bank_max_rad - kInteriorShare * (b.bank_max_rad - b.bank_min_rad));
     accel_lo_ = b.accel_min_mps2 + kInteriorShare * (b.accel_max_mps2 - b.accel_min_mps2);

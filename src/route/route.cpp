@@ -22,11 +22,6 @@ route::MovingPoint in_air_frame(double north_m, double east_m, double vn, double
   return {north_m, east_m, vn - wind.north_mps, ve - wind.east_mps};
 }
 
-double guidance_bank_rad(const UavBounds& bounds) {
-  return route::kGuidanceBankShare *
-         std::min(std::abs(bounds.bank_min_rad), std::abs(bounds.bank_max_rad));
-}
-
 bool in_forbidden_zone(const Scenario& scenario, const Target& target) {
   for (const Zone& zone : scenario.zones) {
     const double d =
@@ -105,7 +100,7 @@ Route plan_route(const Scenario& scenario) {
   }
 
   const UavBounds& b = scenario.bounds;
-  const double bank = guidance_bank_rad(b);
+  const double bank = route::guidance_bank_limit_rad(b);
   Route best;
   std::optional<route::Schedule> best_schedule;
   std::vector<int> best_order;
@@ -129,10 +124,6 @@ Route plan_route(const Scenario& scenario) {
     best_order = order;
     best.cruise_airspeed_mps = candidate.airspeed_mps;
     best.turn_radius_m = candidate.turn_radius_m;
-    best.reachable_alone = 0;
-    for (int i = 0; i < static_cast<int>(candidate.targets.size()); ++i) {
-      if (route::schedule(candidate, {i})) ++best.reachable_alone;
-    }
   }
   if (!best_schedule) {  // not even the way home fits: an empty tour, flown as it comes
     best.cruise_airspeed_mps =
@@ -171,10 +162,13 @@ Route plan_route(const Scenario& scenario) {
   route::TourProblem chosen = problem;
   chosen.airspeed_mps = best.cruise_airspeed_mps;
   chosen.turn_radius_m = best.turn_radius_m;
+  // Reachability alone, once, at the chosen airspeed: the count and each skip's reason.
+  best.reachable_alone = 0;
   for (std::size_t i = 0; i < eligible.size(); ++i) {
     const int target = eligible[i];
-    if (visited[static_cast<std::size_t>(target)]) continue;
     const bool alone = route::schedule(chosen, {static_cast<int>(i)}).has_value();
+    if (alone) ++best.reachable_alone;
+    if (visited[static_cast<std::size_t>(target)]) continue;
     skipped.push_back({target, alone ? RouteExclusion::kNotSelected : RouteExclusion::kOutOfReach});
   }
   std::sort(skipped.begin(), skipped.end(),

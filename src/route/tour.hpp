@@ -3,6 +3,8 @@
 // Dubins paths at its airspeed).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -34,6 +36,10 @@ inline constexpr double kVisitReachShareOfFootprint = 0.5;
 // The guidance that flies the route banks at most this share of the bank bound; the tour is
 // planned with the turn radius at that bank.
 inline constexpr double kGuidanceBankShare = 0.9;
+inline double guidance_bank_limit_rad(const UavBounds& bounds) {
+  return kGuidanceBankShare *
+         std::min(std::abs(bounds.bank_min_rad), std::abs(bounds.bank_max_rad));
+}
 
 struct TourProblem {
   Pose start;  // air frame = ground frame at t = 0
