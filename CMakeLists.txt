@@ -61,6 +61,7 @@ set(ICEPLAN_SCENARIO_SOURCES
   src/errors.cpp
   src/scenario/yaml_reader.cpp
   src/scenario/position.cpp
+  src/scenario/mesh.cpp
   src/scenario/geojson_targets.cpp
   src/scenario/schema.cpp
   src/scenario/validate.cpp
@@ -81,7 +82,10 @@ set(ICEPLAN_NLP_SOURCES
   src/nlp/memory_estimate.cpp
   src/nlp/scaling.cpp
   src/nlp/coarse_to_fine.cpp
-  src/nlp/solve.cpp)
+  src/nlp/plan_interpolation.cpp
+  src/nlp/mesh_refinement.cpp
+  src/nlp/solve.cpp
+  src/nlp/passes.cpp)
 set(ICEPLAN_OUTPUT_SOURCES src/output/csv.cpp src/output/staged_file.cpp
   src/output/writers.cpp src/output/summary_json.cpp)
 set(ICEPLAN_BATCH_SOURCES

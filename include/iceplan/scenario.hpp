@@ -9,6 +9,8 @@
 #include <variant>
 #include <vector>
 
+#include "iceplan/mesh.hpp"
+
 namespace iceplan {
 
 enum class ObjectiveKind { kQuadratic, kNorm, kExponential, kUncertainty };
@@ -21,6 +23,9 @@ enum class InitialGuessKind { kStraight, kCollocation, kRoute };
 // size of its quantity (src/nlp/scaling.*), with Ipopt's nlp_scaling_method=user-scaling.
 enum class NlpScaling { kNone, kLayout };
 enum class ZoneKind { kKeepOut, kKeepIn };
+// The nodes' times: segments of segment_length_s (the thesis's), or that mesh refined until the
+// flight stays within horizon.max_deviation_m of the plan (src/nlp/mesh_refinement.*).
+enum class MeshKind { kUniform, kRefined };
 
 // "quadratic", "norm", "exponential", "uncertainty": the spelling of the scenario file.
 const char* to_string(ObjectiveKind kind);
@@ -29,6 +34,7 @@ const char* to_string(LinearSolverKind kind);
 const char* to_string(InitialGuessKind kind);
 const char* to_string(NlpScaling scaling);  // "none", "layout"
 const char* to_string(ZoneKind kind);       // "keep_out", "keep_in"
+const char* to_string(MeshKind kind);       // "uniform", "refined"
 
 // dU/dt = U (alpha - b exp(-k rho)) + gamma, U(0) = initial.
 struct UncertaintyModel {
@@ -122,6 +128,18 @@ struct UavBounds {
 struct Horizon {
   int segments = 30;              // S > 0
   double segment_length_s = 1.0;  // T > 0
+  // The loader makes kRefined the default; scenarios built in code say.
+  MeshKind mesh = MeshKind::kUniform;
+  double max_deviation_m = 1.0;   // > 0: the flown deviation a refined mesh is refined to
+  int max_refinement_passes = 3;  // >= 0: solves after the first on a refined mesh
+  // Set by mesh refinement, never by a scenario file: the node times of a refined pass (the
+  // horizon's segments + 1 of them, from 0 to the horizon's end). Empty: S segments of T.
+  std::vector<double> refined_node_times_s;
+
+  Mesh node_mesh() const;
+  double duration_s() const {
+    return refined_node_times_s.empty() ? segments * segment_length_s : refined_node_times_s.back();
+  }
 };
 
 struct Weights {

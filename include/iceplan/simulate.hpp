@@ -9,26 +9,34 @@
 #include <vector>
 
 #include "iceplan/dynamics.hpp"
+#include "iceplan/mesh.hpp"
 #include "iceplan/solution.hpp"
 
 namespace iceplan {
 
 inline constexpr int kSimulationSubsteps = 10;  // RK4 steps per segment: T/10, as the thesis (4.5)
 
-// `inputs` (one row [a, phi] per node, node j at start_time_s + j T) held first-order: linear
-// from node j's input to node j + 1's, the last node's held after it. Flown for duration_s in
-// RK4 steps of h = T / substeps, the last one cut short where the flight ends between two.
-// Step boundaries are numbered 0 .. num_steps(): boundary i is at start_time_s + i h, the last
-// one at the end of the flight. Holds references: `model` and `inputs` must outlive it.
+// `inputs` (one row [a, phi] per node, node j at start_time_s + the mesh's time of node j) held
+// first-order: linear from node j's input to node j + 1's, the last node's held after it. Flown
+// for duration_s in RK4 steps of h = (segment s's length) / substeps within segment s, and of the
+// last segment's h after the last node, the last step cut short where the flight ends between
+// two. Step boundaries are numbered 0 .. num_steps(): boundary s * substeps is node s, the last
+// one the end of the flight. Holds references: `model` and `inputs` must outlive it.
 class FirstOrderHoldFlight {
  public:
+  FirstOrderHoldFlight(const ContinuousModel& model, const Eigen::MatrixXd& inputs,
+                       const Mesh& mesh, double duration_s, double start_time_s = 0.0,
+                       int substeps = kSimulationSubsteps);
+  // Segments of segment_length_s (as many as `inputs` has after its first row).
   FirstOrderHoldFlight(const ContinuousModel& model, const Eigen::MatrixXd& inputs,
                        double segment_length_s, double duration_s, double start_time_s = 0.0,
                        int substeps = kSimulationSubsteps);
   FirstOrderHoldFlight(const ContinuousModel&, Eigen::MatrixXd&&, double, double, double = 0.0,
                        int = kSimulationSubsteps) = delete;  // would hold a dead temporary
+  FirstOrderHoldFlight(const ContinuousModel&, Eigen::MatrixXd&&, const Mesh&, double, double = 0.0,
+                       int = kSimulationSubsteps) = delete;
 
-  // The RK4 steps of a flight of duration_s (none for a duration <= 0).
+  // The RK4 steps of a flight of duration_s (none for a duration <= 0) on a uniform mesh.
   static int num_steps(double duration_s, double segment_length_s,
                        int substeps = kSimulationSubsteps);
   int num_steps() const { return num_steps_; }
@@ -42,16 +50,19 @@ class FirstOrderHoldFlight {
  private:
   // The input `weight` (0 .. 1) of the way through `segment`.
   Input held(int segment, double weight) const;
-  bool last_step_is_short() const { return last_step_s_ != h_s_; }
+  // The whole step from `boundary` on, and the time of a boundary from the flight's start.
+  double step_length_s(int boundary) const;
+  double offset_s(int boundary) const;
+  bool last_step_is_short() const { return last_step_s_ != step_length_s(num_steps_ - 1); }
 
   const ContinuousModel& model_;
   const Eigen::MatrixXd& inputs_;
+  Mesh mesh_;
   int substeps_;
-  double h_s_;
   double start_time_s_;
   double duration_s_;
   int num_steps_;
-  double last_step_s_;  // h_s_ unless the flight ends between two step boundaries
+  double last_step_s_;  // the whole step unless the flight ends between two step boundaries
 };
 
 struct Trajectory {
@@ -61,6 +72,9 @@ struct Trajectory {
 
 // The flight of all of `inputs`' segments from x0, sampled at every RK4 step boundary (row
 // j * substeps is node j).
+Trajectory simulate_inputs(const ContinuousModel& model, const Eigen::VectorXd& x0,
+                           const Eigen::MatrixXd& inputs, const Mesh& mesh,
+                           int substeps = kSimulationSubsteps, double start_time_s = 0.0);
 Trajectory simulate_inputs(const ContinuousModel& model, const Eigen::VectorXd& x0,
                            const Eigen::MatrixXd& inputs, double segment_length_s,
                            int substeps = kSimulationSubsteps, double start_time_s = 0.0);

@@ -5,7 +5,9 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "iceplan/mesh.hpp"
 #include "iceplan/route.hpp"
 
 namespace iceplan {
@@ -20,6 +22,33 @@ struct CoarseSolve {
   double wall_time_s = 0.0;
   bool fine_started_from_coarse = false;  // false: the coarse solve failed, the fine one started
                                           // from the initial guess
+};
+
+// One solve of horizon.mesh: refined (src/nlp/passes.*): the first on the horizon's uniform
+// mesh, each later one on the mesh before it with the segments split whose share of the flown
+// deviation was largest.
+struct MeshPass {
+  int segments = 0;
+  double shortest_s = 0.0;  // segment lengths
+  double longest_s = 0.0;
+  std::string status;
+  int iterations = 0;
+  double wall_time_s = 0.0;
+  // The RK4 flight of this pass's plan against its nodes (planner's model), and the largest
+  // local error: one segment flown from its own node.
+  double max_deviation_m = 0.0;
+  double worst_segment_error_m = 0.0;
+};
+
+struct MeshRefinement {
+  double tolerance_m = 0.0;  // horizon.max_deviation_m
+  int max_passes = 0;        // horizon.max_refinement_passes
+  std::vector<MeshPass> passes;
+  bool within_tolerance = false;  // the returned plan's flight
+  // Why refinement stopped: within_tolerance | max_passes | pass_failed (the plan returned is
+  // the last solved one) | memory (the refined NLP would exceed solver.max_memory_mb).
+  std::string stop_reason;
+  int returned_pass = 0;  // index into passes of the plan returned
 };
 
 struct SolveSummary {
@@ -46,13 +75,15 @@ struct SolveSummary {
   bool linear_solver_fell_back = false;    // structured handed (part of) the solve to MUMPS
   int fallback_after_factorizations = 0;
   std::string fallback_reason;
-  // With solver.coarse_to_fine the counts and times above are totals over both solves.
+  // With solver.coarse_to_fine or horizon.mesh: refined the counts and times above are totals
+  // over every solve.
   std::optional<CoarseSolve> coarse_solve;
+  std::optional<MeshRefinement> mesh_refinement;
 };
 
 struct Solution {
   int num_segments = 0;
-  double segment_length_s = 0.0;
+  Mesh mesh;               // the nodes' times: uniform, or refined (horizon.mesh: refined)
   Eigen::MatrixXd states;  // (S + 1) x n: N, E, V, psi, U_0 .. U_{K-1}
   Eigen::MatrixXd inputs;  // (S + 1) x 2: a, phi
   // The full primal-dual point, for warm starts.
@@ -63,10 +94,11 @@ struct Solution {
   SolveSummary summary;
   // The tour the start flew (initial_guess: route, a cold solve).
   std::optional<Route> route;
-  Eigen::MatrixXd route_start_inputs;  // the inputs of that start, (S + 1) x 2; empty otherwise
+  Eigen::MatrixXd route_start_inputs;  // the inputs of that start, one row per node of
+  Mesh route_start_mesh;               // the first pass's mesh; empty otherwise
 
   int num_nodes() const { return num_segments + 1; }
-  double time_s(int node) const { return node * segment_length_s; }
+  double time_s(int node) const { return mesh.time_s(node); }
 };
 
 }  // namespace iceplan

@@ -12,6 +12,8 @@
 
 namespace iceplan {
 
+class Layout;  // src/nlp/layout.hpp
+
 struct SolveOptions {
   bool print_log = true;  // Ipopt's banner and iteration log on stdout
   // Applied after the scenario's own solver settings (tests use derivative_test etc.).
@@ -69,12 +71,6 @@ class Planner {
   Solution solve(const Scenario& scenario, const WarmStart* warm = nullptr,
                  const std::vector<IpoptOption>& per_solve_options = {});
 
-  // A cold solve as iceplan solve makes it: with scenario.solver.coarse_to_fine (and at least
-  // kMinCoarseToFineSegments segments) the scenario is first solved on the coarse grid by a
-  // Planner of its own, and this one starts from that plan interpolated (primal only; from the
-  // initial guess when the coarse solve failed). Otherwise solve(scenario).
-  Solution solve_offline(const Scenario& scenario);
-
   // The hot start of a receding-horizon re-solve (thesis 3.9.1 / 4.11) of `next` in this
   // Planner's NLP: `previous` (a plan of this shape) shifted by the elapsed_nodes segments
   // (0 .. S) flown since it was solved. `next`'s start state and each modelled target's
@@ -91,12 +87,26 @@ class Planner {
   WarmStart shifted_start(const Solution& previous, int elapsed_nodes, const Scenario& next,
                           const ShiftSettings& settings = {}) const;
 
+  // Where this Planner's NLP keeps each value (the scenario's own segment and target counts).
+  const Layout& layout() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 
-// One cold solve (Planner::solve_offline).
-Solution solve(const Scenario& scenario, const SolveOptions& options = {});
+// The offline solve, as iceplan solve makes it, in passes (src/nlp/passes.cpp, the one place
+// that re-solves):
+//   1. solver.coarse_to_fine (with at least kMinCoarseToFineSegments segments): the scenario on
+//      a grid of half as many segments, cold;
+//   2. the scenario's own grid: cold, or from 1's plan interpolated (from the initial guess
+//      when 1 failed), by `planner` when given (a Planner of this scenario), else its own;
+//   3. horizon.mesh: refined: while the RK4 flight of the plan leaves it by more than
+//      horizon.max_deviation_m, up to horizon.max_refinement_passes more solves, each on the
+//      mesh before it with segments split (src/nlp/mesh_refinement.*), started from that plan
+//      interpolated. A pass that fails ends refinement with the last solved plan.
+// The summary totals every pass; summary.coarse_solve and summary.mesh_refinement record them.
+Solution solve(const Scenario& scenario, const SolveOptions& options = {},
+               Planner* planner = nullptr);
 
 }  // namespace iceplan

@@ -199,7 +199,7 @@ Command add_solve_command(CLI::App& app) {
               request.overflight_radius_m = args->overflight_radius_m;
               return solve_from_starts(request, directory);
             }
-            const Solution solution = planner.solve_offline(scenario);
+            const Solution solution = solve(scenario, options, &planner);
             const PlanReport report = evaluate_plan(scenario, solution, args->overflight_radius_m);
             directory.write_files(solve_output_files(scenario, solution, report));
             print_summary(scenario, solution, report, out_dir);

@@ -96,14 +96,17 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
   ContinuousModel scoring = planner_model(scenario);
   scoring.targets = true_model(scenario).targets;
   const Eigen::VectorXd x0 = start_state(scenario, static_cast<int>(scoring.targets.size()));
-  const Trajectory flown = simulate_inputs(scoring, x0, solution.inputs, solution.segment_length_s);
+  const Trajectory flown = simulate_inputs(scoring, x0, solution.inputs, solution.mesh);
   report.simulation.t_s = flown.t_s;
   report.simulation.states = flown.states.leftCols(state::kNumUav);
   report.rk4_max_position_deviation_m = max_position_deviation(report.simulation, solution);
 
   for (int j = 0; j < solution.num_nodes(); ++j) {
-    report.accel_effort += solution.inputs(j, 0) * solution.inputs(j, 0);
-    report.bank_effort += solution.inputs(j, 1) * solution.inputs(j, 1);
+    // The objective's own weighting (KernelParameters): the sums of a refined mesh are those
+    // of the uniform one it refines.
+    const double weight = solution.mesh.node_weight(j, scenario.horizon.segment_length_s);
+    report.accel_effort += weight * solution.inputs(j, 0) * solution.inputs(j, 0);
+    report.bank_effort += weight * solution.inputs(j, 1) * solution.inputs(j, 1);
   }
   const PathScore along =
       score_sampled_path(flown.t_s, flown.states, scoring.targets, overflight_radius_m);
@@ -114,7 +117,6 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
   // Hermite-Simpson collocation point (x0 + x1)/2 + T/8 (f0 - f1), in the planner's model.
   ContinuousModel uav_only = planner_model(scenario);
   uav_only.targets.clear();  // only the UAV's rates: the nodes below have no uncertainty states
-  const double T = solution.segment_length_s;
   std::vector<std::array<double, 3>> planned_points;  // north, east, t
   for (int j = 1; j < solution.num_nodes(); ++j) {
     planned_points.push_back(
@@ -127,8 +129,9 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
     const Input u1{solution.inputs(s + 1, 0), solution.inputs(s + 1, 1)};
     const Eigen::VectorXd f0 = rates(uav_only, solution.time_s(s), node0, u0);
     const Eigen::VectorXd f1 = rates(uav_only, solution.time_s(s + 1), node1, u1);
+    const double T = solution.mesh.length_s(s);
     const Eigen::VectorXd mid = 0.5 * (node0 + node1) + T / 8.0 * (f0 - f1);
-    planned_points.push_back({mid[state::kNorth], mid[state::kEast], solution.time_s(s) + T / 2});
+    planned_points.push_back({mid[state::kNorth], mid[state::kEast], solution.mesh.midpoint_s(s)});
   }
   for (std::size_t z = 0; z < scenario.zones.size(); ++z) {
     const Zone& zone = scenario.zones[z];
@@ -147,7 +150,7 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
   report.uncertainty_integral = counts.uncertainty_integral;
   if (solution.route_start_inputs.size() > 0) {
     const Trajectory start_flight =
-        simulate_inputs(scoring, x0, solution.route_start_inputs, solution.segment_length_s);
+        simulate_inputs(scoring, x0, solution.route_start_inputs, solution.route_start_mesh);
     report.route_start_uncertainty_integral =
         field_counts(score_sampled_path(start_flight.t_s, start_flight.states, scoring.targets,
                                         overflight_radius_m)

@@ -13,19 +13,41 @@ constexpr double kWholeStepTolerance = 1e-9;
 }  // namespace
 
 FirstOrderHoldFlight::FirstOrderHoldFlight(const ContinuousModel& model,
-                                           const Eigen::MatrixXd& inputs, double segment_length_s,
+                                           const Eigen::MatrixXd& inputs, const Mesh& mesh,
                                            double duration_s, double start_time_s, int substeps)
     : model_(model),
       inputs_(inputs),
+      mesh_(mesh),
       substeps_(substeps),
-      h_s_(segment_length_s / substeps),
       start_time_s_(start_time_s),
       duration_s_(duration_s),
-      num_steps_(num_steps(duration_s, segment_length_s, substeps)),
-      last_step_s_(h_s_) {
-  const double last_s = duration_s - (num_steps_ - 1) * h_s_;
-  if (num_steps_ > 0 && last_s < h_s_ * (1.0 - kWholeStepTolerance)) last_step_s_ = last_s;
+      num_steps_(0),
+      last_step_s_(0.0) {
+  if (mesh_.is_uniform()) {
+    num_steps_ = num_steps(duration_s, mesh_.length_s(0), substeps);
+  } else if (duration_s > 0.0) {
+    const int S = mesh_.num_segments();
+    const int segment = duration_s >= mesh_.duration_s() ? S - 1 : mesh_.segment_at(duration_s);
+    const double h = mesh_.length_s(segment) / substeps;
+    const int within =
+        static_cast<int>(std::ceil((duration_s - mesh_.time_s(segment)) / h - kWholeStepTolerance));
+    num_steps_ = std::max(1, segment * substeps + within);
+  }
+  if (num_steps_ > 0) {
+    const double whole = step_length_s(num_steps_ - 1);
+    last_step_s_ = whole;
+    const double last_s = duration_s - offset_s(num_steps_ - 1);
+    if (last_s < whole * (1.0 - kWholeStepTolerance)) last_step_s_ = last_s;
+  }
 }
+
+FirstOrderHoldFlight::FirstOrderHoldFlight(const ContinuousModel& model,
+                                           const Eigen::MatrixXd& inputs, double segment_length_s,
+                                           double duration_s, double start_time_s, int substeps)
+    : FirstOrderHoldFlight(
+          model, inputs,
+          Mesh::uniform(std::max(1, static_cast<int>(inputs.rows()) - 1), segment_length_s),
+          duration_s, start_time_s, substeps) {}
 
 int FirstOrderHoldFlight::num_steps(double duration_s, double segment_length_s, int substeps) {
   if (!(duration_s > 0.0)) return 0;
@@ -33,9 +55,22 @@ int FirstOrderHoldFlight::num_steps(double duration_s, double segment_length_s, 
   return std::max(1, static_cast<int>(std::ceil(duration_s / h_s - kWholeStepTolerance)));
 }
 
+double FirstOrderHoldFlight::step_length_s(int boundary) const {
+  const int segment = std::min(boundary / substeps_, mesh_.num_segments() - 1);
+  return mesh_.length_s(segment) / substeps_;
+}
+
+double FirstOrderHoldFlight::offset_s(int boundary) const {
+  if (mesh_.is_uniform()) return boundary * step_length_s(0);
+  const int S = mesh_.num_segments();
+  const int segment = boundary / substeps_;
+  if (segment < S) return mesh_.time_s(segment) + (boundary % substeps_) * step_length_s(boundary);
+  return mesh_.duration_s() + (boundary - S * substeps_) * step_length_s(boundary);
+}
+
 double FirstOrderHoldFlight::time_s(int boundary) const {
   if (boundary == num_steps_ && last_step_is_short()) return start_time_s_ + duration_s_;
-  return start_time_s_ + boundary * h_s_;
+  return start_time_s_ + offset_s(boundary);
 }
 
 Input FirstOrderHoldFlight::held(int segment, double weight) const {
@@ -50,7 +85,8 @@ Input FirstOrderHoldFlight::held(int segment, double weight) const {
 Input FirstOrderHoldFlight::input(int boundary) const {
   if (boundary == num_steps_ && last_step_is_short()) {
     const int from = boundary - 1;
-    return held(from / substeps_, (from % substeps_ + last_step_s_ / h_s_) / substeps_);
+    return held(from / substeps_,
+                (from % substeps_ + last_step_s_ / step_length_s(from)) / substeps_);
   }
   return held(boundary / substeps_, static_cast<double>(boundary % substeps_) / substeps_);
 }
@@ -58,21 +94,19 @@ Input FirstOrderHoldFlight::input(int boundary) const {
 Eigen::VectorXd FirstOrderHoldFlight::step(int step, const Eigen::VectorXd& x) const {
   const int segment = step / substeps_;
   const int k = step % substeps_;
+  const double whole = step_length_s(step);
   const bool short_step = step == num_steps_ - 1 && last_step_is_short();
   // The end of the step's ramp is computed within its own segment, also at a node, where it
   // can differ from the next node's input in the last bit.
   const double end_weight =
-      short_step ? (k + last_step_s_ / h_s_) / substeps_ : static_cast<double>(k + 1) / substeps_;
-  return rk4_step(model_, time_s(step), short_step ? last_step_s_ : h_s_, x, input(step),
+      short_step ? (k + last_step_s_ / whole) / substeps_ : static_cast<double>(k + 1) / substeps_;
+  return rk4_step(model_, time_s(step), short_step ? last_step_s_ : whole, x, input(step),
                   held(segment, end_weight));
 }
 
-Trajectory simulate_inputs(const ContinuousModel& model, const Eigen::VectorXd& x0,
-                           const Eigen::MatrixXd& inputs, double segment_length_s, int substeps,
-                           double start_time_s) {
-  const auto num_segments = static_cast<double>(inputs.rows() - 1);
-  const FirstOrderHoldFlight flight(model, inputs, segment_length_s,
-                                    num_segments * segment_length_s, start_time_s, substeps);
+namespace {
+
+Trajectory fly(const Eigen::VectorXd& x0, const FirstOrderHoldFlight& flight) {
   const int steps = flight.num_steps();
   Trajectory out;
   out.t_s.resize(static_cast<std::size_t>(steps + 1));
@@ -85,6 +119,27 @@ Trajectory simulate_inputs(const ContinuousModel& model, const Eigen::VectorXd& 
     x = flight.step(i, x);
   }
   return out;
+}
+
+}  // namespace
+
+Trajectory simulate_inputs(const ContinuousModel& model, const Eigen::VectorXd& x0,
+                           const Eigen::MatrixXd& inputs, double segment_length_s, int substeps,
+                           double start_time_s) {
+  const auto num_segments = static_cast<double>(inputs.rows() - 1);
+  const FirstOrderHoldFlight flight(model, inputs, segment_length_s,
+                                    num_segments * segment_length_s, start_time_s, substeps);
+  return fly(x0, flight);
+}
+
+Trajectory simulate_inputs(const ContinuousModel& model, const Eigen::VectorXd& x0,
+                           const Eigen::MatrixXd& inputs, const Mesh& mesh, int substeps,
+                           double start_time_s) {
+  if (mesh.is_uniform()) {
+    return simulate_inputs(model, x0, inputs, mesh.length_s(0), substeps, start_time_s);
+  }
+  const FirstOrderHoldFlight flight(model, inputs, mesh, mesh.duration_s(), start_time_s, substeps);
+  return fly(x0, flight);
 }
 
 double max_position_deviation(const Trajectory& simulated, const Solution& plan, int substeps) {

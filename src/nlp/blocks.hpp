@@ -82,11 +82,11 @@ void for_each_objective_term(const Layout& layout, const KernelParameters& param
           break;
         case ObjectiveKind::kUncertainty:
           visit_objective<generated::UncertaintyLevel>(visit, layout.uncertainty_locals(j, t),
-                                                       params.uncertainty_term());
+                                                       params.uncertainty_term(j));
           break;
       }
     }
-    visit_objective<generated::InputEffort>(visit, layout.input_locals(j), params.input_effort());
+    visit_objective<generated::InputEffort>(visit, layout.input_locals(j), params.input_effort(j));
   }
 }
 

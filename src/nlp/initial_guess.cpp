@@ -96,7 +96,7 @@ constexpr double kKeepInGuessFactor = 0.9;
 // a radial push would pile the nodes up fore and aft of the circle. Into a keep-in circle a node
 // moves radially.
 void move_nodes_out_of_zones(const Scenario& scenario, const Layout& layout, Eigen::VectorXd& z) {
-  const double T = scenario.horizon.segment_length_s;
+  const Mesh mesh = scenario.horizon.node_mesh();
   for (const Zone& zone : scenario.zones) {
     const bool keep_out = zone.kind == ZoneKind::kKeepOut;
     const double target_radius =
@@ -104,7 +104,7 @@ void move_nodes_out_of_zones(const Scenario& scenario, const Layout& layout, Eig
     for (int j = 1; j < layout.num_nodes(); ++j) {
       double& north = z[layout.state(j, Layout::kNorth)];
       double& east = z[layout.state(j, Layout::kEast)];
-      const double cn = zone.north_at(j * T), ce = zone.east_at(j * T);
+      const double cn = zone.north_at(mesh.time_s(j)), ce = zone.east_at(mesh.time_s(j));
       const double dn = north - cn, de = east - ce;
       const double d = std::hypot(dn, de);
       if (keep_out ? d >= target_radius : d <= target_radius) continue;
@@ -131,7 +131,7 @@ Eigen::VectorXd rollout_guess(const Scenario& scenario, const Layout& layout,
                               const Eigen::MatrixXd& inputs) {
   const Trajectory flown =
       simulate_inputs(planner_model(scenario), start_state(scenario, layout.num_modelled_targets()),
-                      inputs, scenario.horizon.segment_length_s);
+                      inputs, scenario.horizon.node_mesh());
   Eigen::VectorXd z = Eigen::VectorXd::Zero(layout.num_variables());
   for (int j = 0; j < layout.num_nodes(); ++j) {
     set_node_states(layout, j, flown.states.row(j * kSimulationSubsteps).transpose(), z);
@@ -180,7 +180,7 @@ double alternative_start_heading_change_rad(int start_index) {
 Eigen::VectorXd collocation_guess(const Scenario& scenario, const Layout& layout) {
   const ContinuousModel model = planner_model(scenario);
   const KernelParameters params(scenario, layout);
-  const double T = scenario.horizon.segment_length_s;
+  const Mesh mesh = scenario.horizon.node_mesh();
   const Input level{};
   Eigen::VectorXd z = Eigen::VectorXd::Zero(layout.num_variables());
   Eigen::VectorXd x0 = start_state(scenario, layout.num_modelled_targets());
@@ -189,7 +189,7 @@ Eigen::VectorXd collocation_guess(const Scenario& scenario, const Layout& layout
   Eigen::MatrixXd jac;
   for (int s = 0; s < layout.num_segments(); ++s) {
     // Predict with one RK4 step, then Newton on the segment's defect (thesis eq. 2.41).
-    Eigen::VectorXd x1 = rk4_step(model, s * T, T, x0, level, level);
+    Eigen::VectorXd x1 = rk4_step(model, mesh.time_s(s), mesh.length_s(s), x0, level, level);
     const SegmentDefect defect{layout, params, s};
     for (int iteration = 0; iteration < kMaxNewtonIterations; ++iteration) {
       defect.evaluate(x0, x1, d, jac);
@@ -208,6 +208,11 @@ Eigen::VectorXd route_guess(const Scenario& scenario, const Layout& layout, cons
 
 Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout, int start_index,
                               const Route* route) {
+  if (!scenario.horizon.refined_node_times_s.empty()) {
+    // The guidance law and the turn are flown on a uniform grid; a refined pass starts from
+    // the plan it refines (src/nlp/passes.*).
+    throw std::invalid_argument("initial_guess: a refined mesh has no initial guess of its own");
+  }
   Eigen::VectorXd z;
   if (start_index != 0) {
     z = turn_then_straight_guess(scenario, layout,

@@ -9,8 +9,13 @@ namespace iceplan {
 int recovery_node(const Scenario& scenario) {
   const int S = scenario.horizon.segments;
   if (!scenario.recovery || !scenario.recovery->within_s) return S;
-  const double node = std::round(*scenario.recovery->within_s / scenario.horizon.segment_length_s);
-  return static_cast<int>(std::clamp(node, 1.0, static_cast<double>(S)));
+  const Mesh mesh = scenario.horizon.node_mesh();
+  if (mesh.is_uniform()) {
+    const double node =
+        std::round(*scenario.recovery->within_s / scenario.horizon.segment_length_s);
+    return static_cast<int>(std::clamp(node, 1.0, static_cast<double>(S)));
+  }
+  return std::max(1, mesh.nearest_node(*scenario.recovery->within_s));
 }
 
 KernelParameters::KernelParameters(const Scenario& scenario, const Layout& layout)
@@ -26,8 +31,9 @@ KernelParameters::KernelParameters(const Scenario& scenario, const Layout& layou
           static_cast<std::size_t>(layout.num_nodes() * num_objective_targets_ * kDistanceStride)),
       zone_node_(static_cast<std::size_t>(layout.num_nodes() * num_zones_ * kZoneNodeStride)),
       zone_midpoint_(static_cast<std::size_t>(num_segments_ * num_zones_ * kZoneMidpointStride)),
-      recovery_(has_recovery_ ? static_cast<std::size_t>(layout.num_nodes() * kZoneNodeStride)
-                              : 0) {
+      recovery_(has_recovery_ ? static_cast<std::size_t>(layout.num_nodes() * kZoneNodeStride) : 0),
+      uncertainty_level_(static_cast<std::size_t>(layout.num_nodes() * kUncertaintyLevelStride)),
+      effort_(static_cast<std::size_t>(layout.num_nodes() * kEffortStride)) {
   assign(scenario);
 }
 
@@ -47,22 +53,22 @@ void KernelParameters::assign(const Scenario& scenario) {
   using generated::UavDefect;
   using generated::UncertaintyDefect;
   using generated::UncertaintyLevel;
-  const double T = scenario.horizon.segment_length_s;
+  const Mesh mesh = scenario.horizon.node_mesh();
   const Wind wind = scenario.planner.wind_known ? scenario.wind : Wind{};
   for (int s = 0; s < num_segments_; ++s) {
     double* p = &uav_[s * kUavStride];
-    p[UavDefect::kParamSegmentLength] = T;
+    p[UavDefect::kParamSegmentLength] = mesh.length_s(s);
     p[UavDefect::kParamWindNorth] = wind.north_mps;
     p[UavDefect::kParamWindEast] = wind.east_mps;
   }
   // Target positions as the planner believes them, at node and collocation times.
   const std::vector<TargetMotion> beliefs = planner_targets(scenario);
   for (int s = 0; s < num_segments_; ++s) {
-    const double t0 = s * T, tc = (s + 0.5) * T, t1 = (s + 1) * T;
+    const double t0 = mesh.time_s(s), tc = mesh.midpoint_s(s), t1 = mesh.time_s(s + 1);
     for (int t = 0; t < num_modelled_targets_; ++t) {
       const TargetMotion& b = beliefs[t];
       double* p = &target_[(s * num_modelled_targets_ + t) * kTargetStride];
-      p[UncertaintyDefect::kParamSegmentLength] = T;
+      p[UncertaintyDefect::kParamSegmentLength] = mesh.length_s(s);
       p[UncertaintyDefect::kParamWindNorth] = wind.north_mps;
       p[UncertaintyDefect::kParamWindEast] = wind.east_mps;
       p[UncertaintyDefect::kParamTargetNorth0] = b.north_at(t0);
@@ -80,28 +86,29 @@ void KernelParameters::assign(const Scenario& scenario) {
   }
   const Weights& w = scenario.objective.weights;
   for (int j = 0; j <= num_segments_; ++j) {
+    const double weight = mesh.node_weight(j, scenario.horizon.segment_length_s);
     for (int t = 0; t < num_objective_targets_; ++t) {
       const TargetMotion& b = beliefs[t];
       double* p = &distance_[(j * num_objective_targets_ + t) * kDistanceStride];
-      const double tj = j * T;
+      const double tj = mesh.time_s(j);
       switch (objective_kind_) {
         case ObjectiveKind::kQuadratic:
           p[QuadraticDistance::kParamTargetNorth] = b.north_at(tj);
           p[QuadraticDistance::kParamTargetEast] = b.east_at(tj);
-          p[QuadraticDistance::kParamWeight] = w.target;
+          p[QuadraticDistance::kParamWeight] = weight * w.target;
           break;
         case ObjectiveKind::kNorm:
           p[NormDistance::kParamTargetNorth] = b.north_at(tj);
           p[NormDistance::kParamTargetEast] = b.east_at(tj);
           p[NormDistance::kParamSmoothing] = kDistanceSmoothing_m;
-          p[NormDistance::kParamWeight] = w.target;
+          p[NormDistance::kParamWeight] = weight * w.target;
           break;
         case ObjectiveKind::kExponential:
           p[ExponentialDistance::kParamTargetNorth] = b.north_at(tj);
           p[ExponentialDistance::kParamTargetEast] = b.east_at(tj);
           p[ExponentialDistance::kParamSmoothing] = kDistanceSmoothing_m;
           p[ExponentialDistance::kParamK] = scenario.targets[t].exponential_k;
-          p[ExponentialDistance::kParamWeight] = w.target;
+          p[ExponentialDistance::kParamWeight] = weight * w.target;
           break;
         case ObjectiveKind::kUncertainty:
           break;
@@ -124,16 +131,16 @@ void KernelParameters::assign(const Scenario& scenario) {
     for (int j = 0; j <= num_segments_; ++j) {
       place(&zone_node_[(j * num_zones_ + z) * kZoneNodeStride], ZoneAtNode::kParamCentreNorth,
             ZoneAtNode::kParamCentreEast, ZoneAtNode::kParamInverseRadiusSquared,
-            zone.north_at(j * T), zone.east_at(j * T), r);
+            zone.north_at(mesh.time_s(j)), zone.east_at(mesh.time_s(j)), r);
     }
     for (int s = 0; s < num_segments_; ++s) {
       double* p = &zone_midpoint_[(s * num_zones_ + z) * kZoneMidpointStride];
-      p[ZoneAtMidpoint::kParamSegmentLength] = T;
+      p[ZoneAtMidpoint::kParamSegmentLength] = mesh.length_s(s);
       p[ZoneAtMidpoint::kParamWindNorth] = wind.north_mps;
       p[ZoneAtMidpoint::kParamWindEast] = wind.east_mps;
       place(p, ZoneAtMidpoint::kParamCentreNorth, ZoneAtMidpoint::kParamCentreEast,
-            ZoneAtMidpoint::kParamInverseRadiusSquared, zone.north_at((s + 0.5) * T),
-            zone.east_at((s + 0.5) * T), r);
+            ZoneAtMidpoint::kParamInverseRadiusSquared, zone.north_at(mesh.midpoint_s(s)),
+            zone.east_at(mesh.midpoint_s(s)), r);
     }
   }
   if (has_recovery_) {
@@ -141,14 +148,19 @@ void KernelParameters::assign(const Scenario& scenario) {
     for (int j = 0; j <= num_segments_; ++j) {
       double* p = &recovery_[j * kZoneNodeStride];
       place(p, ZoneAtNode::kParamCentreNorth, ZoneAtNode::kParamCentreEast,
-            ZoneAtNode::kParamInverseRadiusSquared, scenario.vessel->north_at(j * T),
-            scenario.vessel->east_at(j * T), scenario.recovery->radius_m);
+            ZoneAtNode::kParamInverseRadiusSquared, scenario.vessel->north_at(mesh.time_s(j)),
+            scenario.vessel->east_at(mesh.time_s(j)), scenario.recovery->radius_m);
       if (j != at_node) p[ZoneAtNode::kParamInverseRadiusSquared] = 0.0;
     }
   }
-  uncertainty_level_[UncertaintyLevel::kParamWeight] = w.target;
-  effort_[InputEffort::kParamWeightAccel] = w.accel;
-  effort_[InputEffort::kParamWeightBank] = w.bank;
+  for (int j = 0; j <= num_segments_; ++j) {
+    const double weight = mesh.node_weight(j, scenario.horizon.segment_length_s);
+    uncertainty_level_[j * kUncertaintyLevelStride + UncertaintyLevel::kParamWeight] =
+        weight * w.target;
+    double* effort = &effort_[j * kEffortStride];
+    effort[InputEffort::kParamWeightAccel] = weight * w.accel;
+    effort[InputEffort::kParamWeightBank] = weight * w.bank;
+  }
 }
 
 }  // namespace iceplan

@@ -1,6 +1,8 @@
-// The parameter tuples of every kernel instance of one NLP: segment length, wind, target
+// The parameter tuples of every kernel instance of one NLP: segment lengths, wind, target
 // positions at node and collocation times, uncertainty constants, weights. Sized once for a
-// Layout; assign() refreshes the values (online planning) without reallocating.
+// Layout; assign() refreshes the values (online planning) without reallocating. The times are
+// the horizon's mesh (uniform, or refined); each node's objective terms carry the node's weight
+// (Mesh::node_weight in units of horizon.segment_length_s: 1 on a uniform mesh).
 #pragma once
 
 #include <algorithm>
@@ -50,14 +52,18 @@ class KernelParameters {
     return &zone_midpoint_[(segment * num_zones_ + zone) * kZoneMidpointStride];
   }
   const double* recovery(int node) const { return &recovery_[node * kZoneNodeStride]; }
-  const double* uncertainty_term() const { return uncertainty_level_.data(); }
-  const double* input_effort() const { return effort_.data(); }
+  const double* uncertainty_term(int node) const {
+    return &uncertainty_level_[node * kUncertaintyLevelStride];
+  }
+  const double* input_effort(int node) const { return &effort_[node * kEffortStride]; }
 
  private:
   static constexpr int kUavStride = generated::UavDefect::kNumParams;
   static constexpr int kTargetStride = generated::UncertaintyDefect::kNumParams;
   static constexpr int kZoneNodeStride = generated::ZoneAtNode::kNumParams;
   static constexpr int kZoneMidpointStride = generated::ZoneAtMidpoint::kNumParams;
+  static constexpr int kUncertaintyLevelStride = generated::UncertaintyLevel::kNumParams;
+  static constexpr int kEffortStride = generated::InputEffort::kNumParams;
 
   int num_segments_;
   int num_modelled_targets_;
@@ -71,8 +77,8 @@ class KernelParameters {
   std::vector<double> zone_node_;
   std::vector<double> zone_midpoint_;
   std::vector<double> recovery_;
-  std::array<double, generated::UncertaintyLevel::kNumParams> uncertainty_level_{};
-  std::array<double, generated::InputEffort::kNumParams> effort_{};
+  std::vector<double> uncertainty_level_;  // per node: the weights times the node's weight
+  std::vector<double> effort_;
 };
 
 }  // namespace iceplan

@@ -28,11 +28,18 @@ MemoryEstimate estimate_memory(const Scenario& scenario) {
   return estimate;
 }
 
+namespace {
+constexpr double kMiB = 1024.0 * 1024.0;
+}  // namespace
+
+bool memory_within_limit(const Scenario& scenario) {
+  return estimate_memory(scenario).bytes <=
+         static_cast<double>(scenario.solver.max_memory_mb) * kMiB;
+}
+
 void require_memory_within_limit(const Scenario& scenario) {
+  if (memory_within_limit(scenario)) return;
   const MemoryEstimate estimate = estimate_memory(scenario);
-  constexpr double kMiB = 1024.0 * 1024.0;
-  const double limit_mib = static_cast<double>(scenario.solver.max_memory_mb);
-  if (estimate.bytes <= limit_mib * kMiB) return;
   const std::string origin = scenario.source_path.empty() ? "<scenario>" : scenario.source_path;
   throw ScenarioError(
       origin, 0, 0, "solver.max_memory_mb",

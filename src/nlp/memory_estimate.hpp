@@ -24,6 +24,8 @@ struct MemoryEstimate {
 
 MemoryEstimate estimate_memory(const Scenario& scenario);
 
+bool memory_within_limit(const Scenario& scenario);
+
 // ScenarioError naming solver.max_memory_mb, the estimate and what makes it large, when the
 // estimate exceeds the scenario's limit.
 void require_memory_within_limit(const Scenario& scenario);

@@ -8,7 +8,10 @@ namespace iceplan {
 QuantitySizes quantity_sizes(const Scenario& scenario) {
   const Horizon& h = scenario.horizon;
   const UavBounds& b = scenario.bounds;
-  double reach = scenario.start.speed_mps * h.segments * h.segment_length_s;
+  // (A uniform horizon's product is formed as it always was: its scaling is the same to the bit.)
+  double reach = h.refined_node_times_s.empty()
+                     ? scenario.start.speed_mps * h.segments * h.segment_length_s
+                     : scenario.start.speed_mps * h.duration_s();
   const auto farther = [&](double north_m, double east_m) {
     reach = std::max(reach,
                      std::hypot(north_m - scenario.start.north_m, east_m - scenario.start.east_m));

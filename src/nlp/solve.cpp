@@ -13,7 +13,6 @@
 
 #include "iceplan/errors.hpp"
 #include "kkt/kkt_solver.hpp"
-#include "nlp/coarse_to_fine.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
 #include "nlp/memory_estimate.hpp"
@@ -241,9 +240,10 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
       for (int i = 0; i < Layout::kNumInputs; ++i)
         solution.route_start_inputs(j, i) = cold_start[layout.input(j, i)];
     }
+    solution.route_start_mesh = scenario.horizon.node_mesh();
   }
   solution.num_segments = layout.num_segments();
-  solution.segment_length_s = scenario.horizon.segment_length_s;
+  solution.mesh = scenario.horizon.node_mesh();
   SolveSummary& summary = solution.summary;
   const StatusText text = describe(status);
   summary.status = text.name;
@@ -300,31 +300,11 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
   return solution;
 }
 
-Solution Planner::solve_offline(const Scenario& scenario) {
-  if (!scenario.solver.coarse_to_fine || scenario.horizon.segments < kMinCoarseToFineSegments) {
-    return solve(scenario);
-  }
-  const Scenario coarse = coarse_scenario(scenario);
-  const Solution coarse_plan = Planner(coarse, impl_->options).solve(coarse);
-  const bool from_coarse = coarse_plan.summary.solved;
-  WarmStart start;
-  if (from_coarse) start.z = interpolate_plan(coarse, coarse_plan, scenario, impl_->nlp->layout());
-  Solution fine = solve(scenario, from_coarse ? &start : nullptr);
-  add_coarse_solve(coarse, coarse_plan.summary, from_coarse, fine.summary);
-  if (!fine.route && coarse_plan.route) {  // the route was flown by the coarse solve's start
-    fine.route = coarse_plan.route;
-  }
-  return fine;
-}
-
 WarmStart Planner::shifted_start(const Solution& previous, int elapsed_nodes, const Scenario& next,
                                  const ShiftSettings& settings) const {
   return shift_plan(*impl_->nlp, previous, elapsed_nodes, next, settings);
 }
 
-Solution solve(const Scenario& scenario, const SolveOptions& options) {
-  Planner planner(scenario, options);
-  return planner.solve_offline(scenario);
-}
+const Layout& Planner::layout() const { return impl_->nlp->layout(); }
 
 }  // namespace iceplan

@@ -50,6 +50,10 @@ constexpr Spelling<InitialGuessKind> kInitialGuesses[] = {
     {"collocation", InitialGuessKind::kCollocation},
     {"route", InitialGuessKind::kRoute},
 };
+constexpr Spelling<MeshKind> kMeshKinds[] = {
+    {"uniform", MeshKind::kUniform},
+    {"refined", MeshKind::kRefined},
+};
 constexpr Spelling<NlpScaling> kNlpScalings[] = {
     {"none", NlpScaling::kNone},
     {"layout", NlpScaling::kLayout},
@@ -77,7 +81,8 @@ constexpr std::array<std::string_view, 17> kTopKeys = {
     "name",      "horizon", "uav",           "targets", "targets_from", "uncertainty",
     "objective", "solver",  "initial_guess", "output",  "wind",         "planner",
     "geo",       "mpc",     "zones",         "vessel",  "recovery"};
-constexpr std::array<std::string_view, 2> kHorizonKeys = {"segments", "segment_length_s"};
+constexpr std::array<std::string_view, 5> kHorizonKeys = {
+    "segments", "segment_length_s", "mesh", "max_deviation_m", "max_refinement_passes"};
 constexpr std::array<std::string_view, 2> kUavKeys = {"start", "bounds"};
 constexpr auto kStartKeys =
     concat(kPositionKeys.all(), std::array<std::string_view, 2>{"speed_mps", "heading_rad"});
@@ -153,6 +158,10 @@ Horizon read_horizon(const Value& value) {
   Horizon horizon;
   horizon.segments = map["segments"].integer(kAnyNumber);
   horizon.segment_length_s = map["segment_length_s"].number();
+  horizon.mesh = map["mesh"].choice_or(MeshKind::kRefined, kMeshKinds);
+  horizon.max_deviation_m = map["max_deviation_m"].number_or(horizon.max_deviation_m);
+  horizon.max_refinement_passes =
+      map["max_refinement_passes"].integer_or(horizon.max_refinement_passes, kAnyNumber);
   return horizon;
 }
 
@@ -559,6 +568,7 @@ const char* to_string(LinearSolverKind kind) { return spelling_of(kLinearSolvers
 const char* to_string(InitialGuessKind kind) { return spelling_of(kInitialGuesses, kind); }
 const char* to_string(NlpScaling scaling) { return spelling_of(kNlpScalings, scaling); }
 const char* to_string(ZoneKind kind) { return spelling_of(kZoneKinds, kind); }
+const char* to_string(MeshKind kind) { return spelling_of(kMeshKinds, kind); }
 
 std::span<const Spelling<ObjectiveKind>> objective_kind_spellings() { return kObjectiveKinds; }
 

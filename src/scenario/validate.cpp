@@ -123,6 +123,8 @@ void check_uncertainty(const Checker& check, const std::string& parent,
 void check_horizon(const Checker& check, const Horizon& horizon) {
   check.integer("horizon.segments", horizon.segments, kSegments);
   check.number("horizon.segment_length_s", horizon.segment_length_s, kSegmentLength_s);
+  check.number("horizon.max_deviation_m", horizon.max_deviation_m, kMaxDeviation_m);
+  check.integer("horizon.max_refinement_passes", horizon.max_refinement_passes, kRefinementPasses);
   const double horizon_s = horizon.segments * horizon.segment_length_s;
   if (horizon_s > kMaxHorizon_s) {
     check.fail("horizon.segments",

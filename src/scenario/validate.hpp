@@ -29,6 +29,11 @@ inline constexpr Limit kSegments = closed(1.0, kInf);
 // segments * segment_length_s: a day, longer than any small UAV stays up (the thesis: 15 s to
 // 5 min; online planning re-plans over a horizon of minutes).
 inline constexpr double kMaxHorizon_s = 86400.0;
+// Mesh refinement: a tolerance from a millimetre (RK4 itself is far below it at T / 10) to 10 km
+// (beyond, the check means nothing); at most 10 passes (each at least doubles the segments it
+// splits: 10 are 1000 times as many, past any memory the solve is allowed).
+inline constexpr Limit kMaxDeviation_m = closed(1e-3, 1e4);
+inline constexpr Limit kRefinementPasses = closed(0.0, 10.0);
 
 // The UAV (thesis Table 3.1: 11.2 to 26.8 m/s, +-3 m/s^2, +-30 deg). Airspeed, of the bounds and
 // the start alike: a fixed wing stalls long before 1 m/s (and the turn rate g tan(phi) / V

@@ -13,7 +13,7 @@ namespace {
 Solution straight_north_plan(int segments, double T, double speed) {
   Solution s;
   s.num_segments = segments;
-  s.segment_length_s = T;
+  s.mesh = Mesh::uniform(segments, T);
   s.states = Eigen::MatrixXd::Zero(segments + 1, 4);
   s.inputs = Eigen::MatrixXd::Zero(segments + 1, 2);
   for (int j = 0; j <= segments; ++j) {

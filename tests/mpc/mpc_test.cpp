@@ -131,7 +131,7 @@ TEST(Mpc, WindFlightFliesItsFullDurationWithZeroFailedSolves) {
   const double horizon_s = S * scenario.horizon.segment_length_s;
   Solution plan;
   plan.num_segments = S;
-  plan.segment_length_s = scenario.horizon.segment_length_s;
+  plan.mesh = scenario.horizon.node_mesh();
   plan.states = first.states;
   plan.inputs = first.inputs;
   const double rk4 = evaluate_plan(scenario, plan).rk4_max_position_deviation_m;
@@ -157,7 +157,7 @@ TEST(Mpc, OpenLoopFlightIsTheOfflineReSimulationToTheBit) {
   ASSERT_FALSE(result.plans.empty());
   Solution plan;
   plan.num_segments = scenario.horizon.segments;
-  plan.segment_length_s = scenario.horizon.segment_length_s;
+  plan.mesh = scenario.horizon.node_mesh();
   plan.states = result.plans[0].states;
   plan.inputs = result.plans[0].inputs;
   const PlanReport report = evaluate_plan(scenario, plan);
@@ -360,7 +360,7 @@ TEST(Mpc, FlownPathFollowsTheFirstPlanWithinItsRk4DeviationForTheFirstPeriod) {
   ASSERT_EQ(first.step, 0);
   Solution plan;
   plan.num_segments = scenario.horizon.segments;
-  plan.segment_length_s = scenario.horizon.segment_length_s;
+  plan.mesh = scenario.horizon.node_mesh();
   plan.states = first.states;
   plan.inputs = first.inputs;
   const double deviation = evaluate_plan(scenario, plan).rk4_max_position_deviation_m;

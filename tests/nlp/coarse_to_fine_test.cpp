@@ -12,6 +12,7 @@
 #include "iceplan/report.hpp"
 #include "iceplan/solve.hpp"
 #include "nlp/collocation_nlp.hpp"
+#include "nlp/plan_interpolation.hpp"
 #include "support/test_scenarios.hpp"
 
 namespace iceplan {
@@ -32,7 +33,8 @@ TEST(CoarseScenario, HalvesTheSegmentsOverTheSameHorizon) {
   Scenario coarse = coarse_scenario(s);
   EXPECT_EQ(coarse.horizon.segments, 15);
   EXPECT_EQ(coarse.horizon.segment_length_s, 2.0);
-  s.horizon = {31, 0.5};
+  s.horizon.segments = 31;
+  s.horizon.segment_length_s = 0.5;
   coarse = coarse_scenario(s);
   EXPECT_EQ(coarse.horizon.segments, 16);
   EXPECT_DOUBLE_EQ(coarse.horizon.segments * coarse.horizon.segment_length_s, 15.5);

@@ -99,8 +99,7 @@ TEST(Solve, PlanWithKnownWindIsFlownFaithfullyInThatWind) {
   ASSERT_TRUE(plan.summary.solved) << plan.summary.status;
   auto deviation_in_true_wind = [&](const Solution& p) {
     const ContinuousModel truth = true_model(s);
-    const Trajectory flown =
-        simulate_inputs(truth, start_state(s, 1), p.inputs, p.segment_length_s);
+    const Trajectory flown = simulate_inputs(truth, start_state(s, 1), p.inputs, p.mesh);
     return max_position_deviation(flown, p);
   };
   EXPECT_LT(deviation_in_true_wind(plan), 5.0);

@@ -119,7 +119,7 @@ recovery: {radius_m: 30.0}
   const Scenario scenario = load_scenario_text(text, "inline.yaml");
   Solution solution;
   solution.num_segments = 3;
-  solution.segment_length_s = 1.0;
+  solution.mesh = Mesh::uniform(3, 1.0);
   PlanReport report;
   report.targets.resize(1);
   report.zones.resize(1);
@@ -159,7 +159,7 @@ TEST(SummaryJson, CoarseToFineIsWrittenOnlyWhenItRan) {
   const Scenario scenario = testing::row_b9();
   Solution solution;
   solution.num_segments = scenario.horizon.segments;
-  solution.segment_length_s = scenario.horizon.segment_length_s;
+  solution.mesh = scenario.horizon.node_mesh();
   PlanReport report;
   report.targets.resize(1);
   EXPECT_FALSE(solve_summary_json(scenario, solution, report).contains("coarse_to_fine"));

@@ -27,7 +27,8 @@ std::string berg_name(int i) {
 
 Scenario six_bergs(double segment_length_s) {
   Scenario s = testing::small_scenario(ObjectiveKind::kUncertainty, 10, 0);
-  s.horizon = {static_cast<int>(180.0 / segment_length_s), segment_length_s};
+  s.horizon.segments = static_cast<int>(180.0 / segment_length_s);
+  s.horizon.segment_length_s = segment_length_s;
   s.start = {0.0, 0.0, 15.0, 0.8};
   const double bergs[6][2] = {{250, 180}, {620, -150}, {900, 420},
                               {480, 760}, {1150, 980}, {150, 1100}};

@@ -131,7 +131,8 @@ TEST(Tour, MinimumSpanningTreeOfASquare) {
 
 Scenario field_of(int n, double spacing_m, double horizon_s) {
   Scenario s = testing::small_scenario(ObjectiveKind::kUncertainty, 10, 0);
-  s.horizon = {static_cast<int>(horizon_s), 1.0};
+  s.horizon.segments = static_cast<int>(horizon_s);
+  s.horizon.segment_length_s = 1.0;
   s.start = {0.0, 0.0, 15.0, 0.0};
   const int side = static_cast<int>(std::ceil(std::sqrt(n)));
   for (int i = 0; i < n; ++i) {

@@ -60,7 +60,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_missing_key.yaml", 4, 10, "uav.start.heading_rad",
                 "expected a number (required key is missing)"},
         BadFile{"bad_missing_section.yaml", 1, 1, "horizon",
-                "expected a map with keys segments, segment_length_s (required key is missing)"},
+                "expected a map with keys segments, segment_length_s, mesh, max_deviation_m, "
+                "max_refinement_passes (required key is missing)"},
         BadFile{"bad_segments_zero.yaml", 3, 13, "horizon.segments",
                 "expected an integer >= 1, got 0"},
         BadFile{"bad_negative_length.yaml", 4, 21, "horizon.segment_length_s",

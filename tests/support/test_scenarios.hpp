@@ -23,7 +23,8 @@ inline Scenario small_scenario(ObjectiveKind kind, int segments, int num_targets
                                double segment_length_s = 1.0) {
   Scenario s;
   s.name = "test";
-  s.horizon = {segments, segment_length_s};
+  s.horizon.segments = segments;
+  s.horizon.segment_length_s = segment_length_s;
   s.start = {0.0, 0.0, 11.2, 1.0};
   const double grid[4][2] = {{100, 100}, {100, 150}, {150, 100}, {150, 150}};
   for (int t = 0; t < num_targets; ++t) {
