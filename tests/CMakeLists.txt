@@ -28,6 +28,7 @@ iceplan_add_gtest(scenario_test scenario/load_test.cpp scenario/bad_files_test.c
 iceplan_add_gtest(geo_positions_test scenario/geo_positions_test.cpp)
 add_dependencies(geo_positions_test iceplan)
 iceplan_add_gtest(scenario_validate_test scenario/ranges_test.cpp scenario/check_refuses_test.cpp)
+iceplan_add_gtest(mesh_test scenario/mesh_test.cpp)
 add_dependencies(scenario_validate_test iceplan)
 # Every scenario shipped under scenarios/ passes `iceplan check`.
 add_test(NAME scenarios_pass_check
@@ -68,6 +69,7 @@ iceplan_add_gtest(derivative_checker_test nlp/derivative_checker_test.cpp)
 iceplan_add_gtest(initial_guess_test nlp/initial_guess_test.cpp)
 iceplan_add_gtest(scaling_test nlp/scaling_test.cpp)
 iceplan_add_gtest(coarse_to_fine_test nlp/coarse_to_fine_test.cpp)
+iceplan_add_gtest(mesh_refinement_test nlp/mesh_refinement_test.cpp)
 iceplan_add_gtest(zones_test nlp/zones_test.cpp)
 iceplan_add_gtest(solve_test nlp/solve_test.cpp)
 iceplan_add_gtest(shifted_start_test nlp/shifted_start_test.cpp)

@@ -20,6 +20,7 @@ name: b05q-quadratic-1-target-S60-bfgs
 horizon:
   segments: 60
   segment_length_s: 1.0
+  mesh: uniform  # the thesis's grid: B1-B15 as published (docs/formulation.md)
 uav:
   start: {north_m: 0.0, east_m: 0.0, speed_mps: 11.2, heading_rad: 1.0}
   bounds:                          # thesis Table 3.1

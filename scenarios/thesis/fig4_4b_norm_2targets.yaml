@@ -22,6 +22,7 @@ name: fig4-4b-norm-2-targets
 horizon:
   segments: 60
   segment_length_s: 1.0
+  mesh: uniform  # the thesis's grid: B1-B15 as published (docs/formulation.md)
 uav:
   start: {north_m: 0.0, east_m: 0.0, speed_mps: 11.2, heading_rad: 1.0}
   bounds:                          # thesis Table 3.1

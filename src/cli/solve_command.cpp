@@ -63,17 +63,30 @@ void print_field_lines(const Scenario& scenario, const Solution& solution,
   fmt::print("\n");
 }
 
-// How far the RK4 flight of a plan may lie from its nodes before the segments are called too
-// long for the model (the mesh refinement issue makes it horizon.max_deviation_m).
-constexpr double kFlownDeviationTolerance_m = 1.0;
-
 // Hermite-Simpson's local error shrinks as T^4: the segment length that would bring the flight
-// within the tolerance, rounded down to two significant digits.
-void warn_if_segments_too_long(const Scenario& scenario, const PlanReport& report) {
+// within the tolerance, rounded down to two significant digits. On a refined mesh the passes
+// have already tried; the warning says why they stopped.
+void warn_if_segments_too_long(const Scenario& scenario, const Solution& solution,
+                               const PlanReport& report) {
   const double deviation = report.rk4_max_position_deviation_m;
-  if (!(deviation > kFlownDeviationTolerance_m)) return;
+  const double tolerance = scenario.horizon.max_deviation_m;
+  if (!(deviation > tolerance)) return;
+  if (const std::optional<MeshRefinement>& m = solution.summary.mesh_refinement) {
+    if (m->within_tolerance) return;  // in the planner's model; the truth's targets differ only
+    fmt::print(stderr,
+               "iceplan: warning: the RK4 flight of the plan lies up to {:.3g} m from its "
+               "waypoints (more than horizon.max_deviation_m: {} m) after {} of mesh refinement "
+               "({}); {}\n",
+               deviation, format_number(tolerance), count_of(m->passes.size() - 1, "pass"),
+               m->stop_reason,
+               m->stop_reason == "max_passes"
+                   ? "raise horizon.max_refinement_passes or shorten horizon.segment_length_s"
+               : m->stop_reason == "memory" ? "raise solver.max_memory_mb"
+                                            : "the last solved plan is written");
+    return;
+  }
   const double T = scenario.horizon.segment_length_s;
-  double suggested = T * std::pow(kFlownDeviationTolerance_m / deviation, 0.25);
+  double suggested = T * std::pow(tolerance / deviation, 0.25);
   const double unit = std::pow(10.0, std::floor(std::log10(suggested)) - 1.0);
   suggested = std::max(unit, std::floor(suggested / unit) * unit);
   const double horizon_s = scenario.horizon.segments * T;
@@ -81,9 +94,29 @@ void warn_if_segments_too_long(const Scenario& scenario, const PlanReport& repor
       stderr,
       "iceplan: warning: the RK4 flight of the plan lies up to {:.3g} m from its waypoints (more "
       "than {} m): segments of {} s are too long for this model; try "
-      "horizon.segment_length_s: {} (segments: {}, the same horizon)\n",
-      deviation, format_number(kFlownDeviationTolerance_m), format_number(T),
-      format_number(suggested), static_cast<long long>(std::ceil(horizon_s / suggested - 1e-9)));
+      "horizon.mesh: refined, or horizon.segment_length_s: {} (segments: {}, the same horizon)\n",
+      deviation, format_number(tolerance), format_number(T), format_number(suggested),
+      static_cast<long long>(std::ceil(horizon_s / suggested - 1e-9)));
+}
+
+// The mesh refinement's passes, when it ran.
+void print_mesh_line(const Solution& solution) {
+  const std::optional<MeshRefinement>& m = solution.summary.mesh_refinement;
+  if (!m) return;
+  const MeshPass& first = m->passes.front();
+  const MeshPass& returned = m->passes[static_cast<std::size_t>(m->returned_pass)];
+  if (m->passes.size() == 1) {
+    fmt::print("  mesh        uniform, {} segments: flown within {} m of the plan ({})\n",
+               first.segments, fixed(first.max_deviation_m, 3), m->stop_reason);
+    return;
+  }
+  fmt::print(
+      "  mesh        refined in {}: {} -> {} segments of {}-{} s; flown deviation {} -> {} m "
+      "(tolerance {} m, {})\n",
+      count_of(m->passes.size() - 1, "pass"), first.segments, returned.segments,
+      format_number(std::round(returned.shortest_s * 1000) / 1000),
+      format_number(std::round(returned.longest_s * 1000) / 1000), fixed(first.max_deviation_m, 3),
+      fixed(returned.max_deviation_m, 3), format_number(m->tolerance_m), m->stop_reason);
 }
 
 void print_summary(const Scenario& scenario, const Solution& solution, const PlanReport& report,
@@ -101,9 +134,10 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
              s.wall_time_s, s.ipopt_cpu_time_s, s.function_evaluation_cpu_time_s);
   fmt::print("  RK4 check   max position deviation {} m\n",
              fixed(report.rk4_max_position_deviation_m, 3));
+  print_mesh_line(solution);
   for (const TargetReport& t : report.targets) {
     fmt::print("  {:<11} closest {} m at t = {} s\n", t.name, fixed(t.min_distance_m, 2),
-               format_number(t.min_distance_t_s));
+               fixed(t.min_distance_t_s, 2));
   }
   print_zone_lines(scenario, report.zones, report.final_vessel_distance_m);
   print_field_lines(scenario, solution, report);
@@ -203,7 +237,7 @@ Command add_solve_command(CLI::App& app) {
             const PlanReport report = evaluate_plan(scenario, solution, args->overflight_radius_m);
             directory.write_files(solve_output_files(scenario, solution, report));
             print_summary(scenario, solution, report, out_dir);
-            warn_if_segments_too_long(scenario, report);
+            warn_if_segments_too_long(scenario, solution, report);
             if (solution.route && solution.route->visits.empty()) {
               fmt::print(
                   stderr,

@@ -136,11 +136,11 @@ void require_whole_horizon(const NumberTable& table, const std::vector<PlanNode>
                      table.file + " is read against: the file is not iceplan's");
   }
   const SummaryHorizon& horizon = *summary.horizon;
-  const auto expected_rows = static_cast<std::size_t>(horizon.segments) + 1;
+  const auto expected_rows = static_cast<std::size_t>(horizon.num_nodes());
   if (nodes.size() != expected_rows) {
     throw InputError(table.file + " has " + count_of(nodes.size(), "row") + " but " + summary.path +
                      " says the plan has " +
-                     count_of(static_cast<std::size_t>(horizon.segments), "segment") + " (" +
+                     count_of(static_cast<std::size_t>(expected_rows - 1), "segment") + " (" +
                      std::to_string(expected_rows) +
                      " nodes): the output directory is partial; solve again");
   }

@@ -76,9 +76,12 @@ Scenario on_mesh(const Scenario& scenario, const Mesh& mesh) {
   return refined;
 }
 
-// A refined pass starts near the optimum of the pass before, but without its multipliers: the
+// A refined pass starts near the optimum of the pass before, from its primal point alone: the
 // adaptive barrier update finds the small barrier parameter such a point needs, where the
-// monotone one would start at mu_init = 0.1 and push the point off it.
+// monotone one would start at mu_init = 0.1 and push the point off it. Measured against the
+// pass's multipliers carried over (defects', zones' and bounds', warm_start_init_point with
+// mu_init 1 and pushes of 1e-9, the online planner's recipe): f02 25 against 44 iterations,
+// f04 128 against 158, B4 60 against 232 (docs/benchmarks/2026-12-23-mesh-refinement.md).
 std::vector<IpoptOption> refined_pass_options(const Scenario& scenario) {
   for (const IpoptOption& option : scenario.solver.ipopt) {
     if (option.name == "mu_strategy") return {};

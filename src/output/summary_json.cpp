@@ -191,6 +191,27 @@ nlohmann::json solve_summary_json(const Scenario& scenario, const Solution& solu
                              {key::kCoarseWallTime_s, c.wall_time_s},
                              {key::kFineStartedFromCoarse, c.fine_started_from_coarse}};
   }
+  j[key::kHorizon][key::horizon::kMesh] =
+      to_string(solution.mesh.is_uniform() ? MeshKind::kUniform : MeshKind::kRefined);
+  if (!solution.mesh.is_uniform()) j[key::kHorizon][key::horizon::kNodes] = solution.num_nodes();
+  if (s.mesh_refinement) {
+    namespace mr = key::mesh_refinement;
+    const MeshRefinement& m = *s.mesh_refinement;
+    nlohmann::json passes = nlohmann::json::array();
+    for (const MeshPass& p : m.passes) {
+      passes.push_back({{mr::kSegments, p.segments},
+                        {mr::kShortest_s, p.shortest_s},
+                        {mr::kLongest_s, p.longest_s},
+                        {mr::kStatus, p.status},
+                        {mr::kIterations, p.iterations},
+                        {mr::kWallTime_s, p.wall_time_s},
+                        {mr::kMaxDeviation_m, p.max_deviation_m},
+                        {mr::kWorstSegmentError_m, p.worst_segment_error_m}});
+    }
+    j[mr::kObject] = {{mr::kTolerance_m, m.tolerance_m},          {mr::kMaxPasses, m.max_passes},
+                      {mr::kWithinTolerance, m.within_tolerance}, {mr::kStopReason, m.stop_reason},
+                      {mr::kReturnedPass, m.returned_pass},       {mr::kPasses, passes}};
+  }
   j[key::kRk4MaxPositionDeviation_m] = report.rk4_max_position_deviation_m;
   if (solution.route) {
     const Route& r = *solution.route;
@@ -417,6 +438,13 @@ SummaryHorizon read_horizon(const SummaryReader& in, const nlohmann::json& objec
   h.segments = *segments;
   h.segment_length_s = in.required_number_where(object, key::horizon::kSegmentLength_s, where,
                                                 is_positive, "a duration in seconds > 0");
+  if (object.contains(key::horizon::kNodes)) {
+    const std::optional<long long> nodes = in.integer(object, key::horizon::kNodes, where);
+    if (!nodes || *nodes < 2) {
+      throw in.error(where, std::string(key::horizon::kNodes) + ": expected an integer >= 2");
+    }
+    h.nodes = nodes;
+  }
   return h;
 }
 

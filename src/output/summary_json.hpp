@@ -114,7 +114,31 @@ inline constexpr const char* kBank = "bank";
 namespace horizon {
 inline constexpr const char* kSegments = "segments";
 inline constexpr const char* kSegmentLength_s = "segment_length_s";
+// iceplan solve only: the plan's mesh (uniform | refined) and, when refined, its node count
+// (segments + 1 otherwise; waypoints.csv has one row per node, at its t_s).
+inline constexpr const char* kMesh = "mesh";
+inline constexpr const char* kNodes = "nodes";
 }  // namespace horizon
+// horizon.mesh: refined, an object of these members; each entry of passes has kSegments,
+// kShortest_s, kLongest_s, kStatus, kIterations, kWallTime_s, kMaxDeviation_m and
+// kWorstSegmentError_m.
+namespace mesh_refinement {
+inline constexpr const char* kObject = "mesh_refinement";
+inline constexpr const char* kTolerance_m = "tolerance_m";
+inline constexpr const char* kMaxPasses = "max_passes";
+inline constexpr const char* kWithinTolerance = "within_tolerance";
+inline constexpr const char* kStopReason = "stop_reason";
+inline constexpr const char* kReturnedPass = "returned_pass";
+inline constexpr const char* kPasses = "passes";
+inline constexpr const char* kSegments = "segments";
+inline constexpr const char* kShortest_s = "shortest_s";
+inline constexpr const char* kLongest_s = "longest_s";
+inline constexpr const char* kStatus = "status";
+inline constexpr const char* kIterations = "iterations";
+inline constexpr const char* kWallTime_s = "wall_time_s";
+inline constexpr const char* kMaxDeviation_m = "max_deviation_m";
+inline constexpr const char* kWorstSegmentError_m = "worst_segment_error_m";
+}  // namespace mesh_refinement
 // Every position is written as north_m/east_m and, when the scenario has geo:, also as
 // lat_deg/lon_deg: the same point of the tangent plane (iceplan/geo.hpp), as the exporters
 // place it.
@@ -327,10 +351,13 @@ struct SummaryRecovery {
   std::optional<double> final_distance_m;
 };
 
-// The horizon a plan was made over: waypoints.csv has segments + 1 rows, segment_length_s apart.
+// The horizon a plan was made over: waypoints.csv has `nodes` rows (segments + 1 when the
+// summary does not say), from 0 to segments * segment_length_s.
 struct SummaryHorizon {
   long long segments = 0;       // >= 1
   double segment_length_s = 0;  // > 0
+  std::optional<long long> nodes;
+  long long num_nodes() const { return nodes.value_or(segments + 1); }
 };
 
 struct SummaryFile {

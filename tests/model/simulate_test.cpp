@@ -119,5 +119,60 @@ TEST(Simulate, AFlightInPiecesIsTheFlightInOne) {
   EXPECT_EQ(whole.states.bottomRows(b.states.rows()), b.states);
 }
 
+// A mesh given as node times that are those of the uniform one flies the same flight (to
+// rounding: j T against a stored time).
+TEST(FirstOrderHoldFlight, NodeTimesOfAUniformMeshFlyTheUniformFlight) {
+  const ContinuousModel model = drifting_world();
+  const Eigen::MatrixXd inputs = ramp_inputs(5);
+  std::vector<double> times;
+  for (int j = 0; j <= 4; ++j) times.push_back(j * kT);
+  const Trajectory uniform = simulate_inputs(model, start(), inputs, kT);
+  const Trajectory listed = simulate_inputs(model, start(), inputs, Mesh::from_node_times(times));
+  ASSERT_EQ(listed.states.rows(), uniform.states.rows());
+  EXPECT_LT((listed.states - uniform.states).cwiseAbs().maxCoeff(), 1e-9);
+  for (std::size_t i = 0; i < uniform.t_s.size(); ++i) {
+    EXPECT_NEAR(listed.t_s[i], uniform.t_s[i], 1e-12);
+  }
+}
+
+// A refined mesh takes T_s / 10 steps in segment s: row s * 10 is node s at its own time, and
+// inputs that are the first-order hold of the coarse ones fly the coarse flight (to RK4's
+// error at the smaller steps).
+TEST(FirstOrderHoldFlight, RefinedMeshStepsEachSegmentInTenthsOfItsLength) {
+  const ContinuousModel model = drifting_world();
+  const Eigen::MatrixXd coarse_inputs = ramp_inputs(3);
+  const Mesh coarse = Mesh::uniform(2, 2.0);
+  const Mesh fine = coarse.split({4, 1});  // 0, .5, 1, 1.5, 2, 4
+  Eigen::MatrixXd fine_inputs(6, 2);
+  for (int j = 0; j < 5; ++j)
+    fine_inputs.row(j) = coarse_inputs.row(0) * (1 - j / 4.0) + coarse_inputs.row(1) * (j / 4.0);
+  fine_inputs.row(5) = coarse_inputs.row(2);
+  const Trajectory a = simulate_inputs(model, start(), coarse_inputs, coarse);
+  const Trajectory b = simulate_inputs(model, start(), fine_inputs, fine);
+  ASSERT_EQ(b.states.rows(), 5 * 10 + 1);
+  for (int j = 0; j < fine.num_nodes(); ++j) {
+    EXPECT_NEAR(b.t_s[static_cast<std::size_t>(j * 10)], fine.time_s(j), 1e-12);
+  }
+  EXPECT_NEAR(b.t_s[5], 0.25, 1e-12);  // half of the first 0.5 s segment
+  EXPECT_NEAR(b.t_s[45], 3.0, 1e-12);  // half of the 2 s segment
+  // Coarse node 1 (t = 2) is fine node 4, coarse node 2 fine node 5.
+  EXPECT_LT((b.states.row(40) - a.states.row(10)).cwiseAbs().maxCoeff(), 1e-4);
+  EXPECT_LT((b.states.row(50) - a.states.row(20)).cwiseAbs().maxCoeff(), 1e-4);
+}
+
+// A flight that ends between two steps of a refined mesh, or after its last node.
+TEST(FirstOrderHoldFlight, RefinedMeshFlightsEndWhereTheyAreAskedTo) {
+  const ContinuousModel model = drifting_world();
+  const Eigen::MatrixXd inputs = ramp_inputs(4);
+  const Mesh mesh = Mesh::from_node_times({0.0, 0.5, 2.0, 3.0});
+  const FirstOrderHoldFlight inside(model, inputs, mesh, 1.23);
+  EXPECT_EQ(inside.num_steps(), 10 + 5);  // 10 of 0.05 s, then 0.73 s in steps of 0.15 s
+  EXPECT_DOUBLE_EQ(inside.time_s(inside.num_steps()), 1.23);
+  const FirstOrderHoldFlight past(model, inputs, mesh, 3.5);
+  EXPECT_EQ(past.num_steps(), 30 + 5);  // the last segment's 0.1 s steps after its end
+  EXPECT_DOUBLE_EQ(past.time_s(30), 3.0);
+  EXPECT_DOUBLE_EQ(past.time_s(past.num_steps()), 3.5);
+}
+
 }  // namespace
 }  // namespace iceplan

@@ -23,13 +23,19 @@ std::string read_file(const std::filesystem::path& path) {
   return text.str();
 }
 
-class DerivativeCheckerTest : public ::testing::TestWithParam<ObjectiveKind> {};
+struct Instance {
+  ObjectiveKind kind;
+  bool refined;  // segments of 0.5, 1.25, 0.75 and 1.5 s: node-weighted terms, per-segment T
+};
+
+class DerivativeCheckerTest : public ::testing::TestWithParam<Instance> {};
 
 TEST_P(DerivativeCheckerTest, ReportsNoErrors) {
   // Ipopt's checker differences the whole objective: keep it O(1e2) (targets near the
   // straight path, unit target weight) so that rounding in f does not swamp the check.
   // Zones (static and moving) and the recovery: every path row is checked too.
-  Scenario s = testing::with_zones(testing::small_scenario(GetParam(), 4, 2));
+  Scenario s = testing::with_zones(testing::small_scenario(GetParam().kind, 4, 2));
+  if (GetParam().refined) s.horizon.refined_node_times_s = {0.0, 0.5, 1.75, 2.5, 4.0};
   s.targets[0].north_m = 20.0, s.targets[0].east_m = 40.0;
   s.targets[1].north_m = 35.0, s.targets[1].east_m = 20.0;
   s.objective.weights = {1.0, 1.0, 1.0};
@@ -37,7 +43,8 @@ TEST_P(DerivativeCheckerTest, ReportsNoErrors) {
   s.planner.wind_known = true;
   const std::filesystem::path log =
       std::filesystem::temp_directory_path() /
-      ("iceplan_derivative_checker_" + std::string(to_string(GetParam())) + ".txt");
+      ("iceplan_derivative_checker_" + std::string(to_string(GetParam().kind)) +
+       (GetParam().refined ? "_refined" : "") + ".txt");
   SolveOptions options;
   options.print_log = false;
   options.extra_ipopt_options = {{"derivative_test", std::string("second-order")},
@@ -67,11 +74,15 @@ TEST_P(DerivativeCheckerTest, ReportsNoErrors) {
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryObjective, DerivativeCheckerTest,
-                         ::testing::Values(ObjectiveKind::kQuadratic, ObjectiveKind::kNorm,
-                                           ObjectiveKind::kExponential,
-                                           ObjectiveKind::kUncertainty),
-                         [](const ::testing::TestParamInfo<ObjectiveKind>& param_info) {
-                           return std::string(to_string(param_info.param));
+                         ::testing::Values(Instance{ObjectiveKind::kQuadratic, false},
+                                           Instance{ObjectiveKind::kNorm, false},
+                                           Instance{ObjectiveKind::kExponential, false},
+                                           Instance{ObjectiveKind::kUncertainty, false},
+                                           Instance{ObjectiveKind::kQuadratic, true},
+                                           Instance{ObjectiveKind::kUncertainty, true}),
+                         [](const ::testing::TestParamInfo<Instance>& param_info) {
+                           return std::string(to_string(param_info.param.kind)) +
+                                  (param_info.param.refined ? "_refined_mesh" : "");
                          });
 
 }  // namespace

@@ -25,6 +25,7 @@ constexpr double kTolerance = 1e-6;  // as the kernel tests: central differences
 struct Instance {
   ObjectiveKind kind;
   int num_targets;
+  bool refined = false;  // segments of 0.4, 1.1 and 1.5 s (horizon.mesh: refined's node times)
 };
 
 class AssembledNlpTest : public ::testing::TestWithParam<Instance> {
@@ -38,6 +39,7 @@ class AssembledNlpTest : public ::testing::TestWithParam<Instance> {
     s.planner.wind_known = true;
     s.planner.targets_constant_velocity = true;
     for (Target& t : s.targets) t.drift_north_mps = 1.2, t.drift_east_mps = -0.8;
+    if (instance.refined) s.horizon.refined_node_times_s = {0.0, 0.4, 1.5, 3.0};
     return s;
   }
 
@@ -151,10 +153,13 @@ INSTANTIATE_TEST_SUITE_P(ObjectivesAndTargetCounts, AssembledNlpTest,
                                            Instance{ObjectiveKind::kNorm, 2},
                                            Instance{ObjectiveKind::kExponential, 4},
                                            Instance{ObjectiveKind::kUncertainty, 1},
-                                           Instance{ObjectiveKind::kUncertainty, 4}),
+                                           Instance{ObjectiveKind::kUncertainty, 4},
+                                           Instance{ObjectiveKind::kQuadratic, 2, true},
+                                           Instance{ObjectiveKind::kUncertainty, 2, true}),
                          [](const ::testing::TestParamInfo<Instance>& param_info) {
                            return std::string(to_string(param_info.param.kind)) + "_K" +
-                                  std::to_string(param_info.param.num_targets);
+                                  std::to_string(param_info.param.num_targets) +
+                                  (param_info.param.refined ? "_refined_mesh" : "");
                          });
 
 TEST(Layout, NodeMajorIndicesAndSegmentRows) {
