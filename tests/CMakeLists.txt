@@ -51,6 +51,7 @@ iceplan_add_gtest(field_row_test route/field_row_test.cpp)
 # ---- kkt/ ------------------------------------------------------------------------------------
 iceplan_add_gtest(block_tridiagonal_ldlt_test kkt/block_tridiagonal_ldlt_test.cpp)
 iceplan_add_gtest(kkt_solver_test kkt/kkt_solver_test.cpp)
+iceplan_add_gtest(stage_sizes_test kkt/stage_sizes_test.cpp)
 iceplan_add_gtest(small_kernels_test kkt/small_kernels_test.cpp)
 iceplan_add_gtest(rook_ldlt_test kkt/rook_ldlt_test.cpp)
 

@@ -19,6 +19,7 @@
 
 #include "iceplan/report.hpp"
 #include "iceplan/solve.hpp"
+#include "kkt/kkt_fixture.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
 #include "support/test_scenarios.hpp"
@@ -26,30 +27,9 @@
 namespace iceplan {
 namespace {
 
-// An augmented system as StdAugSystemSolver builds it for an equality-constrained NLP:
-// rows [x (free variables) | y_c], lower-triangle triplets, 1-based, duplicates allowed.
-struct AugmentedSystem {
-  int dim = 0;
-  int num_constraints = 0;
-  std::vector<int> rows, cols;
-  std::vector<double> values;
-
-  void add(int r, int c, double v) {
-    rows.push_back(r + 1);
-    cols.push_back(c + 1);
-    values.push_back(v);
-  }
-  Eigen::MatrixXd dense() const {
-    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(dim, dim);
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      const int r = rows[i] - 1;
-      const int c = cols[i] - 1;
-      k(r, c) += values[i];
-      if (r != c) k(c, r) += values[i];
-    }
-    return k;
-  }
-};
+// The augmented system of an equality-constrained NLP: rows [x (free variables) | y_c].
+using testing::AugmentedSystem;
+using testing::SolverFixture;
 
 struct Regularisation {
   double delta_x = 1e-4;  // Ipopt's inertia correction on the Hessian block
@@ -97,45 +77,6 @@ AugmentedSystem assemble(const CollocationNlp& nlp, const Eigen::VectorXd& z,
   return system;
 }
 
-// A solver as Ipopt holds it, initialised with Ipopt's registered options (MUMPS reads its
-// own when the solver falls back).
-class SolverFixture {
- public:
-  explicit SolverFixture(const CollocationNlp& nlp, kkt::KktSolverSettings settings = {})
-      : app_(IpoptApplicationFactory()), solver_(new kkt::KktSolver(settings)) {
-    std::istringstream no_options;
-    app_->Options()->SetIntegerValue("print_level", 0);
-    EXPECT_EQ(app_->Initialize(no_options), Ipopt::Solve_Succeeded);
-    EXPECT_TRUE(solver_->ReducedInitialize(*app_->Jnlst(), *app_->Options(), ""));
-    solver_->start_solve(nlp.stage_map(), settings);
-  }
-  kkt::KktSolver& solver() { return *solver_; }
-  // What Planner::solve does before the next Ipopt solve (a new TSymLinearSolver passes its
-  // own copy of the same pattern): the structure is learned again or kept.
-  void next_solve(const CollocationNlp& nlp, kkt::KktSolverSettings settings = {}) {
-    solver_->start_solve(nlp.stage_map(), settings);
-    structure_known_ = false;
-  }
-
-  Ipopt::ESymSolverStatus factor_and_solve(const AugmentedSystem& system, Eigen::VectorXd& rhs,
-                                           int expected_negative) {
-    if (!structure_known_) {
-      EXPECT_EQ(solver_->InitializeStructure(system.dim, static_cast<int>(system.values.size()),
-                                             system.rows.data(), system.cols.data()),
-                Ipopt::SYMSOLVER_SUCCESS);
-      structure_known_ = true;
-    }
-    std::copy(system.values.begin(), system.values.end(), solver_->GetValuesArrayPtr());
-    return solver_->MultiSolve(true, system.rows.data(), system.cols.data(), 1, rhs.data(),
-                               expected_negative >= 0, expected_negative);
-  }
-
- private:
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
-  Ipopt::SmartPtr<kkt::KktSolver> solver_;
-  bool structure_known_ = false;
-};
-
 struct Shape {
   int segments;
   int targets;
@@ -169,7 +110,7 @@ TEST_P(RandomKkt, InertiaIsExactAndSolutionMatchesDenseReference) {
 
     Eigen::VectorXd b(system.dim);
     for (Eigen::Index i = 0; i < b.size(); ++i) b[i] = noise(rng);
-    SolverFixture fixture(nlp);
+    SolverFixture fixture(nlp.stage_map());
     Eigen::VectorXd x = b;
     // Told the true count, the solver accepts; its own count is the true one.
     ASSERT_EQ(fixture.factor_and_solve(system, x, negative), Ipopt::SYMSOLVER_SUCCESS);
@@ -203,7 +144,7 @@ TEST(KktSolver, ZeroConstraintRowIsReportedSingular) {
   Regularisation reg;
   reg.zero_first_constraint_row = true;  // a defect with no Jacobian and delta_c = 0
   const AugmentedSystem system = assemble(nlp, z, lambda, rng, reg);
-  SolverFixture fixture(nlp);
+  SolverFixture fixture(nlp.stage_map());
   Eigen::VectorXd x = Eigen::VectorXd::Ones(system.dim);
   EXPECT_EQ(fixture.factor_and_solve(system, x, nlp.layout().num_constraints()),
             Ipopt::SYMSOLVER_SINGULAR);
@@ -235,7 +176,7 @@ TEST(KktSolver, DuplicatedDefectIsSingularOnceQualityIsRaised) {
     if (r == first_c && c < first_c) system.add(first_c + 1, c, system.values[k]);
   }
   kkt::KktSolverSettings settings;
-  SolverFixture fixture(nlp, settings);
+  SolverFixture fixture(nlp.stage_map(), settings);
   Eigen::VectorXd x = Eigen::VectorXd::Ones(system.dim);
   Ipopt::ESymSolverStatus status =
       fixture.factor_and_solve(system, x, nlp.layout().num_constraints());
@@ -251,11 +192,11 @@ TEST(KktSolver, DuplicatedDefectIsSingularOnceQualityIsRaised) {
   // The next solve keeps the learned structure (same stages, same pattern) but not the quality
   // raised in this one: the same system is accepted again, with the same solution.
   for (int solve = 0; solve < 2; ++solve) {
-    fixture.next_solve(nlp, settings);
+    fixture.next_solve(nlp.stage_map(), settings);
     Eigen::VectorXd y = Eigen::VectorXd::Ones(system.dim);
     EXPECT_EQ(fixture.factor_and_solve(system, y, nlp.layout().num_constraints()),
               Ipopt::SYMSOLVER_SUCCESS);
-    SolverFixture fresh(nlp, settings);
+    SolverFixture fresh(nlp.stage_map(), settings);
     Eigen::VectorXd fresh_y = Eigen::VectorXd::Ones(system.dim);
     EXPECT_EQ(fresh.factor_and_solve(system, fresh_y, nlp.layout().num_constraints()),
               Ipopt::SYMSOLVER_SUCCESS);
