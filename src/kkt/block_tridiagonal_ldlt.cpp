@@ -318,7 +318,8 @@ void BlockTridiagonalLdlt::apply_delta_inverse_transposed(int s, double* xt, int
 
 // Default tolerance 1e-14 relative to max|K|: exact rank deficiency leaves pivots at roundoff
 // level (measured <= 1e-16 relative in the tests) while Ipopt's smallest delta_c
-// (1e-8 * mu^0.25 with mu >= 1e-11, i.e. ~6e-11) stays above it for max|K| up to ~1e3.
+// (1e-8 * mu^0.25 with mu >= 1e-11, i.e. ~1.8e-11) stays above it for max|K| up to ~1e3; beyond
+// that, max_pivot_threshold() keeps it there.
 //
 // With D_s = P L Delta L^T P^T and W_s = L^{-1} P^T B_s, the Schur update is
 // B_s^T D_s^{-1} B_s = W_s^T Delta^{-1} W_s = W_s^T Z_s. Forming it this way costs one
@@ -339,7 +340,9 @@ bool BlockTridiagonalLdlt::factor() {
     scale_ =
         MaxKeepNaN(scale_, CopyLowerMaxAbs(diagonal_block(s), d_.data() + a_off_[s], sizes_[s]));
   }
-  const double threshold = pivot_tolerance_ * scale_;
+  // std::min keeps a NaN product (a non-finite entry): every pivot then fails the test.
+  threshold_ = std::min(pivot_tolerance_ * scale_, max_pivot_threshold_);
+  const double threshold = threshold_;
   const bool wide = wide_vectors();
 
   for (int s = 0; s < S; ++s) {

@@ -22,6 +22,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace iceplan::kkt {
@@ -52,9 +53,10 @@ class BlockTridiagonalLdlt {
   // Factors the matrix currently stored in the caller blocks; they are NOT modified (the
   // factorization lives in separate storage), so multiply()/residual() see the original matrix.
   // Returns false if some pivot is singular: an exact zero column, or a 1x1 pivot or an
-  // eigenvalue of a 2x2 pivot block has magnitude <= pivot_tolerance() * scale(), scale being the
-  // max abs entry of K. After a false return the factorization must not be used for solve();
-  // see zero_eigenvalues() for what the inertia counts mean then. Allocation-free.
+  // eigenvalue of a 2x2 pivot block has magnitude <= pivot_threshold() =
+  // min(pivot_tolerance() * scale(), max_pivot_threshold()), scale being the max abs entry of K.
+  // After a false return the factorization must not be used for solve(); see zero_eigenvalues() for
+  // what the inertia counts mean then. Allocation-free.
   bool factor();
 
   bool factored() const { return factored_; }
@@ -78,6 +80,14 @@ class BlockTridiagonalLdlt {
   // Relative threshold for declaring a pivot singular. Default 1e-14 (see .cpp for why).
   void set_pivot_tolerance(double tol) { pivot_tolerance_ = tol; }
   double pivot_tolerance() const { return pivot_tolerance_; }
+  // An absolute ceiling on the singularity threshold (default +inf: none). max|K| grows with
+  // barrier terms and with Ipopt's delta_x while a KKT system's constraint pivots shrink with
+  // them, so a threshold relative to max|K| alone can exceed every delta_c Ipopt regularises
+  // with; KktSolver keeps the threshold below Ipopt's smallest delta_c with this.
+  void set_max_pivot_threshold(double threshold) { max_pivot_threshold_ = threshold; }
+  double max_pivot_threshold() const { return max_pivot_threshold_; }
+  // The threshold the last factor() used (NaN when K had a non-finite entry).
+  double pivot_threshold() const { return threshold_; }
   // Multiplies the tolerance by 100 (capped at 1e-6); returns false if already at the cap.
   // Mirrors Ipopt's SparseSymLinearSolverInterface::IncreaseQuality(): a stricter singularity
   // test makes Ipopt regularize (delta_c) instead of trusting a nearly singular factorization.
@@ -126,6 +136,8 @@ class BlockTridiagonalLdlt {
   std::vector<int> row_order_;       // scratch: the rows of B_s in the order of P_s^T B_s
 
   double pivot_tolerance_ = 1e-14;
+  double max_pivot_threshold_ = std::numeric_limits<double>::infinity();
+  double threshold_ = 0.0;
   double scale_ = 0.0;
   double growth_ = 0.0;
   int num_neg_ = 0;

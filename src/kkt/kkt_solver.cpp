@@ -80,6 +80,16 @@ bool KktSolver::InitializeImpl(const Ipopt::OptionsList& options, const std::str
   options_ = &options;
   prefix_ = prefix;
   mumps_initialized_ = false;
+  // Ipopt answers a singular system with delta_c = jacobian_regularization_value *
+  // mu^jacobian_regularization_exponent (PDPerturbationHandler), never smaller than at mu_min.
+  // A singularity threshold above that would call every system it regularises singular again,
+  // and the delta_x that Ipopt then adds only raises max|K| further (docs/benchmarks/
+  // 2026-12-23-kkt-stages.md): so the threshold stays below a tenth of it.
+  double value = 1e-8, exponent = 0.25, mu_min = 1e-11;
+  options.GetNumericValue("jacobian_regularization_value", value, prefix);
+  options.GetNumericValue("jacobian_regularization_exponent", exponent, prefix);
+  options.GetNumericValue("mu_min", mu_min, prefix);
+  max_pivot_threshold_ = 0.1 * value * std::pow(mu_min, exponent);
   return !mumps_active_ || initialize_mumps();
 }
 
@@ -107,6 +117,7 @@ Ipopt::ESymSolverStatus KktSolver::InitializeStructure(Ipopt::Index dim, Ipopt::
   if (structure_unchanged(dim, nonzeros, ia, ja)) {
     // The blocks and destinations stay valid; only the quality a previous solve raised goes.
     ldlt_->set_pivot_tolerance(settings_.pivot_tolerance);
+    ldlt_->set_max_pivot_threshold(max_pivot_threshold_);
     return Ipopt::SYMSOLVER_SUCCESS;
   }
   std::string why;
@@ -148,6 +159,7 @@ bool KktSolver::learn_structure(const Ipopt::Index* ia, const Ipopt::Index* ja, 
 
   ldlt_ = std::make_unique<BlockTridiagonalLdlt>(sizes);
   ldlt_->set_pivot_tolerance(settings_.pivot_tolerance);
+  ldlt_->set_max_pivot_threshold(max_pivot_threshold_);
   destination_.resize(static_cast<std::size_t>(nonzeros_));
   for (int k = 0; k < nonzeros_; ++k) {
     int r = ia[k] - 1;  // Ipopt's triplets are 1-based
@@ -288,12 +300,12 @@ void KktSolver::shadow_factor(bool structured_ok, bool check_NegEVals,
   }
   std::fprintf(shadow_file_,
                "F %d structured %s neg %d pos %d zero %d | mumps %s neg %d | want %d | growth "
-               "%.3g scale %.3g tol %.3g%s\n",
+               "%.3g scale %.3g tol %.3g threshold %.3g%s\n",
                record_.structured_factorizations, structured_ok ? "ok" : "singular",
                ldlt_->negative_eigenvalues(), ldlt_->positive_eigenvalues(),
                ldlt_->zero_eigenvalues(), mumps_ok ? "ok" : "singular/error", mumps_neg,
                check_NegEVals ? numberOfNegEVals : -1, ldlt_->growth(), ldlt_->scale(),
-               ldlt_->pivot_tolerance(), verdict);
+               ldlt_->pivot_tolerance(), ldlt_->pivot_threshold(), verdict);
 }
 
 void KktSolver::shadow_solve(const double* rhs_in, const double* structured_x, Ipopt::Index nrhs,

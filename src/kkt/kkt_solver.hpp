@@ -17,6 +17,7 @@
 #include <IpSparseSymLinearSolverInterface.hpp>
 
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -114,6 +115,9 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
   std::vector<int> assigned_triplets_, added_triplets_;
   std::vector<double> rhs_, solution_, work_;
   bool refactor_pending_ = false;  // IncreaseQuality() asks for a stricter factorization
+  // The singularity threshold's ceiling (BlockTridiagonalLdlt::set_max_pivot_threshold): a tenth
+  // of the smallest delta_c Ipopt regularises a singular system with, read from its options.
+  double max_pivot_threshold_ = std::numeric_limits<double>::infinity();  // until InitializeImpl
   int negative_eigenvalues_ = 0;
 
   // Reads MUMPS's options once per solve, when the solve first needs MUMPS.

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "iceplan/report.hpp"
+#include "iceplan/scenario.hpp"
 #include "iceplan/solve.hpp"
 #include "kkt/kkt_fixture.hpp"
 #include "nlp/collocation_nlp.hpp"
@@ -35,6 +36,9 @@ struct Regularisation {
   double delta_x = 1e-4;  // Ipopt's inertia correction on the Hessian block
   double delta_c = 0.0;   // and on the constraint block
   bool zero_first_constraint_row = false;
+  // The barrier terms' range, log10 (Ipopt's reach 1e10 and more near active bounds).
+  double log_barrier_min = -3.0;
+  double log_barrier_max = 4.0;
 };
 
 AugmentedSystem assemble(const CollocationNlp& nlp, const Eigen::VectorXd& z,
@@ -59,7 +63,7 @@ AugmentedSystem assemble(const CollocationNlp& nlp, const Eigen::VectorXd& z,
     if (r >= 0 && c >= 0) system.add(r, c, hessian[k]);
   }
   // The barrier term of the bounded variables, as wide a range as Ipopt's.
-  std::uniform_real_distribution<double> log_barrier(-3.0, 4.0);
+  std::uniform_real_distribution<double> log_barrier(reg.log_barrier_min, reg.log_barrier_max);
   for (int i = 0; i < num_free; ++i) system.add(i, i, std::pow(10.0, log_barrier(rng)));
   for (int i = 0; i < num_free; ++i) system.add(i, i, reg.delta_x);
 
@@ -204,6 +208,46 @@ TEST(KktSolver, DuplicatedDefectIsSingularOnceQualityIsRaised) {
   }
 }
 
+// Ipopt answers a singular report with delta_c = 1e-8 mu^0.25 and, while the system stays
+// singular, with a growing delta_x. Limited-memory Ipopt calls IncreaseQuality() when its
+// Sherman-Morrison step is inaccurate, however accurate the factorization; the singularity
+// threshold then was tol * max|K| alone: with barrier terms of 1e10 above every delta_c, and
+// raised further by each delta_x, so that every system Ipopt regularised was singular again (a
+// keep-out example ended Restoration_Failed; docs/benchmarks/2026-12-23-kkt-stages.md). A KKT
+// system with a positive definite Hessian block and delta_c > 0 is regular with n_c negative
+// eigenvalues whatever the quality asked, and is solved structured.
+TEST(KktSolver, RegularisedSystemIsRegularAtEveryQuality) {
+  const Scenario scenario = testing::small_scenario(ObjectiveKind::kUncertainty, 8, 1);
+  CollocationNlp nlp(scenario);
+  std::mt19937 rng(23);
+  const Eigen::VectorXd z = initial_guess(scenario, nlp.layout());
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(nlp.layout().num_constraints());
+  const int negative = nlp.layout().num_constraints();
+  SolverFixture fixture(nlp.stage_map());
+  int qualities = 0;
+  do {
+    for (double delta_x : {0.0, 1e-4, 1.0, 1e4, 1e8}) {
+      Regularisation reg{delta_x, 1e-8};  // Ipopt's delta_c at mu = 1
+      reg.log_barrier_min = 6.0;
+      reg.log_barrier_max = 10.0;
+      const AugmentedSystem system = assemble(nlp, z, lambda, rng, reg);
+      const Eigen::MatrixXd dense = system.dense();
+      const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(system.dim, -1.0, 1.0);
+      Eigen::VectorXd x = b;
+      ASSERT_EQ(fixture.factor_and_solve(system, x, negative), Ipopt::SYMSOLVER_SUCCESS)
+          << "quality raised " << qualities << " times, delta_x " << delta_x;
+      EXPECT_EQ(fixture.solver().NumberOfNegEVals(), negative);
+      const double scale = dense.cwiseAbs().maxCoeff();
+      EXPECT_LE((dense * x - b).cwiseAbs().maxCoeff(),
+                1e-10 * (scale * x.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff()));
+    }
+    ++qualities;
+  } while (fixture.solver().IncreaseQuality());
+  EXPECT_EQ(qualities, 7) << "1e-16, then 100 times stricter up to 1e-6, then no further";
+  EXPECT_EQ(fixture.solver().record().singular_reports, 0);
+  EXPECT_FALSE(fixture.solver().record().fell_back) << fixture.solver().record().fallback_reason;
+}
+
 SolveOptions quiet() {
   SolveOptions o;
   o.print_log = false;
@@ -305,6 +349,23 @@ TEST(KktSolver, LimitedMemoryHessianIsSolvedStructured) {
   EXPECT_TRUE(solution.summary.solved) << solution.summary.status;
   EXPECT_FALSE(solution.summary.linear_solver_fell_back) << solution.summary.fallback_reason;
   EXPECT_GT(solution.summary.structured_factorizations, 0);
+}
+
+// The solve that showed the defect RegularisedSystemIsRegularAtEveryQuality pins: the vessel
+// example (two keep-out zones, a keep-in) on 50 segments with the limited-memory Hessian. Before,
+// its structured solve ended Restoration_Failed after 62 iterations (every system after the
+// fourth IncreaseQuality singular); MUMPS ends Maximum_Iterations_Exceeded. A BFGS trajectory
+// amplifies 1e-12 differences, so a change of the NLP may move this solve elsewhere.
+TEST(KktSolver, LimitedMemoryKeepOutExampleIsSolvedStructured) {
+  const Scenario s = load_scenario(
+      std::string(ICEPLAN_SOURCE_DIR) + "/scenarios/examples/iceberg_survey_from_vessel.yaml",
+      {{"horizon.segments", "50"},
+       {"solver.hessian", "bfgs"},
+       {"solver.linear_solver", "structured"}});
+  const Solution solution = solve(s, quiet());
+  EXPECT_TRUE(solution.summary.solved) << solution.summary.status;
+  EXPECT_FALSE(solution.summary.linear_solver_fell_back) << solution.summary.fallback_reason;
+  EXPECT_EQ(solution.summary.mumps_factorizations, 0);
 }
 
 TEST(KktSolver, ExtendedLimitedMemorySystemIsHandedToMumpsWithTheReason) {
