@@ -18,7 +18,9 @@
 #include <vector>
 
 #include "iceplan/report.hpp"
+#include "iceplan/scenario.hpp"
 #include "iceplan/solve.hpp"
+#include "kkt/kkt_fixture.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
 #include "support/test_scenarios.hpp"
@@ -26,35 +28,17 @@
 namespace iceplan {
 namespace {
 
-// An augmented system as StdAugSystemSolver builds it for an equality-constrained NLP:
-// rows [x (free variables) | y_c], lower-triangle triplets, 1-based, duplicates allowed.
-struct AugmentedSystem {
-  int dim = 0;
-  int num_constraints = 0;
-  std::vector<int> rows, cols;
-  std::vector<double> values;
-
-  void add(int r, int c, double v) {
-    rows.push_back(r + 1);
-    cols.push_back(c + 1);
-    values.push_back(v);
-  }
-  Eigen::MatrixXd dense() const {
-    Eigen::MatrixXd k = Eigen::MatrixXd::Zero(dim, dim);
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      const int r = rows[i] - 1;
-      const int c = cols[i] - 1;
-      k(r, c) += values[i];
-      if (r != c) k(c, r) += values[i];
-    }
-    return k;
-  }
-};
+// The augmented system of an equality-constrained NLP: rows [x (free variables) | y_c].
+using testing::AugmentedSystem;
+using testing::SolverFixture;
 
 struct Regularisation {
   double delta_x = 1e-4;  // Ipopt's inertia correction on the Hessian block
   double delta_c = 0.0;   // and on the constraint block
   bool zero_first_constraint_row = false;
+  // The barrier terms' range, log10 (Ipopt's reach 1e10 and more near active bounds).
+  double log_barrier_min = -3.0;
+  double log_barrier_max = 4.0;
 };
 
 AugmentedSystem assemble(const CollocationNlp& nlp, const Eigen::VectorXd& z,
@@ -79,7 +63,7 @@ AugmentedSystem assemble(const CollocationNlp& nlp, const Eigen::VectorXd& z,
     if (r >= 0 && c >= 0) system.add(r, c, hessian[k]);
   }
   // The barrier term of the bounded variables, as wide a range as Ipopt's.
-  std::uniform_real_distribution<double> log_barrier(-3.0, 4.0);
+  std::uniform_real_distribution<double> log_barrier(reg.log_barrier_min, reg.log_barrier_max);
   for (int i = 0; i < num_free; ++i) system.add(i, i, std::pow(10.0, log_barrier(rng)));
   for (int i = 0; i < num_free; ++i) system.add(i, i, reg.delta_x);
 
@@ -96,45 +80,6 @@ AugmentedSystem assemble(const CollocationNlp& nlp, const Eigen::VectorXd& z,
   }
   return system;
 }
-
-// A solver as Ipopt holds it, initialised with Ipopt's registered options (MUMPS reads its
-// own when the solver falls back).
-class SolverFixture {
- public:
-  explicit SolverFixture(const CollocationNlp& nlp, kkt::KktSolverSettings settings = {})
-      : app_(IpoptApplicationFactory()), solver_(new kkt::KktSolver(settings)) {
-    std::istringstream no_options;
-    app_->Options()->SetIntegerValue("print_level", 0);
-    EXPECT_EQ(app_->Initialize(no_options), Ipopt::Solve_Succeeded);
-    EXPECT_TRUE(solver_->ReducedInitialize(*app_->Jnlst(), *app_->Options(), ""));
-    solver_->start_solve(nlp.stage_map(), settings);
-  }
-  kkt::KktSolver& solver() { return *solver_; }
-  // What Planner::solve does before the next Ipopt solve (a new TSymLinearSolver passes its
-  // own copy of the same pattern): the structure is learned again or kept.
-  void next_solve(const CollocationNlp& nlp, kkt::KktSolverSettings settings = {}) {
-    solver_->start_solve(nlp.stage_map(), settings);
-    structure_known_ = false;
-  }
-
-  Ipopt::ESymSolverStatus factor_and_solve(const AugmentedSystem& system, Eigen::VectorXd& rhs,
-                                           int expected_negative) {
-    if (!structure_known_) {
-      EXPECT_EQ(solver_->InitializeStructure(system.dim, static_cast<int>(system.values.size()),
-                                             system.rows.data(), system.cols.data()),
-                Ipopt::SYMSOLVER_SUCCESS);
-      structure_known_ = true;
-    }
-    std::copy(system.values.begin(), system.values.end(), solver_->GetValuesArrayPtr());
-    return solver_->MultiSolve(true, system.rows.data(), system.cols.data(), 1, rhs.data(),
-                               expected_negative >= 0, expected_negative);
-  }
-
- private:
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app_;
-  Ipopt::SmartPtr<kkt::KktSolver> solver_;
-  bool structure_known_ = false;
-};
 
 struct Shape {
   int segments;
@@ -169,7 +114,7 @@ TEST_P(RandomKkt, InertiaIsExactAndSolutionMatchesDenseReference) {
 
     Eigen::VectorXd b(system.dim);
     for (Eigen::Index i = 0; i < b.size(); ++i) b[i] = noise(rng);
-    SolverFixture fixture(nlp);
+    SolverFixture fixture(nlp.stage_map());
     Eigen::VectorXd x = b;
     // Told the true count, the solver accepts; its own count is the true one.
     ASSERT_EQ(fixture.factor_and_solve(system, x, negative), Ipopt::SYMSOLVER_SUCCESS);
@@ -203,7 +148,7 @@ TEST(KktSolver, ZeroConstraintRowIsReportedSingular) {
   Regularisation reg;
   reg.zero_first_constraint_row = true;  // a defect with no Jacobian and delta_c = 0
   const AugmentedSystem system = assemble(nlp, z, lambda, rng, reg);
-  SolverFixture fixture(nlp);
+  SolverFixture fixture(nlp.stage_map());
   Eigen::VectorXd x = Eigen::VectorXd::Ones(system.dim);
   EXPECT_EQ(fixture.factor_and_solve(system, x, nlp.layout().num_constraints()),
             Ipopt::SYMSOLVER_SINGULAR);
@@ -235,7 +180,7 @@ TEST(KktSolver, DuplicatedDefectIsSingularOnceQualityIsRaised) {
     if (r == first_c && c < first_c) system.add(first_c + 1, c, system.values[k]);
   }
   kkt::KktSolverSettings settings;
-  SolverFixture fixture(nlp, settings);
+  SolverFixture fixture(nlp.stage_map(), settings);
   Eigen::VectorXd x = Eigen::VectorXd::Ones(system.dim);
   Ipopt::ESymSolverStatus status =
       fixture.factor_and_solve(system, x, nlp.layout().num_constraints());
@@ -251,16 +196,56 @@ TEST(KktSolver, DuplicatedDefectIsSingularOnceQualityIsRaised) {
   // The next solve keeps the learned structure (same stages, same pattern) but not the quality
   // raised in this one: the same system is accepted again, with the same solution.
   for (int solve = 0; solve < 2; ++solve) {
-    fixture.next_solve(nlp, settings);
+    fixture.next_solve(nlp.stage_map(), settings);
     Eigen::VectorXd y = Eigen::VectorXd::Ones(system.dim);
     EXPECT_EQ(fixture.factor_and_solve(system, y, nlp.layout().num_constraints()),
               Ipopt::SYMSOLVER_SUCCESS);
-    SolverFixture fresh(nlp, settings);
+    SolverFixture fresh(nlp.stage_map(), settings);
     Eigen::VectorXd fresh_y = Eigen::VectorXd::Ones(system.dim);
     EXPECT_EQ(fresh.factor_and_solve(system, fresh_y, nlp.layout().num_constraints()),
               Ipopt::SYMSOLVER_SUCCESS);
     EXPECT_EQ(y, fresh_y) << "a kept structure must factor exactly as a fresh one";
   }
+}
+
+// Ipopt answers a singular report with delta_c = 1e-8 mu^0.25 and, while the system stays
+// singular, with a growing delta_x. Limited-memory Ipopt calls IncreaseQuality() when its
+// Sherman-Morrison step is inaccurate, however accurate the factorization; the singularity
+// threshold then was tol * max|K| alone: with barrier terms of 1e10 above every delta_c, and
+// raised further by each delta_x, so that every system Ipopt regularised was singular again (a
+// keep-out example ended Restoration_Failed; docs/benchmarks/2026-12-23-kkt-stages.md). A KKT
+// system with a positive definite Hessian block and delta_c > 0 is regular with n_c negative
+// eigenvalues whatever the quality asked, and is solved structured.
+TEST(KktSolver, RegularisedSystemIsRegularAtEveryQuality) {
+  const Scenario scenario = testing::small_scenario(ObjectiveKind::kUncertainty, 8, 1);
+  CollocationNlp nlp(scenario);
+  std::mt19937 rng(23);
+  const Eigen::VectorXd z = initial_guess(scenario, nlp.layout());
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(nlp.layout().num_constraints());
+  const int negative = nlp.layout().num_constraints();
+  SolverFixture fixture(nlp.stage_map());
+  int qualities = 0;
+  do {
+    for (double delta_x : {0.0, 1e-4, 1.0, 1e4, 1e8}) {
+      Regularisation reg{delta_x, 1e-8};  // Ipopt's delta_c at mu = 1
+      reg.log_barrier_min = 6.0;
+      reg.log_barrier_max = 10.0;
+      const AugmentedSystem system = assemble(nlp, z, lambda, rng, reg);
+      const Eigen::MatrixXd dense = system.dense();
+      const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(system.dim, -1.0, 1.0);
+      Eigen::VectorXd x = b;
+      ASSERT_EQ(fixture.factor_and_solve(system, x, negative), Ipopt::SYMSOLVER_SUCCESS)
+          << "quality raised " << qualities << " times, delta_x " << delta_x;
+      EXPECT_EQ(fixture.solver().NumberOfNegEVals(), negative);
+      const double scale = dense.cwiseAbs().maxCoeff();
+      EXPECT_LE((dense * x - b).cwiseAbs().maxCoeff(),
+                1e-10 * (scale * x.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff()));
+    }
+    ++qualities;
+  } while (fixture.solver().IncreaseQuality());
+  EXPECT_EQ(qualities, 7) << "1e-16, then 100 times stricter up to 1e-6, then no further";
+  EXPECT_EQ(fixture.solver().record().singular_reports, 0);
+  EXPECT_FALSE(fixture.solver().record().fell_back) << fixture.solver().record().fallback_reason;
 }
 
 SolveOptions quiet() {
@@ -364,6 +349,23 @@ TEST(KktSolver, LimitedMemoryHessianIsSolvedStructured) {
   EXPECT_TRUE(solution.summary.solved) << solution.summary.status;
   EXPECT_FALSE(solution.summary.linear_solver_fell_back) << solution.summary.fallback_reason;
   EXPECT_GT(solution.summary.structured_factorizations, 0);
+}
+
+// The solve that showed the defect RegularisedSystemIsRegularAtEveryQuality pins: the vessel
+// example (two keep-out zones, a keep-in) on 50 segments with the limited-memory Hessian. Before,
+// its structured solve ended Restoration_Failed after 62 iterations (every system after the
+// fourth IncreaseQuality singular); MUMPS ends Maximum_Iterations_Exceeded. A BFGS trajectory
+// amplifies 1e-12 differences, so a change of the NLP may move this solve elsewhere.
+TEST(KktSolver, LimitedMemoryKeepOutExampleIsSolvedStructured) {
+  const Scenario s = load_scenario(
+      std::string(ICEPLAN_SOURCE_DIR) + "/scenarios/examples/iceberg_survey_from_vessel.yaml",
+      {{"horizon.segments", "50"},
+       {"solver.hessian", "bfgs"},
+       {"solver.linear_solver", "structured"}});
+  const Solution solution = solve(s, quiet());
+  EXPECT_TRUE(solution.summary.solved) << solution.summary.status;
+  EXPECT_FALSE(solution.summary.linear_solver_fell_back) << solution.summary.fallback_reason;
+  EXPECT_EQ(solution.summary.mumps_factorizations, 0);
 }
 
 TEST(KktSolver, ExtendedLimitedMemorySystemIsHandedToMumpsWithTheReason) {
