@@ -71,7 +71,7 @@ std::vector<int> refinement_pieces(const std::vector<SegmentError>& errors,
   for (std::size_t s = 0; s < errors.size(); ++s) {
     const double over = errors[s].contribution_m / share;
     if (over <= 1.0) continue;
-    const double n = std::ceil(std::pow(over, 1.0 / kHermiteSimpsonOrder) - 1e-12);
+    const double n = std::ceil(std::pow(over, 1.0 / kRefinementOrder) - 1e-12);
     pieces[s] = static_cast<int>(std::clamp(n, 1.0, static_cast<double>(kMaxPiecesPerPass)));
   }
   return pieces;

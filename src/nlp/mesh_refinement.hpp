@@ -2,8 +2,8 @@
 // it is flown: its inputs, held first-order, through RK4. Each segment is flown alone from its
 // own planned node (its local error), and the whole plan from the start (the deviation the user
 // sees). Segments are split where their share of that deviation is largest, in the spirit of
-// Betts's order-reduction rule with Hermite-Simpson's order p = 4 and of Haman and Rao's
-// simulation-based error estimate; nlp/passes.hpp re-solves on the refined mesh.
+// Betts's order-reduction rule (with an order measured below Hermite-Simpson's p = 4) and of Haman
+// and Rao's simulation-based error estimate; nlp/passes.hpp re-solves on the refined mesh.
 #pragma once
 
 #include <vector>
@@ -15,9 +15,13 @@
 
 namespace iceplan {
 
-// Hermite-Simpson's local error in a state shrinks as T^5 per segment: splitting a segment into
-// n pieces divides the error it contributes by n^4.
-inline constexpr double kHermiteSimpsonOrder = 4.0;
+// Hermite-Simpson's local error in a state shrinks as T^5 per segment, so splitting a segment into
+// n pieces should divide its contribution by n^4. Measured, one pass divided the flown deviation
+// by n^1.6 to n^3.4 (f01 and f02 at T = 5 s, f03, B4: the segments that matter are far from the
+// asymptotic range, where the heading error of a turn dominates): the rule assumes order 3, which
+// brought f02 at T = 5 s within 1 m in one refined pass instead of two, and B4 in one as before
+// (docs/benchmarks/2026-12-23-mesh-refinement.md).
+inline constexpr double kRefinementOrder = 3.0;
 // A pass aims at this share of the tolerance, so that the estimate's slack does not cost a pass.
 inline constexpr double kRefinementTarget = 0.5;
 // At most this many pieces of one segment per pass: the error model is asymptotic, and the next
@@ -46,8 +50,8 @@ double flown_deviation_m(const Scenario& scenario, const Solution& plan);
 // How many pieces each segment is split into, for a plan whose flight deviates by
 // flown_deviation_m, to come within kRefinementTarget * tolerance_m: the estimated total
 // (the sum of contributions), scaled down by the reduction the flight needs, is equidistributed
-// over the segments, and a segment n times over its share is split into n^(1/4) pieces (rounded
-// up, at most kMaxPiecesPerPass). All ones when the flight is within the tolerance.
+// over the segments, and a segment n times over its share is split into n^(1/kRefinementOrder)
+// pieces (rounded up, at most kMaxPiecesPerPass). All ones when the flight is within the tolerance.
 std::vector<int> refinement_pieces(const std::vector<SegmentError>& errors,
                                    double flown_deviation_m, double tolerance_m);
 

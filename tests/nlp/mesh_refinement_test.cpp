@@ -64,13 +64,13 @@ TEST(SegmentErrors, AgreeWithABruteForceRk4) {
 }
 
 TEST(RefinementPieces, SplitWhereTheShareOfTheDeviationIs) {
-  // Contributions 0, 1, 16 and 256 m sum to 273 m; a deviation of 273 / 8 m against a 1 m
-  // tolerance asks for a reduction of 273 / 4 (to half the tolerance), which leaves each of
-  // the 4 segments a share of 1 m: a segment n times over it is split into n^(1/4) pieces.
+  // Contributions 0, 1, 8 and 64 m sum to 73 m; a deviation of 73 / 8 m against a 1 m
+  // tolerance asks for a reduction of 73 / 4 (to half the tolerance), which leaves each of
+  // the 4 segments a share of 1 m: a segment n times over it is split into n^(1/3) pieces.
   std::vector<SegmentError> errors(4);
-  const double contributions[] = {0.0, 1.0, 16.0, 256.0};
+  const double contributions[] = {0.0, 1.0, 8.0, 64.0};
   for (int s = 0; s < 4; ++s) errors[static_cast<std::size_t>(s)].contribution_m = contributions[s];
-  EXPECT_EQ(refinement_pieces(errors, 273.0 / 8.0, 1.0), (std::vector<int>{1, 1, 2, 4}));
+  EXPECT_EQ(refinement_pieces(errors, 73.0 / 8.0, 1.0), (std::vector<int>{1, 1, 2, 4}));
   // Within the tolerance: nothing to split.
   EXPECT_EQ(refinement_pieces(errors, 0.9, 1.0), std::vector<int>(4, 1));
   // One segment far over its share is split at most kMaxPiecesPerPass times in a pass.
