@@ -84,6 +84,7 @@ set(ICEPLAN_NLP_SOURCES
   src/nlp/coarse_to_fine.cpp
   src/nlp/plan_interpolation.cpp
   src/nlp/mesh_refinement.cpp
+  src/nlp/target_windows.cpp
   src/nlp/solve.cpp
   src/nlp/passes.cpp)
 set(ICEPLAN_OUTPUT_SOURCES src/output/csv.cpp src/output/staged_file.cpp

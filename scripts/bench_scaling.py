@@ -10,8 +10,13 @@ solve's wall ms per iteration (summary.json wall_time_s / iterations: the minimu
 disturbed by a shared machine), the factorizations per iteration, ms per factorization, and the
 growth against the first configuration of the same solver. Timing belongs here, never in tests.
 
-    scripts/bench_scaling.py [--repeat 3] [--solvers structured,mumps] [--what s,k]
+    scripts/bench_scaling.py [--repeat 3] [--solvers structured,mumps] [--what s,k,field]
+
+`field` (issue 20's goal: linear in K): K = 10, 20, 40 bergs spread over a 3 km square (seeded),
+a 10-minute horizon of S = 600 one-second segments on the uniform mesh, each with
+solver.target_windows false (every berg in every stage) and true (each in its window).
 """
+import random
 import argparse
 import json
 import os
@@ -43,17 +48,40 @@ def factorizations(summary):
     return ls.get("structured_factorizations", 0) + ls.get("mumps_factorizations", 0)
 
 
+FIELD_K = [10, 20, 40]
+
+
+def field_scenario(k, tmp):
+    """K bergs over a 3 km square ahead of the UAV, the same seed for every K's first bergs."""
+    rng = random.Random(20)
+    bergs = [(rng.uniform(200, 3000), rng.uniform(-1500, 1500)) for _ in range(max(FIELD_K))]
+    lines = ["name: field-k%d" % k,
+             "horizon: {segments: 600, segment_length_s: 1.0, mesh: uniform}",
+             "uav:", "  start: {north_m: 0.0, east_m: 0.0, speed_mps: 18.0, heading_rad: 0.0}",
+             "targets:"]
+    lines += ["  - {name: berg-%02d, north_m: %.1f, east_m: %.1f}" % (i, n, e)
+              for i, (n, e) in enumerate(bergs[:k])]
+    lines += ["uncertainty: {alpha: 0.0, b: 5.0, k: 0.05, gamma: 100.0, initial: 100.0}",
+              "objective:", "  kind: uncertainty", "  weights: {target: 10.0, accel: 1.0, bank: 0.1}"]
+    path = os.path.join(tmp, "field_k%d.yaml" % k)
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return path
+
+
 def table(title, label, configs, scenario, solvers, repeat, cli, tmp):
     print("### " + title)
     print("| %s | solver | variables | ms/iter (min) | growth | fact/iter | ms/fact |" % label)
     print("|---|---|---|---|---|---|---|")
     first = {}
-    for name, sets in configs:
+    for config in configs:
+        name, sets = config[0], config[1]
+        config_scenario = config[2] if len(config) > 2 else scenario
         best = {}
         for i in range(repeat):  # interleaved: load drifts hit every solver alike
             for solver in solvers:
-                out = os.path.join(tmp, "%s_%s_%d" % (name, solver, i))
-                r = solve(cli, scenario, sets + ["solver.linear_solver=" + solver], out)
+                out = os.path.join(tmp, "%s_%s_%d" % (name.replace(" ", "_"), solver, i))
+                r = solve(cli, config_scenario, sets + ["solver.linear_solver=" + solver], out)
                 per_iteration = 1e3 * r["wall_time_s"] / max(1, r["iterations"])
                 if solver not in best or per_iteration < best[solver][0]:
                     best[solver] = (per_iteration, r)
@@ -88,6 +116,15 @@ def main():
                                              "targets[0].grid.cols=%d" % n]) for n in GRID_SIDES]
             table("Targets K (the zone-grid example, S = 40)", "K", configs, K_SCENARIO, solvers,
                   args.repeat, args.cli, tmp)
+        if "field" in args.what.split(","):
+            configs = []
+            for k in FIELD_K:
+                path = field_scenario(k, tmp)
+                for windows in ("false", "true"):
+                    configs.append(("K = %d, windows %s" % (k, windows),
+                                    ["solver.target_windows=" + windows], path))
+            table("A field: K bergs over 3 km, S = 600 of 1 s (growth against K = 10 without "
+                  "windows)", "K", configs, None, solvers, args.repeat, args.cli, tmp)
 
 
 if __name__ == "__main__":

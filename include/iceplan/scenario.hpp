@@ -142,6 +142,13 @@ struct Horizon {
   }
 };
 
+// A span of plan time [from_s, to_s]; empty when to_s <= from_s.
+struct TimeSpan {
+  double from_s = 0.0;
+  double to_s = -1.0;
+  bool empty() const { return to_s <= from_s; }
+};
+
 struct Weights {
   double target = 1.0;  // W_T
   double accel = 1.0;   // W_a
@@ -192,6 +199,10 @@ struct SolverSettings {
   // long horizon lets the NLP drive it negative (objective -1e9). The thesis had no bound; its
   // files pin false.
   bool uncertainty_nonnegative = true;
+  // iceplan solve with the uncertainty objective: each target modelled only in its window
+  // (src/nlp/target_windows.hpp), the cost of an iteration linear in the targets. The loader's
+  // default is true; scenarios built in code say, and the thesis files pin false.
+  bool target_windows = false;
 };
 
 // Air velocity over ground, added to the position rates.
@@ -245,6 +256,10 @@ struct Scenario {
   std::vector<Zone> zones;  // unique names
   std::optional<Vessel> vessel;
   std::optional<Recovery> recovery;  // requires a vessel
+  // Set by the offline solve's passes (src/nlp/passes.cpp) with solver.target_windows, never by
+  // a scenario file: each modelled target's window, the time in which its uncertainty is a state
+  // of the NLP (src/nlp/target_windows.hpp). Empty: every target over the whole horizon.
+  std::vector<TimeSpan> uncertainty_windows_s;
 
   // The number of uncertainty states K in the NLP: one per target for the uncertainty
   // objective, none otherwise.

@@ -28,6 +28,9 @@ struct CoarseSolve {
 // mesh, each later one on the mesh before it with the segments split whose share of the flown
 // deviation was largest.
 struct MeshPass {
+  // first: the horizon's own mesh; refined: split segments; windows: the same mesh, re-solved
+  // with wider target windows (solver.target_windows).
+  std::string kind = "first";
   int segments = 0;
   double shortest_s = 0.0;  // segment lengths
   double longest_s = 0.0;
@@ -49,6 +52,14 @@ struct MeshRefinement {
   // the last solved one) | memory (the refined NLP would exceed solver.max_memory_mb).
   std::string stop_reason;
   int returned_pass = 0;  // index into passes of the plan returned
+};
+
+// solver.target_windows (src/nlp/target_windows.hpp): where each target was modelled.
+struct TargetWindowsRecord {
+  std::vector<TimeSpan> spans_s;       // per modelled target, the returned plan's window
+  int widenings = 0;                   // re-solves after the plan's flight left a window
+  double mean_targets_per_node = 0.0;  // modelled at a node of the returned NLP
+  int max_targets_per_node = 0;
 };
 
 struct SolveSummary {
@@ -79,6 +90,7 @@ struct SolveSummary {
   // over every solve.
   std::optional<CoarseSolve> coarse_solve;
   std::optional<MeshRefinement> mesh_refinement;
+  std::optional<TargetWindowsRecord> target_windows;
 };
 
 struct Solution {

@@ -51,6 +51,7 @@ solver:
   scaling: none             # pinned to the thesis's settings (with coarse_to_fine),
   coarse_to_fine: false     # whatever the default (docs/solver.md)
   uncertainty_nonnegative: false  # the thesis bounded no U (docs/formulation.md)
+  target_windows: false  # every target in every stage, as the thesis
   ipopt: {}
 initial_guess: straight
 output: out/thesis/b14_uncertainty_4targets_s60

@@ -43,6 +43,7 @@ solver:
   scaling: none             # pinned to the thesis's settings (with coarse_to_fine),
   coarse_to_fine: false     # whatever the default (docs/solver.md)
   uncertainty_nonnegative: false  # the thesis bounded no U (docs/formulation.md)
+  target_windows: false  # every target in every stage, as the thesis
   ipopt: {}
 initial_guess: straight
 wind: {north_mps: -5.0, east_mps: 0.0}   # 5 m/s from the north

@@ -99,6 +99,21 @@ void warn_if_segments_too_long(const Scenario& scenario, const Solution& solutio
       static_cast<long long>(std::ceil(horizon_s / suggested - 1e-9)));
 }
 
+// Where the targets were modelled, with solver.target_windows.
+void print_windows_line(const Solution& solution) {
+  const std::optional<TargetWindowsRecord>& w = solution.summary.target_windows;
+  if (!w) return;
+  std::size_t never = 0;
+  for (const TimeSpan& span : w->spans_s) never += span.empty() ? 1 : 0;
+  fmt::print(
+      "  windows     {:.1f} of {} targets modelled per node on average (at most {}); {} never "
+      "near the flight; {}\n",
+      w->mean_targets_per_node, w->spans_s.size(), w->max_targets_per_node, never,
+      w->widenings == 0
+          ? std::string("no window widened")
+          : count_of(static_cast<std::size_t>(w->widenings), "re-solve") + " with wider windows");
+}
+
 // The mesh refinement's passes, when it ran.
 void print_mesh_line(const Solution& solution) {
   const std::optional<MeshRefinement>& m = solution.summary.mesh_refinement;
@@ -135,6 +150,7 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
   fmt::print("  RK4 check   max position deviation {} m\n",
              fixed(report.rk4_max_position_deviation_m, 3));
   print_mesh_line(solution);
+  print_windows_line(solution);
   for (const TargetReport& t : report.targets) {
     fmt::print("  {:<11} closest {} m at t = {} s\n", t.name, fixed(t.min_distance_m, 2),
                fixed(t.min_distance_t_s, 2));

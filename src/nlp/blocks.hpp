@@ -34,7 +34,7 @@ void for_each_constraint_block(const Layout& layout, const KernelParameters& par
   for (int s = 0; s < layout.num_segments(); ++s) {
     visit_constraint<generated::UavDefect>(visit, layout.uav_locals(s), params.uav(s),
                                            layout.uav_rows(s));
-    for (int t = 0; t < layout.num_modelled_targets(); ++t) {
+    for (const int t : layout.segment_targets(s)) {
       visit_constraint<generated::UncertaintyDefect>(visit, layout.target_locals(s, t),
                                                      params.target(s, t), layout.target_row(s, t));
     }
@@ -81,8 +81,12 @@ void for_each_objective_term(const Layout& layout, const KernelParameters& param
               params.distance_term(j, t));
           break;
         case ObjectiveKind::kUncertainty:
-          visit_objective<generated::UncertaintyLevel>(visit, layout.uncertainty_locals(j, t),
-                                                       params.uncertainty_term(j));
+          // Outside its window a target's uncertainty is no variable: its terms there are the
+          // objective's constant and its last node's weight (KernelParameters).
+          if (layout.uncertainty(j, t) >= 0) {
+            visit_objective<generated::UncertaintyLevel>(visit, layout.uncertainty_locals(j, t),
+                                                         params.uncertainty_term(j, t));
+          }
           break;
       }
     }

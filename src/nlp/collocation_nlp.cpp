@@ -9,6 +9,7 @@
 #include "iceplan/dynamics.hpp"
 #include "nlp/blocks.hpp"
 #include "nlp/scaling.hpp"
+#include "nlp/target_windows.hpp"
 
 namespace iceplan {
 namespace {
@@ -131,7 +132,8 @@ std::vector<ZoneKind> zone_kinds(const Scenario& scenario) {
 CollocationNlp::CollocationNlp(const Scenario& scenario)
     : zone_kinds_(zone_kinds(scenario)),
       layout_(scenario.horizon.segments, scenario.num_modelled_targets(),
-              static_cast<int>(scenario.zones.size()), scenario.recovery.has_value()),
+              static_cast<int>(scenario.zones.size()), scenario.recovery.has_value(),
+              node_windows(scenario)),
       params_(scenario, layout_),
       sparsity_(build_sparsity(layout_, params_)),
       sizes_(quantity_sizes(scenario)),
@@ -190,14 +192,25 @@ void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& 
   if (scenario.solver.uncertainty_nonnegative) {
     for (int j = 0; j < layout_.num_nodes(); ++j) {
       for (int t = 0; t < layout_.num_modelled_targets(); ++t) {
-        lower[layout_.uncertainty(j, t)] = 0.0;
+        if (layout_.uncertainty(j, t) >= 0) lower[layout_.uncertainty(j, t)] = 0.0;
       }
     }
   }
   const Eigen::VectorXd x0 = start_state(scenario, layout_.num_modelled_targets());
   for (int i = 0; i < layout_.num_states(); ++i) {
+    if (!layout_.holds(0, i)) continue;
     lower[layout_.state(0, i)] = x0[i];
     upper[layout_.state(0, i)] = x0[i];
+  }
+  // A window that opens after the start opens on the closed form's value (nlp/target_windows.hpp).
+  const Mesh mesh = scenario.horizon.node_mesh();
+  for (int t = 0; t < layout_.num_modelled_targets(); ++t) {
+    const NodeWindow& window = layout_.window(t);
+    if (window.empty() || window.first == 0) continue;
+    const UncertaintyModel& model = scenario.targets[static_cast<std::size_t>(t)].uncertainty;
+    const double u = free_uncertainty_at(model, model.initial, mesh.time_s(window.first));
+    lower[layout_.uncertainty(window.first, t)] = u;
+    upper[layout_.uncertainty(window.first, t)] = u;
   }
 }
 
@@ -236,7 +249,7 @@ void CollocationNlp::set_starting_point(const Eigen::VectorXd& z,
 bool CollocationNlp::objective(const double* z, double& value) const {
   ObjectiveValue visitor{z};
   for_each_objective_term(layout_, params_, visitor);
-  value = visitor.value;
+  value = visitor.value + params_.objective_constant();
   return std::isfinite(value);
 }
 

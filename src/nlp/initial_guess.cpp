@@ -20,7 +20,7 @@ constexpr double kNewtonTolerance = 1e-12;  // on max |defect|, well below the 1
 
 // Writes the n states of node j of z.
 void set_node_states(const Layout& layout, int node, const Eigen::VectorXd& x, Eigen::VectorXd& z) {
-  for (int i = 0; i < layout.num_states(); ++i) z[layout.state(node, i)] = x[i];
+  layout.set_node_states(node, x, z);
 }
 
 // Kernel K's local tuple for nodes s (x0) and s+1 (x1) with zero inputs.
@@ -208,10 +208,11 @@ Eigen::VectorXd route_guess(const Scenario& scenario, const Layout& layout, cons
 
 Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout, int start_index,
                               const Route* route) {
-  if (!scenario.horizon.refined_node_times_s.empty()) {
-    // The guidance law and the turn are flown on a uniform grid; a refined pass starts from
-    // the plan it refines (src/nlp/passes.*).
-    throw std::invalid_argument("initial_guess: a refined mesh has no initial guess of its own");
+  if (!scenario.horizon.refined_node_times_s.empty() || !layout.full()) {
+    // The guidance law and the turn are flown on a uniform grid of the full model; a refined or
+    // windowed pass starts from the plan before it (src/nlp/passes.*).
+    throw std::invalid_argument(
+        "initial_guess: a refined mesh or a windowed NLP has no initial guess of its own");
   }
   Eigen::VectorXd z;
   if (start_index != 0) {

@@ -1,5 +1,7 @@
 #include "nlp/kernel_params.hpp"
 
+#include "nlp/target_windows.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -32,8 +34,10 @@ KernelParameters::KernelParameters(const Scenario& scenario, const Layout& layou
       zone_node_(static_cast<std::size_t>(layout.num_nodes() * num_zones_ * kZoneNodeStride)),
       zone_midpoint_(static_cast<std::size_t>(num_segments_ * num_zones_ * kZoneMidpointStride)),
       recovery_(has_recovery_ ? static_cast<std::size_t>(layout.num_nodes() * kZoneNodeStride) : 0),
-      uncertainty_level_(static_cast<std::size_t>(layout.num_nodes() * kUncertaintyLevelStride)),
-      effort_(static_cast<std::size_t>(layout.num_nodes() * kEffortStride)) {
+      uncertainty_level_(static_cast<std::size_t>(layout.num_nodes() * num_modelled_targets_ *
+                                                  kUncertaintyLevelStride)),
+      effort_(static_cast<std::size_t>(layout.num_nodes() * kEffortStride)),
+      windows_(layout.windows()) {
   assign(scenario);
 }
 
@@ -155,11 +159,41 @@ void KernelParameters::assign(const Scenario& scenario) {
   }
   for (int j = 0; j <= num_segments_; ++j) {
     const double weight = mesh.node_weight(j, scenario.horizon.segment_length_s);
-    uncertainty_level_[j * kUncertaintyLevelStride + UncertaintyLevel::kParamWeight] =
-        weight * w.target;
+    for (int t = 0; t < num_modelled_targets_; ++t) {
+      uncertainty_level_[(j * num_modelled_targets_ + t) * kUncertaintyLevelStride +
+                         UncertaintyLevel::kParamWeight] = weight * w.target;
+    }
     double* effort = &effort_[j * kEffortStride];
     effort[InputEffort::kParamWeightAccel] = weight * w.accel;
     effort[InputEffort::kParamWeightBank] = weight * w.bank;
+  }
+  // Outside a target's window its uncertainty follows the closed form (nlp/target_windows.hpp):
+  // from U(0) before the window, a constant; after it U_j = c_j U_last + o_j from the window's
+  // last node, whose weight takes the c_j and the constant the o_j.
+  objective_constant_ = 0.0;
+  if (objective_kind_ == ObjectiveKind::kUncertainty) {
+    for (int t = 0; t < num_modelled_targets_; ++t) {
+      const NodeWindow& window = windows_[static_cast<std::size_t>(t)];
+      if (window.first == 0 && window.last == num_segments_) continue;
+      const UncertaintyModel& model = beliefs[static_cast<std::size_t>(t)].uncertainty;
+      const auto weight = [&](int j) {
+        return w.target * mesh.node_weight(j, scenario.horizon.segment_length_s);
+      };
+      for (int j = 0; j <= num_segments_; ++j) {
+        if (window.holds_node(j)) continue;
+        if (window.empty() || j < window.first) {
+          objective_constant_ +=
+              weight(j) * free_uncertainty_at(model, model.initial, mesh.time_s(j));
+          continue;
+        }
+        const double elapsed = mesh.time_s(j) - mesh.time_s(window.last);
+        const double offset = free_uncertainty_at(model, 0.0, elapsed);
+        const double slope = free_uncertainty_at(model, 1.0, elapsed) - offset;
+        objective_constant_ += weight(j) * offset;
+        uncertainty_level_[(window.last * num_modelled_targets_ + t) * kUncertaintyLevelStride +
+                           UncertaintyLevel::kParamWeight] += weight(j) * slope;
+      }
+    }
   }
 }
 

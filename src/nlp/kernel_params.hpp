@@ -52,9 +52,12 @@ class KernelParameters {
     return &zone_midpoint_[(segment * num_zones_ + zone) * kZoneMidpointStride];
   }
   const double* recovery(int node) const { return &recovery_[node * kZoneNodeStride]; }
-  const double* uncertainty_term(int node) const {
-    return &uncertainty_level_[node * kUncertaintyLevelStride];
+  const double* uncertainty_term(int node, int target) const {
+    return &uncertainty_level_[(node * num_modelled_targets_ + target) * kUncertaintyLevelStride];
   }
+  // The objective's terms of the uncertainties outside their windows that do not depend on z
+  // (0 without windows).
+  double objective_constant() const { return objective_constant_; }
   const double* input_effort(int node) const { return &effort_[node * kEffortStride]; }
 
  private:
@@ -77,8 +80,10 @@ class KernelParameters {
   std::vector<double> zone_node_;
   std::vector<double> zone_midpoint_;
   std::vector<double> recovery_;
-  std::vector<double> uncertainty_level_;  // per node: the weights times the node's weight
+  std::vector<double> uncertainty_level_;  // per node and target: W_T times the node's weight
   std::vector<double> effort_;
+  std::vector<NodeWindow> windows_;
+  double objective_constant_ = 0.0;
 };
 
 }  // namespace iceplan

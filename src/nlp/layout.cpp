@@ -1,17 +1,72 @@
 #include "nlp/layout.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace iceplan {
 
-Layout::Layout(int num_segments, int num_modelled_targets, int num_zones, bool recovery)
+Layout::Layout(int num_segments, int num_modelled_targets, int num_zones, bool recovery,
+               std::vector<NodeWindow> windows)
     : num_segments_(num_segments),
       num_modelled_targets_(num_modelled_targets),
       num_zones_(num_zones),
-      recovery_(recovery) {
+      recovery_(recovery),
+      windows_(std::move(windows)) {
   if (num_segments <= 0) throw std::invalid_argument("Layout: num_segments must be > 0");
   if (num_modelled_targets < 0) throw std::invalid_argument("Layout: negative target count");
   if (num_zones < 0) throw std::invalid_argument("Layout: negative zone count");
+  const int S = num_segments, K = num_modelled_targets;
+  if (windows_.empty()) windows_.assign(static_cast<std::size_t>(K), NodeWindow{0, S});
+  if (static_cast<int>(windows_.size()) != K) {
+    throw std::invalid_argument("Layout: expected one window per modelled target");
+  }
+  for (const NodeWindow& w : windows_) {
+    if (!w.empty() && (w.first < 0 || w.last > S)) {
+      throw std::invalid_argument("Layout: a window beyond the horizon's nodes");
+    }
+    full_ = full_ && w.first == 0 && w.last == S;
+  }
+  node_begin_.resize(static_cast<std::size_t>(S + 2));
+  uncertainty_index_.assign(static_cast<std::size_t>((S + 1) * K), -1);
+  int next = 0;
+  for (int j = 0; j <= S; ++j) {
+    node_begin_[static_cast<unsigned>(j)] = next;
+    next += kNumUavStates;
+    for (int t = 0; t < K; ++t) {
+      if (windows_[static_cast<unsigned>(t)].holds_node(j)) {
+        uncertainty_index_[static_cast<unsigned>(j * K + t)] = next++;
+      }
+    }
+    next += kNumInputs;
+  }
+  node_begin_[static_cast<unsigned>(S + 1)] = next;
+  segment_begin_.resize(static_cast<std::size_t>(S + 1));
+  target_row_.assign(static_cast<std::size_t>(S * K), -1);
+  segment_targets_.resize(static_cast<std::size_t>(S));
+  int row = 0;
+  for (int s = 0; s < S; ++s) {
+    segment_begin_[static_cast<unsigned>(s)] = row;
+    row += kNumUavStates;
+    for (int t = 0; t < K; ++t) {
+      if (windows_[static_cast<unsigned>(t)].holds_segment(s)) {
+        target_row_[static_cast<unsigned>(s * K + t)] = row++;
+        segment_targets_[static_cast<unsigned>(s)].push_back(t);
+      }
+    }
+  }
+  segment_begin_[static_cast<unsigned>(S)] = row;
+}
+
+void Layout::set_node_states(int node, const Eigen::VectorXd& x, Eigen::VectorXd& z) const {
+  for (int i = 0; i < num_states(); ++i) {
+    const int index = state(node, i);
+    if (index >= 0) z[index] = x[i];
+  }
+}
+
+int Layout::variable_stage(int z_index) const {
+  const auto after = std::upper_bound(node_begin_.begin(), node_begin_.end(), z_index);
+  return static_cast<int>(after - node_begin_.begin()) - 1;
 }
 
 Layout::Size Layout::size_of(double num_segments, double num_modelled_targets, double num_zones,
@@ -28,7 +83,10 @@ Layout::Size Layout::size_of(double num_segments, double num_modelled_targets, d
 }
 
 int Layout::constraint_stage(int g_row) const {
-  if (is_defect_row(g_row)) return g_row / num_states() + 1;
+  if (is_defect_row(g_row)) {
+    const auto after = std::upper_bound(segment_begin_.begin(), segment_begin_.end(), g_row);
+    return static_cast<int>(after - segment_begin_.begin());  // segment + 1
+  }
   if (recovery_ && g_row >= recovery_row(1)) return g_row - recovery_row(1) + 1;
   const int zone_row = g_row - num_defects();
   // Node rows are numbered from node 1; a midpoint row of segment s touches node s + 1.
@@ -70,7 +128,9 @@ Locals<K> segment_locals(const Layout& layout, int segment) {
 Eigen::VectorXd Layout::variable_scaling(const QuantitySizes& sizes) const {
   Eigen::VectorXd scaling(num_variables());
   for (int j = 0; j < num_nodes(); ++j) {
-    for (int i = 0; i < num_states(); ++i) scaling[state(j, i)] = 1.0 / state_size(sizes, i);
+    for (int i = 0; i < num_states(); ++i) {
+      if (holds(j, i)) scaling[state(j, i)] = 1.0 / state_size(sizes, i);
+    }
     scaling[input(j, kAccel)] = 1.0 / sizes.accel_mps2;
     scaling[input(j, kBank)] = 1.0 / sizes.bank_rad;
   }
@@ -80,7 +140,10 @@ Eigen::VectorXd Layout::variable_scaling(const QuantitySizes& sizes) const {
 Eigen::VectorXd Layout::constraint_scaling(const QuantitySizes& sizes) const {
   Eigen::VectorXd scaling = Eigen::VectorXd::Ones(num_constraints());
   for (int s = 0; s < num_segments_; ++s) {
-    for (int i = 0; i < num_states(); ++i) scaling[defect_row(s, i)] = 1.0 / state_size(sizes, i);
+    for (int i = 0; i < num_states(); ++i) {
+      const int row = defect_row(s, i);
+      if (row >= 0) scaling[row] = 1.0 / state_size(sizes, i);
+    }
   }
   return scaling;
 }

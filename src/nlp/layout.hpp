@@ -1,8 +1,11 @@
 // Where everything lives in the decision vector z and the constraint vector g.
 //
 // z is node-major: z = [x^0, u^0, x^1, u^1, ..., x^S, u^S] with
-// x = [N, E, V, psi, U_0 .. U_{K-1}] (n = 4 + K) and u = [a, phi] (m = 2).
-// g is segment-major: g = [d^0; ...; d^{S-1}], d^s = [uav rows N, E, V, psi; U_0 .. U_{K-1}],
+// x = [N, E, V, psi, U_t for the targets modelled at the node] and u = [a, phi] (m = 2).
+// A target is modelled on the nodes of its window (NodeWindow, src/nlp/target_windows.*; by
+// default every node, n = 4 + K everywhere) and its defect rows on the segments between them.
+// g is segment-major: g = [d^0; ...; d^{S-1}], d^s = [uav rows N, E, V, psi; U_t of the targets
+// modelled on both of its nodes],
 // followed by the path rows (inequalities): every zone at nodes 1..S (node 0 is the fixed
 // start, checked by the scenario loader), every zone at each segment's collocation point, and
 // a recovery row at nodes 1..S, of which the parameters make one binding (the node where the
@@ -31,6 +34,16 @@ struct QuantitySizes {
   double bank_rad = 1.0;
 };
 
+// The nodes first .. last (inclusive) on which a target's uncertainty is a state of the NLP;
+// empty (last < first + 1) when it is never one.
+struct NodeWindow {
+  int first = 0;
+  int last = -1;
+  bool empty() const { return last <= first; }
+  bool holds_node(int node) const { return !empty() && node >= first && node <= last; }
+  bool holds_segment(int segment) const { return !empty() && segment >= first && segment < last; }
+};
+
 class Layout {
  public:
   static constexpr int kNumUavStates = state::kNumUav;
@@ -44,7 +57,9 @@ class Layout {
   static constexpr int kAccel = input::kAccel;
   static constexpr int kBank = input::kBank;
 
-  Layout(int num_segments, int num_modelled_targets, int num_zones = 0, bool recovery = false);
+  // `windows`: one per modelled target, or empty for every target on every node.
+  Layout(int num_segments, int num_modelled_targets, int num_zones = 0, bool recovery = false,
+         std::vector<NodeWindow> windows = {});
 
   // The sizes of the NLP a scenario would give, in floating point so that a scenario too large
   // for int indices can be measured (and refused) before a Layout is made.
@@ -60,33 +75,57 @@ class Layout {
   int num_segments() const { return num_segments_; }
   int num_nodes() const { return num_segments_ + 1; }
   int num_modelled_targets() const { return num_modelled_targets_; }
-  int num_states() const { return kNumUavStates + num_modelled_targets_; }  // n
-  int node_size() const { return num_states() + kNumInputs; }               // n + m
-  int num_variables() const { return num_nodes() * node_size(); }
+  // The model's state count n = 4 + K; a node holds node_states(j) <= n of them.
+  int num_states() const { return kNumUavStates + num_modelled_targets_; }
+  // Every target on every node (no windows, or windows that span the horizon).
+  bool full() const { return full_; }
+  const NodeWindow& window(int target) const { return windows_[static_cast<unsigned>(target)]; }
+  const std::vector<NodeWindow>& windows() const { return windows_; }
+  int node_states(int node) const { return node_size(node) - kNumInputs; }
+  int node_size(int node) const { return node_begin(node + 1) - node_begin(node); }
+  int node_size() const { return num_states() + kNumInputs; }  // n + m, of a full layout
+  int num_variables() const { return node_begin_.back(); }
   int num_zones() const { return num_zones_; }
   bool has_recovery() const { return recovery_; }
-  int num_defects() const { return num_segments_ * num_states(); }
+  int num_defects() const { return segment_begin_.back(); }
   int num_path_rows() const {
     return 2 * num_segments_ * num_zones_ + (recovery_ ? num_segments_ : 0);
   }
   int num_constraints() const { return num_defects() + num_path_rows(); }
 
-  // Index in z.
-  int state(int node, int i) const { return node * node_size() + i; }
-  int input(int node, int i) const { return node * node_size() + num_states() + i; }
-  int uncertainty(int node, int target) const { return state(node, kNumUavStates + target); }
-
-  // Node j's values in z are the node_size() entries from state(j, 0) on (node-major); a
-  // segment's defects in g the num_states() rows from defect_row(s, 0) on.
-  int node_begin(int node) const { return state(node, 0); }
-  int segment_begin(int segment) const { return defect_row(segment, 0); }
-
-  // Row in g.
-  int defect_row(int segment, int i) const { return segment * num_states() + i; }
-  int uav_rows(int segment) const { return defect_row(segment, 0); }  // first of 4 rows
-  int target_row(int segment, int target) const {
-    return defect_row(segment, kNumUavStates + target);
+  // Index in z; state(j, i) of an uncertainty (i >= 4) that node j does not hold is -1.
+  int state(int node, int i) const {
+    return i < kNumUavStates ? node_begin(node) + i : uncertainty(node, i - kNumUavStates);
   }
+  int input(int node, int i) const { return node_begin(node + 1) - kNumInputs + i; }
+  int uncertainty(int node, int target) const {
+    return uncertainty_index_[static_cast<unsigned>(node * num_modelled_targets_ + target)];
+  }
+  bool holds(int node, int i) const { return state(node, i) >= 0; }
+
+  // Node j's values in z are the node_size(j) entries from node_begin(j) on (node-major); a
+  // segment's defects in g the segment_rows(s) rows from segment_begin(s) on.
+  int node_begin(int node) const { return node_begin_[static_cast<unsigned>(node)]; }
+  int segment_begin(int segment) const { return segment_begin_[static_cast<unsigned>(segment)]; }
+  int segment_rows(int segment) const {
+    return segment_begin(segment + 1) - segment_begin(segment);
+  }
+
+  // Row in g; defect_row(s, i) of a target (i >= 4) not modelled on segment s is -1.
+  int defect_row(int segment, int i) const {
+    return i < kNumUavStates ? segment_begin(segment) + i : target_row(segment, i - kNumUavStates);
+  }
+  int uav_rows(int segment) const { return segment_begin(segment); }  // first of 4 rows
+  int target_row(int segment, int target) const {
+    return target_row_[static_cast<unsigned>(segment * num_modelled_targets_ + target)];
+  }
+  // The targets modelled on segment s (both of its nodes), in target order.
+  const std::vector<int>& segment_targets(int segment) const {
+    return segment_targets_[static_cast<unsigned>(segment)];
+  }
+
+  // Writes the states of the model's full state x (n entries) that node j holds into z.
+  void set_node_states(int node, const Eigen::VectorXd& x, Eigen::VectorXd& z) const;
   bool is_defect_row(int g_row) const { return g_row < num_defects(); }
   int zone_node_row(int node, int zone) const {  // node 1..S
     return num_defects() + (node - 1) * num_zones_ + zone;
@@ -108,8 +147,9 @@ class Layout {
   // the last node those rows touch. Ordered by stage the KKT matrix is block-tridiagonal, and
   // every leading block is itself a KKT matrix with a full-rank Jacobian (node 0's fixed
   // states leave stage 0 with only its inputs, so segment 0's defects could not go there).
+  // With windows the stages differ in size: each holds only its node's modelled targets.
   int num_stages() const { return num_nodes(); }
-  int variable_stage(int z_index) const { return z_index / node_size(); }
+  int variable_stage(int z_index) const;
   // A path row joins the stage of the last node it touches, as a defect does.
   int constraint_stage(int g_row) const;
 
@@ -144,6 +184,13 @@ class Layout {
   int num_modelled_targets_;
   int num_zones_;
   bool recovery_;
+  std::vector<NodeWindow> windows_;
+  bool full_ = true;
+  std::vector<int> node_begin_;     // S + 2 entries: node j's first index in z; the last, |z|
+  std::vector<int> segment_begin_;  // S + 1 entries: segment s's first defect row; the last, all
+  std::vector<int> uncertainty_index_;  // (S + 1) x K, -1 where not modelled
+  std::vector<int> target_row_;         // S x K, -1 where not modelled
+  std::vector<std::vector<int>> segment_targets_;
 };
 
 }  // namespace iceplan

@@ -1,13 +1,18 @@
 // The offline solve in passes (iceplan/solve.hpp says which): the one place that re-solves.
+#include <algorithm>
 #include <chrono>
 #include <string>
 
+#include "iceplan/dynamics.hpp"
+#include "iceplan/simulate.hpp"
 #include "iceplan/solve.hpp"
 #include "nlp/coarse_to_fine.hpp"
+#include "nlp/initial_guess.hpp"
 #include "nlp/layout.hpp"
 #include "nlp/memory_estimate.hpp"
 #include "nlp/mesh_refinement.hpp"
 #include "nlp/plan_interpolation.hpp"
+#include "nlp/target_windows.hpp"
 
 namespace iceplan {
 namespace {
@@ -89,17 +94,126 @@ std::vector<IpoptOption> refined_pass_options(const Scenario& scenario) {
   return {IpoptOption{"mu_strategy", std::string("adaptive")}};
 }
 
-// Pass 3: mesh refinement, from `plan` (pass 2's).
-Solution refine(const Scenario& scenario, const SolveOptions& options, Solution plan) {
+// `next` solved from `plan` (of `from`, over the same horizon) interpolated: a pass on another
+// mesh or with other windows.
+Solution resolve(const Scenario& next, const Scenario& from, const Solution& plan,
+                 const SolveOptions& options) {
+  Planner planner(next, options);
+  WarmStart start;
+  start.z = interpolate_plan(from, plan, next, planner.layout());
+  return planner.solve(next, &start, refined_pass_options(next));
+}
+
+// The route the first pass flew, kept by every later plan.
+void carry_route(Solution& from, Solution& to) {
+  to.route = std::move(from.route);
+  to.route_start_inputs = std::move(from.route_start_inputs);
+  to.route_start_mesh = from.route_start_mesh;
+}
+
+// The UAV's states at the nodes of the RK4 flight of `plan` (planner's model).
+Eigen::MatrixXd flown_nodes(const Scenario& scenario, const Solution& plan) {
+  ContinuousModel model = planner_model(scenario);
+  model.targets.clear();
+  const Eigen::VectorXd x0 = plan.states.row(0).leftCols(state::kNumUav).transpose();
+  const Trajectory flown = simulate_inputs(model, x0, plan.inputs, plan.mesh);
+  Eigen::MatrixXd nodes(plan.num_nodes(), state::kNumUav);
+  for (int j = 0; j < plan.num_nodes(); ++j)
+    nodes.row(j) = flown.states.row(j * kSimulationSubsteps);
+  return nodes;
+}
+
+// Re-solves with wider windows while the flight of `best` brings the UAV near a target outside
+// its window (beta above the tolerance there): at most kMaxWindowWidenings times. A re-solve that
+// fails leaves `best` as it was.
+constexpr int kMaxWindowWidenings = 2;
+// Returns whether `best` is a widened pass's plan.
+bool hold_windows(Scenario& current, Solution& best, const SolveOptions& options,
+                  SolveSummary& totals, TargetWindowsRecord& record,
+                  std::vector<MeshPass>& passes) {
+  bool widened_any = false;
+  for (int attempt = 0; attempt < kMaxWindowWidenings && best.summary.solved; ++attempt) {
+    const WindowWidening widening = widen_windows(current, best.mesh, flown_nodes(current, best));
+    if (widening.targets.empty()) break;
+    Scenario next = current;
+    next.uncertainty_windows_s = widening.spans;
+    Solution widened = resolve(next, current, best, options);
+    add_totals(widened.summary, totals);
+    passes.push_back(mesh_pass(next, widened, widened.summary));
+    passes.back().kind = "windows";
+    if (!widened.summary.solved) break;
+    carry_route(best, widened);
+    best = std::move(widened);
+    current = std::move(next);
+    ++record.widenings;
+    widened_any = true;
+  }
+  return widened_any;
+}
+
+// Pass 2 with solver.target_windows: the start (the route's, or the scenario's guess) made on the
+// full model, each target's window where that start brings the UAV near it, and the windowed NLP
+// solved from the start.
+Solution solve_windowed(const Scenario& scenario, const SolveOptions& options, Scenario& windowed) {
+  const Layout full(scenario.horizon.segments, scenario.num_modelled_targets(),
+                    static_cast<int>(scenario.zones.size()), scenario.recovery.has_value());
+  std::optional<Route> route;
+  if (options.start_index == 0 && scenario.initial_guess == InitialGuessKind::kRoute) {
+    route = plan_route(scenario);
+  }
+  const Eigen::VectorXd guess =
+      initial_guess(scenario, full, options.start_index, route ? &*route : nullptr);
+  const Eigen::MatrixXd states = full_states(scenario, full, guess);
+  const Mesh mesh = scenario.horizon.node_mesh();
+  windowed = scenario;
+  windowed.uncertainty_windows_s = spans_from_flight(scenario, mesh, states);
+  Planner planner(windowed, options);
+  const Layout& layout = planner.layout();
+  WarmStart start;
+  start.z = Eigen::VectorXd::Zero(layout.num_variables());
+  for (int j = 0; j < layout.num_nodes(); ++j) {
+    layout.set_node_states(j, states.row(j).transpose(), start.z);
+    for (int i = 0; i < Layout::kNumInputs; ++i)
+      start.z[layout.input(j, i)] = guess[full.input(j, i)];
+  }
+  Solution plan = planner.solve(windowed, &start, refined_pass_options(scenario));
+  if (route) {
+    plan.route = std::move(route);
+    plan.route_start_inputs.resize(full.num_nodes(), Layout::kNumInputs);
+    for (int j = 0; j < full.num_nodes(); ++j) {
+      for (int i = 0; i < Layout::kNumInputs; ++i) {
+        plan.route_start_inputs(j, i) = guess[full.input(j, i)];
+      }
+    }
+    plan.route_start_mesh = mesh;
+  }
+  return plan;
+}
+
+bool uses_windows(const Scenario& scenario) {
+  return scenario.solver.target_windows && scenario.num_modelled_targets() > 0 &&
+         !scenario.solver.coarse_to_fine;
+}
+
+// Pass 3: mesh refinement, from `plan` (pass 2's, solved on `solved_on`), each refined pass's
+// windows held (hold_windows) before its flight is checked.
+Solution refine(const Scenario& scenario, const Scenario& solved_on, const SolveOptions& options,
+                Solution plan, SolveSummary totals, std::optional<TargetWindowsRecord> windows) {
   MeshRefinement refinement;
   refinement.tolerance_m = scenario.horizon.max_deviation_m;
   refinement.max_passes = scenario.horizon.max_refinement_passes;
-  SolveSummary totals = plan.summary;
-  Scenario current = scenario;
+  const bool refining = scenario.horizon.mesh == MeshKind::kRefined;
+  Scenario current = solved_on;
   Solution best = std::move(plan);
   refinement.passes.push_back(mesh_pass(current, best, best.summary));
-  while (true) {
-    const MeshPass& last = refinement.passes.back();
+  const auto held = [&] {
+    if (windows && hold_windows(current, best, options, totals, *windows, refinement.passes)) {
+      refinement.returned_pass = static_cast<int>(refinement.passes.size()) - 1;
+    }
+  };
+  held();
+  while (refining) {
+    const MeshPass& last = refinement.passes[static_cast<std::size_t>(refinement.returned_pass)];
     if (!best.summary.solved) {
       refinement.stop_reason = "pass_failed";
       break;
@@ -109,33 +223,33 @@ Solution refine(const Scenario& scenario, const SolveOptions& options, Solution 
       refinement.stop_reason = "within_tolerance";
       break;
     }
-    if (static_cast<int>(refinement.passes.size()) > refinement.max_passes) {
+    const auto refined_passes =
+        std::count_if(refinement.passes.begin(), refinement.passes.end(),
+                      [](const MeshPass& p) { return p.kind == "refined"; });
+    if (refined_passes >= refinement.max_passes) {
       refinement.stop_reason = "max_passes";
       break;
     }
     const std::vector<int> pieces = refinement_pieces(segment_errors(current, best),
                                                       last.max_deviation_m, refinement.tolerance_m);
-    const Scenario next = on_mesh(scenario, best.mesh.split(pieces));
+    const Scenario next = on_mesh(current, best.mesh.split(pieces));
     if (!memory_within_limit(next)) {
       refinement.stop_reason = "memory";
       break;
     }
-    Planner planner(next, options);
-    WarmStart start;
-    start.z = interpolate_plan(current, best, next, planner.layout());
-    Solution refined = planner.solve(next, &start, refined_pass_options(scenario));
+    Solution refined = resolve(next, current, best, options);
     add_totals(refined.summary, totals);
     refinement.passes.push_back(mesh_pass(next, refined, refined.summary));
+    refinement.passes.back().kind = "refined";
     if (!refined.summary.solved) {
       refinement.stop_reason = "pass_failed";
       break;
     }
-    refined.route = std::move(best.route);
-    refined.route_start_inputs = std::move(best.route_start_inputs);
-    refined.route_start_mesh = best.route_start_mesh;
+    carry_route(best, refined);
     best = std::move(refined);
     current = next;
     refinement.returned_pass = static_cast<int>(refinement.passes.size()) - 1;
+    held();
   }
   // The returned plan's own record, with the counts and times of every pass.
   SolveSummary summary = best.summary;
@@ -149,7 +263,21 @@ Solution refine(const Scenario& scenario, const SolveOptions& options, Solution 
   summary.factorization_wall_time_s = totals.factorization_wall_time_s;
   summary.linear_solve_wall_time_s = totals.linear_solve_wall_time_s;
   summary.coarse_solve = totals.coarse_solve;
-  summary.mesh_refinement = std::move(refinement);
+  if (refining) summary.mesh_refinement = std::move(refinement);
+  if (windows) {
+    const Layout layout(current.horizon.segments, current.num_modelled_targets(),
+                        static_cast<int>(current.zones.size()), current.recovery.has_value(),
+                        node_windows(current));
+    windows->spans_s = current.uncertainty_windows_s;
+    long long modelled = 0;
+    for (int j = 0; j < layout.num_nodes(); ++j) {
+      const int here = layout.node_states(j) - Layout::kNumUavStates;
+      modelled += here;
+      windows->max_targets_per_node = std::max(windows->max_targets_per_node, here);
+    }
+    windows->mean_targets_per_node = static_cast<double>(modelled) / layout.num_nodes();
+    summary.target_windows = std::move(windows);
+  }
   best.summary = std::move(summary);
   return best;
 }
@@ -157,9 +285,16 @@ Solution refine(const Scenario& scenario, const SolveOptions& options, Solution 
 }  // namespace
 
 Solution solve(const Scenario& scenario, const SolveOptions& options, Planner* planner) {
+  if (uses_windows(scenario)) {
+    Scenario windowed;
+    Solution plan = solve_windowed(scenario, options, windowed);
+    const SolveSummary totals = plan.summary;
+    return refine(scenario, windowed, options, std::move(plan), totals, TargetWindowsRecord{});
+  }
   Solution plan = solve_own_grid(scenario, options, planner);
   if (scenario.horizon.mesh != MeshKind::kRefined) return plan;
-  return refine(scenario, options, std::move(plan));
+  const SolveSummary totals = plan.summary;
+  return refine(scenario, scenario, options, std::move(plan), totals, std::nullopt);
 }
 
 }  // namespace iceplan

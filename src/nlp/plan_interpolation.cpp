@@ -60,11 +60,11 @@ Eigen::VectorXd interpolate_plan(const Scenario& from, const Solution& plan, con
         : tau == 1.0
             ? Eigen::RowVectorXd(plan.inputs.row(k + 1))
             : Eigen::RowVectorXd((1 - tau) * plan.inputs.row(k) + tau * plan.inputs.row(k + 1));
-    for (int i = 0; i < to_layout.num_states(); ++i) z[to_layout.state(j, i)] = x[i];
+    to_layout.set_node_states(j, x, z);
     for (int i = 0; i < Layout::kNumInputs; ++i) z[to_layout.input(j, i)] = u[i];
   }
   const Eigen::VectorXd x0 = start_state(to, to_layout.num_modelled_targets());
-  for (int i = 0; i < to_layout.num_states(); ++i) z[to_layout.state(0, i)] = x0[i];
+  to_layout.set_node_states(0, x0, z);
   return z;
 }
 

@@ -43,6 +43,9 @@ WarmStart shift_plan(const CollocationNlp& nlp, const Solution& previous, int el
   if (previous.num_segments != S || previous.z.size() != layout.num_variables() || e < 0 || e > S) {
     throw std::invalid_argument("shifted_start: previous plan of another shape");
   }
+  if (!layout.full()) {  // online plans model every target on every node
+    throw std::invalid_argument("shifted_start: a windowed NLP cannot be shifted");
+  }
   const int n = layout.num_states();
   const int node_size = layout.node_size();
   // Node `from`'s block of one z-shaped vector into node `to`'s of another; likewise a

@@ -17,6 +17,7 @@
 #include "nlp/initial_guess.hpp"
 #include "nlp/memory_estimate.hpp"
 #include "nlp/shifted_start.hpp"
+#include "nlp/target_windows.hpp"
 
 namespace iceplan {
 namespace {
@@ -289,11 +290,9 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
     // Ipopt stopped before it had a point (invalid option, setup failure): report the start.
     solution.z = start_z;
   }
-  solution.states.resize(layout.num_nodes(), layout.num_states());
+  solution.states = full_states(scenario, layout, solution.z);
   solution.inputs.resize(layout.num_nodes(), Layout::kNumInputs);
   for (int j = 0; j < layout.num_nodes(); ++j) {
-    for (int i = 0; i < layout.num_states(); ++i)
-      solution.states(j, i) = solution.z[layout.state(j, i)];
     for (int i = 0; i < Layout::kNumInputs; ++i)
       solution.inputs(j, i) = solution.z[layout.input(j, i)];
   }

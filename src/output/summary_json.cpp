@@ -199,7 +199,8 @@ nlohmann::json solve_summary_json(const Scenario& scenario, const Solution& solu
     const MeshRefinement& m = *s.mesh_refinement;
     nlohmann::json passes = nlohmann::json::array();
     for (const MeshPass& p : m.passes) {
-      passes.push_back({{mr::kSegments, p.segments},
+      passes.push_back({{mr::kKind, p.kind},
+                        {mr::kSegments, p.segments},
                         {mr::kShortest_s, p.shortest_s},
                         {mr::kLongest_s, p.longest_s},
                         {mr::kStatus, p.status},
@@ -211,6 +212,20 @@ nlohmann::json solve_summary_json(const Scenario& scenario, const Solution& solu
     j[mr::kObject] = {{mr::kTolerance_m, m.tolerance_m},          {mr::kMaxPasses, m.max_passes},
                       {mr::kWithinTolerance, m.within_tolerance}, {mr::kStopReason, m.stop_reason},
                       {mr::kReturnedPass, m.returned_pass},       {mr::kPasses, passes}};
+  }
+  if (s.target_windows) {
+    namespace tw = key::target_windows;
+    const TargetWindowsRecord& w = *s.target_windows;
+    nlohmann::json windows = nlohmann::json::array();
+    for (std::size_t t = 0; t < w.spans_s.size() && t < scenario.targets.size(); ++t) {
+      windows.push_back({{tw::kTarget, scenario.targets[t].name},
+                         {tw::kFrom_s, w.spans_s[t].from_s},
+                         {tw::kTo_s, w.spans_s[t].to_s}});
+    }
+    j[tw::kObject] = {{tw::kWindows, windows},
+                      {tw::kWidenings, w.widenings},
+                      {tw::kMeanTargetsPerNode, w.mean_targets_per_node},
+                      {tw::kMaxTargetsPerNode, w.max_targets_per_node}};
   }
   j[key::kRk4MaxPositionDeviation_m] = report.rk4_max_position_deviation_m;
   if (solution.route) {

@@ -119,7 +119,7 @@ inline constexpr const char* kSegmentLength_s = "segment_length_s";
 inline constexpr const char* kMesh = "mesh";
 inline constexpr const char* kNodes = "nodes";
 }  // namespace horizon
-// horizon.mesh: refined, an object of these members; each entry of passes has kSegments,
+// horizon.mesh: refined, an object of these members; each entry of passes has kKind, kSegments,
 // kShortest_s, kLongest_s, kStatus, kIterations, kWallTime_s, kMaxDeviation_m and
 // kWorstSegmentError_m.
 namespace mesh_refinement {
@@ -130,6 +130,7 @@ inline constexpr const char* kWithinTolerance = "within_tolerance";
 inline constexpr const char* kStopReason = "stop_reason";
 inline constexpr const char* kReturnedPass = "returned_pass";
 inline constexpr const char* kPasses = "passes";
+inline constexpr const char* kKind = "kind";  // first | refined | windows
 inline constexpr const char* kSegments = "segments";
 inline constexpr const char* kShortest_s = "shortest_s";
 inline constexpr const char* kLongest_s = "longest_s";
@@ -139,6 +140,18 @@ inline constexpr const char* kWallTime_s = "wall_time_s";
 inline constexpr const char* kMaxDeviation_m = "max_deviation_m";
 inline constexpr const char* kWorstSegmentError_m = "worst_segment_error_m";
 }  // namespace mesh_refinement
+// solver.target_windows, an object of these members; windows has one {from_s, to_s} per
+// modelled target (to_s <= from_s: never modelled).
+namespace target_windows {
+inline constexpr const char* kObject = "target_windows";
+inline constexpr const char* kWindows = "windows";
+inline constexpr const char* kTarget = "target";
+inline constexpr const char* kFrom_s = "from_s";
+inline constexpr const char* kTo_s = "to_s";
+inline constexpr const char* kWidenings = "widenings";
+inline constexpr const char* kMeanTargetsPerNode = "mean_targets_per_node";
+inline constexpr const char* kMaxTargetsPerNode = "max_targets_per_node";
+}  // namespace target_windows
 // Every position is written as north_m/east_m and, when the scenario has geo:, also as
 // lat_deg/lon_deg: the same point of the tangent plane (iceplan/geo.hpp), as the exporters
 // place it.

@@ -121,11 +121,11 @@ constexpr std::array<std::string_view, 2> kTargetsFromKeys = {"file", "name_prop
 constexpr std::array<std::string_view, 4> kObjectiveKeys = {"kind", "weights", "exponential_k",
                                                             "weights_by_kind"};
 constexpr std::array<std::string_view, 3> kWeightKeys = {"target", "accel", "bank"};
-constexpr std::array<std::string_view, 10> kSolverKeys = {
+constexpr std::array<std::string_view, 11> kSolverKeys = {
     "hessian",        "linear_solver", "tol",
     "max_iter",       "max_memory_mb", "scaling",
     "coarse_to_fine", "starts",        "uncertainty_nonnegative",
-    "ipopt"};
+    "target_windows", "ipopt"};
 constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
 constexpr std::array<std::string_view, 2> kPlannerKeys = {"targets", "wind"};
 constexpr std::array<std::string_view, 4> kGeoKeys = {"origin_lat_deg", "origin_lon_deg",
@@ -371,6 +371,7 @@ SolverSettings read_solver(const Value& value) {
   solver.starts = map["starts"].integer_or(solver.starts, kAnyNumber);
   solver.uncertainty_nonnegative =
       map["uncertainty_nonnegative"].boolean_or(solver.uncertainty_nonnegative);
+  solver.target_windows = map["target_windows"].boolean_or(true);
   const Map ipopt = map["ipopt"].free_map("a map of Ipopt option names to values");
   for (const auto& [name, option] : ipopt.entries()) {
     solver.ipopt.push_back(IpoptOption{name, read_ipopt_value(option)});

@@ -11,6 +11,7 @@
 #include "iceplan/solve.hpp"
 #include "nlp/initial_guess.hpp"
 #include "nlp/layout.hpp"
+#include "nlp/target_windows.hpp"
 #include "support/test_scenarios.hpp"
 
 namespace iceplan {
@@ -26,6 +27,7 @@ std::string read_file(const std::filesystem::path& path) {
 struct Instance {
   ObjectiveKind kind;
   bool refined;  // segments of 0.5, 1.25, 0.75 and 1.5 s: node-weighted terms, per-segment T
+  bool windowed = false;  // each target modelled on part of the horizon (solver.target_windows)
 };
 
 class DerivativeCheckerTest : public ::testing::TestWithParam<Instance> {};
@@ -36,6 +38,7 @@ TEST_P(DerivativeCheckerTest, ReportsNoErrors) {
   // Zones (static and moving) and the recovery: every path row is checked too.
   Scenario s = testing::with_zones(testing::small_scenario(GetParam().kind, 4, 2));
   if (GetParam().refined) s.horizon.refined_node_times_s = {0.0, 0.5, 1.75, 2.5, 4.0};
+  if (GetParam().windowed) s.uncertainty_windows_s = {{1.5, 4.0}, {0.0, 2.5}};
   s.targets[0].north_m = 20.0, s.targets[0].east_m = 40.0;
   s.targets[1].north_m = 35.0, s.targets[1].east_m = 20.0;
   s.objective.weights = {1.0, 1.0, 1.0};
@@ -44,7 +47,7 @@ TEST_P(DerivativeCheckerTest, ReportsNoErrors) {
   const std::filesystem::path log =
       std::filesystem::temp_directory_path() /
       ("iceplan_derivative_checker_" + std::string(to_string(GetParam().kind)) +
-       (GetParam().refined ? "_refined" : "") + ".txt");
+       (GetParam().refined ? "_refined" : "") + (GetParam().windowed ? "_windows" : "") + ".txt");
   SolveOptions options;
   options.print_log = false;
   options.extra_ipopt_options = {{"derivative_test", std::string("second-order")},
@@ -54,7 +57,7 @@ TEST_P(DerivativeCheckerTest, ReportsNoErrors) {
                                  {"file_print_level", 5}};
   Planner planner(s, options);
   const Layout layout(s.horizon.segments, s.num_modelled_targets(),
-                      static_cast<int>(s.zones.size()), s.recovery.has_value());
+                      static_cast<int>(s.zones.size()), s.recovery.has_value(), node_windows(s));
   WarmStart start;
   start.z = straight_flight_guess(s, layout);
   std::mt19937 rng(5);
@@ -79,10 +82,12 @@ INSTANTIATE_TEST_SUITE_P(EveryObjective, DerivativeCheckerTest,
                                            Instance{ObjectiveKind::kExponential, false},
                                            Instance{ObjectiveKind::kUncertainty, false},
                                            Instance{ObjectiveKind::kQuadratic, true},
-                                           Instance{ObjectiveKind::kUncertainty, true}),
+                                           Instance{ObjectiveKind::kUncertainty, true},
+                                           Instance{ObjectiveKind::kUncertainty, false, true}),
                          [](const ::testing::TestParamInfo<Instance>& param_info) {
                            return std::string(to_string(param_info.param.kind)) +
-                                  (param_info.param.refined ? "_refined_mesh" : "");
+                                  (param_info.param.refined ? "_refined_mesh" : "") +
+                                  (param_info.param.windowed ? "_windows" : "");
                          });
 
 }  // namespace

@@ -25,7 +25,8 @@ constexpr double kTolerance = 1e-6;  // as the kernel tests: central differences
 struct Instance {
   ObjectiveKind kind;
   int num_targets;
-  bool refined = false;  // segments of 0.4, 1.1 and 1.5 s (horizon.mesh: refined's node times)
+  bool refined = false;   // segments of 0.4, 1.1 and 1.5 s (horizon.mesh: refined's node times)
+  bool windowed = false;  // target 0 on nodes 1 .. 3, target 1 on 0 .. 2 (solver.target_windows)
 };
 
 class AssembledNlpTest : public ::testing::TestWithParam<Instance> {
@@ -40,6 +41,7 @@ class AssembledNlpTest : public ::testing::TestWithParam<Instance> {
     s.planner.targets_constant_velocity = true;
     for (Target& t : s.targets) t.drift_north_mps = 1.2, t.drift_east_mps = -0.8;
     if (instance.refined) s.horizon.refined_node_times_s = {0.0, 0.4, 1.5, 3.0};
+    if (instance.windowed) s.uncertainty_windows_s = {{1.2, 3.0}, {0.0, 1.5}};
     return s;
   }
 
@@ -56,7 +58,9 @@ class AssembledNlpTest : public ::testing::TestWithParam<Instance> {
       z[l.state(j, Layout::kHeading)] += 0.3 * unit(rng);
       z[l.input(j, Layout::kAccel)] = 2 * unit(rng);
       z[l.input(j, Layout::kBank)] = 0.4 * unit(rng);
-      for (int t = 0; t < l.num_modelled_targets(); ++t) z[l.uncertainty(j, t)] += 10 * unit(rng);
+      for (int t = 0; t < l.num_modelled_targets(); ++t) {
+        if (l.uncertainty(j, t) >= 0) z[l.uncertainty(j, t)] += 10 * unit(rng);
+      }
     }
     return z;
   }
@@ -155,11 +159,14 @@ INSTANTIATE_TEST_SUITE_P(ObjectivesAndTargetCounts, AssembledNlpTest,
                                            Instance{ObjectiveKind::kUncertainty, 1},
                                            Instance{ObjectiveKind::kUncertainty, 4},
                                            Instance{ObjectiveKind::kQuadratic, 2, true},
-                                           Instance{ObjectiveKind::kUncertainty, 2, true}),
+                                           Instance{ObjectiveKind::kUncertainty, 2, true},
+                                           Instance{ObjectiveKind::kUncertainty, 2, false, true},
+                                           Instance{ObjectiveKind::kUncertainty, 2, true, true}),
                          [](const ::testing::TestParamInfo<Instance>& param_info) {
                            return std::string(to_string(param_info.param.kind)) + "_K" +
                                   std::to_string(param_info.param.num_targets) +
-                                  (param_info.param.refined ? "_refined_mesh" : "");
+                                  (param_info.param.refined ? "_refined_mesh" : "") +
+                                  (param_info.param.windowed ? "_windows" : "");
                          });
 
 TEST(Layout, NodeMajorIndicesAndSegmentRows) {

@@ -279,7 +279,8 @@ TEST_F(ShiftedWarmStart, TranslateMovesNorthEastByTheNodeZeroOffset) {
         << j;
     // Nothing else moves: speed, heading, uncertainty and the inputs are kCopy's.
     for (int i = Layout::kSpeed; i < layout.node_size(); ++i) {
-      EXPECT_EQ(moved.z[layout.state(j, i)], copy.z[layout.state(j, i)]) << j << ", " << i;
+      const int index = layout.node_begin(j) + i;
+      EXPECT_EQ(moved.z[index], copy.z[index]) << j << ", " << i;
     }
   }
   // The UAV kinematics are translation-invariant, so the defects of the segments between

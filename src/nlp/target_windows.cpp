@@ -1,0 +1,117 @@
+#include "nlp/target_windows.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "iceplan/dynamics.hpp"
+#include "route/uncertainty_growth.hpp"
+
+namespace iceplan {
+namespace {
+
+// beta of target t at node j of `states`, in the planner's beliefs of its motion.
+double beta_at(const TargetMotion& target, const Eigen::MatrixXd& states, int node, double t_s) {
+  const double rho = std::hypot(states(node, state::kNorth) - target.north_at(t_s),
+                                states(node, state::kEast) - target.east_at(t_s));
+  return target.uncertainty.b * std::exp(-target.uncertainty.k * rho);
+}
+
+double beta_threshold(const Mesh& mesh) { return kWindowBetaTolerance / mesh.duration_s(); }
+
+TimeSpan padded(double from_s, double to_s, const Mesh& mesh) {
+  return {std::max(0.0, from_s - kWindowPadding_s),
+          std::min(mesh.duration_s(), to_s + kWindowPadding_s)};
+}
+
+TimeSpan merged(const TimeSpan& a, const TimeSpan& b) {
+  if (a.empty()) return b;
+  if (b.empty()) return a;
+  return {std::min(a.from_s, b.from_s), std::max(a.to_s, b.to_s)};
+}
+
+}  // namespace
+
+double free_uncertainty_at(const UncertaintyModel& model, double u0, double elapsed_s) {
+  return route::free_uncertainty(model, u0, elapsed_s);
+}
+
+std::vector<NodeWindow> node_windows(const Scenario& scenario) {
+  if (scenario.uncertainty_windows_s.empty()) return {};
+  const Mesh mesh = scenario.horizon.node_mesh();
+  std::vector<NodeWindow> windows;
+  for (const TimeSpan& span : scenario.uncertainty_windows_s) {
+    NodeWindow w;
+    if (!span.empty()) {
+      // The nodes within the span, and one more on each side: the window's ends are nodes.
+      w.first = std::max(0, mesh.segment_at(span.from_s));
+      w.last = std::min(mesh.num_segments(), mesh.segment_at(span.to_s) + 1);
+    }
+    windows.push_back(w);
+  }
+  return windows;
+}
+
+std::vector<TimeSpan> spans_from_flight(const Scenario& scenario, const Mesh& mesh,
+                                        const Eigen::MatrixXd& states) {
+  const std::vector<TargetMotion> beliefs = planner_targets(scenario);
+  const double threshold = beta_threshold(mesh);
+  std::vector<TimeSpan> spans(static_cast<std::size_t>(scenario.num_modelled_targets()));
+  for (std::size_t t = 0; t < spans.size(); ++t) {
+    for (int j = 0; j < mesh.num_nodes(); ++j) {
+      if (beta_at(beliefs[t], states, j, mesh.time_s(j)) > threshold) {
+        spans[t] = merged(spans[t], padded(mesh.time_s(j), mesh.time_s(j), mesh));
+      }
+    }
+  }
+  return spans;
+}
+
+WindowWidening widen_windows(const Scenario& scenario, const Mesh& mesh,
+                             const Eigen::MatrixXd& states) {
+  WindowWidening widening;
+  widening.spans = scenario.uncertainty_windows_s;
+  if (widening.spans.empty()) return widening;
+  const std::vector<NodeWindow> windows = node_windows(scenario);
+  const std::vector<TargetMotion> beliefs = planner_targets(scenario);
+  const double threshold = beta_threshold(mesh);
+  for (std::size_t t = 0; t < windows.size(); ++t) {
+    bool widened = false;
+    for (int j = 0; j < mesh.num_nodes(); ++j) {
+      if (windows[t].holds_node(j)) continue;
+      if (beta_at(beliefs[t], states, j, mesh.time_s(j)) > threshold) {
+        widening.spans[t] = merged(widening.spans[t], padded(mesh.time_s(j), mesh.time_s(j), mesh));
+        widened = true;
+      }
+    }
+    if (widened) widening.targets.push_back(static_cast<int>(t));
+  }
+  return widening;
+}
+
+Eigen::MatrixXd full_states(const Scenario& scenario, const Layout& layout,
+                            const Eigen::VectorXd& z) {
+  const Mesh mesh = scenario.horizon.node_mesh();
+  const std::vector<TargetMotion> beliefs = planner_targets(scenario);
+  Eigen::MatrixXd states(layout.num_nodes(), layout.num_states());
+  for (int j = 0; j < layout.num_nodes(); ++j) {
+    for (int i = 0; i < Layout::kNumUavStates; ++i) states(j, i) = z[layout.state(j, i)];
+  }
+  for (int t = 0; t < layout.num_modelled_targets(); ++t) {
+    const UncertaintyModel& model = beliefs[static_cast<std::size_t>(t)].uncertainty;
+    const NodeWindow& w = layout.window(t);
+    const int column = Layout::kNumUavStates + t;
+    for (int j = 0; j < layout.num_nodes(); ++j) {
+      if (w.holds_node(j)) {
+        states(j, column) = z[layout.uncertainty(j, t)];
+      } else if (w.empty() || j < w.first) {
+        states(j, column) = free_uncertainty_at(model, model.initial, mesh.time_s(j));
+      } else {
+        states(j, column) = free_uncertainty_at(model, z[layout.uncertainty(w.last, t)],
+                                                mesh.time_s(j) - mesh.time_s(w.last));
+      }
+    }
+  }
+  return states;
+}
+
+}  // namespace iceplan

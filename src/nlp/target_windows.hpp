@@ -1,0 +1,54 @@
+// Targets modelled only where they matter (solver.target_windows). A target's uncertainty U is a
+// state of the NLP only on the nodes of its window: where the UAV comes near enough for
+// beta = b exp(-k rho) to change U. Outside, U follows the closed form of dU/dt = alpha U + gamma
+// (beta = 0): before the window from U(0), fixing U at the window's first node; after it from U at
+// the window's last node, so that the objective's terms there are linear in that one variable.
+// The stage blocks then hold only the targets whose window covers their node, and the cost of an
+// iteration grows with the targets modelled at a time, not with all of them.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "iceplan/scenario.hpp"
+#include "nlp/layout.hpp"
+
+namespace iceplan {
+
+// beta below this along the flight outside a window (per second of horizon: beta H < 1e-3)
+// changes U there by less than a thousandth over the whole horizon.
+inline constexpr double kWindowBetaTolerance = 1e-3;
+// A window reaches this far beyond the nodes where beta exceeds the tolerance, so that a plan
+// that moves its passes a little stays inside it.
+inline constexpr double kWindowPadding_s = 10.0;
+
+// The windows as node ranges of the scenario's mesh, from scenario.uncertainty_windows_s (empty:
+// no windows, every target on every node).
+std::vector<NodeWindow> node_windows(const Scenario& scenario);
+
+// U of target t at time t_s after time t0_s where it was u0, beta = 0 (the closed form).
+double free_uncertainty_at(const UncertaintyModel& model, double u0, double elapsed_s);
+
+// The time spans (seconds) where `states` (one row per node of the mesh: N, E, ...) bring the
+// UAV near each target: where beta (planner's beliefs of the target's motion) exceeds
+// kWindowBetaTolerance / horizon, padded by kWindowPadding_s; merged into one span per target.
+// A target never near gets an empty span.
+std::vector<TimeSpan> spans_from_flight(const Scenario& scenario, const Mesh& mesh,
+                                        const Eigen::MatrixXd& states);
+
+// The targets whose beta exceeds the tolerance on a node outside their window, along `states`
+// (typically the RK4 flight of a plan at its nodes), and the span each then needs: its window
+// widened to cover those nodes (padded). Empty when every window held.
+struct WindowWidening {
+  std::vector<int> targets;
+  std::vector<TimeSpan> spans;  // all targets' spans, the widened ones widened
+};
+WindowWidening widen_windows(const Scenario& scenario, const Mesh& mesh,
+                             const Eigen::MatrixXd& states);
+
+// The model's full state at every node (rows: N, E, V, psi, U_0 .. U_{K-1}) of a z of `layout`:
+// the uncertainties outside their windows from the closed form.
+Eigen::MatrixXd full_states(const Scenario& scenario, const Layout& layout,
+                            const Eigen::VectorXd& z);
+
+}  // namespace iceplan
