@@ -29,7 +29,7 @@ struct CoarseSolve {
 // deviation was largest.
 struct MeshPass {
   // first: the horizon's own mesh; refined: split segments; windows: the same mesh, re-solved
-  // with wider target windows (solver.target_windows).
+  // with wider target windows (solver.target_windows); refined+windows: both in one solve.
   std::string kind = "first";
   int segments = 0;
   double shortest_s = 0.0;  // segment lengths

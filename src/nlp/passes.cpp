@@ -111,44 +111,37 @@ void carry_route(Solution& from, Solution& to) {
   to.route_start_mesh = from.route_start_mesh;
 }
 
-// The UAV's states at the nodes of the RK4 flight of `plan` (planner's model).
+// The states at the nodes of the RK4 flight of `plan` (planner's model), every modelled target's
+// uncertainty with its beta along the flight.
 Eigen::MatrixXd flown_nodes(const Scenario& scenario, const Solution& plan) {
-  ContinuousModel model = planner_model(scenario);
-  model.targets.clear();
-  const Eigen::VectorXd x0 = plan.states.row(0).leftCols(state::kNumUav).transpose();
+  const ContinuousModel model = planner_model(scenario);
+  const Eigen::VectorXd x0 = plan.states.row(0).transpose();
   const Trajectory flown = simulate_inputs(model, x0, plan.inputs, plan.mesh);
-  Eigen::MatrixXd nodes(plan.num_nodes(), state::kNumUav);
+  Eigen::MatrixXd nodes(plan.num_nodes(), x0.size());
   for (int j = 0; j < plan.num_nodes(); ++j)
     nodes.row(j) = flown.states.row(j * kSimulationSubsteps);
   return nodes;
 }
 
-// Re-solves with wider windows while the flight of `best` brings the UAV near a target outside
-// its window (beta above the tolerance there): at most kMaxWindowWidenings times. A re-solve that
-// fails leaves `best` as it was.
-constexpr int kMaxWindowWidenings = 2;
-// Returns whether `best` is a widened pass's plan.
-bool hold_windows(Scenario& current, Solution& best, const SolveOptions& options,
-                  SolveSummary& totals, TargetWindowsRecord& record,
-                  std::vector<MeshPass>& passes) {
-  bool widened_any = false;
-  for (int attempt = 0; attempt < kMaxWindowWidenings && best.summary.solved; ++attempt) {
-    const WindowWidening widening = widen_windows(current, best.mesh, flown_nodes(current, best));
-    if (widening.targets.empty()) break;
-    Scenario next = current;
-    next.uncertainty_windows_s = widening.spans;
-    Solution widened = resolve(next, current, best, options);
-    add_totals(widened.summary, totals);
-    passes.push_back(mesh_pass(next, widened, widened.summary));
-    passes.back().kind = "windows";
-    if (!widened.summary.solved) break;
-    carry_route(best, widened);
-    best = std::move(widened);
-    current = std::move(next);
-    ++record.widenings;
-    widened_any = true;
+// At most this many re-solves on the same mesh only to widen windows (a refined pass widens them
+// too, at no extra solve).
+constexpr int kMaxWindowOnlyPasses = 2;
+
+// `best` with each uncertainty that is about to enter a wider window taken from the flight: the
+// plan's is the closed form there, blind to the pass that made the window widen; the flight's,
+// which sees it, is the better start.
+Solution with_flown_uncertainty(const Solution& best, const Scenario& current,
+                                const WindowWidening& widening, const Eigen::MatrixXd& flown) {
+  Solution start = best;
+  const std::vector<NodeWindow> held = node_windows(current);
+  for (const int t : widening.targets) {
+    const int column = state::kNumUav + t;
+    for (int j = 0; j < best.num_nodes(); ++j) {
+      if (!held[static_cast<std::size_t>(t)].holds_node(j))
+        start.states(j, column) = flown(j, column);
+    }
   }
-  return widened_any;
+  return start;
 }
 
 // Pass 2 with solver.target_windows: the start (the route's, or the scenario's guess) made on the
@@ -206,50 +199,57 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
   Scenario current = solved_on;
   Solution best = std::move(plan);
   refinement.passes.push_back(mesh_pass(current, best, best.summary));
-  const auto held = [&] {
-    if (windows && hold_windows(current, best, options, totals, *windows, refinement.passes)) {
-      refinement.returned_pass = static_cast<int>(refinement.passes.size()) - 1;
-    }
-  };
-  held();
-  while (refining) {
+  int refined_passes = 0, window_only_passes = 0;
+  // After each pass: split where the flight leaves the plan, widen where it comes near a target
+  // outside its window, both in one re-solve; on the same mesh when only windows must widen.
+  while (true) {
     const MeshPass& last = refinement.passes[static_cast<std::size_t>(refinement.returned_pass)];
     if (!best.summary.solved) {
       refinement.stop_reason = "pass_failed";
       break;
     }
-    if (last.max_deviation_m <= refinement.tolerance_m) {
-      refinement.within_tolerance = true;
-      refinement.stop_reason = "within_tolerance";
+    const bool within = last.max_deviation_m <= refinement.tolerance_m;
+    const bool split = refining && !within && refined_passes < refinement.max_passes;
+    WindowWidening widening;
+    Eigen::MatrixXd flown;
+    if (windows) {
+      flown = flown_nodes(current, best);
+      widening = widen_windows(current, best.mesh, flown);
+    }
+    const bool widen =
+        !widening.targets.empty() && (split || window_only_passes < kMaxWindowOnlyPasses);
+    if (!split && !widen) {
+      refinement.within_tolerance = within;
+      refinement.stop_reason = within ? "within_tolerance" : "max_passes";
       break;
     }
-    const auto refined_passes =
-        std::count_if(refinement.passes.begin(), refinement.passes.end(),
-                      [](const MeshPass& p) { return p.kind == "refined"; });
-    if (refined_passes >= refinement.max_passes) {
-      refinement.stop_reason = "max_passes";
-      break;
+    Scenario next = current;
+    if (widen) next.uncertainty_windows_s = widening.spans;
+    if (split) {
+      next = on_mesh(
+          next, best.mesh.split(refinement_pieces(segment_errors(current, best),
+                                                  last.max_deviation_m, refinement.tolerance_m)));
     }
-    const std::vector<int> pieces = refinement_pieces(segment_errors(current, best),
-                                                      last.max_deviation_m, refinement.tolerance_m);
-    const Scenario next = on_mesh(current, best.mesh.split(pieces));
     if (!memory_within_limit(next)) {
       refinement.stop_reason = "memory";
       break;
     }
-    Solution refined = resolve(next, current, best, options);
-    add_totals(refined.summary, totals);
-    refinement.passes.push_back(mesh_pass(next, refined, refined.summary));
-    refinement.passes.back().kind = "refined";
-    if (!refined.summary.solved) {
+    const Solution start = widen ? with_flown_uncertainty(best, current, widening, flown) : best;
+    Solution solved = resolve(next, current, start, options);
+    add_totals(solved.summary, totals);
+    refinement.passes.push_back(mesh_pass(next, solved, solved.summary));
+    refinement.passes.back().kind = split ? (widen ? "refined+windows" : "refined") : "windows";
+    refined_passes += split ? 1 : 0;
+    window_only_passes += split ? 0 : 1;
+    if (!solved.summary.solved) {
       refinement.stop_reason = "pass_failed";
       break;
     }
-    carry_route(best, refined);
-    best = std::move(refined);
-    current = next;
+    if (widen) ++windows->widenings;
+    carry_route(best, solved);
+    best = std::move(solved);
+    current = std::move(next);
     refinement.returned_pass = static_cast<int>(refinement.passes.size()) - 1;
-    held();
   }
   // The returned plan's own record, with the counts and times of every pass.
   SolveSummary summary = best.summary;
