@@ -54,5 +54,6 @@ planner: {targets: constant_velocity, wind: known}
 vessel: {north_m: 0.0, east_m: 0.0, speed_mps: 3.0, course_rad: 0.8}
 recovery: {radius_m: 60.0}
 zones:
-  - {name: rig, kind: keep_out, north_m: 2500.0, east_m: 2500.0, radius_m: 150.0, margin_m: 20.0}
+  # Off the vessel's track: at (2500, 2500) the vessel sailed into it, and recovery with it.
+  - {name: rig, kind: keep_out, north_m: 3500.0, east_m: 3000.0, radius_m: 150.0, margin_m: 20.0}
 output: out/field/f08_forty_bergs_5km_20min

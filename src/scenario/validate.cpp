@@ -264,6 +264,30 @@ void check_zones(const Checker& check, const Scenario& scenario) {
   }
 }
 
+// The plan must end within recovery.radius_m of the vessel and on the allowed side of every zone:
+// a recovery circle wholly on a zone's forbidden side (the vessel sailing into a rig's keep-out
+// circle, a keep-in circle the vessel leaves) is a plan no solver can find.
+void check_recovery_reachable(const Checker& check, const Scenario& scenario, double end_s) {
+  const Vessel& vessel = *scenario.vessel;
+  const double r = scenario.recovery->radius_m;
+  const double north = vessel.north_at(end_s), east = vessel.east_at(end_s);
+  for (std::size_t z = 0; z < scenario.zones.size(); ++z) {
+    const Zone& zone = scenario.zones[z];
+    // Every point of the recovery circle is at most r nearer the allowed side than its centre.
+    if (zone.clearance_m(north, east, end_s) + r > zone.margin_m) continue;
+    const bool keep_out = zone.kind == ZoneKind::kKeepOut;
+    check.fail(index_key("zones", z),
+               "the recovery circle (recovery.radius_m " + format_number(r) +
+                   " m about the vessel at the end of the flight, t = " + format_number(end_s) +
+                   " s, at north " + format_number(std::round(north)) + " m, east " +
+                   format_number(std::round(east)) + " m) lies wholly " +
+                   (keep_out ? "inside" : "outside") + " zone " + quote(zone.name) + "'s " +
+                   to_string(zone.kind) + " radius of " + format_number(zone.planning_radius_m()) +
+                   " m: no plan can be both recovered and " + (keep_out ? "clear of" : "within") +
+                   " it; move the zone, the vessel's course or the recovery");
+  }
+}
+
 }  // namespace
 
 ReplanSchedule replan_schedule(const Horizon& horizon, const MpcSettings& mpc) {
@@ -299,6 +323,9 @@ void validate(const Scenario& scenario, const SiteOf& site_of) {
     check.number("recovery.radius_m", scenario.recovery->radius_m, kRecoveryRadius_m);
   }
   check_zones(check, scenario);
+  if (scenario.recovery && scenario.vessel) {
+    check_recovery_reachable(check, scenario, scenario.mpc ? scenario.mpc->duration_s : horizon_s);
+  }
 }
 
 void validate(const Scenario& scenario) {

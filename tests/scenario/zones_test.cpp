@@ -103,6 +103,19 @@ INSTANTIATE_TEST_SUITE_P(
                 "vessel: {north_m: 0.0, east_m: 0.0}\nrecovery: {radius_m: "
                 "30.0, at_end: false}\n",
                 "recovery.at_end", "expected true"},
+        // 30 s at 10 m/s due north: the vessel ends at (300, 0), inside the rig's circle.
+        BadZone{"RecoveryInsideAKeepOut",
+                "vessel: {north_m: 0.0, east_m: 0.0, speed_mps: 10.0, course_rad: 0.0}\n"
+                "recovery: {radius_m: 30.0}\nzones:\n  - {name: rig, kind: keep_out, north_m: "
+                "310.0, east_m: 0.0, radius_m: 40.0, margin_m: 5.0}\n",
+                "zones[0]",
+                "the recovery circle (recovery.radius_m 30 m about the vessel at the end of the "
+                "flight, t = 30 s, at north 300 m, east 0 m) lies wholly inside zone 'rig'"},
+        BadZone{"RecoveryOutsideAKeepIn",
+                "vessel: {north_m: 0.0, east_m: 0.0, speed_mps: 10.0, course_rad: 0.0}\n"
+                "recovery: {radius_m: 30.0}\nzones:\n  - {name: box, kind: keep_in, north_m: "
+                "0.0, east_m: 0.0, radius_m: 200.0}\n",
+                "zones[0]", "lies wholly outside zone 'box'"},
         BadZone{"NegativeVesselSpeed", "vessel: {north_m: 0.0, east_m: 0.0, speed_mps: -1.0}\n",
                 "vessel.speed_mps", "expected a number in [0, 25], got -1.0"}),
     [](const ::testing::TestParamInfo<BadZone>& param_info) {
