@@ -58,7 +58,7 @@ double flown_deviation_m(const Scenario& scenario, const Solution& plan) {
 }
 
 std::vector<int> refinement_pieces(const std::vector<SegmentError>& errors,
-                                   double flown_deviation_m, double tolerance_m) {
+                                   double flown_deviation_m, double tolerance_m, int max_pieces) {
   std::vector<int> pieces(errors.size(), 1);
   if (!(flown_deviation_m > tolerance_m) || errors.empty()) return pieces;
   double total = 0.0;
@@ -72,7 +72,7 @@ std::vector<int> refinement_pieces(const std::vector<SegmentError>& errors,
     const double over = errors[s].contribution_m / share;
     if (over <= 1.0) continue;
     const double n = std::ceil(std::pow(over, 1.0 / kRefinementOrder) - 1e-12);
-    pieces[s] = static_cast<int>(std::clamp(n, 1.0, static_cast<double>(kMaxPiecesPerPass)));
+    pieces[s] = static_cast<int>(std::clamp(n, 1.0, static_cast<double>(max_pieces)));
   }
   return pieces;
 }

@@ -53,6 +53,10 @@ double flown_deviation_m(const Scenario& scenario, const Solution& plan);
 // over the segments, and a segment n times over its share is split into n^(1/kRefinementOrder)
 // pieces (rounded up, at most kMaxPiecesPerPass). All ones when the flight is within the tolerance.
 std::vector<int> refinement_pieces(const std::vector<SegmentError>& errors,
-                                   double flown_deviation_m, double tolerance_m);
+                                   double flown_deviation_m, double tolerance_m,
+                                   int max_pieces = kMaxPiecesPerPass);
+
+// The cap of a refined pass retried after one that failed: a gentler step from the same plan.
+inline constexpr int kRetryPiecesPerPass = 2;
 
 }  // namespace iceplan

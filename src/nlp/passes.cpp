@@ -200,6 +200,7 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
   Solution best = std::move(plan);
   refinement.passes.push_back(mesh_pass(current, best, best.summary));
   int refined_passes = 0, window_only_passes = 0;
+  int max_pieces = kMaxPiecesPerPass;  // kRetryPiecesPerPass once a refined pass failed
   // After each pass: split where the flight leaves the plan, widen where it comes near a target
   // outside its window, both in one re-solve; on the same mesh when only windows must widen.
   while (true) {
@@ -226,9 +227,9 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     Scenario next = current;
     if (widen) next.uncertainty_windows_s = widening.spans;
     if (split) {
-      next = on_mesh(
-          next, best.mesh.split(refinement_pieces(segment_errors(current, best),
-                                                  last.max_deviation_m, refinement.tolerance_m)));
+      next = on_mesh(next, best.mesh.split(refinement_pieces(segment_errors(current, best),
+                                                             last.max_deviation_m,
+                                                             refinement.tolerance_m, max_pieces)));
     }
     if (!memory_within_limit(next)) {
       refinement.stop_reason = "memory";
@@ -242,6 +243,14 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     refined_passes += split ? 1 : 0;
     window_only_passes += split ? 0 : 1;
     if (!solved.summary.solved) {
+      // A large split of a plan far off its flight can leave Ipopt wandering (f05, f06 in
+      // docs/benchmarks/2026-12-23-mesh-refinement.md); the same step in smaller pieces, from
+      // the same plan, converged there. It replaces the failed pass in the count.
+      if (split && max_pieces > kRetryPiecesPerPass) {
+        max_pieces = kRetryPiecesPerPass;
+        --refined_passes;
+        continue;
+      }
       refinement.stop_reason = "pass_failed";
       break;
     }
