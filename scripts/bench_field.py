@@ -95,7 +95,7 @@ def main():
         for future in concurrent.futures.as_completed(futures):
             results[futures[future]] = future.result()
 
-    header = ("row", "cand", "solver", "K", "S", "status", "iter", "wall_s", "dev_m",
+    header = ("row", "cand", "solver", "K", "S", "passes", "status", "iter", "wall_s", "dev_m",
               "obs/route", "over", "intU_plan/start", "home_m", "gap")
     print(" | ".join(header))
     print(" | ".join("---" for _ in header))
@@ -125,9 +125,19 @@ def main():
                 else:
                     ratio = f"{field.get('uncertainty_integral', float('nan')):.4g}"
                 home = first.get("recovery", {}).get("final_distance_m")
+                # horizon.mesh: refined: the segments before -> after, and the passes by kind.
+                mesh = first.get("mesh_refinement")
+                segments = str(first["horizon"]["segments"])
+                passes = "-"
+                if mesh:
+                    returned = mesh["passes"][mesh["returned_pass"]]
+                    segments = f"{mesh['passes'][0]['segments']}->{returned['segments']}"
+                    kinds = [p["kind"] for p in mesh["passes"][1:]]
+                    passes = (f"{len(kinds)} ({sum('refined' in k for k in kinds)} refined), "
+                              f"{mesh['stop_reason']}")
                 print(" | ".join([
                     row[:3], name, solver, str(len(first.get("targets", []))),
-                    str(first["horizon"]["segments"]), status, it,
+                    segments, passes, status, it,
                     f"{statistics.median(walls):.2f}",
                     f"{first['rk4_max_position_deviation_m']:.2f}",
                     f"{field.get('observed', '?')}/{field.get('route_visits', '-')}",
