@@ -40,6 +40,9 @@ using iceplan::testing::occurrences;
 const fs::path kFixtures = fs::path(ICEPLAN_TEST_DATA_DIR) / "export";
 const fs::path kOfflineDir = kFixtures / "b09_geo";  // a real `iceplan solve` with geo set
 const fs::path kFlownDir = kFixtures / "flown";      // an online flight: flown.csv only
+// A real `iceplan solve` of field row f02 with geo set: horizon.mesh: refined split its 60
+// segments of 2 s into 119 of 0.5 to 2 s (120 nodes at their own t_s).
+const fs::path kRefinedDir = kFixtures / "f02_refined";
 
 GeoReference reference_at(double lat_deg, double lon_deg) {
   GeoReference geo;
@@ -186,6 +189,28 @@ TEST(PlanDirectory, ReadsAnOfflinePlanWithInputsAndUncertainty) {
   EXPECT_FALSE(plan.targets[0].drifts());
   ASSERT_TRUE(plan.geo.has_value());
   EXPECT_EQ(plan.geo->origin_lon_deg, -50.0);
+}
+
+// A refined mesh: waypoints.csv has summary.json's horizon.nodes rows, not segments + 1, at
+// non-uniform times, and a mission is made from every node or from a thinned subset.
+TEST(PlanDirectory, ReadsARefinedPlanAtItsOwnNodeTimes) {
+  const iceplan::ExportPlan plan = iceplan::read_plan_directory(kRefinedDir.string());
+  ASSERT_EQ(plan.nodes.size(), 120u);
+  double shortest = INFINITY, longest = 0.0;
+  for (std::size_t j = 1; j < plan.nodes.size(); ++j) {
+    const double step = plan.nodes[j].t_s - plan.nodes[j - 1].t_s;
+    ASSERT_GT(step, 0.0) << j;
+    shortest = std::min(shortest, step);
+    longest = std::max(longest, step);
+  }
+  EXPECT_LT(shortest, 1.0);
+  EXPECT_DOUBLE_EQ(longest, 2.0);
+  EXPECT_DOUBLE_EQ(plan.nodes.back().t_s, 120.0);
+  const iceplan::GeoReference geo = iceplan::resolve_geo_reference(plan, {});
+  EXPECT_EQ(iceplan::make_geo_mission(plan, geo, {}).waypoints.size(), 120u);
+  const GeoMission thinned = iceplan::make_geo_mission(plan, geo, {1, 2.0});
+  EXPECT_LT(thinned.waypoints.size(), 120u);
+  EXPECT_GE(thinned.waypoints.size(), 2u);
 }
 
 TEST(PlanDirectory, FallsBackToFlownCsvOfAnOnlineFlight) {
