@@ -188,8 +188,8 @@ bool uses_windows(const Scenario& scenario) {
          !scenario.solver.coarse_to_fine;
 }
 
-// Pass 3: mesh refinement, from `plan` (pass 2's, solved on `solved_on`), each refined pass's
-// windows held (hold_windows) before its flight is checked.
+// Pass 3: mesh refinement and the windows' widening, from `plan` (pass 2's, solved on
+// `solved_on`).
 Solution refine(const Scenario& scenario, const Scenario& solved_on, const SolveOptions& options,
                 Solution plan, SolveSummary totals, std::optional<TargetWindowsRecord> windows) {
   MeshRefinement refinement;
@@ -220,7 +220,6 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     const bool widen =
         !widening.targets.empty() && (split || window_only_passes < kMaxWindowOnlyPasses);
     if (!split && !widen) {
-      refinement.within_tolerance = within;
       refinement.stop_reason = within ? "within_tolerance" : "max_passes";
       break;
     }
@@ -260,6 +259,11 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     current = std::move(next);
     refinement.returned_pass = static_cast<int>(refinement.passes.size()) - 1;
   }
+  // Whatever ended the passes, the record says whether the plan returned flies within tolerance.
+  refinement.within_tolerance =
+      best.summary.solved &&
+      refinement.passes[static_cast<std::size_t>(refinement.returned_pass)].max_deviation_m <=
+          refinement.tolerance_m;
   // The returned plan's own record, with the counts and times of every pass.
   SolveSummary summary = best.summary;
   summary.iterations = totals.iterations;
