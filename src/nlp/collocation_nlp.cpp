@@ -10,6 +10,7 @@
 #include "nlp/blocks.hpp"
 #include "nlp/scaling.hpp"
 #include "nlp/target_windows.hpp"
+#include "route/uncertainty_growth.hpp"
 
 namespace iceplan {
 namespace {
@@ -208,7 +209,7 @@ void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& 
     const NodeWindow& window = layout_.window(t);
     if (window.empty() || window.first == 0) continue;
     const UncertaintyModel& model = scenario.targets[static_cast<std::size_t>(t)].uncertainty;
-    const double u = free_uncertainty_at(model, model.initial, mesh.time_s(window.first));
+    const double u = route::free_uncertainty(model, model.initial, mesh.time_s(window.first));
     lower[layout_.uncertainty(window.first, t)] = u;
     upper[layout_.uncertainty(window.first, t)] = u;
   }

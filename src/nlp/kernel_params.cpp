@@ -1,6 +1,6 @@
 #include "nlp/kernel_params.hpp"
 
-#include "nlp/target_windows.hpp"
+#include "route/uncertainty_growth.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -183,12 +183,12 @@ void KernelParameters::assign(const Scenario& scenario) {
         if (window.holds_node(j)) continue;
         if (window.empty() || j < window.first) {
           objective_constant_ +=
-              weight(j) * free_uncertainty_at(model, model.initial, mesh.time_s(j));
+              weight(j) * route::free_uncertainty(model, model.initial, mesh.time_s(j));
           continue;
         }
         const double elapsed = mesh.time_s(j) - mesh.time_s(window.last);
-        const double offset = free_uncertainty_at(model, 0.0, elapsed);
-        const double slope = free_uncertainty_at(model, 1.0, elapsed) - offset;
+        const double offset = route::free_uncertainty(model, 0.0, elapsed);
+        const double slope = route::free_uncertainty(model, 1.0, elapsed) - offset;
         objective_constant_ += weight(j) * offset;
         uncertainty_level_[(window.last * num_modelled_targets_ + t) * kUncertaintyLevelStride +
                            UncertaintyLevel::kParamWeight] += weight(j) * slope;

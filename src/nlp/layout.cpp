@@ -64,6 +64,23 @@ void Layout::set_node_states(int node, const Eigen::VectorXd& x, Eigen::VectorXd
   }
 }
 
+Eigen::MatrixXd Layout::inputs_of(const Eigen::VectorXd& z) const {
+  Eigen::MatrixXd inputs(num_nodes(), kNumInputs);
+  for (int j = 0; j < num_nodes(); ++j) {
+    for (int i = 0; i < kNumInputs; ++i) inputs(j, i) = z[input(j, i)];
+  }
+  return inputs;
+}
+
+Eigen::VectorXd Layout::point(const Eigen::MatrixXd& states, const Eigen::MatrixXd& inputs) const {
+  Eigen::VectorXd z = Eigen::VectorXd::Zero(num_variables());
+  for (int j = 0; j < num_nodes(); ++j) {
+    set_node_states(j, states.row(j).transpose(), z);
+    for (int i = 0; i < kNumInputs; ++i) z[input(j, i)] = inputs(j, i);
+  }
+  return z;
+}
+
 int Layout::variable_stage(int z_index) const {
   const auto after = std::upper_bound(node_begin_.begin(), node_begin_.end(), z_index);
   return static_cast<int>(after - node_begin_.begin()) - 1;

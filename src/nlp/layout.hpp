@@ -126,6 +126,10 @@ class Layout {
 
   // Writes the states of the model's full state x (n entries) that node j holds into z.
   void set_node_states(int node, const Eigen::VectorXd& x, Eigen::VectorXd& z) const;
+  // The inputs of z, one row [a, phi] per node (as Solution::inputs).
+  Eigen::MatrixXd inputs_of(const Eigen::VectorXd& z) const;
+  // z from the model's full states and the inputs at every node (rows as Solution's).
+  Eigen::VectorXd point(const Eigen::MatrixXd& states, const Eigen::MatrixXd& inputs) const;
   bool is_defect_row(int g_row) const { return g_row < num_defects(); }
   int zone_node_row(int node, int zone) const {  // node 1..S
     return num_defects() + (node - 1) * num_zones_ + zone;

@@ -1,7 +1,9 @@
 // The offline solve in passes (iceplan/solve.hpp says which): the one place that re-solves.
 #include <algorithm>
-#include <chrono>
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "iceplan/dynamics.hpp"
 #include "iceplan/simulate.hpp"
@@ -59,7 +61,10 @@ Solution solve_own_grid(const Scenario& scenario, const SolveOptions& options, P
   return fine;
 }
 
-MeshPass mesh_pass(const Scenario& scenario, const Solution& plan, const SolveSummary& own) {
+// A pass's record; `errors` are the plan's segment_errors.
+MeshPass mesh_pass(const Scenario& scenario, const Solution& plan,
+                   const std::vector<SegmentError>& errors) {
+  const SolveSummary& own = plan.summary;
   MeshPass pass;
   pass.segments = plan.num_segments;
   pass.shortest_s = plan.mesh.shortest_s();
@@ -68,7 +73,7 @@ MeshPass mesh_pass(const Scenario& scenario, const Solution& plan, const SolveSu
   pass.iterations = own.iterations;
   pass.wall_time_s = own.wall_time_s;
   pass.max_deviation_m = flown_deviation_m(scenario, plan);
-  for (const SegmentError& e : segment_errors(scenario, plan)) {
+  for (const SegmentError& e : errors) {
     pass.worst_segment_error_m = std::max(pass.worst_segment_error_m, e.position_m);
   }
   return pass;
@@ -161,23 +166,13 @@ Solution solve_windowed(const Scenario& scenario, const SolveOptions& options, S
   windowed = scenario;
   windowed.uncertainty_windows_s = spans_from_flight(scenario, mesh, states);
   Planner planner(windowed, options);
-  const Layout& layout = planner.layout();
   WarmStart start;
-  start.z = Eigen::VectorXd::Zero(layout.num_variables());
-  for (int j = 0; j < layout.num_nodes(); ++j) {
-    layout.set_node_states(j, states.row(j).transpose(), start.z);
-    for (int i = 0; i < Layout::kNumInputs; ++i)
-      start.z[layout.input(j, i)] = guess[full.input(j, i)];
-  }
+  const Eigen::MatrixXd inputs = full.inputs_of(guess);
+  start.z = planner.layout().point(states, inputs);
   Solution plan = planner.solve(windowed, &start, refined_pass_options(scenario));
   if (route) {
     plan.route = std::move(route);
-    plan.route_start_inputs.resize(full.num_nodes(), Layout::kNumInputs);
-    for (int j = 0; j < full.num_nodes(); ++j) {
-      for (int i = 0; i < Layout::kNumInputs; ++i) {
-        plan.route_start_inputs(j, i) = guess[full.input(j, i)];
-      }
-    }
+    plan.route_start_inputs = inputs;
     plan.route_start_mesh = mesh;
   }
   return plan;
@@ -191,14 +186,18 @@ bool uses_windows(const Scenario& scenario) {
 // Pass 3: mesh refinement and the windows' widening, from `plan` (pass 2's, solved on
 // `solved_on`).
 Solution refine(const Scenario& scenario, const Scenario& solved_on, const SolveOptions& options,
-                Solution plan, SolveSummary totals, std::optional<TargetWindowsRecord> windows) {
+                Solution plan, std::optional<TargetWindowsRecord> windows) {
   MeshRefinement refinement;
   refinement.tolerance_m = scenario.horizon.max_deviation_m;
   refinement.max_passes = scenario.horizon.max_refinement_passes;
   const bool refining = scenario.horizon.mesh == MeshKind::kRefined;
   Scenario current = solved_on;
+  const std::optional<CoarseSolve> first_coarse_solve = plan.summary.coarse_solve;
   Solution best = std::move(plan);
-  refinement.passes.push_back(mesh_pass(current, best, best.summary));
+  std::vector<SegmentError> best_errors = segment_errors(current, best);
+  refinement.passes.push_back(mesh_pass(current, best, best_errors));
+  // Every pass's counts and times but the returned plan's own (which its summary holds).
+  SolveSummary others;
   int refined_passes = 0, window_only_passes = 0;
   int max_pieces = kMaxPiecesPerPass;  // kRetryPiecesPerPass once a refined pass failed
   // After each pass: split where the flight leaves the plan, widen where it comes near a target
@@ -226,8 +225,7 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     Scenario next = current;
     if (widen) next.uncertainty_windows_s = widening.spans;
     if (split) {
-      next = on_mesh(next, best.mesh.split(refinement_pieces(segment_errors(current, best),
-                                                             last.max_deviation_m,
+      next = on_mesh(next, best.mesh.split(refinement_pieces(best_errors, last.max_deviation_m,
                                                              refinement.tolerance_m, max_pieces)));
     }
     if (!memory_within_limit(next)) {
@@ -236,8 +234,8 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     }
     const Solution start = widen ? with_flown_uncertainty(best, current, widening, flown) : best;
     Solution solved = resolve(next, current, start, options);
-    add_totals(solved.summary, totals);
-    refinement.passes.push_back(mesh_pass(next, solved, solved.summary));
+    std::vector<SegmentError> errors = segment_errors(next, solved);
+    refinement.passes.push_back(mesh_pass(next, solved, errors));
     refinement.passes.back().kind = split ? (widen ? "refined+windows" : "refined") : "windows";
     refined_passes += split ? 1 : 0;
     window_only_passes += split ? 0 : 1;
@@ -245,6 +243,7 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
       // A large split of a plan far off its flight can leave Ipopt wandering (f05, f06 in
       // docs/benchmarks/2026-12-23-mesh-refinement.md); the same step in smaller pieces, from
       // the same plan, converged there. It replaces the failed pass in the count.
+      add_totals(solved.summary, others);
       if (split && max_pieces > kRetryPiecesPerPass) {
         max_pieces = kRetryPiecesPerPass;
         --refined_passes;
@@ -254,8 +253,10 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
       break;
     }
     if (widen) ++windows->widenings;
+    add_totals(best.summary, others);
     carry_route(best, solved);
     best = std::move(solved);
+    best_errors = std::move(errors);
     current = std::move(next);
     refinement.returned_pass = static_cast<int>(refinement.passes.size()) - 1;
   }
@@ -265,33 +266,14 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
       refinement.passes[static_cast<std::size_t>(refinement.returned_pass)].max_deviation_m <=
           refinement.tolerance_m;
   // The returned plan's own record, with the counts and times of every pass.
-  SolveSummary summary = best.summary;
-  summary.iterations = totals.iterations;
-  summary.structured_factorizations = totals.structured_factorizations;
-  summary.mumps_factorizations = totals.mumps_factorizations;
-  summary.wall_time_s = totals.wall_time_s;
-  summary.ipopt_cpu_time_s = totals.ipopt_cpu_time_s;
-  summary.function_evaluation_cpu_time_s = totals.function_evaluation_cpu_time_s;
-  summary.evaluation_wall_time_s = totals.evaluation_wall_time_s;
-  summary.factorization_wall_time_s = totals.factorization_wall_time_s;
-  summary.linear_solve_wall_time_s = totals.linear_solve_wall_time_s;
-  summary.coarse_solve = totals.coarse_solve;
-  if (refining) summary.mesh_refinement = std::move(refinement);
+  add_totals(others, best.summary);
+  best.summary.coarse_solve = first_coarse_solve;
+  if (refining) best.summary.mesh_refinement = std::move(refinement);
   if (windows) {
-    const Layout layout(current.horizon.segments, current.num_modelled_targets(),
-                        static_cast<int>(current.zones.size()), current.recovery.has_value(),
-                        node_windows(current));
-    windows->spans_s = current.uncertainty_windows_s;
-    long long modelled = 0;
-    for (int j = 0; j < layout.num_nodes(); ++j) {
-      const int here = layout.node_states(j) - Layout::kNumUavStates;
-      modelled += here;
-      windows->max_targets_per_node = std::max(windows->max_targets_per_node, here);
-    }
-    windows->mean_targets_per_node = static_cast<double>(modelled) / layout.num_nodes();
-    summary.target_windows = std::move(windows);
+    TargetWindowsRecord record = windows_record(current);
+    record.widenings = windows->widenings;
+    best.summary.target_windows = std::move(record);
   }
-  best.summary = std::move(summary);
   return best;
 }
 
@@ -301,13 +283,11 @@ Solution solve(const Scenario& scenario, const SolveOptions& options, Planner* p
   if (uses_windows(scenario)) {
     Scenario windowed;
     Solution plan = solve_windowed(scenario, options, windowed);
-    const SolveSummary totals = plan.summary;
-    return refine(scenario, windowed, options, std::move(plan), totals, TargetWindowsRecord{});
+    return refine(scenario, windowed, options, std::move(plan), TargetWindowsRecord{});
   }
   Solution plan = solve_own_grid(scenario, options, planner);
   if (scenario.horizon.mesh != MeshKind::kRefined) return plan;
-  const SolveSummary totals = plan.summary;
-  return refine(scenario, scenario, options, std::move(plan), totals, std::nullopt);
+  return refine(scenario, scenario, options, std::move(plan), std::nullopt);
 }
 
 }  // namespace iceplan

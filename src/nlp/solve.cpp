@@ -236,11 +236,7 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
   Solution solution;
   if (route) {
     solution.route = std::move(route);
-    solution.route_start_inputs.resize(layout.num_nodes(), Layout::kNumInputs);
-    for (int j = 0; j < layout.num_nodes(); ++j) {
-      for (int i = 0; i < Layout::kNumInputs; ++i)
-        solution.route_start_inputs(j, i) = cold_start[layout.input(j, i)];
-    }
+    solution.route_start_inputs = layout.inputs_of(cold_start);
     solution.route_start_mesh = scenario.horizon.node_mesh();
   }
   solution.num_segments = layout.num_segments();
@@ -291,11 +287,7 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
     solution.z = start_z;
   }
   solution.states = full_states(scenario, layout, solution.z);
-  solution.inputs.resize(layout.num_nodes(), Layout::kNumInputs);
-  for (int j = 0; j < layout.num_nodes(); ++j) {
-    for (int i = 0; i < Layout::kNumInputs; ++i)
-      solution.inputs(j, i) = solution.z[layout.input(j, i)];
-  }
+  solution.inputs = layout.inputs_of(solution.z);
   return solution;
 }
 

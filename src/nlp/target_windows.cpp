@@ -29,11 +29,22 @@ TimeSpan merged(const TimeSpan& a, const TimeSpan& b) {
   return {std::min(a.from_s, b.from_s), std::max(a.to_s, b.to_s)};
 }
 
-}  // namespace
-
-double free_uncertainty_at(const UncertaintyModel& model, double u0, double elapsed_s) {
-  return route::free_uncertainty(model, u0, elapsed_s);
+// The padded span of the nodes of `states` (those `held` does not hold) where beta of `target`
+// exceeds the tolerance; empty when there are none.
+TimeSpan near_span(const TargetMotion& target, const Mesh& mesh, const Eigen::MatrixXd& states,
+                   const NodeWindow& held) {
+  const double threshold = beta_threshold(mesh);
+  TimeSpan span;
+  for (int j = 0; j < mesh.num_nodes(); ++j) {
+    if (held.holds_node(j)) continue;
+    if (beta_at(target, states, j, mesh.time_s(j)) > threshold) {
+      span = merged(span, padded(mesh.time_s(j), mesh.time_s(j), mesh));
+    }
+  }
+  return span;
 }
+
+}  // namespace
 
 std::vector<NodeWindow> node_windows(const Scenario& scenario) {
   if (scenario.uncertainty_windows_s.empty()) return {};
@@ -54,14 +65,9 @@ std::vector<NodeWindow> node_windows(const Scenario& scenario) {
 std::vector<TimeSpan> spans_from_flight(const Scenario& scenario, const Mesh& mesh,
                                         const Eigen::MatrixXd& states) {
   const std::vector<TargetMotion> beliefs = planner_targets(scenario);
-  const double threshold = beta_threshold(mesh);
   std::vector<TimeSpan> spans(static_cast<std::size_t>(scenario.num_modelled_targets()));
   for (std::size_t t = 0; t < spans.size(); ++t) {
-    for (int j = 0; j < mesh.num_nodes(); ++j) {
-      if (beta_at(beliefs[t], states, j, mesh.time_s(j)) > threshold) {
-        spans[t] = merged(spans[t], padded(mesh.time_s(j), mesh.time_s(j), mesh));
-      }
-    }
+    spans[t] = near_span(beliefs[t], mesh, states, NodeWindow{});
   }
   return spans;
 }
@@ -73,19 +79,29 @@ WindowWidening widen_windows(const Scenario& scenario, const Mesh& mesh,
   if (widening.spans.empty()) return widening;
   const std::vector<NodeWindow> windows = node_windows(scenario);
   const std::vector<TargetMotion> beliefs = planner_targets(scenario);
-  const double threshold = beta_threshold(mesh);
   for (std::size_t t = 0; t < windows.size(); ++t) {
-    bool widened = false;
-    for (int j = 0; j < mesh.num_nodes(); ++j) {
-      if (windows[t].holds_node(j)) continue;
-      if (beta_at(beliefs[t], states, j, mesh.time_s(j)) > threshold) {
-        widening.spans[t] = merged(widening.spans[t], padded(mesh.time_s(j), mesh.time_s(j), mesh));
-        widened = true;
-      }
-    }
-    if (widened) widening.targets.push_back(static_cast<int>(t));
+    const TimeSpan outside = near_span(beliefs[t], mesh, states, windows[t]);
+    if (outside.empty()) continue;
+    widening.spans[t] = merged(widening.spans[t], outside);
+    widening.targets.push_back(static_cast<int>(t));
   }
   return widening;
+}
+
+TargetWindowsRecord windows_record(const Scenario& scenario) {
+  const Layout layout(scenario.horizon.segments, scenario.num_modelled_targets(),
+                      static_cast<int>(scenario.zones.size()), scenario.recovery.has_value(),
+                      node_windows(scenario));
+  TargetWindowsRecord record;
+  record.spans_s = scenario.uncertainty_windows_s;
+  long long modelled = 0;
+  for (int j = 0; j < layout.num_nodes(); ++j) {
+    const int here = layout.node_states(j) - Layout::kNumUavStates;
+    modelled += here;
+    record.max_targets_per_node = std::max(record.max_targets_per_node, here);
+  }
+  record.mean_targets_per_node = static_cast<double>(modelled) / layout.num_nodes();
+  return record;
 }
 
 Eigen::MatrixXd full_states(const Scenario& scenario, const Layout& layout,
@@ -104,10 +120,10 @@ Eigen::MatrixXd full_states(const Scenario& scenario, const Layout& layout,
       if (w.holds_node(j)) {
         states(j, column) = z[layout.uncertainty(j, t)];
       } else if (w.empty() || j < w.first) {
-        states(j, column) = free_uncertainty_at(model, model.initial, mesh.time_s(j));
+        states(j, column) = route::free_uncertainty(model, model.initial, mesh.time_s(j));
       } else {
-        states(j, column) = free_uncertainty_at(model, z[layout.uncertainty(w.last, t)],
-                                                mesh.time_s(j) - mesh.time_s(w.last));
+        states(j, column) = route::free_uncertainty(model, z[layout.uncertainty(w.last, t)],
+                                                    mesh.time_s(j) - mesh.time_s(w.last));
       }
     }
   }

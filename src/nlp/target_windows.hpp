@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "iceplan/scenario.hpp"
+#include "iceplan/solution.hpp"
 #include "nlp/layout.hpp"
 
 namespace iceplan {
@@ -25,9 +26,6 @@ inline constexpr double kWindowPadding_s = 10.0;
 // The windows as node ranges of the scenario's mesh, from scenario.uncertainty_windows_s (empty:
 // no windows, every target on every node).
 std::vector<NodeWindow> node_windows(const Scenario& scenario);
-
-// U of target t at time t_s after time t0_s where it was u0, beta = 0 (the closed form).
-double free_uncertainty_at(const UncertaintyModel& model, double u0, double elapsed_s);
 
 // The time spans (seconds) where `states` (one row per node of the mesh: N, E, ...) bring the
 // UAV near each target: where beta (planner's beliefs of the target's motion) exceeds
@@ -45,6 +43,9 @@ struct WindowWidening {
 };
 WindowWidening widen_windows(const Scenario& scenario, const Mesh& mesh,
                              const Eigen::MatrixXd& states);
+
+// The record of `scenario`'s windows (spans, targets modelled per node); widenings = 0.
+TargetWindowsRecord windows_record(const Scenario& scenario);
 
 // The model's full state at every node (rows: N, E, V, psi, U_0 .. U_{K-1}) of a z of `layout`:
 // the uncertainties outside their windows from the closed form.

@@ -13,6 +13,7 @@
 #include "iceplan/solve.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
+#include "route/uncertainty_growth.hpp"
 #include "support/test_scenarios.hpp"
 
 namespace iceplan {
@@ -122,8 +123,9 @@ TEST(TargetWindows, ObjectiveEqualsTheFullModelsOnTheClosedForm) {
   // And the closed form is what the window's absent uncertainties are: before target 0's
   // window from U(0), after target 1's from its last node.
   const UncertaintyModel& m = windowed.targets[0].uncertainty;
-  EXPECT_NEAR(closed(3, 4), free_uncertainty_at(m, m.initial, 3.0), 1e-12);
-  EXPECT_NEAR(closed(15, 5), free_uncertainty_at(m, z[nlp.layout().uncertainty(11, 1)], 4.0), 1e-9);
+  EXPECT_NEAR(closed(3, 4), route::free_uncertainty(m, m.initial, 3.0), 1e-12);
+  EXPECT_NEAR(closed(15, 5), route::free_uncertainty(m, z[nlp.layout().uncertainty(11, 1)], 4.0),
+              1e-9);
 }
 
 // The windowed NLP's bounds: a window that opens late opens on the closed form's value.
@@ -139,7 +141,7 @@ TEST(TargetWindows, ALateWindowOpensOnTheClosedForm) {
                                   gl.data(), gu.data()));
   const UncertaintyModel& m = s.targets[0].uncertainty;
   const int u5 = l.uncertainty(5, 0);
-  EXPECT_DOUBLE_EQ(xl[static_cast<std::size_t>(u5)], free_uncertainty_at(m, m.initial, 5.0));
+  EXPECT_DOUBLE_EQ(xl[static_cast<std::size_t>(u5)], route::free_uncertainty(m, m.initial, 5.0));
   EXPECT_DOUBLE_EQ(xu[static_cast<std::size_t>(u5)], xl[static_cast<std::size_t>(u5)]);
   const int u0 = l.uncertainty(0, 1);
   EXPECT_DOUBLE_EQ(xl[static_cast<std::size_t>(u0)], 100.0);  // the start, as without windows
