@@ -25,7 +25,8 @@ inline bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)
 
 // "1 element", "3 elements".
 inline std::string count_of(std::size_t count, const std::string& noun) {
-  return std::to_string(count) + " " + noun + (count == 1 ? "" : "s");
+  if (count == 1) return "1 " + noun;
+  return std::to_string(count) + " " + noun + (!noun.empty() && noun.back() == 's' ? "es" : "s");
 }
 
 // 'text', for a word in a message.

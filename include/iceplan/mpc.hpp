@@ -118,6 +118,7 @@ struct MpcSummary {
   std::vector<MpcTargetSummary> targets;
   std::vector<ZoneReport> zones;                  // along the flight, to each zone's real edge
   std::optional<double> final_vessel_distance_m;  // from the flight's end to the vessel then
+  std::optional<double> final_heading_error_rad;  // with recovery.heading_rad
 };
 
 struct MpcResult {

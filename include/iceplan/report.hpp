@@ -39,6 +39,9 @@ inline constexpr double kZoneViolationTolerance_m = 0.01;
 // lie a little further out by the re-simulation's deviation (well under a metre on every
 // reference scenario): past this it counts as missed.
 inline constexpr double kRecoveryTolerance_m = 1.0;
+// The same for the approach heading: the flight's heading error at the end is a few
+// thousandths of a radian where its position is off by a metre.
+inline constexpr double kApproachHeadingSlack_rad = 0.01;
 struct ZoneReport {
   std::string name;
   double min_clearance_m = 0.0;  // along the sampled (flown) path
@@ -61,6 +64,10 @@ std::vector<ZoneReport> zone_clearances(const std::vector<double>& t_s,
 std::optional<double> final_vessel_distance_m(const std::vector<double>& t_s,
                                               const Eigen::MatrixXd& states,
                                               const std::optional<Vessel>& vessel);
+// How far the last sample's heading lies from recovery.heading_rad, in [0, pi] (whole turns
+// removed); empty without an approach heading or samples.
+std::optional<double> final_heading_error_rad(const Eigen::MatrixXd& states,
+                                              const std::optional<Recovery>& recovery);
 
 struct PlanReport {
   Trajectory simulation;  // the planner's model flown with the plan's inputs (UAV states)
@@ -73,6 +80,7 @@ struct PlanReport {
   std::vector<ZoneReport> zones;  // along the simulated path
   // From the simulated path's end to the vessel at the end of the horizon (with a vessel).
   std::optional<double> final_vessel_distance_m;
+  std::optional<double> final_heading_error_rad;  // with recovery.heading_rad
   // The field yardstick over all targets, along the simulated path.
   int observed = 0;                   // targets observed (within 1/k)
   int overflown = 0;                  // targets with at least one overflight

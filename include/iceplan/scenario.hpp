@@ -110,6 +110,11 @@ struct Vessel {
 // The plan ends within radius_m of the vessel's position at the end of the horizon.
 struct Recovery {
   double radius_m = 50.0;  // > 0
+  // The approach heading (air heading at the end, 0 = north): the last leg lines up with it, and
+  // the plan's last heading lies within heading_tolerance_rad of it (any whole number of turns
+  // away, the one nearest the start's). Empty: any heading.
+  std::optional<double> heading_rad;
+  double heading_tolerance_rad = 0.26;  // 15 degrees
   // Set by the online planner when the flight ends within the horizon: the plan is then to be
   // within radius_m of the vessel this long after its start (the node nearest it) instead.
   std::optional<double> within_s;

@@ -50,7 +50,7 @@ void print_summary(const Scenario& scenario, const MpcResult& result, const std:
                fixed(t.min_distance_m, 2), format_number(t.min_distance_t_s),
                t.uncertainty_integral);
   }
-  print_zone_lines(scenario, s.zones, s.final_vessel_distance_m);
+  print_zone_lines(scenario, s.zones, s.final_vessel_distance_m, s.final_heading_error_rad);
   fmt::print("  wrote       {}/\n", out);
 }
 

@@ -155,7 +155,8 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
     fmt::print("  {:<11} closest {} m at t = {} s\n", t.name, fixed(t.min_distance_m, 2),
                fixed(t.min_distance_t_s, 2));
   }
-  print_zone_lines(scenario, report.zones, report.final_vessel_distance_m);
+  print_zone_lines(scenario, report.zones, report.final_vessel_distance_m,
+                   report.final_heading_error_rad);
   print_field_lines(scenario, solution, report);
   fmt::print("  wrote       {}/\n", out_dir);
 }

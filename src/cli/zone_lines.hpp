@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -14,7 +15,8 @@
 namespace iceplan::cli {
 
 inline void print_zone_lines(const Scenario& scenario, const std::vector<ZoneReport>& zones,
-                             std::optional<double> final_vessel_distance_m) {
+                             std::optional<double> final_vessel_distance_m,
+                             std::optional<double> final_heading_error_rad) {
   for (std::size_t z = 0; z < zones.size(); ++z) {
     const ZoneReport& r = zones[z];
     const char* kind = to_string(scenario.zones[z].kind);
@@ -33,6 +35,15 @@ inline void print_zone_lines(const Scenario& scenario, const std::vector<ZoneRep
       fmt::print("  recovery    ends {} m from the vessel ({} the {} m recovery radius)\n",
                  fixed(*final_vessel_distance_m, 2), inside ? "within" : "OUTSIDE",
                  format_number(scenario.recovery->radius_m));
+      if (final_heading_error_rad) {
+        const double tolerance = scenario.recovery->heading_tolerance_rad;
+        fmt::print("  approach    heading {} deg off {} deg ({} the {} deg tolerance)\n",
+                   fixed(*final_heading_error_rad * 180.0 / M_PI, 1),
+                   fixed(*scenario.recovery->heading_rad * 180.0 / M_PI, 1),
+                   *final_heading_error_rad <= tolerance + kApproachHeadingSlack_rad ? "within"
+                                                                                     : "OUTSIDE",
+                   fixed(tolerance * 180.0 / M_PI, 1));
+      }
     } else {
       fmt::print("  vessel      ends {} m from the vessel\n", fixed(*final_vessel_distance_m, 2));
     }

@@ -77,6 +77,13 @@ std::optional<double> final_vessel_distance_m(const std::vector<double>& t_s,
                     states(last, state::kEast) - vessel->east_at(t_s.back()));
 }
 
+std::optional<double> final_heading_error_rad(const Eigen::MatrixXd& states,
+                                              const std::optional<Recovery>& recovery) {
+  if (!recovery || !recovery->heading_rad || states.rows() == 0) return std::nullopt;
+  const double off = states(states.rows() - 1, state::kHeading) - *recovery->heading_rad;
+  return std::abs(std::remainder(off, 2.0 * M_PI));
+}
+
 FieldCounts field_counts(const std::vector<TargetReport>& targets) {
   FieldCounts counts;
   for (const TargetReport& t : targets) {
@@ -144,6 +151,7 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
   }
   report.final_vessel_distance_m =
       final_vessel_distance_m(flown.t_s, flown.states, scenario.vessel);
+  report.final_heading_error_rad = final_heading_error_rad(flown.states, scenario.recovery);
   const FieldCounts counts = field_counts(report.targets);
   report.observed = counts.observed;
   report.overflown = counts.overflown;

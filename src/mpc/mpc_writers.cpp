@@ -86,7 +86,7 @@ nlohmann::json summary_json(const Scenario& scenario, const MpcResult& result) {
   for (const MpcStep& step : result.log) solve_s += 1e-3 * step.solve_wall_ms;
   nlohmann::json j = shared_summary_json(
       scenario, {s.overflight_radius_m, s.path_length_m, s.accel_effort, s.bank_effort, s.targets,
-                 s.zones, s.final_vessel_distance_m, s.duration_s});
+                 s.zones, s.final_vessel_distance_m, s.final_heading_error_rad, s.duration_s});
   j[key::kCommand] = "mpc";
   j[key::kMpc] = {{key::mpc::kDuration_s, mpc.duration_s},
                   {key::mpc::kReplanEvery_s, mpc.replan_every_s},

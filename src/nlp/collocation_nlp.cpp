@@ -130,6 +130,15 @@ std::vector<ZoneKind> zone_kinds(const Scenario& scenario) {
 
 }  // namespace
 
+std::optional<CollocationNlp::ApproachHeading> CollocationNlp::approach_heading(
+    const Scenario& scenario, const Layout& layout) {
+  if (!scenario.recovery || !scenario.recovery->heading_rad || !layout.has_recovery()) {
+    return std::nullopt;
+  }
+  return ApproachHeading{layout.state(recovery_node(scenario), Layout::kHeading),
+                         *scenario.recovery->heading_rad, scenario.recovery->heading_tolerance_rad};
+}
+
 CollocationNlp::CollocationNlp(const Scenario& scenario)
     : zone_kinds_(zone_kinds(scenario)),
       layout_(scenario.horizon.segments, scenario.num_modelled_targets(),
@@ -141,6 +150,7 @@ CollocationNlp::CollocationNlp(const Scenario& scenario)
       z_lower_(layout_.num_variables()),
       z_upper_(layout_.num_variables()),
       hessian_scratch_(static_cast<std::size_t>(largest_hessian(generated::AllKernels{}))) {
+  approach_ = approach_heading(scenario, layout_);
   variable_bounds(scenario, z_lower_, z_upper_);
   constraint_bounds(g_lower_, g_upper_);
 }
@@ -154,6 +164,7 @@ void CollocationNlp::update(const Scenario& scenario) {
   }
   params_.assign(scenario);
   sizes_ = quantity_sizes(scenario);
+  approach_ = approach_heading(scenario, layout_);
   variable_bounds(scenario, z_lower_, z_upper_);
 }
 
@@ -177,8 +188,22 @@ void CollocationNlp::constraint_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& 
   }
 }
 
+namespace {
+
+template <class Approach>
+void bound_heading_near(const Approach& approach, double reference_rad, Eigen::VectorXd& lower,
+                        Eigen::VectorXd& upper) {
+  const double turns = std::round((reference_rad - approach.heading_rad) / (2.0 * M_PI));
+  const double centre = approach.heading_rad + 2.0 * M_PI * turns;
+  lower[approach.variable] = centre - approach.tolerance_rad;
+  upper[approach.variable] = centre + approach.tolerance_rad;
+}
+
+}  // namespace
+
 void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& lower,
-                                     Eigen::VectorXd& upper) const {
+                                     Eigen::VectorXd& upper,
+                                     const Eigen::VectorXd* reference) const {
   const UavBounds& b = scenario.bounds;
   lower.setConstant(layout_.num_variables(), -kInfinity);
   upper.setConstant(layout_.num_variables(), kInfinity);
@@ -213,6 +238,11 @@ void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& 
     lower[layout_.uncertainty(window.first, t)] = u;
     upper[layout_.uncertainty(window.first, t)] = u;
   }
+  if (const std::optional<ApproachHeading> approach = approach_heading(scenario, layout_)) {
+    bound_heading_near(*approach,
+                       reference ? (*reference)[approach->variable] : scenario.start.heading_rad,
+                       lower, upper);
+  }
 }
 
 double CollocationNlp::max_constraint_violation(const Eigen::VectorXd& g) const {
@@ -242,6 +272,9 @@ void CollocationNlp::set_starting_point(const Eigen::VectorXd& z,
                                         const Eigen::VectorXd& lower_mult,
                                         const Eigen::VectorXd& upper_mult) {
   start_z_ = z;
+  if (approach_ && z.size() == layout_.num_variables()) {
+    bound_heading_near(*approach_, z[approach_->variable], z_lower_, z_upper_);
+  }
   start_constraint_mult_ = constraint_mult;
   start_lower_mult_ = lower_mult;
   start_upper_mult_ = upper_mult;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <IpTNLP.hpp>
+#include <optional>
 #include <vector>
 
 #include "iceplan/scenario.hpp"
@@ -32,8 +33,12 @@ class CollocationNlp : public Ipopt::TNLP {
   // The bounds on z that this NLP sets for `scenario` (what update(scenario) would give): speed,
   // acceleration and bank at every node, node 0's states fixed to the start state (lower =
   // upper), +-2e19 (none, to Ipopt) elsewhere. The one place bounds are made; the hot start asks.
-  void variable_bounds(const Scenario& scenario, Eigen::VectorXd& lower,
-                       Eigen::VectorXd& upper) const;
+  // With recovery.heading_rad the recovery node's heading lies within the tolerance of the
+  // approach heading on the branch (2 pi n away) nearest `reference`'s heading there (a point
+  // of this layout), or nearest the start heading without one; set_starting_point re-centres
+  // it on the starting point, so that the plan keeps its start's number of turns.
+  void variable_bounds(const Scenario& scenario, Eigen::VectorXd& lower, Eigen::VectorXd& upper,
+                       const Eigen::VectorXd* reference = nullptr) const;
   // The bounds on g: 0 for every defect; for a path row [1, inf) outside a keep-out circle,
   // (-inf, 1] inside a keep-in or the recovery circle (the rows are (rho / r)^2).
   void constraint_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
@@ -99,6 +104,14 @@ class CollocationNlp : public Ipopt::TNLP {
   KernelParameters params_;
   Sparsity sparsity_;
   QuantitySizes sizes_;
+  struct ApproachHeading {
+    int variable = 0;  // the recovery node's heading in z
+    double heading_rad = 0.0;
+    double tolerance_rad = 0.0;
+  };
+  static std::optional<ApproachHeading> approach_heading(const Scenario& scenario,
+                                                         const Layout& layout);
+  std::optional<ApproachHeading> approach_;
   Eigen::VectorXd z_lower_, z_upper_;
   Eigen::VectorXd g_lower_, g_upper_;
   Eigen::VectorXd start_z_, start_constraint_mult_, start_lower_mult_, start_upper_mult_;

@@ -100,7 +100,7 @@ WarmStart shift_plan(const CollocationNlp& nlp, const Solution& previous, int el
   }
 
   Eigen::VectorXd lower, upper;
-  nlp.variable_bounds(next, lower, upper);
+  nlp.variable_bounds(next, lower, upper, &warm.z);
   for (Eigen::Index i = 0; i < warm.z.size(); ++i) {
     warm.z[i] = clamp_inside(warm.z[i], lower[i], upper[i], settings.interior_margin);
   }

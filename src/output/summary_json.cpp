@@ -147,6 +147,14 @@ nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardst
                                               : nlohmann::json(nullptr)}};
     add_degrees(j[key::kRecovery], scenario.geo, north_m, east_m,
                 {key::recovery::kLat_deg, key::recovery::kLon_deg});
+    if (scenario.recovery->heading_rad) {
+      nlohmann::json& r = j[key::kRecovery];
+      r[key::recovery::kHeading_rad] = *scenario.recovery->heading_rad;
+      r[key::recovery::kHeadingTolerance_rad] = scenario.recovery->heading_tolerance_rad;
+      r[key::recovery::kFinalHeadingError_rad] =
+          yardstick.final_heading_error_rad ? nlohmann::json(*yardstick.final_heading_error_rad)
+                                            : nlohmann::json(nullptr);
+    }
   }
   return j;
 }
@@ -157,7 +165,7 @@ nlohmann::json solve_summary_json(const Scenario& scenario, const Solution& solu
   nlohmann::json j = shared_summary_json(
       scenario, {report.overflight_radius_m, report.path_length_m, report.accel_effort,
                  report.bank_effort, report.targets, report.zones, report.final_vessel_distance_m,
-                 solution.time_s(solution.num_nodes() - 1)});
+                 report.final_heading_error_rad, solution.time_s(solution.num_nodes() - 1)});
   j[key::kInitialGuess] = to_string(scenario.initial_guess);
   j[key::kStatus] = s.status;
   j[key::kStatusMessage] = s.status_message;
@@ -485,6 +493,8 @@ SummaryRecovery read_recovery(const SummaryReader& in, const nlohmann::json& obj
   r.north_m = in.required_number(object, key::recovery::kNorth_m, where);
   r.east_m = in.required_number(object, key::recovery::kEast_m, where);
   r.final_distance_m = in.number(object, key::recovery::kFinalDistance_m, where);
+  r.heading_rad = in.number(object, key::recovery::kHeading_rad, where);
+  r.final_heading_error_rad = in.number(object, key::recovery::kFinalHeadingError_rad, where);
   return r;
 }
 

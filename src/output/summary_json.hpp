@@ -264,6 +264,10 @@ inline constexpr const char* kEast_m = "east_m";
 inline constexpr const char* kLat_deg = "lat_deg";  // only for a geo-referenced scenario
 inline constexpr const char* kLon_deg = "lon_deg";
 inline constexpr const char* kFinalDistance_m = "final_distance_m";
+// Only with an approach heading (recovery.heading_rad).
+inline constexpr const char* kHeading_rad = "heading_rad";
+inline constexpr const char* kHeadingTolerance_rad = "heading_tolerance_rad";
+inline constexpr const char* kFinalHeadingError_rad = "final_heading_error_rad";
 }  // namespace recovery
 namespace mpc {
 inline constexpr const char* kDuration_s = "duration_s";
@@ -300,6 +304,7 @@ struct SummaryYardstick {
   const std::vector<TargetReport>& targets;       // one per target of the scenario, in its order
   const std::vector<ZoneReport>& zones;           // one per zone of the scenario, in its order
   std::optional<double> final_vessel_distance_m;  // with a vessel
+  std::optional<double> final_heading_error_rad;  // with recovery.heading_rad
   double end_time_s;  // of the plan or the flight: where the recovery point is
 };
 
@@ -362,6 +367,8 @@ struct SummaryRecovery {
   double north_m = 0.0;  // the recovery point: the vessel at the end of the horizon
   double east_m = 0.0;
   std::optional<double> final_distance_m;
+  std::optional<double> heading_rad;  // the approach heading, when one was asked
+  std::optional<double> final_heading_error_rad;
 };
 
 // The horizon a plan was made over: waypoints.csv has `nodes` rows (segments + 1 when the

@@ -23,6 +23,10 @@ constexpr double kMinLoopSegments = 2.0;
 // (and a turn), plus time to settle into the loiter over the vessel.
 constexpr double kHomeTimeFactor = 1.5;
 constexpr double kHomeSettle_s = 10.0;
+// The approach's Dubins path turns this much wider than the guidance's bank allows.
+constexpr double kApproachRadiusFactor = 1.5;
+// Halvings of the approach's final straight: to a millimetre over kilometres.
+constexpr int kApproachBisections = 24;
 // Keep-out circles are passed this much wider than their planning radius.
 constexpr double kZoneClearanceFactor = 1.3;
 // The fixed point of a segment: node j+1's input depends on the state it reaches.
@@ -51,6 +55,11 @@ class Guide {
     speed_hi_ = b.speed_max_mps - kInteriorShare * (b.speed_max_mps - b.speed_min_mps);
     const double T = scenario.horizon.segment_length_s;
     heading_gain_ = std::min(kHeadingGain_per_s, 1.0 / (kMinLoopSegments * T));
+    approach_margin_s_ = std::max(kMinLoopSegments * T, 1.0 / kHeadingGain_per_s);
+    // The approach is flown at about the loiter's speed (the slowest inside the bounds), with
+    // room in the bank to correct.
+    approach_radius_m_ = kApproachRadiusFactor * speed_lo_ * speed_lo_ /
+                         (kGravity_mps2 * std::tan(std::min(-bank_lo_, bank_hi_)));
     speed_gain_ = std::min(kSpeedGain_per_s, 1.0 / (kMinLoopSegments * T));
     last_seen_s_.assign(scenario.targets.size(), -std::numeric_limits<double>::infinity());
     on_route_.assign(scenario.targets.size(), 0);
@@ -61,6 +70,7 @@ class Guide {
   const ContinuousModel& model() const { return model_; }
 
   Input command(const Eigen::VectorXd& x, double t_s) const {
+    if (phase_ == Phase::kApproach) return approach_command(x, t_s);
     const Aim aim = current_aim(x, t_s);
     const double pn = x[state::kNorth], pe = x[state::kEast];
     const double speed = x[state::kSpeed], heading = x[state::kHeading];
@@ -95,6 +105,8 @@ class Guide {
         phase_ = Phase::kHome;
       }
     }
+    // Whatever the phase: the recovery comes before further visits.
+    if (phase_ != Phase::kApproach && approach_due(x, t_s)) phase_ = Phase::kApproach;
   }
 
   // Distance from (north, east) at t_s to the current goal.
@@ -106,7 +118,9 @@ class Guide {
   void start(const Eigen::VectorXd& x) { choose_goal(x, 0.0); }
 
  private:
-  enum class Phase { kRoute, kRevisit, kHome };
+  // kApproach: with recovery.heading_rad, the last leg, a Dubins path onto the vessel's pose at
+  // the end.
+  enum class Phase { kRoute, kRevisit, kHome, kApproach };
 
   int goal_target() const {
     return phase_ == Phase::kRoute ? route_.visits[next_visit_].target : revisit_target_;
@@ -131,6 +145,73 @@ class Guide {
         aim.speed_mps = std::clamp(route_.cruise_airspeed_mps, speed_lo_, speed_hi_);
     }
     return aim;
+  }
+
+  double recovery_time_s() const {
+    return scenario_.recovery->within_s.value_or(scenario_.horizon.segments *
+                                                 scenario_.horizon.segment_length_s);
+  }
+
+  // The approach in the air frame, where the UAV flies Dubins paths at its airspeed: from the
+  // pose x at t_s onto the line through the vessel's position at the recovery time along the
+  // approach heading, `extra_m` before that position (the rest is flown straight).
+  DubinsPath approach_path(const Eigen::VectorXd& x, double t_s, double extra_m, Pose& from) const {
+    const Vessel& v = *scenario_.vessel;
+    const double end_s = recovery_time_s();
+    const double heading = *scenario_.recovery->heading_rad;
+    const Wind& w = model_.wind;
+    from = {x[state::kNorth] - w.north_mps * t_s, x[state::kEast] - w.east_mps * t_s,
+            x[state::kHeading]};
+    const Pose to{v.north_at(end_s) - w.north_mps * end_s - extra_m * std::cos(heading),
+                  v.east_at(end_s) - w.east_mps * end_s - extra_m * std::sin(heading), heading};
+    return shortest_dubins_path(from, to, approach_radius_m_);
+  }
+
+  // Time to turn onto the approach: with the same slack as the way home (an early start is
+  // flown off on a longer final straight, see approach_command).
+  bool approach_due(const Eigen::VectorXd& x, double t_s) const {
+    if (!recovering() || !scenario_.recovery->heading_rad) return false;
+    Pose from;
+    const double length_m = approach_path(x, t_s, 0.0, from).length_m();
+    return recovery_time_s() - t_s <= kHomeTimeFactor * length_m / speed_lo_ + kHomeSettle_s;
+  }
+
+  // Steer along the approach path (its heading a segment's flight further on), with the final
+  // straight lengthened so that at the loiter's speed it ends at the recovery time.
+  Input approach_command(const Eigen::VectorXd& x, double t_s) const {
+    Pose from;
+    const double time_left_s = std::max(recovery_time_s() - t_s, 0.0);
+    const double budget_m = time_left_s * speed_lo_;
+    DubinsPath path = approach_path(x, t_s, 0.0, from);
+    double extra_m = 0.0;
+    if (path.length_m() < budget_m) {  // early: the largest extension that still fits
+      double lo = 0.0, hi = budget_m;
+      for (int i = 0; i < kApproachBisections; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (approach_path(x, t_s, mid, from).length_m() + mid <= budget_m ? lo : hi) = mid;
+      }
+      extra_m = lo;
+      path = approach_path(x, t_s, extra_m, from);
+    }
+    const double speed = x[state::kSpeed];
+    double turn_rate = 0.0;
+    if (path.length_m() > time_left_s * speed_hi_) {
+      // Past the vessel's pose (the next path would loop back round) or too late to fly it:
+      // hold the approach heading.
+      turn_rate = heading_gain_ * wrap_to_pi(*scenario_.recovery->heading_rad - x[state::kHeading]);
+    } else {
+      const double look_ahead_m = speed * scenario_.horizon.segment_length_s;
+      const double wanted = pose_along(from, path, look_ahead_m).heading_rad;
+      turn_rate = wrap_to_pi(wanted - x[state::kHeading]) * speed / look_ahead_m;
+    }
+    // No faster than the speed whose turns the approach radius allows.
+    const double aim_speed =
+        std::clamp((path.length_m() + extra_m) / std::max(time_left_s, approach_margin_s_),
+                   speed_lo_, std::min(speed_hi_, std::sqrt(kApproachRadiusFactor) * speed_lo_));
+    Input u;
+    u.bank_rad = std::clamp(std::atan(speed * turn_rate / kGravity_mps2), bank_lo_, bank_hi_);
+    u.accel_mps2 = std::clamp(speed_gain_ * (aim_speed - speed), accel_lo_, accel_hi_);
+    return u;
   }
 
   bool recovering() const { return scenario_.recovery.has_value() && scenario_.vessel.has_value(); }
@@ -206,6 +287,8 @@ class Guide {
   std::vector<TargetMotion> beliefs_;
   double bank_lo_, bank_hi_, accel_lo_, accel_hi_, speed_lo_, speed_hi_;
   double heading_gain_, speed_gain_;
+  double approach_margin_s_;  // the approach's slack in time
+  double approach_radius_m_;
   Phase phase_ = Phase::kRoute;
   std::size_t next_visit_ = 0;
   int revisit_target_ = -1;

@@ -90,6 +90,7 @@ Route plan_route(const Scenario& scenario) {
     const Vessel& v = *scenario.vessel;
     problem.home =
         in_air_frame(v.north_m, v.east_m, v.velocity_north_mps(), v.velocity_east_mps(), wind);
+    problem.home_heading_rad = scenario.recovery->heading_rad;
   }
   for (const Zone& zone : scenario.zones) {
     if (zone.kind != ZoneKind::kKeepOut) continue;

@@ -86,13 +86,38 @@ std::optional<Intercept> intercept(const TourProblem& problem, const Pose& from,
   return std::nullopt;  // the point moves away about as fast as the UAV closes
 }
 
+std::optional<Intercept> home_intercept(const TourProblem& problem, const Pose& from, double t_s,
+                                        double max_s) {
+  if (!problem.home_heading_rad) return intercept(problem, from, t_s, *problem.home, max_s);
+  const MovingPoint& home = *problem.home;
+  double tau = 0.0;
+  for (int iteration = 0; iteration < kMaxInterceptIterations; ++iteration) {
+    const Pose arrival{home.north_at(t_s + tau), home.east_at(t_s + tau),
+                       *problem.home_heading_rad};
+    const double leg_m = shortest_dubins_path(from, arrival, problem.turn_radius_m).length_m() +
+                         detour_m(problem.keep_out, from.north_m, from.east_m, arrival.north_m,
+                                  arrival.east_m, t_s + 0.5 * tau);
+    const double next = leg_m / problem.airspeed_mps;
+    if (!std::isfinite(next) || next > max_s) return std::nullopt;
+    const bool converged = std::abs(next - tau) < kInterceptTolerance_s;
+    tau = next;
+    if (converged) {
+      Intercept result;
+      result.time_s = t_s + tau;
+      result.length_m = leg_m;
+      result.arrival = {home.north_at(result.time_s), home.east_at(result.time_s),
+                        arrival.heading_rad};
+      return result;
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<Schedule> schedule(const TourProblem& problem, const std::vector<int>& order) {
   Schedule result;
   Pose pose = problem.start;
   double t = 0.0;
-  auto fly_to = [&](const MovingPoint& point, double reach_m) {
-    const std::optional<Intercept> leg =
-        intercept(problem, pose, t, point, problem.budget_s - t, reach_m);
+  auto fly = [&](const std::optional<Intercept>& leg) {
     if (!leg) return false;
     result.arrivals.push_back(*leg);
     result.length_m += leg->length_m;
@@ -101,11 +126,14 @@ std::optional<Schedule> schedule(const TourProblem& problem, const std::vector<i
     return true;
   };
   for (int target : order) {
-    if (!fly_to(problem.targets[static_cast<std::size_t>(target)], reach_of(problem, target))) {
+    if (!fly(intercept(problem, pose, t, problem.targets[static_cast<std::size_t>(target)],
+                       problem.budget_s - t, reach_of(problem, target)))) {
       return std::nullopt;
     }
   }
-  if (problem.home && !fly_to(*problem.home, 0.0)) return std::nullopt;
+  if (problem.home && !fly(home_intercept(problem, pose, t, problem.budget_s - t))) {
+    return std::nullopt;
+  }
   result.end_time_s = t;
   return result;
 }
@@ -115,7 +143,7 @@ std::vector<int> feasible_prefix(const TourProblem& problem, const std::vector<i
   double t = 0.0;
   std::size_t fits = 0;  // the longest prefix known to fit
   auto home_fits = [&](const Pose& from, double at) {
-    return !problem.home || intercept(problem, from, at, *problem.home, problem.budget_s - at);
+    return !problem.home || home_intercept(problem, from, at, problem.budget_s - at);
   };
   if (!home_fits(pose, t)) return {};
   for (std::size_t k = 0; k < order.size(); ++k) {

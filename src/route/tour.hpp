@@ -47,8 +47,9 @@ struct TourProblem {
   double turn_radius_m = 0.0;
   double budget_s = 0.0;  // the tour (and the return) must end by then
   std::vector<MovingPoint> targets;
-  std::vector<double> reach_m;      // per target: visited within this distance (empty: 0)
-  std::optional<MovingPoint> home;  // the vessel, when the tour must end there
+  std::vector<double> reach_m;             // per target: visited within this distance (empty: 0)
+  std::optional<MovingPoint> home;         // the vessel, when the tour must end there
+  std::optional<double> home_heading_rad;  // the air heading on arriving there, when asked
   std::vector<AirCircle> keep_out;
 };
 
@@ -63,6 +64,11 @@ struct Intercept {
 };
 std::optional<Intercept> intercept(const TourProblem& problem, const Pose& from, double t_s,
                                    const MovingPoint& point, double max_s, double reach_m = 0.0);
+
+// The way home: intercept() of problem.home, or with problem.home_heading_rad the shortest
+// Dubins path onto the moving pose (the vessel, that heading), so that the last leg lines up.
+std::optional<Intercept> home_intercept(const TourProblem& problem, const Pose& from, double t_s,
+                                        double max_s);
 
 // The extra length of going round the keep-out circles that the straight line a -> b (at time
 // t_s) crosses: the arc in place of the chord.

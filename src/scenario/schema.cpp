@@ -139,7 +139,8 @@ constexpr auto kZoneKeys = concat(
     std::array<std::string_view, 4>{"radius_m", "margin_m", "drift_north_mps", "drift_east_mps"});
 constexpr auto kVesselKeys =
     concat(kPositionKeys.all(), std::array<std::string_view, 2>{"speed_mps", "course_rad"});
-constexpr std::array<std::string_view, 2> kRecoveryKeys = {"radius_m", "at_end"};
+constexpr std::array<std::string_view, 4> kRecoveryKeys = {"radius_m", "at_end", "heading_rad",
+                                                           "heading_tolerance_rad"};
 
 constexpr Spelling<ZoneKind> kZoneKinds[] = {
     {"keep_out", ZoneKind::kKeepOut},
@@ -430,6 +431,13 @@ Recovery read_recovery(const Value& value) {
   const Map map = value.required_map(kRecoveryKeys);
   Recovery recovery;
   recovery.radius_m = map["radius_m"].number();
+  if (map["heading_rad"].present()) recovery.heading_rad = map["heading_rad"].number();
+  const Value tolerance = map["heading_tolerance_rad"];
+  if (tolerance.present() && !recovery.heading_rad) {
+    tolerance.fail(
+        "expected recovery.heading_rad beside it: a tolerance needs an approach heading");
+  }
+  recovery.heading_tolerance_rad = tolerance.number_or(recovery.heading_tolerance_rad);
   const Value at_end = map["at_end"];
   if (!at_end.boolean_or(true)) {
     at_end.fail("expected true: recovery is planned at the end of the horizon (at_end: true)");

@@ -321,6 +321,11 @@ void validate(const Scenario& scenario, const SiteOf& site_of) {
                  "expected a `vessel:` section to recover at (recovery needs a vessel)");
     }
     check.number("recovery.radius_m", scenario.recovery->radius_m, kRecoveryRadius_m);
+    if (scenario.recovery->heading_rad) {
+      check.number("recovery.heading_rad", *scenario.recovery->heading_rad, kAngle_rad);
+      check.number("recovery.heading_tolerance_rad", scenario.recovery->heading_tolerance_rad,
+                   kHeadingTolerance_rad);
+    }
   }
   check_zones(check, scenario);
   if (scenario.recovery && scenario.vessel) {

@@ -7,6 +7,7 @@
 // names, lists, a grid's shape, and the geo origin it places positions about.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <string>
@@ -81,6 +82,9 @@ inline constexpr Limit kZoneMargin_m = closed(0.0, 1.0e6);
 // The recovery: within a net's or a deck's metres of the vessel (below a metre is finer than the
 // RK4 re-simulation checks a plan) up to 100 km, beyond which it is no recovery.
 inline constexpr Limit kRecoveryRadius_m = closed(1.0, 1.0e5);
+// Below a hundredth of a radian the approach is a line no guidance holds in gusts; above pi it
+// allows every heading.
+inline constexpr Limit kHeadingTolerance_rad = closed(0.01, M_PI);
 
 // The uncertainty model, dU/dt = U (alpha - b exp(-k rho)) + gamma (thesis 4.9: alpha 0 to 0.1,
 // b 5, k 0.02 to 0.05, gamma 50 to 150, initial 100). U is in the thesis's arbitrary units.

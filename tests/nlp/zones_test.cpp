@@ -150,7 +150,8 @@ TEST(ZoneClearance, IsMeasuredAlongTheFlownPathAndAChordThatClipsTheCircleIsRepo
 TEST(Recovery, TheLastNodeEndsWithinTheRadiusOfTheMovingVessel) {
   Scenario s = testing::row_b9();
   s.vessel = Vessel{-40.0, 60.0, 3.0, 0.5};
-  s.recovery = Recovery{20.0, std::nullopt};
+  s.recovery = Recovery{};
+  s.recovery->radius_m = 20.0;
   const Solution plan = solve(s, quiet());
   ASSERT_TRUE(plan.summary.solved) << plan.summary.status;
   const double end_s = plan.time_s(plan.num_segments);
@@ -164,11 +165,35 @@ TEST(Recovery, TheLastNodeEndsWithinTheRadiusOfTheMovingVessel) {
   EXPECT_LE(*report.final_vessel_distance_m, 20.0 + kRecoveryTolerance_m);
 }
 
+// The last node's heading is bounded to the approach heading's tolerance, on the branch of the
+// start's own last heading: both linear solvers end there, and so does the flown path.
+TEST(Recovery, TheLastNodeLinesUpWithTheApproachHeading) {
+  for (const LinearSolverKind solver : {LinearSolverKind::kStructured, LinearSolverKind::kMumps}) {
+    Scenario s = testing::row_b9();
+    s.solver.linear_solver = solver;
+    s.vessel = Vessel{-40.0, 60.0, 3.0, 0.5};
+    s.recovery = Recovery{};
+    s.recovery->radius_m = 20.0;
+    s.recovery->heading_rad = -2.0;
+    s.recovery->heading_tolerance_rad = 0.1;
+    const Solution plan = solve(s, quiet());
+    ASSERT_TRUE(plan.summary.solved) << plan.summary.status;
+    const double last = plan.states(plan.num_segments, state::kHeading);
+    EXPECT_LE(std::abs(std::remainder(last + 2.0, 2.0 * M_PI)), 0.1 + 1e-6);
+    const PlanReport report = evaluate_plan(s, plan);
+    ASSERT_TRUE(report.final_heading_error_rad.has_value());
+    EXPECT_LE(*report.final_heading_error_rad, 0.1 + kApproachHeadingSlack_rad);
+    ASSERT_TRUE(report.final_vessel_distance_m.has_value());
+    EXPECT_LE(*report.final_vessel_distance_m, 20.0 + kRecoveryTolerance_m);
+  }
+}
+
 TEST(Recovery, AVesselOutOfReachIsReportedAsInfeasibleNotCrashed) {
   Scenario s = testing::row_b9();
   // 30 s at most 26.8 m/s is 804 m: a vessel 5 km away cannot be reached.
   s.vessel = Vessel{5000.0, 0.0, 0.0, 0.0};
-  s.recovery = Recovery{20.0, std::nullopt};
+  s.recovery = Recovery{};
+  s.recovery->radius_m = 20.0;
   s.solver.max_iter = 300;
   Solution plan;
   ASSERT_NO_THROW(plan = solve(s, quiet()));
@@ -183,7 +208,8 @@ TEST(ZoneOnline, ThePlannerEndsTheFlightWithinTheRecoveryRadiusOfTheMovingVessel
   Scenario s = testing::row_b9();
   s.horizon.segments = 20;
   s.vessel = Vessel{-30.0, 40.0, 2.0, 0.3};
-  s.recovery = Recovery{25.0, std::nullopt};
+  s.recovery = Recovery{};
+  s.recovery->radius_m = 25.0;
   s.zones = {testing::radio_range(*s.vessel, 300.0, 10.0)};
   MpcSettings mpc;
   mpc.duration_s = 20.0;  // one horizon: the last re-plan ends at the flight's end

@@ -91,7 +91,8 @@ TEST(RouteStart, ComesHomeToTheVessel) {
   Scenario s = six_bergs(1.0);
   s.horizon.segments = 240;
   s.vessel = Vessel{0.0, 0.0, 2.0, 0.5};
-  s.recovery = Recovery{60.0, std::nullopt};
+  s.recovery = Recovery{};
+  s.recovery->radius_m = 60.0;
   const Route route = plan_route(s);
   EXPECT_TRUE(route.returns_to_vessel);
   const Eigen::MatrixXd inputs = route::guided_inputs(s, route);
@@ -99,6 +100,28 @@ TEST(RouteStart, ComesHomeToTheVessel) {
   const std::optional<double> home = final_vessel_distance_m(flight.t_s, flight.states, s.vessel);
   ASSERT_TRUE(home.has_value());
   EXPECT_LT(*home, 60.0);
+}
+
+// With an approach heading the way home ends on the vessel lined up with it: the guided flight
+// alone ends inside the circle and within the tolerance (the NLP then holds it there exactly).
+TEST(RouteStart, ComesHomeOnTheApproachHeading) {
+  for (const double heading : {-2.5, 0.3, 2.0}) {
+    Scenario s = six_bergs(1.0);
+    s.horizon.segments = 240;
+    s.vessel = Vessel{0.0, 0.0, 2.0, 0.5};
+    s.recovery = Recovery{};
+    s.recovery->radius_m = 60.0;
+    s.recovery->heading_rad = heading;
+    const Route route = plan_route(s);
+    ASSERT_TRUE(route.returns_to_vessel);
+    const Eigen::MatrixXd inputs = route::guided_inputs(s, route);
+    const Trajectory flight = simulate_inputs(planner_model(s), start_state(s, 6), inputs, 1.0);
+    const std::optional<double> home = final_vessel_distance_m(flight.t_s, flight.states, s.vessel);
+    const std::optional<double> off = final_heading_error_rad(flight.states, s.recovery);
+    ASSERT_TRUE(home.has_value() && off.has_value());
+    EXPECT_LT(*home, 60.0) << "heading " << heading;
+    EXPECT_LT(*off, s.recovery->heading_tolerance_rad) << "heading " << heading;
+  }
 }
 
 TEST(RouteStart, KeepsOutOfKeepOutZones) {

@@ -204,5 +204,39 @@ TEST(Route, ThousandsOfTargetsStayBounded) {
   EXPECT_EQ(r.visits.size() + r.skipped.size(), s.targets.size());
 }
 
+// The way home with an approach heading is the shortest Dubins path onto the vessel's pose: it
+// arrives on the vessel at that heading, it is no shorter than the way home with a free heading,
+// and the schedule's end is its arrival.
+TEST(Tour, TheWayHomeLinesUpWithTheApproachHeading) {
+  TourProblem p;
+  p.start = {0.0, 0.0, 0.0};
+  p.airspeed_mps = 20.0;
+  p.turn_radius_m = 40.0;
+  p.budget_s = 200.0;
+  p.home = MovingPoint{600.0, 300.0, 1.0, -2.0};
+  const std::optional<Intercept> free_heading = home_intercept(p, p.start, 0.0, p.budget_s);
+  ASSERT_TRUE(free_heading.has_value());
+  for (const double heading : {-3.0, -1.0, 0.5, 2.5}) {
+    p.home_heading_rad = heading;
+    const std::optional<Intercept> home = home_intercept(p, p.start, 0.0, p.budget_s);
+    ASSERT_TRUE(home.has_value()) << heading;
+    EXPECT_NEAR(home->arrival.heading_rad, heading, 1e-12);
+    EXPECT_NEAR(home->arrival.north_m, p.home->north_at(home->time_s), 1e-9);
+    EXPECT_NEAR(home->arrival.east_m, p.home->east_at(home->time_s), 1e-9);
+    // The path flown is the Dubins path onto the vessel's pose at the arrival time.
+    const Pose at{home->arrival.north_m, home->arrival.east_m, heading};
+    // To the fixed point's tolerance in time (1e-3 s) at the airspeed.
+    EXPECT_NEAR(home->length_m, shortest_dubins_path(p.start, at, p.turn_radius_m).length_m(),
+                0.05);
+    EXPECT_NEAR(home->time_s, home->length_m / p.airspeed_mps, 2e-3);
+    EXPECT_GE(home->length_m, free_heading->length_m - 1e-6) << heading;
+    const std::optional<Schedule> tour = schedule(p, {});
+    ASSERT_TRUE(tour.has_value());
+    EXPECT_DOUBLE_EQ(tour->end_time_s, home->time_s);
+  }
+  p.budget_s = 10.0;  // 670 m away: no way home in 10 s
+  EXPECT_FALSE(home_intercept(p, p.start, 0.0, p.budget_s).has_value());
+}
+
 }  // namespace
 }  // namespace iceplan::route

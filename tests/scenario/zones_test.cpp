@@ -37,8 +37,25 @@ recovery: {radius_m: 40.0, at_end: true}
   EXPECT_NEAR(s.zones[1].drift_east_mps, 0.0, 1e-15);
   ASSERT_TRUE(s.recovery.has_value());
   EXPECT_DOUBLE_EQ(s.recovery->radius_m, 40.0);
+  EXPECT_FALSE(s.recovery->heading_rad.has_value());
   EXPECT_DOUBLE_EQ(s.vessel->north_at(10.0), 10.0);
   EXPECT_STREQ(to_string(ZoneKind::kKeepIn), "keep_in");
+}
+
+TEST(Recovery, ReadsTheApproachHeadingAndItsTolerance) {
+  const Scenario s = load_scenario_text(
+      with_sections("vessel: {north_m: 0.0, east_m: 0.0}\n"
+                    "recovery: {radius_m: 40.0, heading_rad: -1.5, heading_tolerance_rad: 0.1}\n"),
+      "inline.yaml");
+  ASSERT_TRUE(s.recovery.has_value());
+  ASSERT_TRUE(s.recovery->heading_rad.has_value());
+  EXPECT_DOUBLE_EQ(*s.recovery->heading_rad, -1.5);
+  EXPECT_DOUBLE_EQ(s.recovery->heading_tolerance_rad, 0.1);
+  const Scenario by_default =
+      load_scenario_text(with_sections("vessel: {north_m: 0.0, east_m: 0.0}\n"
+                                       "recovery: {radius_m: 40.0, heading_rad: 0.5}\n"),
+                         "inline.yaml");
+  EXPECT_DOUBLE_EQ(by_default.recovery->heading_tolerance_rad, 0.26);
 }
 
 struct BadZone {
@@ -116,6 +133,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "recovery: {radius_m: 30.0}\nzones:\n  - {name: box, kind: keep_in, north_m: "
                 "0.0, east_m: 0.0, radius_m: 200.0}\n",
                 "zones[0]", "lies wholly outside zone 'box'"},
+        BadZone{"ApproachToleranceWithoutHeading",
+                "vessel: {north_m: 0.0, east_m: 0.0}\nrecovery: {radius_m: 30.0, "
+                "heading_tolerance_rad: 0.2}\n",
+                "recovery.heading_tolerance_rad", "expected recovery.heading_rad beside it"},
+        BadZone{"ApproachToleranceZero",
+                "vessel: {north_m: 0.0, east_m: 0.0}\nrecovery: {radius_m: 30.0, heading_rad: "
+                "1.0, heading_tolerance_rad: 0.0}\n",
+                "recovery.heading_tolerance_rad", "expected a number in [0.01, 3.14"},
         BadZone{"NegativeVesselSpeed", "vessel: {north_m: 0.0, east_m: 0.0, speed_mps: -1.0}\n",
                 "vessel.speed_mps", "expected a number in [0, 25], got -1.0"}),
     [](const ::testing::TestParamInfo<BadZone>& param_info) {

@@ -61,7 +61,8 @@ inline Scenario with_zones(Scenario s) {
   out.kind = ZoneKind::kKeepOut;
   out.north_m = 12.0, out.east_m = 22.0, out.radius_m = 8.0, out.margin_m = 1.0;
   s.zones = {out, radio_range(*s.vessel, 400.0, 20.0)};
-  s.recovery = Recovery{30.0, std::nullopt};
+  s.recovery = Recovery{};
+  s.recovery->radius_m = 30.0;
   return s;
 }
 
