@@ -97,7 +97,7 @@ set(ICEPLAN_BATCH_SOURCES
   src/batch/summary_table.cpp
   src/batch/batch.cpp)
 set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/plant.cpp src/mpc/beliefs.cpp src/mpc/failure_policy.cpp
-  src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp)
+  src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp src/mpc/reroute.cpp)
 set(ICEPLAN_EXPORT_SOURCES
   src/export/geo_reference.cpp
   src/export/thinning.cpp

@@ -96,6 +96,7 @@ iceplan_add_gtest(multi_start_test batch/multi_start_test.cpp)
 # ---- mpc/ ------------------------------------------------------------------------------------
 iceplan_add_gtest(mpc_parts_test mpc/mpc_parts_test.cpp)
 iceplan_add_gtest(mpc_test mpc/mpc_test.cpp)
+iceplan_add_gtest(mpc_reroute_test mpc/reroute_test.cpp)
 target_link_libraries(mpc_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(mpc_test iceplan)
 iceplan_add_gtest(mpc_fault_campaign_test mpc/fault_campaign_test.cpp)

@@ -62,6 +62,7 @@ struct MpcStep {
   double solve_wall_ms = 0.0;  // summed over attempts
   bool warm_start = false;     // the first attempt was hot-started
   bool retried = false;        // a cold retry ran after a failed warm attempt
+  bool rerouted = false;       // solved cold from a new route, the beliefs having changed
   Fallback fallback = Fallback::kNone;
   int flown_plan = -1;  // index into MpcResult::plans of the plan flown; -1: none
   std::string event;    // what went wrong and what was done, "" when nothing did
@@ -102,6 +103,7 @@ struct MpcSummary {
   int fallbacks_previous_plan = 0;
   int fallbacks_straight_level = 0;
   int warm_steps = 0;
+  int reroutes = 0;  // steps solved cold from a new route (mpc.reroute)
   // Over the steps that called Ipopt (wall time summed over a step's attempts).
   double solve_ms_median = 0.0;
   double solve_ms_p95 = 0.0;

@@ -25,8 +25,10 @@ enum class RouteExclusion {
   kOutOfReach,   // no tour reaches it within the horizon (and back to the vessel if asked)
   kInsideZone,   // it lies inside a keep-out zone or outside a keep-in zone
   kNotSelected,  // reachable alone, but not with the targets the tour visits
+  kUnreported,   // iceplan mpc has not been told of it yet (mpc.reports)
 };
-const char* to_string(RouteExclusion why);  // "out_of_reach", "inside_zone", "not_selected"
+// "out_of_reach", "inside_zone", "not_selected", "unreported"
+const char* to_string(RouteExclusion why);
 
 struct RouteSkip {
   int target = 0;

@@ -54,6 +54,10 @@ struct Target {
   double drift_east_mps = 0.0;
   UncertaintyModel uncertainty;  // the scenario's `uncertainty:` with per-target overrides
   double exponential_k = 0.007;  // the scenario's `objective.exponential_k` unless overridden
+  // False while iceplan mpc has not been told of it yet (mpc.reports): the planner's model then
+  // has no observation rate for it (b = 0, planner_model) and the route leaves it out. The
+  // simulated world has it all along.
+  bool reported = true;
 };
 
 struct UavState {
@@ -230,6 +234,12 @@ struct GeoReference {
   double altitude_m = 100.0;  // above the origin
 };
 
+// A target that the radar reports only during the flight: unknown to the planner before at_s.
+struct LateReport {
+  std::string target;  // a name in targets
+  double at_s = 0.0;   // flight time, within the flight
+};
+
 struct MpcSettings {
   double duration_s = 30.0;
   double replan_every_s = 2.0;  // a positive multiple of segment_length_s, <= the horizon
@@ -238,6 +248,11 @@ struct MpcSettings {
   double max_cpu_time_s = 1.0;  // per re-solve (Ipopt max_cpu_time); the first plan, made
                                 // before take-off, has no budget
   std::vector<int> inject_failures_at_steps;  // fault injection for tests: these solves fail
+  std::vector<LateReport> reports;
+  // Re-route when the beliefs change: a re-plan after a late report, or after a target moved
+  // more than a few sensor footprints from where the last route had it, is solved cold from a
+  // new route (with initial_guess: route) instead of hot from the previous plan.
+  bool reroute = true;
 };
 
 struct Scenario {

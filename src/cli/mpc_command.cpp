@@ -42,9 +42,9 @@ void print_summary(const Scenario& scenario, const MpcResult& result, const std:
       s.fallbacks_previous_plan, s.fallbacks_straight_level);
   fmt::print(
       "  solve time  median {:.1f} ms, p95 {:.1f} ms, max {:.1f} ms; median {} "
-      "iterations ({} hot-started steps)\n",
+      "iterations ({} hot-started steps, {} re-routed)\n",
       s.solve_ms_median, s.solve_ms_p95, s.solve_ms_max, format_number(s.iterations_median),
-      s.warm_steps);
+      s.warm_steps, s.reroutes);
   for (const MpcTargetSummary& t : s.targets) {
     fmt::print("  {:<11} closest {} m at t = {} s; int U dt = {:.6g}\n", t.name,
                fixed(t.min_distance_m, 2), format_number(t.min_distance_t_s),

@@ -51,6 +51,7 @@ void print_field_lines(const Scenario& scenario, const Solution& solution,
           "  not routed  {}: {}\n", scenario.targets[static_cast<std::size_t>(skip.target)].name,
           skip.why == RouteExclusion::kOutOfReach   ? "no tour reaches it within the horizon"
           : skip.why == RouteExclusion::kInsideZone ? "it lies in a zone the UAV may not enter"
+          : skip.why == RouteExclusion::kUnreported ? "not reported yet"
                                                     : "not reachable together with the others");
     }
   }

@@ -44,8 +44,10 @@ Eigen::VectorXd rk4_step(const ContinuousModel& model, double t_s, double h_s,
 
 namespace {
 
+// planner_view: what the planner believes, where a target not yet reported has no observation
+// rate (nothing to gain by flying to it); the simulated world has every target as it is.
 ContinuousModel model_of(const Scenario& scenario, bool with_drift, bool with_wind,
-                         int num_uncertainty) {
+                         int num_uncertainty, bool planner_view) {
   ContinuousModel model;
   if (with_wind) model.wind = scenario.wind;
   for (int t = 0; t < num_uncertainty; ++t) {
@@ -58,6 +60,7 @@ ContinuousModel model_of(const Scenario& scenario, bool with_drift, bool with_wi
       motion.velocity_east_mps = target.drift_east_mps;
     }
     motion.uncertainty = target.uncertainty;
+    if (planner_view && !target.reported) motion.uncertainty.b = 0.0;
     model.targets.push_back(motion);
   }
   return model;
@@ -67,17 +70,17 @@ ContinuousModel model_of(const Scenario& scenario, bool with_drift, bool with_wi
 
 std::vector<TargetMotion> planner_targets(const Scenario& scenario) {
   return model_of(scenario, scenario.planner.targets_constant_velocity, false,
-                  static_cast<int>(scenario.targets.size()))
+                  static_cast<int>(scenario.targets.size()), true)
       .targets;
 }
 
 ContinuousModel planner_model(const Scenario& scenario) {
   return model_of(scenario, scenario.planner.targets_constant_velocity, scenario.planner.wind_known,
-                  scenario.num_modelled_targets());
+                  scenario.num_modelled_targets(), true);
 }
 
 ContinuousModel true_model(const Scenario& scenario) {
-  return model_of(scenario, true, true, static_cast<int>(scenario.targets.size()));
+  return model_of(scenario, true, true, static_cast<int>(scenario.targets.size()), false);
 }
 
 Eigen::VectorXd start_state(const Scenario& scenario, int num_uncertainty) {

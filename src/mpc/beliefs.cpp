@@ -19,6 +19,13 @@ const Scenario& Beliefs::at(double t_s, const Plant& plant) {
     target.north_m = truth[i].north_at(heard_s) + report_age_s * target.drift_north_mps;
     target.east_m = truth[i].east_at(heard_s) + report_age_s * target.drift_east_mps;
     target.uncertainty.initial = x[state::uncertainty(static_cast<int>(i))];
+    target.reported = true;
+  }
+  for (const LateReport& report : mpc.reports) {
+    if (t_s + kFlightTimeTolerance_s >= report.at_s) continue;
+    for (Target& target : told_.targets) {
+      if (target.name == report.target) target.reported = false;
+    }
   }
   for (std::size_t z = 0; z < told_.zones.size(); ++z) {
     told_.zones[z].north_m = zones_at_takeoff_[z].north_at(t_s);

@@ -13,6 +13,7 @@
 #include "mpc/beliefs.hpp"
 #include "mpc/failure_policy.hpp"
 #include "mpc/plant.hpp"
+#include "mpc/reroute.hpp"
 #include "mpc/warm_start.hpp"
 
 namespace iceplan {
@@ -38,6 +39,7 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
     if (!step.solved) ++s.failed_steps;
     if (step.retried) ++s.retries;
     if (step.warm_start) ++s.warm_steps;
+    if (step.rerouted) ++s.reroutes;
     if (step.fallback == Fallback::kPreviousPlan) ++s.fallbacks_previous_plan;
     if (step.fallback == Fallback::kStraightLevel) ++s.fallbacks_straight_level;
     s.failed_attempts += step.attempts - (step.solved ? 1 : 0);
@@ -86,6 +88,7 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
   Planner planner(scenario, solve_options);
   StepSolver solver(planner, scenario, recipe, options);
   Beliefs beliefs(scenario);
+  RerouteTrigger reroute(scenario);
   Plant plant(scenario, periods);
   MpcResult result;
   result.log.reserve(static_cast<std::size_t>(periods.count));
@@ -104,9 +107,16 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
         last_good >= 0
             ? static_cast<int>(std::lround((t - result.plans[last_good].start_time_s) / T))
             : 0;
-    // Hot-started while the last good plan still reaches past now.
-    const bool hot = scenario.mpc->warm_start && last_good >= 0 && elapsed_nodes < S;
+    const std::string reroute_reason = k > 0 ? reroute.reason(next, t) : "";
+    // Hot-started while the last good plan still reaches past now and its beliefs hold.
+    const bool hot =
+        scenario.mpc->warm_start && last_good >= 0 && elapsed_nodes < S && reroute_reason.empty();
     Solution solution = solver.solve(next, hot ? &last_solution : nullptr, elapsed_nodes, step);
+    if (!step.warm_start) reroute.routed(next, t);  // a cold solve starts from a new route
+    if (!reroute_reason.empty()) {
+      step.rerouted = true;
+      step.event = "re-routed: " + reroute_reason + (step.event.empty() ? "" : "; " + step.event);
+    }
 
     if (step.solved) {
       MpcPlan plan;

@@ -93,7 +93,14 @@ nlohmann::json summary_json(const Scenario& scenario, const MpcResult& result) {
                   {key::mpc::kTargetUpdateEvery_s, mpc.target_update_every_s},
                   {key::mpc::kWarmStart, mpc.warm_start},
                   {key::mpc::kMaxCpuTime_s, mpc.max_cpu_time_s},
-                  {key::mpc::kInjectFailuresAtSteps, mpc.inject_failures_at_steps}};
+                  {key::mpc::kInjectFailuresAtSteps, mpc.inject_failures_at_steps},
+                  {key::mpc::kReroute, mpc.reroute}};
+  nlohmann::json reports = nlohmann::json::array();
+  for (const LateReport& report : mpc.reports) {
+    reports.push_back(
+        {{key::mpc::kReportTarget, report.target}, {key::mpc::kReportAt_s, report.at_s}});
+  }
+  j[key::kMpc][key::mpc::kReports] = reports;
   // The flight always completes; "solved" says whether every step had its own plan.
   j[key::kStatus] = "Flight_Completed";
   j[key::kSolved] = s.failed_steps == 0;
@@ -107,6 +114,7 @@ nlohmann::json summary_json(const Scenario& scenario, const MpcResult& result) {
       {key::fallbacks::kStraightLevel, s.fallbacks_straight_level},
       {key::fallbacks::kTotal, s.fallbacks_previous_plan + s.fallbacks_straight_level}};
   j[key::kWarmSteps] = s.warm_steps;
+  j[key::kReroutes] = s.reroutes;
   j[key::kSolveTime_ms] = {{key::solve_time::kMedian, s.solve_ms_median},
                            {key::solve_time::kP95, s.solve_ms_p95},
                            {key::solve_time::kMax, s.solve_ms_max}};

@@ -101,6 +101,7 @@ inline constexpr const char* kFailedAttempts = "failed_attempts";
 inline constexpr const char* kRetries = "retries";
 inline constexpr const char* kFallbacks = "fallbacks";
 inline constexpr const char* kWarmSteps = "warm_steps";
+inline constexpr const char* kReroutes = "reroutes";
 inline constexpr const char* kSolveTime_ms = "solve_time_ms";
 inline constexpr const char* kIterationsMedian = "iterations_median";
 inline constexpr const char* kEvents = "events";
@@ -276,6 +277,10 @@ inline constexpr const char* kTargetUpdateEvery_s = "target_update_every_s";
 inline constexpr const char* kWarmStart = "warm_start";
 inline constexpr const char* kMaxCpuTime_s = "max_cpu_time_s";
 inline constexpr const char* kInjectFailuresAtSteps = "inject_failures_at_steps";
+inline constexpr const char* kReroute = "reroute";
+inline constexpr const char* kReports = "reports";  // [{target, at_s}]
+inline constexpr const char* kReportTarget = "target";
+inline constexpr const char* kReportAt_s = "at_s";
 }  // namespace mpc
 namespace fallbacks {
 inline constexpr const char* kPreviousPlan = "previous_plan";

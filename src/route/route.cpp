@@ -60,6 +60,8 @@ const char* to_string(RouteExclusion why) {
       return "inside_zone";
     case RouteExclusion::kNotSelected:
       return "not_selected";
+    case RouteExclusion::kUnreported:
+      return "unreported";
   }
   return "unknown";
 }
@@ -76,6 +78,10 @@ Route plan_route(const Scenario& scenario) {
   std::vector<int> eligible;  // problem target i is scenario target eligible[i]
   std::vector<RouteSkip> skipped;
   for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
+    if (!scenario.targets[t].reported) {
+      skipped.push_back({static_cast<int>(t), RouteExclusion::kUnreported});
+      continue;
+    }
     if (in_forbidden_zone(scenario, scenario.targets[t])) {
       skipped.push_back({static_cast<int>(t), RouteExclusion::kInsideZone});
       continue;

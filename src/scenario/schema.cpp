@@ -130,9 +130,11 @@ constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
 constexpr std::array<std::string_view, 2> kPlannerKeys = {"targets", "wind"};
 constexpr std::array<std::string_view, 4> kGeoKeys = {"origin_lat_deg", "origin_lon_deg",
                                                       "origin_alt_m", "altitude_m"};
-constexpr std::array<std::string_view, 6> kMpcKeys = {
+constexpr std::array<std::string_view, 8> kMpcKeys = {
     "duration_s", "replan_every_s", "target_update_every_s",
-    "warm_start", "max_cpu_time_s", "inject_failures_at_steps"};
+    "warm_start", "max_cpu_time_s", "inject_failures_at_steps",
+    "reports",    "reroute"};
+constexpr std::array<std::string_view, 2> kReportKeys = {"target", "at_s"};
 
 constexpr auto kZoneKeys = concat(
     concat(std::array<std::string_view, 3>{"name", "kind", "centre"}, kPositionKeys.all()),
@@ -496,6 +498,11 @@ MpcSettings read_mpc(const Value& value) {
   for (const Value& step : map["inject_failures_at_steps"].list("a list of solve indices >= 0")) {
     mpc.inject_failures_at_steps.push_back(step.integer(kAnyNumber));
   }
+  for (const Value& entry : map["reports"].list("a list of {target, at_s}")) {
+    const Map report = entry.required_map(kReportKeys);
+    mpc.reports.push_back({report["target"].name(), report["at_s"].number()});
+  }
+  mpc.reroute = map["reroute"].boolean_or(mpc.reroute);
   return mpc;
 }
 

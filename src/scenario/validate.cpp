@@ -193,6 +193,26 @@ void check_geo(const Checker& check, const GeoReference& geo) {
   check.number("geo.altitude_m", geo.altitude_m, kFlightAltitude_m);
 }
 
+// Each late report names a target of the scenario, once, at a time within the flight.
+void check_reports(const Checker& check, const Scenario& scenario, const MpcSettings& mpc) {
+  for (std::size_t i = 0; i < mpc.reports.size(); ++i) {
+    const LateReport& report = mpc.reports[i];
+    const std::string key = index_key("mpc.reports", i);
+    const bool known = std::any_of(scenario.targets.begin(), scenario.targets.end(),
+                                   [&](const Target& t) { return t.name == report.target; });
+    if (!known) {
+      check.fail(key + ".target", "expected the name of a target, got " + quote(report.target));
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (mpc.reports[j].target == report.target) {
+        check.fail(key + ".target", "expected one report per target, got " + quote(report.target) +
+                                        " again (first at " + index_key("mpc.reports", j) + ")");
+      }
+    }
+    check.number(key + ".at_s", report.at_s, closed(0.0, mpc.duration_s));
+  }
+}
+
 void check_mpc(const Checker& check, const Horizon& horizon, const MpcSettings& mpc) {
   check.number("mpc.duration_s", mpc.duration_s, kFlightDuration_s);
   check.number("mpc.replan_every_s", mpc.replan_every_s, kMpcPeriod_s);
@@ -313,7 +333,10 @@ void validate(const Scenario& scenario, const SiteOf& site_of) {
   check_solver(check, scenario.solver);
   check.number("wind.north_mps", scenario.wind.north_mps, kWind_mps);
   check.number("wind.east_mps", scenario.wind.east_mps, kWind_mps);
-  if (scenario.mpc) check_mpc(check, scenario.horizon, *scenario.mpc);
+  if (scenario.mpc) {
+    check_mpc(check, scenario.horizon, *scenario.mpc);
+    check_reports(check, scenario, *scenario.mpc);
+  }
   if (scenario.vessel) check_vessel(check, *scenario.vessel);
   if (scenario.recovery) {
     if (!scenario.vessel) {
