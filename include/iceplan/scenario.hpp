@@ -280,6 +280,9 @@ struct Scenario {
   // a scenario file: each modelled target's window, the time in which its uncertainty is a state
   // of the NLP (src/nlp/target_windows.hpp). Empty: every target over the whole horizon.
   std::vector<TimeSpan> uncertainty_windows_s;
+  // Set by iceplan mpc's beliefs, never by a scenario file: the flight ends this long after the
+  // plan's time 0, so the route need not plan visits past it. Empty: the horizon's end.
+  std::optional<double> flight_left_s;
 
   // The number of uncertainty states K in the NLP: one per target for the uncertainty
   // objective, none otherwise.

@@ -52,7 +52,9 @@ void print_field_lines(const Scenario& scenario, const Solution& solution,
           skip.why == RouteExclusion::kOutOfReach   ? "no tour reaches it within the horizon"
           : skip.why == RouteExclusion::kInsideZone ? "it lies in a zone the UAV may not enter"
           : skip.why == RouteExclusion::kUnreported ? "not reported yet"
-                                                    : "not reachable together with the others");
+          : skip.why == RouteExclusion::kRecentlySeen
+              ? "its uncertainty is below a fifth of the field's largest"
+              : "not reachable together with the others");
     }
   }
   std::string field = fmt::format("{} of {} targets observed (within 1/k), {} overflown",

@@ -37,6 +37,7 @@ const Scenario& Beliefs::at(double t_s, const Plant& plant) {
   }
   // Recovery is at the end of the flight: once that is within the horizon, the plan is to be
   // at the vessel then, not at the horizon's end.
+  told_.flight_left_s = mpc.duration_s - t_s;
   if (told_.recovery) {
     const double remaining_s = mpc.duration_s - t_s;
     const double horizon_s = told_.horizon.segments * told_.horizon.segment_length_s;

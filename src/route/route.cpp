@@ -14,6 +14,9 @@ namespace {
 // The guidance reaches its turns late (a first-order loop): the tour must end by this share of
 // the horizon, so that the flight keeps to it.
 constexpr double kScheduleShare = 0.9;
+// Targets whose uncertainty is below this share of the field's largest are not routed (see
+// plan_route).
+constexpr double kRecentlySeenShare = 0.2;
 // Cruise airspeeds tried, as shares of the speed range: slow turns tight, fast covers ground.
 constexpr double kAirspeedShares[] = {0.05, 0.15, 0.3, 0.5, 0.75, 0.95};
 
@@ -62,6 +65,8 @@ const char* to_string(RouteExclusion why) {
       return "not_selected";
     case RouteExclusion::kUnreported:
       return "unreported";
+    case RouteExclusion::kRecentlySeen:
+      return "recently_seen";
   }
   return "unknown";
 }
@@ -71,15 +76,29 @@ Route plan_route(const Scenario& scenario) {
   const Wind wind = planner_model(scenario).wind;
   const std::vector<TargetMotion> beliefs = planner_targets(scenario);
   const double horizon_s = scenario.horizon.segments * scenario.horizon.segment_length_s;
+  const double route_end_s = std::min(horizon_s, scenario.flight_left_s.value_or(horizon_s));
+  // A visit is worth the uncertainty it removes, and that is U at the visit: a target seen
+  // moments ago (its believed U far below the field's largest, as in a re-route mid-flight) is
+  // left for later passes, so that the tour goes first where U has piled up.
+  double largest_uncertainty = 0.0;
+  for (const Target& target : scenario.targets) {
+    if (target.reported) {
+      largest_uncertainty = std::max(largest_uncertainty, target.uncertainty.initial);
+    }
+  }
 
   route::TourProblem problem;
   problem.start = {scenario.start.north_m, scenario.start.east_m, scenario.start.heading_rad};
-  problem.budget_s = kScheduleShare * horizon_s;
+  problem.budget_s = kScheduleShare * route_end_s;
   std::vector<int> eligible;  // problem target i is scenario target eligible[i]
   std::vector<RouteSkip> skipped;
   for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
     if (!scenario.targets[t].reported) {
       skipped.push_back({static_cast<int>(t), RouteExclusion::kUnreported});
+      continue;
+    }
+    if (scenario.targets[t].uncertainty.initial < kRecentlySeenShare * largest_uncertainty) {
+      skipped.push_back({static_cast<int>(t), RouteExclusion::kRecentlySeen});
       continue;
     }
     if (in_forbidden_zone(scenario, scenario.targets[t])) {
