@@ -1,5 +1,6 @@
 // The offline solve in passes (iceplan/solve.hpp says which): the one place that re-solves.
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -18,6 +19,11 @@
 
 namespace iceplan {
 namespace {
+
+// See first_grid().
+constexpr double kMaxObservationPerSegment = 5.0;
+constexpr int kMaxFirstGridSegments = 2400;
+constexpr double kPiecesTolerance = 1e-9;
 
 // `later`'s summary made the total over both solves: counts and times.
 void add_totals(const SolveSummary& earlier, SolveSummary& later) {
@@ -277,15 +283,47 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
   return best;
 }
 
+// With a refined mesh the first pass already resolves the observation: its uniform segments are
+// split until b T <= kMaxObservationPerSegment for every modelled target. At b T = 10 (b = 5,
+// T = 2 s) Hermite-Simpson misrepresents a pass's drop of U and the turns over a berg, and the
+// optimizer exploits it: measured on f03 and f05, whose first passes at T = 2 s flew 41 m and
+// 28 m off their plans, and whose refinement then took 26 s (3/10 observed) and 46 s (3.5 m,
+// max_passes); from T = 1 s they took 11 s (8/10) and 24 s (0.28 m)
+// (docs/benchmarks/2026-12-23-online-reroute.md). At most kMaxFirstGridSegments segments.
+Scenario first_grid(const Scenario& scenario) {
+  if (scenario.horizon.mesh != MeshKind::kRefined ||
+      !scenario.horizon.refined_node_times_s.empty()) {
+    return scenario;
+  }
+  double largest_rate = 0.0;
+  for (int t = 0; t < scenario.num_modelled_targets(); ++t) {
+    largest_rate =
+        std::max(largest_rate, scenario.targets[static_cast<std::size_t>(t)].uncertainty.b);
+  }
+  const int segments = scenario.horizon.segments;
+  const double length_s = scenario.horizon.segment_length_s;
+  const int wanted = static_cast<int>(
+      std::ceil(largest_rate * length_s / kMaxObservationPerSegment - kPiecesTolerance));
+  const int pieces = std::min(wanted, std::max(1, kMaxFirstGridSegments / segments));
+  if (pieces <= 1) return scenario;
+  Scenario finer = scenario;
+  finer.horizon.segments = segments * pieces;
+  finer.horizon.segment_length_s = length_s / pieces;
+  return finer;
+}
+
 }  // namespace
 
-Solution solve(const Scenario& scenario, const SolveOptions& options, Planner* planner) {
+Solution solve(const Scenario& asked, const SolveOptions& options, Planner* planner) {
+  const Scenario scenario = first_grid(asked);
   if (uses_windows(scenario)) {
     Scenario windowed;
     Solution plan = solve_windowed(scenario, options, windowed);
     return refine(scenario, windowed, options, std::move(plan), TargetWindowsRecord{});
   }
-  Solution plan = solve_own_grid(scenario, options, planner);
+  // A caller's Planner is built for the grid it asked for.
+  const bool same_grid = scenario.horizon.segments == asked.horizon.segments;
+  Solution plan = solve_own_grid(scenario, options, same_grid ? planner : nullptr);
   if (scenario.horizon.mesh != MeshKind::kRefined) return plan;
   return refine(scenario, scenario, options, std::move(plan), std::nullopt);
 }

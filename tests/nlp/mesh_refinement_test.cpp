@@ -181,6 +181,28 @@ TEST(RefinedSolve, AUniformMeshIsTheSingleSolve) {
   EXPECT_TRUE(driven.mesh.is_uniform());
 }
 
+// With a refined mesh the first pass's uniform segments are split until b T <= 5 for every
+// modelled target (B9's berg: b = 5, so T = 2 s becomes two segments of 1 s); a uniform mesh,
+// or a rate the segments resolve, keeps the grid asked for.
+TEST(RefinedSolve, TheFirstPassResolvesTheObservationRate) {
+  Scenario s = testing::row_b9();
+  s.horizon.segments = 15;
+  s.horizon.segment_length_s = 2.0;
+  s.horizon.mesh = MeshKind::kRefined;
+  s.horizon.max_refinement_passes = 0;
+  const Solution split = solve(s, quiet());
+  ASSERT_TRUE(split.summary.mesh_refinement.has_value());
+  EXPECT_EQ(split.summary.mesh_refinement->passes.front().segments, 30);
+  EXPECT_EQ(split.num_segments, 30);
+  EXPECT_DOUBLE_EQ(split.mesh.duration_s(), 30.0);
+  EXPECT_DOUBLE_EQ(split.mesh.longest_s(), 1.0);
+  s.targets[0].uncertainty.b = 2.0;  // b T = 4
+  EXPECT_EQ(solve(s, quiet()).num_segments, 15);
+  s.targets[0].uncertainty.b = 5.0;
+  s.horizon.mesh = MeshKind::kUniform;
+  EXPECT_EQ(solve(s, quiet()).num_segments, 15);
+}
+
 TEST(RefinedSolve, StopsAtTheMaxPassesWithTheLastPlan) {
   Scenario s = row_b4(MeshKind::kRefined);
   s.horizon.max_refinement_passes = 0;
