@@ -54,81 +54,112 @@ if(ICEPLAN_WERROR)
   list(APPEND ICEPLAN_WARNINGS -Werror)
 endif()
 
-# One list per pipeline stage, in pipeline order; each folder of src/ is one stage or command.
-set(ICEPLAN_TEXT_SOURCES src/text.cpp src/input_file.cpp)
-set(ICEPLAN_GEO_SOURCES src/geo/local_frame.cpp)
-set(ICEPLAN_SCENARIO_SOURCES
-  src/errors.cpp
-  src/scenario/yaml_reader.cpp
-  src/scenario/position.cpp
-  src/scenario/mesh.cpp
-  src/scenario/geojson_targets.cpp
-  src/scenario/schema.cpp
-  src/scenario/validate.cpp
-  src/scenario/overrides.cpp
-  src/scenario/scenario.cpp)
-set(ICEPLAN_MODEL_SOURCES src/model/dynamics.cpp src/model/simulate.cpp src/model/report.cpp
-    src/model/zones.cpp)
-set(ICEPLAN_ROUTE_SOURCES src/route/dubins.cpp src/route/tour.cpp src/route/route.cpp
-    src/route/guidance.cpp)
-set(ICEPLAN_KKT_SOURCES src/kkt/block_tridiagonal_ldlt.cpp src/kkt/kkt_solver.cpp src/kkt/rook_ldlt.cpp)
-set(ICEPLAN_NLP_SOURCES
-  src/nlp/layout.cpp
-  src/nlp/kernel_params.cpp
-  src/nlp/sparsity.cpp
-  src/nlp/collocation_nlp.cpp
-  src/nlp/initial_guess.cpp
-  src/nlp/shifted_start.cpp
-  src/nlp/memory_estimate.cpp
-  src/nlp/scaling.cpp
-  src/nlp/coarse_to_fine.cpp
-  src/nlp/plan_interpolation.cpp
-  src/nlp/mesh_refinement.cpp
-  src/nlp/target_windows.cpp
-  src/nlp/solve.cpp
-  src/nlp/passes.cpp)
-set(ICEPLAN_OUTPUT_SOURCES src/output/csv.cpp src/output/staged_file.cpp
-  src/output/writers.cpp src/output/summary_json.cpp)
-set(ICEPLAN_BATCH_SOURCES
-  src/batch/sweep_file.cpp
-  src/batch/sweep_runs.cpp
-  src/batch/process_pool.cpp
-  src/batch/multi_start.cpp
-  src/batch/summary_table.cpp
-  src/batch/batch.cpp)
-set(ICEPLAN_MPC_SOURCES src/mpc/mpc.cpp src/mpc/plant.cpp src/mpc/beliefs.cpp src/mpc/failure_policy.cpp
-  src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp)
-set(ICEPLAN_EXPORT_SOURCES
-  src/export/geo_reference.cpp
-  src/export/thinning.cpp
-  src/export/plan_directory.cpp
-  src/export/zones.cpp
-  src/export/mission_items.cpp
-  src/export/export.cpp
-  src/export/export_warnings.cpp
-  src/export/mission_file.cpp)
+# A stage of the pipeline: one static library per folder of src/ (support: the files at the top
+# of src/), linking only the stages it DEPENDS on, which are below it, and the outside libraries
+# it calls (LIBRARIES). iceplan_<stage>_floor links every object of the stage with only those,
+# so a call to a stage above fails the build; scripts/include_graph.py (ctest include_graph)
+# refuses an include upwards that needs no code, reading DEPENDS from here.
+function(iceplan_add_stage name)
+  cmake_parse_arguments(PARSE_ARGV 1 STAGE "" "" "SOURCES;DEPENDS;LIBRARIES")
+  add_library(iceplan_${name} STATIC ${STAGE_SOURCES})
+  target_include_directories(iceplan_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
+                             PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_compile_options(iceplan_${name} PRIVATE ${ICEPLAN_WARNINGS})
+  list(TRANSFORM STAGE_DEPENDS PREPEND iceplan_)
+  target_link_libraries(iceplan_${name} PUBLIC Eigen3::Eigen ${STAGE_DEPENDS}
+                        PRIVATE ${STAGE_LIBRARIES})
+  add_executable(iceplan_${name}_floor ${PROJECT_SOURCE_DIR}/cmake/link_floor.cpp)
+  target_link_libraries(iceplan_${name}_floor PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,iceplan_${name}>")
+  set_target_properties(iceplan_${name}_floor PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                        ${CMAKE_BINARY_DIR}/floors)
+  set_property(GLOBAL APPEND PROPERTY ICEPLAN_STAGES iceplan_${name})
+endfunction()
 
-add_library(iceplan_core STATIC
-  ${ICEPLAN_TEXT_SOURCES}
-  ${ICEPLAN_GEO_SOURCES}
-  ${ICEPLAN_SCENARIO_SOURCES}
-  ${ICEPLAN_MODEL_SOURCES}
-  ${ICEPLAN_ROUTE_SOURCES}
-  ${ICEPLAN_KKT_SOURCES}
-  ${ICEPLAN_NLP_SOURCES}
-  ${ICEPLAN_OUTPUT_SOURCES}
-  ${ICEPLAN_BATCH_SOURCES}
-  ${ICEPLAN_MPC_SOURCES}
-  ${ICEPLAN_EXPORT_SOURCES}
-)
-target_include_directories(iceplan_core PUBLIC include PRIVATE src)
-target_include_directories(iceplan_core SYSTEM PRIVATE third_party/ipopt-3.11.9/include/coin)
-target_compile_options(iceplan_core PRIVATE ${ICEPLAN_WARNINGS})
-target_compile_definitions(iceplan_core PUBLIC ICEPLAN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(iceplan_core
-  PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::IPOPT PkgConfig::GEOGRAPHICLIB yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
-          Threads::Threads LAPACK::LAPACK)
+# In pipeline order, each above the ones it depends on.
+iceplan_add_stage(support SOURCES src/text.cpp src/input_file.cpp src/errors.cpp)
+iceplan_add_stage(geo SOURCES src/geo/local_frame.cpp LIBRARIES PkgConfig::GEOGRAPHICLIB)
+iceplan_add_stage(kkt
+  SOURCES src/kkt/block_tridiagonal_ldlt.cpp src/kkt/kkt_solver.cpp src/kkt/rook_ldlt.cpp
+  LIBRARIES PkgConfig::IPOPT LAPACK::LAPACK)
+iceplan_add_stage(scenario
+  SOURCES
+    src/scenario/yaml_reader.cpp
+    src/scenario/position.cpp
+    src/scenario/mesh.cpp
+    src/scenario/geometry.cpp
+    src/scenario/geojson_targets.cpp
+    src/scenario/schema.cpp
+    src/scenario/validate.cpp
+    src/scenario/overrides.cpp
+    src/scenario/scenario.cpp
+  DEPENDS support geo
+  LIBRARIES yaml-cpp nlohmann_json::nlohmann_json)
+iceplan_add_stage(model
+  SOURCES src/model/dynamics.cpp src/model/simulate.cpp src/model/report.cpp
+  DEPENDS scenario)
+iceplan_add_stage(route
+  SOURCES src/route/dubins.cpp src/route/tour.cpp src/route/route.cpp src/route/guidance.cpp
+  DEPENDS model)
+iceplan_add_stage(nlp
+  SOURCES
+    src/nlp/layout.cpp
+    src/nlp/kernel_params.cpp
+    src/nlp/sparsity.cpp
+    src/nlp/collocation_nlp.cpp
+    src/nlp/initial_guess.cpp
+    src/nlp/shifted_start.cpp
+    src/nlp/memory_estimate.cpp
+    src/nlp/scaling.cpp
+    src/nlp/coarse_to_fine.cpp
+    src/nlp/plan_interpolation.cpp
+    src/nlp/mesh_refinement.cpp
+    src/nlp/target_windows.cpp
+    src/nlp/solve.cpp
+    src/nlp/passes.cpp
+  DEPENDS route kkt
+  LIBRARIES PkgConfig::IPOPT)
+iceplan_add_stage(output
+  SOURCES src/output/csv.cpp src/output/staged_file.cpp src/output/writers.cpp
+          src/output/summary_json.cpp
+  DEPENDS route
+  LIBRARIES nlohmann_json::nlohmann_json fmt::fmt)
+iceplan_add_stage(batch
+  SOURCES
+    src/batch/sweep_file.cpp
+    src/batch/sweep_runs.cpp
+    src/batch/process_pool.cpp
+    src/batch/multi_start.cpp
+    src/batch/summary_table.cpp
+    src/batch/batch.cpp
+  DEPENDS nlp output
+  LIBRARIES yaml-cpp nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+iceplan_add_stage(mpc
+  SOURCES src/mpc/mpc.cpp src/mpc/plant.cpp src/mpc/beliefs.cpp src/mpc/failure_policy.cpp
+          src/mpc/warm_start.cpp src/mpc/mpc_writers.cpp
+  DEPENDS nlp output
+  LIBRARIES nlohmann_json::nlohmann_json fmt::fmt)
+iceplan_add_stage(export
+  SOURCES
+    src/export/geo_reference.cpp
+    src/export/thinning.cpp
+    src/export/plan_directory.cpp
+    src/export/zones.cpp
+    src/export/mission_items.cpp
+    src/export/export.cpp
+    src/export/export_warnings.cpp
+    src/export/mission_file.cpp
+  DEPENDS output
+  LIBRARIES nlohmann_json::nlohmann_json fmt::fmt)
+# src/kkt/ and src/nlp/ plug into Ipopt through its internal classes (third_party/).
+foreach(stage kkt nlp)
+  target_include_directories(iceplan_${stage} SYSTEM PRIVATE third_party/ipopt-3.11.9/include/coin)
+endforeach()
+target_compile_definitions(iceplan_support PUBLIC ICEPLAN_VERSION="${PROJECT_VERSION}")
+
+# Every stage, for the CLI, the tests and the benchmarks.
+add_library(iceplan_core INTERFACE)
+get_property(ICEPLAN_STAGES GLOBAL PROPERTY ICEPLAN_STAGES)
+target_link_libraries(iceplan_core INTERFACE ${ICEPLAN_STAGES})
 
 # The command line's grammar and commands; main.cpp runs them (the CLI fuzz target parses).
 set(ICEPLAN_CLI_SOURCES
@@ -171,7 +202,7 @@ add_custom_target(codegen
 # comparison scripts the README documents, and the example scenarios.
 include(GNUInstallDirs)
 install(TARGETS iceplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS iceplan_core ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS ${ICEPLAN_STAGES} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/iceplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(PROGRAMS scripts/figures.py scripts/compare.py scripts/thesis_table.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/iceplan/scripts)

@@ -19,6 +19,11 @@ function(iceplan_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# ---- the stages' floors ----------------------------------------------------------------------
+# No include goes up the pipeline or round in a circle (the linker checks calls: the floors).
+add_test(NAME include_graph COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/include_graph.py
+         ${CMAKE_SOURCE_DIR})
+
 # ---- scenario/ -------------------------------------------------------------------------------
 # One executable, a file per idea; scenario/scenario_fixtures.hpp is what they share.
 iceplan_add_gtest(scenario_test scenario/load_test.cpp scenario/bad_files_test.cpp

@@ -4,9 +4,15 @@
 // LocalCartesian on WGS84 does the geometry.
 #pragma once
 
-#include "iceplan/scenario.hpp"
-
 namespace iceplan {
+
+// Local north/east frame origin in WGS84 and the constant flight altitude.
+struct GeoReference {
+  double origin_lat_deg = 0.0;
+  double origin_lon_deg = 0.0;
+  double origin_alt_m = 0.0;
+  double altitude_m = 100.0;  // above the origin
+};
 
 struct GeoPoint {
   double latitude_deg = 0.0;

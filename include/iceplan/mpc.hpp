@@ -11,6 +11,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "iceplan/report.hpp"
@@ -148,5 +149,12 @@ struct MpcOptions {
 // Flies scenario.mpc of a validated scenario (require_mpc_section() first). Throws only for
 // set-up problems (ScenarioError for a bad Ipopt option); solver failures are logged steps.
 MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options = {});
+
+// The files of `iceplan mpc` (src/mpc/mpc_writers.cpp) (docs/outputs.md, "Online planning"):
+// flown.csv, open_loop.csv, plans.csv, mpc_log.csv and summary.json, with round-trip numbers.
+// Columns of flown.csv and open_loop.csv: t_s,north_m,east_m,speed_mps,heading_rad,
+// accel_mps2,bank_rad, then per target <name>_north_m,<name>_east_m,U_<name>.
+std::vector<std::pair<std::string, std::string>> mpc_output_files(const Scenario& scenario,
+                                                                  const MpcResult& result);
 
 }  // namespace iceplan

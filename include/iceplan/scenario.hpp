@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "iceplan/geo.hpp"  // GeoReference
 #include "iceplan/mesh.hpp"
 
 namespace iceplan {
@@ -215,14 +216,6 @@ struct Wind {
 struct PlannerModel {
   bool targets_constant_velocity = false;  // `targets: constant_velocity`
   bool wind_known = false;                 // `wind: known`
-};
-
-// Local north/east frame origin in WGS84 and the constant flight altitude.
-struct GeoReference {
-  double origin_lat_deg = 0.0;
-  double origin_lon_deg = 0.0;
-  double origin_alt_m = 0.0;
-  double altitude_m = 100.0;  // above the origin
 };
 
 struct MpcSettings {

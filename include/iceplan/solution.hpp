@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "iceplan/mesh.hpp"
-#include "iceplan/route.hpp"
+#include "iceplan/route_types.hpp"
 
 namespace iceplan {
 

@@ -1,4 +1,4 @@
-#include "batch/multi_start.hpp"
+#include "iceplan/batch.hpp"
 
 #include <stdlib.h>
 
@@ -14,6 +14,7 @@
 #include "iceplan/writers.hpp"
 #include "input_file.hpp"
 #include "nlp/initial_guess.hpp"
+#include "output/summary_json.hpp"
 #include "text.hpp"
 
 namespace iceplan {

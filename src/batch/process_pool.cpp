@@ -21,6 +21,8 @@
 #include <system_error>
 #include <thread>
 
+#include "iceplan/batch.hpp"
+
 extern char** environ;
 
 namespace iceplan {

@@ -50,15 +50,6 @@ struct PoolCallbacks {
 std::vector<ProcessResult> run_processes(const std::vector<ProcessSpec>& specs, int jobs,
                                          const PoolCallbacks& callbacks = {});
 
-// This program's own executable (/proc/self/exe), for re-running it as a child.
-std::string current_executable();
-
-// The CPUs this process may run on (its affinity mask, as Slurm and taskset restrict it).
-int available_cpus();
-
-// "SIGSEGV" for 11, "signal 99" for what has no name.
-std::string signal_name(int signal);
-
 // The last `max_bytes` of a file (starting at a line boundary when one is near), "" if absent.
 std::string read_file_tail(const std::string& path, std::size_t max_bytes);
 

@@ -13,7 +13,6 @@
 #include <string>
 #include <vector>
 
-#include "batch/process_pool.hpp"
 #include "cli/command.hpp"
 #include "cli/positive_option.hpp"
 #include "cli/stop_on_signals.hpp"

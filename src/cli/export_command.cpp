@@ -6,7 +6,6 @@
 
 #include "cli/command.hpp"
 #include "cli/positive_option.hpp"
-#include "export/mission_file.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
 #include "iceplan/writers.hpp"

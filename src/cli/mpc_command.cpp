@@ -10,7 +10,6 @@
 #include "iceplan/mpc.hpp"
 #include "iceplan/solve.hpp"
 #include "iceplan/writers.hpp"
-#include "mpc/mpc_writers.hpp"
 #include "text.hpp"
 
 namespace iceplan::cli {

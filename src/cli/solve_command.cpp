@@ -7,13 +7,12 @@
 #include <memory>
 #include <stdexcept>
 
-#include "batch/multi_start.hpp"
-#include "batch/process_pool.hpp"
 #include "cli/command.hpp"
 #include "cli/fixed.hpp"
 #include "cli/positive_option.hpp"
 #include "cli/stop_on_signals.hpp"
 #include "cli/zone_lines.hpp"
+#include "iceplan/batch.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/solve.hpp"
 #include "iceplan/writers.hpp"

@@ -1,4 +1,4 @@
-#include "export/mission_file.hpp"
+#include "iceplan/export.hpp"
 
 #include <algorithm>
 #include <filesystem>

@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <string>
 
-#include "spelling.hpp"
-
 namespace iceplan {
 namespace {
 
@@ -23,15 +21,7 @@ bool contains(const std::vector<int>& steps, int step) {
   return std::find(steps.begin(), steps.end(), step) != steps.end();
 }
 
-constexpr Spelling<Fallback> kFallbacks[] = {
-    {"none", Fallback::kNone},
-    {"previous_plan", Fallback::kPreviousPlan},
-    {"straight_level", Fallback::kStraightLevel},
-};
-
 }  // namespace
-
-const char* to_string(Fallback fallback) { return spelling_of(kFallbacks, fallback); }
 
 StepSolver::StepSolver(Planner& planner, const Scenario& scenario, const WarmStartRecipe& recipe,
                        const MpcOptions& options)

@@ -14,8 +14,20 @@
 #include "mpc/failure_policy.hpp"
 #include "mpc/plant.hpp"
 #include "mpc/warm_start.hpp"
+#include "spelling.hpp"
 
 namespace iceplan {
+namespace {
+
+constexpr Spelling<Fallback> kFallbacks[] = {
+    {"none", Fallback::kNone},
+    {"previous_plan", Fallback::kPreviousPlan},
+    {"straight_level", Fallback::kStraightLevel},
+};
+
+}  // namespace
+
+const char* to_string(Fallback fallback) { return spelling_of(kFallbacks, fallback); }
 
 double percentile(std::vector<double> values, double p) {
   if (values.empty()) return 0.0;

@@ -1,4 +1,4 @@
-#include "mpc/mpc_writers.hpp"
+#include "iceplan/mpc.hpp"
 
 #include <nlohmann/json.hpp>
 

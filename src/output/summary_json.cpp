@@ -8,6 +8,7 @@
 
 #include "iceplan/errors.hpp"
 #include "iceplan/geo.hpp"
+#include "iceplan/route.hpp"
 #include "input_file.hpp"
 
 namespace iceplan {

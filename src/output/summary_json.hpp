@@ -12,6 +12,7 @@
 #include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
 #include "iceplan/solution.hpp"
+#include "iceplan/writers.hpp"  // StartOutcome
 
 namespace iceplan {
 
@@ -395,20 +396,6 @@ struct SummaryFile {
   std::vector<SummaryZone> zones;      // empty when absent
   std::optional<SummaryVessel> vessel;
   std::optional<SummaryRecovery> recovery;
-};
-
-// One start of a multi-start, as its `iceplan solve` child process ended.
-struct StartOutcome {
-  int index = 0;
-  std::string initial_guess;  // the scenario's own ("straight", "collocation") or "turn"
-  double heading_change_rad = 0.0;
-  int exit_code = -1;                 // -1 when it did not exit normally
-  std::string signal;                 // what ended it ("SIGSEGV"), "" when it exited
-  std::optional<std::string> status;  // from its summary.json; absent when it wrote none
-  std::optional<long long> iterations;
-  std::optional<double> objective_value;
-  double wall_time_s = 0.0;  // from spawn to exit
-  bool passed = false;       // exit 0: Optimal or Acceptable, re-simulated, outputs written
 };
 
 // `summary_text` (a summary.json of iceplan solve) with the starts record of a multi-start

@@ -1,6 +1,7 @@
 // run_processes: the concurrency limit, exit codes and signal deaths, output redirection, the
 // default environment, and a program that cannot start.
 #include "batch/process_pool.hpp"
+#include "iceplan/batch.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

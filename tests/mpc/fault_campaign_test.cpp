@@ -17,7 +17,6 @@
 
 #include "iceplan/mpc.hpp"
 #include "iceplan/scenario.hpp"
-#include "mpc/mpc_writers.hpp"
 
 namespace iceplan {
 namespace {

@@ -20,7 +20,6 @@
 #include "iceplan/mpc.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
-#include "mpc/mpc_writers.hpp"
 #include "support/cli_runner.hpp"
 
 namespace iceplan {

@@ -11,7 +11,6 @@
 #include <vector>
 
 #include "iceplan/errors.hpp"
-#include "input_file.hpp"
 
 namespace iceplan {
 namespace {

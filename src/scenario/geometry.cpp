@@ -1,4 +1,6 @@
-// The geometry of zones and the vessel: what the scenario's plain data means in metres.
+// The geometry of zones and the vessel: what the scenario's plain data means in metres. Here,
+// in the lowest stage that uses it: the loader gives a zone centred on the vessel the vessel's
+// velocity, and validation keeps the start out of (or in) every zone.
 #include <cmath>
 
 #include "iceplan/scenario.hpp"
