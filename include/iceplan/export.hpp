@@ -55,26 +55,6 @@ struct ExportTarget {
   bool drifts() const { return drift_north_mps != 0.0 || drift_east_mps != 0.0; }
 };
 
-// A circle zone of summary.json ("zones"): the vessel's keep-out circle, a radio range to stay
-// in. Its centre at time t is (north_m + drift_north_mps t, east_m + drift_east_mps t).
-struct ExportZone {
-  enum class Kind { kKeepOut, kKeepIn };
-  std::string name;
-  Kind kind = Kind::kKeepOut;
-  bool centred_on_vessel = false;  // summary.json centre "vessel": it moves with the ship
-  double north_m = 0.0;            // the centre at t = 0
-  double east_m = 0.0;
-  double radius_m = 0.0;  // the real zone
-  double margin_m = 0.0;  // what the planner added to the radius to keep clear of it
-  double drift_north_mps = 0.0;
-  double drift_east_mps = 0.0;
-
-  // A zone that moves has no one place for an autopilot's (fixed) geofence.
-  bool moves() const {
-    return centred_on_vessel || drift_north_mps != 0.0 || drift_east_mps != 0.0;
-  }
-};
-
 // summary.json's "recovery": where the vessel will be at the end of the horizon.
 struct ExportRecovery {
   double north_m = 0.0;
@@ -92,7 +72,7 @@ struct ExportPlan {
   std::vector<PlanNode> nodes;  // at least two
   std::vector<ExportTarget> targets;
   std::optional<GeoReference> geo;  // summary.json "geo", when the scenario had a geo: section
-  std::vector<ExportZone> zones;    // summary.json "zones"; none in a plan without them
+  std::vector<Zone> zones;          // summary.json "zones"; none in a plan without them
   std::optional<ExportRecovery> recovery;
 };
 
@@ -166,7 +146,7 @@ std::size_t zone_outline_vertices(double radius_m);
 std::vector<LocalPoint> zone_outline(double centre_north_m, double centre_east_m, double radius_m);
 
 struct MissionZone {
-  ExportZone zone;
+  Zone zone;
   double t_s = 0.0;               // the time the centre and outline show: the first waypoint's
   GeoPoint centre;                // height_m: origin_alt_m
   std::vector<GeoPoint> outline;  // zone_outline at t_s; height_m: origin_alt_m

@@ -62,6 +62,19 @@ std::optional<double> final_vessel_distance_m(const std::vector<double>& t_s,
                                               const Eigen::MatrixXd& states,
                                               const std::optional<Vessel>& vessel);
 
+// The yardstick's effort terms: sum a^2 and sum phi^2 over a plan's nodes or a flight's node
+// times, each input row [a, phi] (input::kAccel, input::kBank) with its node's weight.
+struct InputEffort {
+  double accel = 0.0;  // (m/s^2)^2
+  double bank = 0.0;   // rad^2
+
+  template <typename Row>
+  void add(const Row& u, double weight = 1.0) {
+    accel += weight * u[input::kAccel] * u[input::kAccel];
+    bank += weight * u[input::kBank] * u[input::kBank];
+  }
+};
+
 struct PlanReport {
   Trajectory simulation;  // the planner's model flown with the plan's inputs (UAV states)
   double rk4_max_position_deviation_m = 0.0;  // simulation vs planned nodes

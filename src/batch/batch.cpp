@@ -68,7 +68,7 @@ json run_static_json(const SweepRun& run, const Sweep& sweep, const std::string&
       {"vessel", run.has_vessel}};
 }
 
-// A JSON file a batch reads back (a run's summary.json and run.json, a shard's batch.json):
+// A JSON file of the batch's own that it reads back (a run's run.json, a shard's batch.json):
 // absent (no value, no problem), read, or what is wrong with it, naming the file and, for a
 // syntax error, the line and column.
 struct JsonFile {
@@ -88,7 +88,7 @@ JsonFile read_json(const fs::path& path) {
   }
 }
 
-RunOutcome classify(const RunRecord& record, const std::optional<json>& summary,
+RunOutcome classify(const RunRecord& record, const std::optional<SummaryFile>& summary,
                     bool stop_requested) {
   if (record.start_error == kInterruptedStartError) return RunOutcome::kInterrupted;
   if (!record.start_error.empty()) return RunOutcome::kError;
@@ -97,8 +97,8 @@ RunOutcome classify(const RunRecord& record, const std::optional<json>& summary,
     return RunOutcome::kInterrupted;
   }
   if (record.signal != 0) return RunOutcome::kCrashed;
-  const bool has_summary = summary && summary->is_object() && summary->contains("status");
-  const bool solved = has_summary && summary->value("solved", false);
+  const bool has_summary = summary && summary->status;
+  const bool solved = has_summary && summary->solved.value_or(false);
   if (record.exit_code == kExitSolved && solved) return RunOutcome::kSolved;
   if (record.exit_code == kExitSolverFailed && has_summary) return RunOutcome::kFailed;
   return RunOutcome::kError;
@@ -143,7 +143,12 @@ LoadedRun load_run(const fs::path& run_dir) {
   if (std::optional<json> record = read_object(run_dir / kRunRecordFile)) {
     run.record = std::move(*record);
   }
-  run.summary = read_object(run_dir / kSummaryFileName);
+  SummaryRead summary = read_summary_if_present((run_dir / kSummaryFileName).string());
+  if (!summary.problem.empty()) {
+    throw InputError("merge: " + summary.problem +
+                     ": the shard directory is damaged; run it again");
+  }
+  run.summary = std::move(summary.summary);
   return run;
 }
 
@@ -312,8 +317,8 @@ BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
     record.start_error = process.start_error;
     record.wall_ms = process.wall_s * 1000.0;
     record.stderr_tail = read_file_tail((run_dir / "stderr.txt").string(), kStderrTailBytes);
-    const JsonFile summary_file = read_json(run_dir / kSummaryFileName);
-    std::optional<json> summary = summary_file.value;
+    SummaryRead summary_file = read_summary_if_present((run_dir / kSummaryFileName).string());
+    std::optional<SummaryFile>& summary = summary_file.summary;
     const RunOutcome outcome =
         classify(record, summary, options.stop_requested && options.stop_requested());
     json full = statics[i];
@@ -325,7 +330,7 @@ BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
     full["stderr_tail"] = record.stderr_tail;
     if (!summary_file.problem.empty()) full["summary_error"] = summary_file.problem;
     OutputDirectory(run_dir.string()).write_files({{kRunRecordFile, full.dump(2) + "\n"}});
-    loaded[i] = {full, summary && summary->is_object() ? summary : std::nullopt};
+    loaded[i] = {full, summary};
 
     --state.running;
     ++state.done;
@@ -336,7 +341,7 @@ BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
       event.run = selected[i];
       event.record = &record;
       event.outcome = outcome;
-      if (summary && summary->is_object()) event.status = cell(field(*summary, "status"));
+      if (summary) event.status = summary->status.value_or("");
       progress(event);
     }
   };

@@ -62,6 +62,9 @@ std::optional<double> number_of(const json& object, const char* key) {
 }
 
 std::string number_cell(std::optional<double> value) { return value ? format_number(*value) : ""; }
+std::string integer_cell(std::optional<long long> value) {
+  return value ? std::to_string(*value) : "";
+}
 
 // Wall times to the microsecond: finer digits are noise.
 std::string milliseconds_cell(double ms) { return format_number(std::round(ms * 1000.0) / 1000.0); }
@@ -88,77 +91,72 @@ std::map<std::string, std::string> row_cells(const LoadedRun& run) {
   cells["run_wall_ms"] = run_ms ? milliseconds_cell(*run_ms) : "";
   if (!run.summary) return cells;
 
-  const json& s = *run.summary;
-  cells["status"] = cell(s.value("status", json()));
-  cells["iterations"] = cell(s.value("iterations", json()));
-  cells["objective_value"] = cell(s.value("objective_value", json()));
-  cells["max_constraint_violation"] = cell(s.value("max_constraint_violation", json()));
-  const std::optional<double> solve_s = number_of(s, "wall_time_s");
-  if (solve_s) cells["solve_wall_ms"] = milliseconds_cell(*solve_s * 1000.0);
-  if (solve_s && run_ms) cells["overhead_ms"] = milliseconds_cell(*run_ms - *solve_s * 1000.0);
-  for (const char* key : {"rk4_max_position_deviation_m", "accel_effort_m2ps4", "bank_effort_rad2",
-                          "path_length_m", "overflight_radius_m"}) {
-    cells[key] = cell(s.value(key, json()));
+  const SummaryFile& s = *run.summary;
+  cells["status"] = s.status.value_or("");
+  cells["iterations"] = integer_cell(s.iterations);
+  cells["objective_value"] = number_cell(s.objective_value);
+  cells["max_constraint_violation"] = number_cell(s.max_constraint_violation);
+  if (s.wall_time_s) cells["solve_wall_ms"] = milliseconds_cell(*s.wall_time_s * 1000.0);
+  if (s.wall_time_s && run_ms) {
+    cells["overhead_ms"] = milliseconds_cell(*run_ms - *s.wall_time_s * 1000.0);
   }
-  const json targets = s.value("targets", json::array());
+  cells["rk4_max_position_deviation_m"] = number_cell(s.rk4_max_position_deviation_m);
+  cells["accel_effort_m2ps4"] = number_cell(s.accel_effort_m2ps4);
+  cells["bank_effort_rad2"] = number_cell(s.bank_effort_rad2);
+  cells["path_length_m"] = number_cell(s.path_length_m);
+  cells["overflight_radius_m"] = number_cell(s.overflight_radius_m);
   int overflown = 0;
   long long overflights = 0;
   double worst = -1.0;
   double distance_sum = 0.0;
   double integral_sum = 0.0;
   double final_sum = 0.0;
-  bool distances = !targets.empty();
-  bool uncertainties = !targets.empty();
-  for (const json& t : targets) {
-    const std::string name = t.value("name", std::string());
-    const std::optional<double> distance = number_of(t, "min_distance_m");
-    const std::optional<double> integral = number_of(t, "uncertainty_integral");
-    const std::optional<double> final_value = number_of(t, "uncertainty_final");
-    const int passes = t.value("overflights", 0);
-    cells[name + "/min_distance_m"] = number_cell(distance);
-    cells[name + "/min_distance_t_s"] = number_cell(number_of(t, "min_distance_t_s"));
-    cells[name + "/overflights"] = std::to_string(passes);
-    cells[name + "/uncertainty_integral_s"] = number_cell(integral);
-    cells[name + "/uncertainty_final"] = number_cell(final_value);
+  bool distances = !s.targets.empty();
+  bool uncertainties = !s.targets.empty();
+  for (const SummaryTarget& t : s.targets) {
+    const long long passes = t.overflights.value_or(0);
+    cells[t.name + "/min_distance_m"] = number_cell(t.min_distance_m);
+    cells[t.name + "/min_distance_t_s"] = number_cell(t.min_distance_t_s);
+    cells[t.name + "/overflights"] = std::to_string(passes);
+    cells[t.name + "/uncertainty_integral_s"] = number_cell(t.uncertainty_integral);
+    cells[t.name + "/uncertainty_final"] = number_cell(t.uncertainty_final);
     overflights += passes;
     if (passes > 0) ++overflown;
-    if (distance) {
-      worst = std::max(worst, *distance);
-      distance_sum += *distance;
+    if (t.min_distance_m) {
+      worst = std::max(worst, *t.min_distance_m);
+      distance_sum += *t.min_distance_m;
     } else {
       distances = false;
     }
-    if (integral && final_value) {
-      integral_sum += *integral;
-      final_sum += *final_value;
+    if (t.uncertainty_integral && t.uncertainty_final) {
+      integral_sum += *t.uncertainty_integral;
+      final_sum += *t.uncertainty_final;
     } else {
       uncertainties = false;
     }
   }
   cells["targets_overflown"] = std::to_string(overflown);
   // The field yardstick (summary.json `field`): observed within 1/k, and the route's visits.
-  const json& field_counts = field(s, "field");
-  cells["targets_observed"] = cell(field(field_counts, "observed"));
-  cells["route_visits"] = cell(field(field_counts, "route_visits"));
+  const SummaryFieldCounts field_counts = s.field.value_or(SummaryFieldCounts{});
+  cells["targets_observed"] = integer_cell(field_counts.observed);
+  cells["route_visits"] = integer_cell(field_counts.route_visits);
   cells["overflights_total"] = std::to_string(overflights);
   if (distances) {
     cells["min_distance_worst_m"] = format_number(worst);
     cells["min_distance_mean_m"] =
-        format_number(distance_sum / static_cast<double>(targets.size()));
+        format_number(distance_sum / static_cast<double>(s.targets.size()));
   }
   if (uncertainties) {
     cells["uncertainty_integral_total_s"] = format_number(integral_sum);
     cells["uncertainty_final_total"] = format_number(final_sum);
   }
-  const json& zones = field(s, "zones");
-  for (const json& z : zones.is_array() ? zones : json::array()) {
-    if (!field(z, "name").is_string()) continue;
-    const std::string name = z["name"].get<std::string>();
-    cells[zone_column(name, "min_clearance_m")] = number_cell(number_of(z, "min_clearance_m"));
-    cells[zone_column(name, "violated")] = cell(field(z, "violated"));
+  for (const SummaryZone& z : s.zones) {
+    cells[zone_column(z.zone.name, "min_clearance_m")] = number_cell(z.min_clearance_m);
+    cells[zone_column(z.zone.name, "violated")] =
+        z.violated ? (*z.violated ? "true" : "false") : "";
   }
   cells[kFinalVesselDistanceColumn] =
-      number_cell(number_of(field(s, "recovery"), "final_distance_m"));
+      number_cell(s.recovery ? s.recovery->final_distance_m : std::nullopt);
   return cells;
 }
 
@@ -371,7 +369,7 @@ std::string to_markdown(const SummaryTable& table, const json& manifest,
       md << " (" << error << ")";
     } else {
       md << " (exit code " << r.value("exit_code", -1);
-      if (run.summary) md << ", " << run.summary->value("status", std::string());
+      if (run.summary) md << ", " << run.summary->status.value_or("");
       md << ")";
     }
     if (const std::string error = r.value("summary_error", std::string()); !error.empty()) {

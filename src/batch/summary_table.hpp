@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "output/csv.hpp"
+#include "output/summary_json.hpp"
 
 namespace iceplan {
 
@@ -18,8 +19,8 @@ using SummaryTable = CsvTable;
 
 // A run as its folder has it.
 struct LoadedRun {
-  nlohmann::json record;  // run.json
-  std::optional<nlohmann::json> summary;
+  nlohmann::json record;               // run.json
+  std::optional<SummaryFile> summary;  // the run's summary.json, when it wrote one
 };
 
 std::size_t count_solved(const std::vector<LoadedRun>& runs);

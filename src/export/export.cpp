@@ -96,9 +96,8 @@ nlohmann::ordered_json geojson_position(const GeoPoint& point) {
 }
 
 // As summary.json spells them.
-const char* zone_kind_name(ExportZone::Kind kind) {
-  return kind == ExportZone::Kind::kKeepIn ? summary_key::zone::kKeepIn
-                                           : summary_key::zone::kKeepOut;
+const char* zone_kind_name(ZoneKind kind) {
+  return kind == ZoneKind::kKeepIn ? summary_key::zone::kKeepIn : summary_key::zone::kKeepOut;
 }
 
 // A placemark's kind (the GeoJSON's `kind`) as KML extended data: an attribute in QGIS and in
@@ -145,7 +144,7 @@ GeoMission make_geo_mission(const ExportPlan& plan, const GeoReference& geo,
     if (target.drifts()) placed.track = {at(t_first_s), at(t_last_s)};
     mission.targets.push_back(std::move(placed));
   }
-  for (const ExportZone& zone : plan.zones) {
+  for (const Zone& zone : plan.zones) {
     const double north_m = zone.north_m + zone.drift_north_mps * t_first_s;
     const double east_m = zone.east_m + zone.drift_east_mps * t_first_s;
     MissionZone placed{
@@ -206,11 +205,11 @@ std::string qgc_plan_text(const GeoMission& mission, const MissionOptions& optio
   // allowance, and a fence at the inflated radius would breach where the plan is still clear.
   nlohmann::json circles = nlohmann::json::array();
   for (const MissionZone& placed : mission.zones) {
-    if (placed.zone.moves()) continue;
+    if (placed.zone.is_moving()) continue;
     circles.push_back({{"circle",
                         {{"center", {placed.centre.latitude_deg, placed.centre.longitude_deg}},
                          {"radius", placed.zone.radius_m}}},
-                       {"inclusion", placed.zone.kind == ExportZone::Kind::kKeepIn},
+                       {"inclusion", placed.zone.kind == ZoneKind::kKeepIn},
                        {"version", 1}});
   }
   nlohmann::json rally_points = nlohmann::json::array();
@@ -337,7 +336,7 @@ std::string geojson_text(const GeoMission& mission, const MissionOptions& option
     }
   }
   for (const MissionZone& placed : mission.zones) {
-    const ExportZone& zone = placed.zone;
+    const Zone& zone = placed.zone;
     Json ring = Json::array();
     for (const GeoPoint& point : placed.outline) ring.push_back(geojson_position(point));
     features.push_back(
@@ -351,7 +350,7 @@ std::string geojson_text(const GeoMission& mission, const MissionOptions& option
                          {"margin_m", zone.margin_m},
                          {"drift_north_mps", zone.drift_north_mps},
                          {"drift_east_mps", zone.drift_east_mps},
-                         {"moves", zone.moves()},
+                         {"moves", zone.is_moving()},
                          {"t_s", placed.t_s},
                          {"north_m", zone.north_m},
                          {"east_m", zone.east_m},
@@ -457,7 +456,7 @@ std::string kml_text(const GeoMission& mission, const MissionOptions& options) {
   }
   kml += "  </Folder>\n  <Folder>\n    <name>zones</name>\n";
   for (const MissionZone& placed : mission.zones) {
-    const ExportZone& zone = placed.zone;
+    const Zone& zone = placed.zone;
     std::string ring;
     for (const GeoPoint& point : placed.outline) {
       if (!ring.empty()) ring += ' ';
@@ -467,7 +466,7 @@ std::string kml_text(const GeoMission& mission, const MissionOptions& options) {
         zone.centred_on_vessel
             ? fmt::format("moves with the vessel ({} m/s north, {} m/s east)",
                           format_number(zone.drift_north_mps), format_number(zone.drift_east_mps))
-        : zone.moves()
+        : zone.is_moving()
             ? fmt::format("drifts {} m/s north, {} m/s east", format_number(zone.drift_north_mps),
                           format_number(zone.drift_east_mps))
             : std::string("fixed");

@@ -27,8 +27,8 @@ std::vector<std::string> export_warnings(const GeoMission& mission, ExportFormat
   }
   if (format == ExportFormat::kQgcPlan) {
     for (const MissionZone& placed : mission.zones) {
-      const ExportZone& zone = placed.zone;
-      if (!zone.moves()) continue;
+      const Zone& zone = placed.zone;
+      if (!zone.is_moving()) continue;
       const std::string how = zone.centred_on_vessel
                                   ? "moves with the vessel"
                                   : fmt::format("drifts ({} m/s north, {} m/s east)",

@@ -12,11 +12,13 @@
 #include <string_view>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
 #include "iceplan/writers.hpp"
 #include "output/csv.hpp"
+#include "output/csv_schema.hpp"
 #include "output/summary_json.hpp"
 #include "text.hpp"
 
@@ -25,10 +27,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kWaypointsFile = "waypoints.csv";
-constexpr const char* kInputsFile = "inputs.csv";
-constexpr const char* kUncertaintyFile = "uncertainty.csv";
-constexpr const char* kFlownFile = "flown.csv";
+using csv_schema::kFlownFile;
+using csv_schema::kInputsFile;
+using csv_schema::kUncertaintyFile;
+using csv_schema::kWaypointsFile;
+namespace column = csv_schema::column;
 
 // A CSV file of iceplan's: a header row, then rows of numbers.
 struct NumberTable {
@@ -88,11 +91,11 @@ NumberTable read_number_table(const fs::path& path) {
 }
 
 std::vector<PlanNode> read_nodes(const NumberTable& table) {
-  const std::size_t t = table.column("t_s");
-  const std::size_t north = table.column("north_m");
-  const std::size_t east = table.column("east_m");
-  const std::size_t speed = table.column("speed_mps");
-  const std::size_t heading = table.column("heading_rad");
+  const std::size_t t = table.column(column::kTime_s);
+  const std::size_t north = table.column(column::kNorth_m);
+  const std::size_t east = table.column(column::kEast_m);
+  const std::size_t speed = table.column(column::kSpeed_mps);
+  const std::size_t heading = table.column(column::kHeading_rad);
   std::vector<PlanNode> nodes(table.rows.size());
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     nodes[r].t_s = table.rows[r][t];
@@ -184,8 +187,8 @@ void require_same_nodes(const NumberTable& sibling, const NumberTable& waypoints
                      waypoints.file + " has " + std::to_string(waypoints.rows.size()) +
                      ": the output directory is partial or mixes two runs; solve again");
   }
-  const std::size_t node = sibling.column("node");
-  const std::size_t waypoint_node = waypoints.column("node");
+  const std::size_t node = sibling.column(column::kNode);
+  const std::size_t waypoint_node = waypoints.column(column::kNode);
   for (std::size_t r = 0; r < sibling.rows.size(); ++r) {
     if (sibling.rows[r][node] != waypoints.rows[r][waypoint_node]) {
       throw InputError(sibling.file + ":" + std::to_string(sibling.lines[r]) + ": node " +
@@ -204,20 +207,7 @@ void add_summary(const SummaryFile& summary, ExportPlan& plan) {
     plan.targets.push_back({t.name, t.north_m, t.east_m, t.drift_north_mps, t.drift_east_mps});
   }
   plan.geo = summary.geo;
-  for (const SummaryZone& z : summary.zones) {
-    ExportZone zone;
-    zone.name = z.name;
-    zone.kind = z.kind == SummaryZone::Kind::kKeepIn ? ExportZone::Kind::kKeepIn
-                                                     : ExportZone::Kind::kKeepOut;
-    zone.centred_on_vessel = z.centre == SummaryZone::Centre::kVessel;
-    zone.north_m = z.north_m;
-    zone.east_m = z.east_m;
-    zone.radius_m = z.radius_m;
-    zone.margin_m = z.margin_m;
-    zone.drift_north_mps = z.drift_north_mps;
-    zone.drift_east_mps = z.drift_east_mps;
-    plan.zones.push_back(std::move(zone));
-  }
+  for (const SummaryZone& z : summary.zones) plan.zones.push_back(z.zone);
   if (summary.recovery) {
     plan.recovery = ExportRecovery{summary.recovery->north_m, summary.recovery->east_m,
                                    summary.recovery->radius_m};
@@ -250,16 +240,17 @@ ExportPlan read_plan_directory(const std::string& directory) {
   if (has_waypoints) {
     plan.path_file = kWaypointsFile;
     const NumberTable waypoints = read_number_table(dir / kWaypointsFile);
-    waypoints.column("node");
+    waypoints.column(column::kNode);
     plan.nodes = read_nodes(waypoints);
     require_increasing_time(waypoints, plan.nodes);
     require_whole_horizon(waypoints, plan.nodes, summary);
-    add_extras(plan, waypoints, {"node", "t_s", "north_m", "east_m", "speed_mps", "heading_rad"});
+    add_extras(plan, waypoints,
+               csv_schema::then({column::kNode, column::kTime_s}, csv_schema::uav_state_columns()));
     for (const char* sibling_file : {kInputsFile, kUncertaintyFile}) {
       if (!fs::exists(dir / sibling_file, ec)) continue;
       const NumberTable sibling = read_number_table(dir / sibling_file);
       require_same_nodes(sibling, waypoints);
-      add_extras(plan, sibling, {"node", "t_s"});
+      add_extras(plan, sibling, {column::kNode, column::kTime_s});
     }
   } else {
     plan.path_file = kFlownFile;
@@ -267,7 +258,7 @@ ExportPlan read_plan_directory(const std::string& directory) {
     plan.nodes = read_nodes(flown);
     require_increasing_time(flown, plan.nodes);
     require_whole_flight(flown, plan.nodes, summary);
-    add_extras(plan, flown, {"t_s", "north_m", "east_m", "speed_mps", "heading_rad"});
+    add_extras(plan, flown, csv_schema::then({column::kTime_s}, csv_schema::uav_state_columns()));
   }
   return plan;
 }

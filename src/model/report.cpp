@@ -101,13 +101,15 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
   report.simulation.states = flown.states.leftCols(state::kNumUav);
   report.rk4_max_position_deviation_m = max_position_deviation(report.simulation, solution);
 
+  InputEffort effort;
   for (int j = 0; j < solution.num_nodes(); ++j) {
     // The objective's own weighting (KernelParameters): the sums of a refined mesh are those
     // of the uniform one it refines.
-    const double weight = solution.mesh.node_weight(j, scenario.horizon.segment_length_s);
-    report.accel_effort += weight * solution.inputs(j, 0) * solution.inputs(j, 0);
-    report.bank_effort += weight * solution.inputs(j, 1) * solution.inputs(j, 1);
+    effort.add(solution.inputs.row(j),
+               solution.mesh.node_weight(j, scenario.horizon.segment_length_s));
   }
+  report.accel_effort = effort.accel;
+  report.bank_effort = effort.bank;
   const PathScore along =
       score_sampled_path(flown.t_s, flown.states, scoring.targets, overflight_radius_m);
   report.path_length_m = along.path_length_m;

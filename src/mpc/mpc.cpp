@@ -72,11 +72,13 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
   for (std::size_t t = 0; t < s.targets.size(); ++t) s.targets[t].name = scenario.targets[t].name;
   s.zones = zone_clearances(flown.t_s, flown.states, scenario.zones);
   s.final_vessel_distance_m = final_vessel_distance_m(flown.t_s, flown.states, scenario.vessel);
+  InputEffort effort;
   for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(flown.t_s.size());
        k += kSimulationSubsteps) {
-    s.accel_effort += flown.inputs(k, 0) * flown.inputs(k, 0);
-    s.bank_effort += flown.inputs(k, 1) * flown.inputs(k, 1);
+    effort.add(flown.inputs.row(k));
   }
+  s.accel_effort = effort.accel;
+  s.bank_effort = effort.bank;
   return s;
 }
 

@@ -1,79 +1,106 @@
 #include "iceplan/mpc.hpp"
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
+#include "output/csv.hpp"
+#include "output/csv_schema.hpp"
 #include "output/summary_json.hpp"
 #include "text.hpp"
 
 namespace iceplan {
 namespace {
 
+namespace schema = csv_schema;
+namespace column = csv_schema::column;
+
 std::string path_csv(const Scenario& scenario, const FlownPath& path) {
-  std::string out = "t_s,north_m,east_m,speed_mps,heading_rad,accel_mps2,bank_rad";
+  std::vector<std::string> columns = schema::then(
+      schema::then({column::kTime_s}, schema::uav_state_columns()), schema::input_columns());
   for (const Target& t : scenario.targets) {
-    out += ',' + t.name + "_north_m," + t.name + "_east_m,U_" + t.name;
+    columns.push_back(schema::target_north_column(t.name));
+    columns.push_back(schema::target_east_column(t.name));
+    columns.push_back(schema::uncertainty_column(t.name));
   }
-  out += '\n';
+  std::string out = csv_line(columns);
   for (std::size_t k = 0; k < path.t_s.size(); ++k) {
     const auto r = static_cast<Eigen::Index>(k);
-    out += format_number(path.t_s[k]);
-    for (int i = 0; i < state::kNumUav; ++i) out += ',' + format_number(path.states(r, i));
-    out += ',' + format_number(path.inputs(r, 0)) + ',' + format_number(path.inputs(r, 1));
+    std::vector<std::string> cells = {format_number(path.t_s[k])};
+    for (int i = 0; i < state::kNumUav; ++i) cells.push_back(format_number(path.states(r, i)));
+    cells.push_back(format_number(path.inputs(r, input::kAccel)));
+    cells.push_back(format_number(path.inputs(r, input::kBank)));
     for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
       const auto c = static_cast<Eigen::Index>(t);
-      out += ',' + format_number(path.targets(r, 2 * c)) + ',' +
-             format_number(path.targets(r, 2 * c + 1)) + ',' +
-             format_number(path.states(r, state::kNumUav + c));
+      cells.push_back(format_number(path.targets(r, 2 * c)));
+      cells.push_back(format_number(path.targets(r, 2 * c + 1)));
+      cells.push_back(format_number(path.states(r, state::kNumUav + c)));
     }
-    out += '\n';
+    out += csv_line(cells);
   }
   return out;
 }
 
 std::string plans_csv(const Scenario& scenario, const MpcResult& result) {
   const int modelled = scenario.num_modelled_targets();
-  std::string out = "plan,step,node,t_s,north_m,east_m,speed_mps,heading_rad,accel_mps2,bank_rad";
-  for (int t = 0; t < modelled; ++t) out += ",U_" + scenario.targets[t].name;
-  out += '\n';
+  std::vector<std::string> columns =
+      schema::then(schema::then({column::kPlan, column::kStep, column::kNode, column::kTime_s},
+                                schema::uav_state_columns()),
+                   schema::input_columns());
+  for (int t = 0; t < modelled; ++t) {
+    columns.push_back(schema::uncertainty_column(scenario.targets[t].name));
+  }
+  std::string out = csv_line(columns);
   const double T = scenario.horizon.segment_length_s;
   for (std::size_t p = 0; p < result.plans.size(); ++p) {
     const MpcPlan& plan = result.plans[p];
     for (Eigen::Index j = 0; j < plan.states.rows(); ++j) {
-      out += std::to_string(p) + ',' + std::to_string(plan.step) + ',' + std::to_string(j) + ',' +
-             format_number(plan.start_time_s + static_cast<double>(j) * T);
-      for (int i = 0; i < state::kNumUav; ++i) out += ',' + format_number(plan.states(j, i));
-      out += ',' + format_number(plan.inputs(j, 0)) + ',' + format_number(plan.inputs(j, 1));
+      std::vector<std::string> cells = {
+          std::to_string(p), std::to_string(plan.step), std::to_string(j),
+          format_number(plan.start_time_s + static_cast<double>(j) * T)};
+      for (int i = 0; i < state::kNumUav; ++i) cells.push_back(format_number(plan.states(j, i)));
+      cells.push_back(format_number(plan.inputs(j, input::kAccel)));
+      cells.push_back(format_number(plan.inputs(j, input::kBank)));
       for (int t = 0; t < modelled; ++t) {
-        out += ',' + format_number(plan.states(j, state::kNumUav + t));
+        cells.push_back(format_number(plan.states(j, state::uncertainty(t))));
       }
-      out += '\n';
+      out += csv_line(cells);
     }
   }
   return out;
 }
 
 std::string log_csv(const MpcResult& result, bool with_cold) {
-  std::string out =
-      "step,t_s,status,solved,attempts,iterations,solve_wall_ms,warm_start,retried,fallback,"
-      "flown_plan";
-  if (with_cold) out += ",cold_status,cold_iterations,cold_solve_wall_ms";
-  out += '\n';
+  std::vector<std::string> columns = {
+      column::kStep,     column::kTime_s,     column::kStatus,       column::kSolved,
+      column::kAttempts, column::kIterations, column::kSolveWall_ms, column::kWarmStart,
+      column::kRetried,  column::kFallback,   column::kFlownPlan};
+  if (with_cold) {
+    columns.insert(columns.end(),
+                   {column::kColdStatus, column::kColdIterations, column::kColdSolveWall_ms});
+  }
+  std::string out = csv_line(columns);
+  const auto flag = [](bool value) { return std::string(value ? "1" : "0"); };
   for (const MpcStep& s : result.log) {
-    out += std::to_string(s.step) + ',' + format_number(s.t_s) + ',' + s.status + ',' +
-           (s.solved ? "1" : "0") + ',' + std::to_string(s.attempts) + ',' +
-           std::to_string(s.iterations) + ',' + format_number(s.solve_wall_ms) + ',' +
-           (s.warm_start ? "1" : "0") + ',' + (s.retried ? "1" : "0") + ',' +
-           to_string(s.fallback) + ',' + std::to_string(s.flown_plan);
+    std::vector<std::string> cells = {std::to_string(s.step),
+                                      format_number(s.t_s),
+                                      s.status,
+                                      flag(s.solved),
+                                      std::to_string(s.attempts),
+                                      std::to_string(s.iterations),
+                                      format_number(s.solve_wall_ms),
+                                      flag(s.warm_start),
+                                      flag(s.retried),
+                                      to_string(s.fallback),
+                                      std::to_string(s.flown_plan)};
     if (with_cold) {
       // Steps that were not hot-started have no cold twin: empty fields.
-      if (s.cold_iterations >= 0) {
-        out += ',' + s.cold_status + ',' + std::to_string(s.cold_iterations) + ',' +
-               format_number(s.cold_solve_wall_ms);
-      } else {
-        out += ",,,";
-      }
+      const bool twin = s.cold_iterations >= 0;
+      cells.push_back(twin ? s.cold_status : "");
+      cells.push_back(twin ? std::to_string(s.cold_iterations) : "");
+      cells.push_back(twin ? format_number(s.cold_solve_wall_ms) : "");
     }
-    out += '\n';
+    out += csv_line(cells);
   }
   return out;
 }
@@ -131,10 +158,10 @@ std::vector<std::pair<std::string, std::string>> mpc_output_files(const Scenario
                                                                   const MpcResult& result) {
   bool with_cold = false;
   for (const MpcStep& s : result.log) with_cold = with_cold || s.cold_iterations >= 0;
-  return {{"flown.csv", path_csv(scenario, result.flown)},
-          {"open_loop.csv", path_csv(scenario, result.open_loop)},
-          {"plans.csv", plans_csv(scenario, result)},
-          {"mpc_log.csv", log_csv(result, with_cold)},
+  return {{schema::kFlownFile, path_csv(scenario, result.flown)},
+          {schema::kOpenLoopFile, path_csv(scenario, result.open_loop)},
+          {schema::kPlansFile, plans_csv(scenario, result)},
+          {schema::kMpcLogFile, log_csv(result, with_cold)},
           {kSummaryFileName, summary_json(scenario, result).dump(2) + "\n"}};
 }
 

@@ -415,27 +415,27 @@ bool is_not_negative(double value) { return value >= 0.0; }
 SummaryZone read_zone(const SummaryReader& in, const nlohmann::json& entry,
                       const std::string& where) {
   namespace zone = key::zone;
-  using Kind = SummaryZone::Kind;
-  using Centre = SummaryZone::Centre;
-  static constexpr std::pair<const char*, Kind> kKinds[] = {{zone::kKeepOut, Kind::kKeepOut},
-                                                            {zone::kKeepIn, Kind::kKeepIn}};
-  static constexpr std::pair<const char*, Centre> kCentres[] = {
-      {zone::kCentreFixed, Centre::kFixed}, {zone::kCentreVessel, Centre::kVessel}};
+  static constexpr std::pair<const char*, ZoneKind> kKinds[] = {
+      {zone::kKeepOut, ZoneKind::kKeepOut}, {zone::kKeepIn, ZoneKind::kKeepIn}};
+  static constexpr std::pair<const char*, bool> kCentredOnVessel[] = {{zone::kCentreFixed, false},
+                                                                      {zone::kCentreVessel, true}};
   if (!entry.is_object()) throw in.error(where, "expected an object (a zone), got " + entry.dump());
   SummaryZone z;
-  z.name = in.required_text(entry, zone::kName, where);
-  z.kind = in.required_choice(entry, zone::kKind, where, kKinds);
-  z.centre = in.required_choice(entry, zone::kCentre, where, kCentres);
-  z.north_m = in.required_number(entry, zone::kNorth_m, where);
-  z.east_m = in.required_number(entry, zone::kEast_m, where);
-  z.radius_m = in.required_number_where(entry, zone::kRadius_m, where, is_positive,
-                                        "a radius in metres > 0");
+  Zone& circle = z.zone;
+  circle.name = in.required_text(entry, zone::kName, where);
+  circle.kind = in.required_choice(entry, zone::kKind, where, kKinds);
+  circle.centred_on_vessel = in.required_choice(entry, zone::kCentre, where, kCentredOnVessel);
+  circle.north_m = in.required_number(entry, zone::kNorth_m, where);
+  circle.east_m = in.required_number(entry, zone::kEast_m, where);
+  circle.radius_m = in.required_number_where(entry, zone::kRadius_m, where, is_positive,
+                                             "a radius in metres > 0");
+  circle.margin_m = 0.0;
   if (in.member(entry, zone::kMargin_m) != nullptr) {
-    z.margin_m = in.required_number_where(entry, zone::kMargin_m, where, is_not_negative,
-                                          "a margin in metres >= 0");
+    circle.margin_m = in.required_number_where(entry, zone::kMargin_m, where, is_not_negative,
+                                               "a margin in metres >= 0");
   }
-  z.drift_north_mps = in.number(entry, zone::kDriftNorth_mps, where).value_or(0.0);
-  z.drift_east_mps = in.number(entry, zone::kDriftEast_mps, where).value_or(0.0);
+  circle.drift_north_mps = in.number(entry, zone::kDriftNorth_mps, where).value_or(0.0);
+  circle.drift_east_mps = in.number(entry, zone::kDriftEast_mps, where).value_or(0.0);
   z.min_clearance_m = in.number(entry, zone::kMinClearance_m, where);
   z.violated = in.flag(entry, zone::kViolated, where);
   z.violation_m = in.number(entry, zone::kViolation_m, where);
@@ -520,13 +520,22 @@ std::string summary_with_starts(const std::string& summary_text,
   return j.dump(2) + "\n";
 }
 
-SummaryFile read_summary(const std::string& path) {
+namespace {
+
+bool exists(const std::string& path) {
   std::error_code missing;
-  if (!std::filesystem::exists(path, missing)) {
-    throw InputError("'" + path +
-                     "' is missing: the output directory is partial or not iceplan's "
-                     "(iceplan solve and iceplan mpc write it)");
-  }
+  return std::filesystem::exists(path, missing);
+}
+
+SummaryFieldCounts read_field_counts(const SummaryReader& in, const nlohmann::json& object) {
+  const std::string where = key::kField;
+  if (!object.is_object()) throw in.error(where, "expected an object, got " + object.dump());
+  return {in.integer(object, key::field::kObserved, where),
+          in.integer(object, key::field::kRouteVisits, where)};
+}
+
+// The summary.json at `path`, which exists.
+SummaryFile read_existing_summary(const std::string& path) {
   const FileText file = read_regular_file(path, kMaxPlanFileBytes);
   if (!file.ok()) throw InputError("'" + path + "': " + file.problem);
   nlohmann::json j;
@@ -565,6 +574,9 @@ SummaryFile read_summary(const std::string& path) {
                                       std::string(key::kTargets) + "[" + std::to_string(i) + "]"));
     }
   }
+  if (const nlohmann::json* field = in.member(j, key::kField)) {
+    s.field = read_field_counts(in, *field);
+  }
   if (const nlohmann::json* geo = in.member(j, key::kGeo)) s.geo = read_geo(in, *geo);
   if (const nlohmann::json* zones = in.member(j, key::kZones)) {
     if (!zones->is_array()) throw in.error(key::kZones, "expected an array");
@@ -580,6 +592,26 @@ SummaryFile read_summary(const std::string& path) {
     s.recovery = read_recovery(in, *recovery);
   }
   return s;
+}
+
+}  // namespace
+
+SummaryFile read_summary(const std::string& path) {
+  if (!exists(path)) {
+    throw InputError("'" + path +
+                     "' is missing: the output directory is partial or not iceplan's "
+                     "(iceplan solve and iceplan mpc write it)");
+  }
+  return read_existing_summary(path);
+}
+
+SummaryRead read_summary_if_present(const std::string& path) {
+  if (!exists(path)) return {};
+  try {
+    return {read_existing_summary(path), ""};
+  } catch (const InputError& e) {
+    return {std::nullopt, e.what()};
+  }
 }
 
 }  // namespace iceplan

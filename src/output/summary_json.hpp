@@ -331,19 +331,10 @@ struct SummaryTarget {
   std::optional<double> uncertainty_final;
 };
 
-// A circle zone; its centre at time t is (north_m + drift_north_mps t, east_m + drift_east_mps t).
+// A circle zone as the scenario had it (its kind, centre and drift: the scenario's Zone), with
+// its clearance along the plan or the flight.
 struct SummaryZone {
-  enum class Kind { kKeepOut, kKeepIn };
-  enum class Centre { kFixed, kVessel };
-  std::string name;
-  Kind kind = Kind::kKeepOut;
-  Centre centre = Centre::kFixed;
-  double north_m = 0.0;
-  double east_m = 0.0;
-  double radius_m = 0.0;         // > 0
-  double margin_m = 0.0;         // >= 0; 0 when absent
-  double drift_north_mps = 0.0;  // 0 when absent
-  double drift_east_mps = 0.0;
+  Zone zone;  // radius_m > 0, margin_m >= 0 (0 when absent), drifts 0 when absent
   std::optional<double> min_clearance_m;
   std::optional<bool> violated;
   std::optional<double> violation_m;
@@ -374,6 +365,12 @@ struct SummaryHorizon {
   long long num_nodes() const { return nodes.value_or(segments + 1); }
 };
 
+// The field yardstick over all targets (summary.json `field`).
+struct SummaryFieldCounts {
+  std::optional<long long> observed;      // targets observed within 1/k
+  std::optional<long long> route_visits;  // with a route: its visits
+};
+
 struct SummaryFile {
   std::string path;
   std::optional<std::string> command;  // "mpc"; absent for iceplan solve
@@ -392,8 +389,9 @@ struct SummaryFile {
   std::optional<SummaryHorizon> horizon;
   std::optional<double> flown_duration_s;  // iceplan mpc: how long the flight lasted
   std::vector<SummaryTarget> targets;  // empty when absent; each entry has name, north_m, east_m
-  std::optional<GeoReference> geo;     // origin_lat_deg and origin_lon_deg required in it
-  std::vector<SummaryZone> zones;      // empty when absent
+  std::optional<SummaryFieldCounts> field;
+  std::optional<GeoReference> geo;  // origin_lat_deg and origin_lon_deg required in it
+  std::vector<SummaryZone> zones;   // empty when absent
   std::optional<SummaryVessel> vessel;
   std::optional<SummaryRecovery> recovery;
 };
@@ -408,5 +406,13 @@ std::string summary_with_starts(const std::string& summary_text,
 // Reads `path`; InputError when it is missing, not a JSON object, or has a key of the wrong type
 // or a value out of its range (a zone's radius <= 0, an unknown zone kind).
 SummaryFile read_summary(const std::string& path);
+
+// The same for a summary.json that a run may not have written (a batch's runs): absent (both
+// empty), read, or what is wrong with it as read_summary says it.
+struct SummaryRead {
+  std::optional<SummaryFile> summary;
+  std::string problem;
+};
+SummaryRead read_summary_if_present(const std::string& path);
 
 }  // namespace iceplan

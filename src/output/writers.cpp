@@ -9,8 +9,10 @@
 #include <system_error>
 #include <vector>
 
+#include "iceplan/dynamics.hpp"
 #include "iceplan/errors.hpp"
 #include "output/csv.hpp"
+#include "output/csv_schema.hpp"
 #include "output/staged_file.hpp"
 #include "output/summary_json.hpp"
 #include "text.hpp"
@@ -98,6 +100,9 @@ void require_complete_output(const std::string& directory) {
 
 namespace {
 
+namespace schema = csv_schema;
+namespace column = csv_schema::column;
+
 // A row of numbers, after the node's index when it has one.
 std::string csv_row(std::initializer_list<double> values, int node = -1) {
   std::vector<std::string> cells;
@@ -106,43 +111,55 @@ std::string csv_row(std::initializer_list<double> values, int node = -1) {
   return csv_line(cells);
 }
 
+// The time and the UAV's states of one row of `states` (schema::uav_state_columns()).
+template <typename Row>
+std::string state_row(double t_s, const Row& x, int node = -1) {
+  return csv_row({t_s, x[state::kNorth], x[state::kEast], x[state::kSpeed], x[state::kHeading]},
+                 node);
+}
+
 }  // namespace
 
 std::vector<std::pair<std::string, std::string>> solve_output_files(const Scenario& scenario,
                                                                     const Solution& solution,
                                                                     const PlanReport& report) {
   std::vector<std::pair<std::string, std::string>> files;
-  std::string waypoints = "node,t_s,north_m,east_m,speed_mps,heading_rad\n";
-  std::string inputs = "node,t_s,accel_mps2,bank_rad\n";
+  std::string waypoints =
+      csv_line(schema::then({column::kNode, column::kTime_s}, schema::uav_state_columns()));
+  std::string inputs =
+      csv_line(schema::then({column::kNode, column::kTime_s}, schema::input_columns()));
   for (int j = 0; j < solution.num_nodes(); ++j) {
-    const auto x = solution.states.row(j);
-    waypoints += csv_row({solution.time_s(j), x[0], x[1], x[2], x[3]}, j);
-    inputs += csv_row({solution.time_s(j), solution.inputs(j, 0), solution.inputs(j, 1)}, j);
+    waypoints += state_row(solution.time_s(j), solution.states.row(j), j);
+    inputs += csv_row(
+        {solution.time_s(j), solution.inputs(j, input::kAccel), solution.inputs(j, input::kBank)},
+        j);
   }
-  files.emplace_back("waypoints.csv", std::move(waypoints));
-  files.emplace_back("inputs.csv", std::move(inputs));
+  files.emplace_back(schema::kWaypointsFile, std::move(waypoints));
+  files.emplace_back(schema::kInputsFile, std::move(inputs));
   const int num_modelled = static_cast<int>(solution.states.cols()) - state::kNumUav;
   if (num_modelled > 0) {
-    std::vector<std::string> header = {"node", "t_s"};
-    for (int t = 0; t < num_modelled; ++t) header.push_back("U_" + scenario.targets[t].name);
-    std::string u = csv_line(header);
+    std::vector<std::string> columns = {column::kNode, column::kTime_s};
+    for (int t = 0; t < num_modelled; ++t) {
+      columns.push_back(schema::uncertainty_column(scenario.targets[t].name));
+    }
+    std::string u = csv_line(columns);
     for (int j = 0; j < solution.num_nodes(); ++j) {
       std::vector<std::string> cells = {std::to_string(j), format_number(solution.time_s(j))};
       for (int t = 0; t < num_modelled; ++t)
         cells.push_back(format_number(solution.states(j, state::uncertainty(t))));
       u += csv_line(cells);
     }
-    files.emplace_back("uncertainty.csv", std::move(u));
+    files.emplace_back(schema::kUncertaintyFile, std::move(u));
   }
-  std::string sim = "t_s,north_m,east_m,speed_mps,heading_rad\n";
+  std::string sim = csv_line(schema::then({column::kTime_s}, schema::uav_state_columns()));
   const Trajectory& trajectory = report.simulation;
   for (std::size_t k = 0; k < trajectory.t_s.size(); ++k) {
-    const auto x = trajectory.states.row(static_cast<Eigen::Index>(k));
-    sim += csv_row({trajectory.t_s[k], x[0], x[1], x[2], x[3]});
+    sim += state_row(trajectory.t_s[k], trajectory.states.row(static_cast<Eigen::Index>(k)));
   }
-  files.emplace_back("simulation.csv", std::move(sim));
+  files.emplace_back(schema::kSimulationFile, std::move(sim));
   if (solution.route) {
-    std::string route = "visit,target,t_s,north_m,east_m,heading_rad\n";
+    std::string route = csv_line({column::kVisit, column::kTarget, column::kTime_s,
+                                  column::kNorth_m, column::kEast_m, column::kHeading_rad});
     for (std::size_t k = 0; k < solution.route->visits.size(); ++k) {
       const RouteVisit& v = solution.route->visits[k];
       route += csv_line({std::to_string(k + 1),
@@ -150,7 +167,7 @@ std::vector<std::pair<std::string, std::string>> solve_output_files(const Scenar
                          format_number(v.time_s), format_number(v.north_m), format_number(v.east_m),
                          format_number(v.heading_rad)});
     }
-    files.emplace_back("route.csv", std::move(route));
+    files.emplace_back(schema::kRouteFile, std::move(route));
   }
   files.emplace_back(kSummaryFileName,
                      solve_summary_json(scenario, solution, report).dump(2) + "\n");

@@ -39,20 +39,20 @@ TEST(ExportZones, PlanDirectoryReadsZonesAndRecoveryFromSummary) {
   const fs::path dir = zoned_plan_dir("read");
   const ExportPlan plan = read_plan_directory(dir.string());
   ASSERT_EQ(plan.zones.size(), 4u);
-  const ExportZone& ship = plan.zones[0];
+  const Zone& ship = plan.zones[0];
   EXPECT_EQ(ship.name, "ship");
-  EXPECT_EQ(ship.kind, ExportZone::Kind::kKeepOut);
+  EXPECT_EQ(ship.kind, ZoneKind::kKeepOut);
   EXPECT_FALSE(ship.centred_on_vessel);
   EXPECT_EQ(ship.north_m, 300.0);
   EXPECT_EQ(ship.east_m, -50.0);
   EXPECT_EQ(ship.radius_m, 80.0);
   EXPECT_EQ(ship.margin_m, 10.0);
-  EXPECT_FALSE(ship.moves());
-  EXPECT_EQ(plan.zones[1].kind, ExportZone::Kind::kKeepIn);
-  EXPECT_FALSE(plan.zones[1].moves());
+  EXPECT_FALSE(ship.is_moving());
+  EXPECT_EQ(plan.zones[1].kind, ZoneKind::kKeepIn);
+  EXPECT_FALSE(plan.zones[1].is_moving());
   EXPECT_TRUE(plan.zones[2].centred_on_vessel);
-  EXPECT_TRUE(plan.zones[2].moves()) << "radio moves with the vessel";
-  EXPECT_TRUE(plan.zones[3].moves()) << "floe drifts";
+  EXPECT_TRUE(plan.zones[2].is_moving()) << "radio moves with the vessel";
+  EXPECT_TRUE(plan.zones[3].is_moving()) << "floe drifts";
   ASSERT_TRUE(plan.recovery.has_value());
   EXPECT_EQ(plan.recovery->north_m, 120.0);
   EXPECT_EQ(plan.recovery->east_m, 30.0);
@@ -116,7 +116,7 @@ TEST(ExportZones, OutlineEnclosesTheCircleWithinAMetre) {
   for (const MissionZone& placed : mission.zones) {
     std::vector<LocalPoint> ring;
     for (const GeoPoint& point : placed.outline) ring.push_back(to_local(mission.geo, point));
-    const ExportZone& zone = placed.zone;
+    const Zone& zone = placed.zone;
     // Drawn where the zone is at the first waypoint's time (t = 0 in b09).
     EXPECT_EQ(placed.t_s, 0.0);
     expect_encloses_circle(ring, zone.north_m, zone.east_m, zone.radius_m, 1e-3);

@@ -216,6 +216,40 @@ TEST(SummaryJson, MalformedFilesNameTheFileAndTheKey) {
   expect_input_error(geo, {geo, "geo.origin_lon_deg: expected a number, it is missing"});
 }
 
+// The field yardstick's counts, which a batch's table shows (targets_observed, route_visits).
+TEST(SummaryJson, FieldCountsReadBackTyped) {
+  const SummaryFile routed = read_summary(write_summary(
+      "field", R"({"field": {"observed": 3, "overflown": 2, "targets": 5, "route_visits": 4}})"));
+  ASSERT_TRUE(routed.field.has_value());
+  EXPECT_EQ(routed.field->observed, 3);
+  EXPECT_EQ(routed.field->route_visits, 4);
+  const SummaryFile straight =
+      read_summary(write_summary("field_no_route", R"({"field": {"observed": 0}})"));
+  ASSERT_TRUE(straight.field.has_value());
+  EXPECT_EQ(straight.field->observed, 0);
+  EXPECT_FALSE(straight.field->route_visits.has_value());
+  EXPECT_FALSE(read_summary(write_summary("no_field", "{}")).field.has_value());
+  const std::string fraction = write_summary("field_fraction", R"({"field": {"observed": 1.5}})");
+  expect_input_error(fraction, {fraction, "field.observed: expected an integer"});
+}
+
+// A batch's run may have written no summary.json (it crashed, or never started): absent is
+// neither a summary nor a problem; a damaged one is a problem naming the file.
+TEST(SummaryJson, ASummaryThatMayBeAbsentIsReadOrSaysWhatIsWrong) {
+  const SummaryRead absent = read_summary_if_present("/nonexistent/summary.json");
+  EXPECT_FALSE(absent.summary.has_value());
+  EXPECT_EQ(absent.problem, "");
+  const SummaryRead read =
+      read_summary_if_present(write_summary("present", R"({"status": "Solve_Succeeded"})"));
+  ASSERT_TRUE(read.summary.has_value());
+  EXPECT_EQ(read.summary->status, "Solve_Succeeded");
+  EXPECT_EQ(read.problem, "");
+  const std::string cut = write_summary("present_cut", R"({"status": )");
+  const SummaryRead damaged = read_summary_if_present(cut);
+  EXPECT_FALSE(damaged.summary.has_value());
+  EXPECT_NE(damaged.problem.find(cut + ": not valid JSON"), std::string::npos) << damaged.problem;
+}
+
 // The planner's zones and vessel recovery, as docs/outputs.md has them.
 constexpr const char* kZonesSummary = R"({
   "zones": [
@@ -234,22 +268,22 @@ TEST(SummaryJson, ZonesVesselAndRecoveryReadBackTyped) {
   const SummaryFile s = read_summary(write_summary("zones", kZonesSummary));
   ASSERT_EQ(s.zones.size(), 2u);
   const SummaryZone& ship = s.zones[0];
-  EXPECT_EQ(ship.name, "ship");
-  EXPECT_EQ(ship.kind, SummaryZone::Kind::kKeepOut);
-  EXPECT_EQ(ship.centre, SummaryZone::Centre::kFixed);
-  EXPECT_EQ(ship.north_m, 300.0);
-  EXPECT_EQ(ship.east_m, -50.0);
-  EXPECT_EQ(ship.radius_m, 80.0);
-  EXPECT_EQ(ship.margin_m, 10.0);
+  EXPECT_EQ(ship.zone.name, "ship");
+  EXPECT_EQ(ship.zone.kind, ZoneKind::kKeepOut);
+  EXPECT_FALSE(ship.zone.centred_on_vessel);
+  EXPECT_EQ(ship.zone.north_m, 300.0);
+  EXPECT_EQ(ship.zone.east_m, -50.0);
+  EXPECT_EQ(ship.zone.radius_m, 80.0);
+  EXPECT_EQ(ship.zone.margin_m, 10.0);
   EXPECT_EQ(ship.min_clearance_m, 12.5);
   EXPECT_EQ(ship.violated, false);
   EXPECT_EQ(ship.violation_m, 0.0);
   EXPECT_FALSE(ship.violation_time_s.has_value());  // null: never violated
   const SummaryZone& radio = s.zones[1];
-  EXPECT_EQ(radio.kind, SummaryZone::Kind::kKeepIn);
-  EXPECT_EQ(radio.centre, SummaryZone::Centre::kVessel);
-  EXPECT_EQ(radio.drift_north_mps, 2.0);
-  EXPECT_EQ(radio.drift_east_mps, 0.5);
+  EXPECT_EQ(radio.zone.kind, ZoneKind::kKeepIn);
+  EXPECT_TRUE(radio.zone.centred_on_vessel);
+  EXPECT_EQ(radio.zone.drift_north_mps, 2.0);
+  EXPECT_EQ(radio.zone.drift_east_mps, 0.5);
   EXPECT_FALSE(radio.min_clearance_m.has_value());
   ASSERT_TRUE(s.vessel.has_value());
   EXPECT_EQ(s.vessel->speed_mps, 2.06);
