@@ -100,14 +100,18 @@ iceplan_add_gtest(multi_start_test batch/multi_start_test.cpp)
 
 # ---- mpc/ ------------------------------------------------------------------------------------
 iceplan_add_gtest(mpc_parts_test mpc/mpc_parts_test.cpp)
-iceplan_add_gtest(mpc_test mpc/mpc_test.cpp)
+# One executable, a file per idea; mpc/mpc_fixtures.hpp is what they share.
+iceplan_add_gtest(mpc_test mpc/flight_test.cpp mpc/fallbacks_test.cpp mpc/plans_test.cpp
+                  mpc/mpc_output_test.cpp mpc/mpc_cli_test.cpp)
 target_link_libraries(mpc_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(mpc_test iceplan)
 iceplan_add_gtest(mpc_fault_campaign_test mpc/fault_campaign_test.cpp)
 target_link_libraries(mpc_fault_campaign_test PRIVATE nlohmann_json::nlohmann_json)
 
 # ---- export/ ---------------------------------------------------------------------------------
-iceplan_add_gtest(export_test export/export_test.cpp)
+# One executable, a file per idea; export/plan_fixtures.hpp is what they share.
+iceplan_add_gtest(export_test export/geo_reference_test.cpp export/plan_directory_test.cpp
+                  export/thinning_test.cpp export/formats_test.cpp export/export_cli_test.cpp)
 target_link_libraries(export_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(export_test iceplan)
 iceplan_add_gtest(export_mission_test export/mission_options_test.cpp export/zones_test.cpp)

@@ -1,13 +1,18 @@
-// Plan directories for the export tests: the committed ones (tests/data/export/) and copies of
-// them with the planner's zones, vessel and recovery added to summary.json, as the zone model
-// writes them (docs/outputs.md).
+// What the export tests share: the committed plan directories (tests/data/export/), copies of
+// them with the planner's zones, vessel and recovery added to summary.json as the zone model
+// writes them (docs/outputs.md), and the check of an InputError's message.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "iceplan/errors.hpp"
 
 namespace iceplan::testing {
 
@@ -17,6 +22,9 @@ inline const std::filesystem::path kExportFixtures =
 inline const std::filesystem::path kOfflinePlanDir = kExportFixtures / "b09_geo";
 // An online flight: flown.csv only, a drifting target, 120 m up.
 inline const std::filesystem::path kFlownPlanDir = kExportFixtures / "flown";
+// A real `iceplan solve` of field row f02 with geo set: horizon.mesh: refined split its 60
+// segments of 2 s into 119 of 0.5 to 2 s (120 nodes at their own t_s).
+inline const std::filesystem::path kRefinedPlanDir = kExportFixtures / "f02_refined";
 
 inline std::string read_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -51,6 +59,20 @@ inline std::filesystem::path zoned_plan_dir(const std::string& name,
   summary.update(nlohmann::json::parse(read_text(kZonesFixture)));
   std::ofstream(dir / "summary.json") << summary.dump(2);
   return dir;
+}
+
+// Expects `call` to throw InputError whose message contains every one of `parts`.
+template <typename Call>
+inline void expect_input_error(Call call, const std::vector<std::string>& parts) {
+  try {
+    call();
+    ADD_FAILURE() << "no InputError thrown";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    for (const std::string& part : parts) {
+      EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' not in: " << message;
+    }
+  }
 }
 
 }  // namespace iceplan::testing
