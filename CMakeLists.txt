@@ -69,7 +69,8 @@ function(iceplan_add_stage name)
   target_link_libraries(iceplan_${name} PUBLIC Eigen3::Eigen ${STAGE_DEPENDS}
                         PRIVATE ${STAGE_LIBRARIES})
   add_executable(iceplan_${name}_floor ${PROJECT_SOURCE_DIR}/cmake/link_floor.cpp)
-  target_link_libraries(iceplan_${name}_floor PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,iceplan_${name}>")
+  target_link_libraries(iceplan_${name}_floor
+                        PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,iceplan_${name}>")
   set_target_properties(iceplan_${name}_floor PROPERTIES RUNTIME_OUTPUT_DIRECTORY
                         ${CMAKE_BINARY_DIR}/floors)
   set_property(GLOBAL APPEND PROPERTY ICEPLAN_STAGES iceplan_${name})

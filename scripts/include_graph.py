@@ -35,6 +35,7 @@ PUBLIC_HEADERS = {
     "route.hpp": "route",
     "solve.hpp": "nlp",
     "writers.hpp": "output",
+    "summary.hpp": "output",
     "batch.hpp": "batch",
     "mpc.hpp": "mpc",
     "export.hpp": "export",

@@ -21,6 +21,7 @@
 
 #include "iceplan/geo.hpp"
 #include "iceplan/scenario.hpp"
+#include "iceplan/summary.hpp"
 
 namespace iceplan {
 
@@ -45,23 +46,6 @@ struct PlanNode {
   std::vector<double> extras;  // one value per ExportPlan::extra_columns
 };
 
-struct ExportTarget {
-  std::string name;
-  double north_m = 0.0;  // at t = 0
-  double east_m = 0.0;
-  double drift_north_mps = 0.0;
-  double drift_east_mps = 0.0;
-
-  bool drifts() const { return drift_north_mps != 0.0 || drift_east_mps != 0.0; }
-};
-
-// summary.json's "recovery": where the vessel will be at the end of the horizon.
-struct ExportRecovery {
-  double north_m = 0.0;
-  double east_m = 0.0;
-  double radius_m = 0.0;  // the recovery circle around it
-};
-
 struct ExportPlan {
   std::string directory;
   std::string scenario;   // summary.json "scenario"
@@ -69,11 +53,11 @@ struct ExportPlan {
   // Per-node values besides the state, in file order: accel_mps2, bank_rad (inputs.csv),
   // U_<target> (uncertainty.csv), or whatever else flown.csv carries.
   std::vector<std::string> extra_columns;
-  std::vector<PlanNode> nodes;  // at least two
-  std::vector<ExportTarget> targets;
-  std::optional<GeoReference> geo;  // summary.json "geo", when the scenario had a geo: section
-  std::vector<Zone> zones;          // summary.json "zones"; none in a plan without them
-  std::optional<ExportRecovery> recovery;
+  std::vector<PlanNode> nodes;         // at least two
+  std::vector<SummaryTarget> targets;  // summary.json "targets"
+  std::optional<GeoReference> geo;     // summary.json "geo", when the scenario had a geo: section
+  std::vector<Zone> zones;             // summary.json "zones"; none in a plan without them
+  std::optional<SummaryRecovery> recovery;  // where the vessel will be at the horizon's end
 };
 
 // Reads summary.json and the path: waypoints.csv (with inputs.csv and uncertainty.csv when
@@ -129,7 +113,7 @@ struct MissionWaypoint {
 };
 
 struct MissionTarget {
-  ExportTarget target;
+  SummaryTarget target;
   GeoPoint position;            // at the first waypoint's time; height_m: origin_alt_m
   std::vector<GeoPoint> track;  // when it drifts: positions at the first and last node time
 };
@@ -153,7 +137,7 @@ struct MissionZone {
 };
 
 struct MissionRecovery {
-  ExportRecovery recovery;
+  SummaryRecovery recovery;
   double t_s = 0.0;   // the end of the plan (the last node's time)
   GeoPoint position;  // height_m: origin_alt_m
 };
@@ -283,7 +267,9 @@ std::vector<std::string> export_warnings(const GeoMission& mission, ExportFormat
                                          const MissionOptions& options);
 
 // Where an export's mission file goes, and when iceplan may replace a file already there: the
-// rule of output directories (iceplan never overwrites a file it did not write) for one file.
+// rule of output directories (iceplan never overwrites a file it did not write) for one file
+// (src/export/mission_file.cpp).
+
 // Lists, one name a line, the mission files iceplan wrote into a plan directory that is not
 // iceplan's own (one without OutputDirectory's marker, e.g. a copy of a plan's files).
 inline constexpr const char* kExportRecordFile = ".iceplan-exports";

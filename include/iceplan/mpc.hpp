@@ -150,7 +150,7 @@ struct MpcOptions {
 // set-up problems (ScenarioError for a bad Ipopt option); solver failures are logged steps.
 MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options = {});
 
-// The files of `iceplan mpc` (src/mpc/mpc_writers.cpp) (docs/outputs.md, "Online planning"):
+// The files of `iceplan mpc` (docs/outputs.md, "Online planning"; src/mpc/mpc_writers.cpp):
 // flown.csv, open_loop.csv, plans.csv, mpc_log.csv and summary.json, with round-trip numbers.
 // Columns of flown.csv and open_loop.csv: t_s,north_m,east_m,speed_mps,heading_rad,
 // accel_mps2,bank_rad, then per target <name>_north_m,<name>_east_m,U_<name>.

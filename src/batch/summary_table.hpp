@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "iceplan/summary.hpp"
 #include "output/csv.hpp"
-#include "output/summary_json.hpp"
 
 namespace iceplan {
 

@@ -203,15 +203,10 @@ void require_same_nodes(const NumberTable& sibling, const NumberTable& waypoints
 // recovery point.
 void add_summary(const SummaryFile& summary, ExportPlan& plan) {
   plan.scenario = summary.scenario.value_or(fs::path(plan.directory).filename().string());
-  for (const SummaryTarget& t : summary.targets) {
-    plan.targets.push_back({t.name, t.north_m, t.east_m, t.drift_north_mps, t.drift_east_mps});
-  }
+  plan.targets = summary.targets;
   plan.geo = summary.geo;
   for (const SummaryZone& z : summary.zones) plan.zones.push_back(z.zone);
-  if (summary.recovery) {
-    plan.recovery = ExportRecovery{summary.recovery->north_m, summary.recovery->east_m,
-                                   summary.recovery->radius_m};
-  }
+  plan.recovery = summary.recovery;
 }
 
 }  // namespace
