@@ -41,7 +41,7 @@ PUBLIC_HEADERS = {
     "export.hpp": "export",
 }
 CLI = "cli"  # the executable: above every stage, and limited to their public headers
-INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.MULTILINE)
+INCLUDE = re.compile(r'^[ \t]*#[ \t]*include[ \t]+"([^"]+)"', re.MULTILINE)
 
 
 def stages_of(cmake_text):

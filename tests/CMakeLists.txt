@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # The tests mirror src/: tests/<stage>/ holds the tests of src/<stage>/ (model: dynamics, the
 # rollout, the yardstick), support/ the helpers they share, data/ their input files, figures/
-# the figure scripts' checks and fuzz/ the libFuzzer targets. One executable per test file or
+# the figure scripts' checks, scripts/ the include graph's and fuzz/ the libFuzzer targets. One executable per test file or
 # per stage (a stage's files of one idea each); every TEST becomes its own ctest entry.
 function(iceplan_add_gtest name)
   add_executable(${name} ${ARGN})
@@ -23,6 +23,10 @@ endfunction()
 # No include goes up the pipeline or round in a circle (the linker checks calls: the floors).
 add_test(NAME include_graph COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/include_graph.py
          ${CMAKE_SOURCE_DIR})
+# The check itself, on small trees: a layered one passes, each kind of arrow back is named.
+add_test(NAME include_graph_finds_arrows_back
+         COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/tests/scripts/include_graph_test.py
+                 ${CMAKE_SOURCE_DIR})
 
 # ---- scenario/ -------------------------------------------------------------------------------
 # One executable, a file per idea; scenario/scenario_fixtures.hpp is what they share.
