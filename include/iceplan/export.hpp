@@ -94,14 +94,8 @@ struct Thinning {
 // Throws InputError unless every >= 1 and tolerance_m is finite and >= 0.
 void validate_thinning(const Thinning& thinning);
 
-// Indices of the kept nodes, ascending, always with the first and the last.
-std::vector<std::size_t> thin_every(std::size_t num_nodes, int every);
-
-// Douglas-Peucker on the north/east plane: every dropped node lies within tolerance_m of the
-// kept polyline, and so (the dropped stretch being a connected curve between two kept nodes)
-// every point of either polyline lies within tolerance_m of the other.
-std::vector<std::size_t> thin_to_tolerance(const std::vector<LocalPoint>& path, double tolerance_m);
-
+// The kept nodes' indices, ascending, always with the first and the last: every Nth, or
+// Douglas-Peucker within the tolerance (src/export/thinning.hpp).
 std::vector<std::size_t> thin_nodes(const ExportPlan& plan, const Thinning& thinning);
 
 // ---- The geo-referenced mission ------------------------------------------------------------

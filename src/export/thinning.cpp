@@ -1,5 +1,7 @@
 // Fewer waypoints than nodes: every Nth, or Douglas-Peucker within a distance on the local
 // north/east plane (the plane the planner flies in; altitude is constant).
+#include "export/thinning.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -11,6 +11,7 @@
 
 #include "export/format_checks.hpp"
 #include "export/plan_fixtures.hpp"
+#include "export/thinning.hpp"
 #include "iceplan/export.hpp"
 #include "iceplan/writers.hpp"
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "export/plan_fixtures.hpp"
+#include "export/thinning.hpp"
 #include "iceplan/export.hpp"
 
 namespace {

@@ -1,0 +1,20 @@
+// The two thinning rules behind thin_nodes (iceplan/export.hpp), apart so that their bounds
+// are tested on paths of any shape, not only on a plan directory's.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "iceplan/geo.hpp"
+
+namespace iceplan {
+
+// Indices of the kept nodes, ascending, always with the first and the last.
+std::vector<std::size_t> thin_every(std::size_t num_nodes, int every);
+
+// Douglas-Peucker on the north/east plane: every dropped node lies within tolerance_m of the
+// kept polyline, and so (the dropped stretch being a connected curve between two kept nodes)
+// every point of either polyline lies within tolerance_m of the other.
+std::vector<std::size_t> thin_to_tolerance(const std::vector<LocalPoint>& path, double tolerance_m);
+
+}  // namespace iceplan
