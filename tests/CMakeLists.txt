@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # The tests mirror src/: tests/<stage>/ holds the tests of src/<stage>/ (model: dynamics, the
 # rollout, the yardstick), support/ the helpers they share, data/ their input files, figures/
-# the figure scripts' checks and fuzz/ the libFuzzer targets. One executable per test file or
+# the figure scripts' checks, scripts/ the include graph's and fuzz/ the libFuzzer targets. One executable per test file or
 # per stage (a stage's files of one idea each); every TEST becomes its own ctest entry.
 function(iceplan_add_gtest name)
   add_executable(${name} ${ARGN})
@@ -18,6 +18,15 @@ function(iceplan_add_gtest name)
   target_link_libraries(${name} PRIVATE iceplan_core PkgConfig::IPOPT GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
+
+# ---- the stages' floors ----------------------------------------------------------------------
+# No include goes up the pipeline or round in a circle (the linker checks calls: the floors).
+add_test(NAME include_graph COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/include_graph.py
+         ${CMAKE_SOURCE_DIR})
+# The check itself, on small trees: a layered one passes, each kind of arrow back is named.
+add_test(NAME include_graph_finds_arrows_back
+         COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/tests/scripts/include_graph_test.py
+                 ${CMAKE_SOURCE_DIR})
 
 # ---- scenario/ -------------------------------------------------------------------------------
 # One executable, a file per idea; scenario/scenario_fixtures.hpp is what they share.
@@ -95,7 +104,9 @@ iceplan_add_gtest(multi_start_test batch/multi_start_test.cpp)
 
 # ---- mpc/ ------------------------------------------------------------------------------------
 iceplan_add_gtest(mpc_parts_test mpc/mpc_parts_test.cpp)
-iceplan_add_gtest(mpc_test mpc/mpc_test.cpp)
+# One executable, a file per idea; mpc/mpc_fixtures.hpp is what they share.
+iceplan_add_gtest(mpc_test mpc/flight_test.cpp mpc/fallbacks_test.cpp mpc/plans_test.cpp
+                  mpc/mpc_output_test.cpp mpc/mpc_cli_test.cpp)
 iceplan_add_gtest(mpc_reroute_test mpc/reroute_test.cpp)
 target_link_libraries(mpc_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(mpc_test iceplan)
@@ -103,7 +114,9 @@ iceplan_add_gtest(mpc_fault_campaign_test mpc/fault_campaign_test.cpp)
 target_link_libraries(mpc_fault_campaign_test PRIVATE nlohmann_json::nlohmann_json)
 
 # ---- export/ ---------------------------------------------------------------------------------
-iceplan_add_gtest(export_test export/export_test.cpp)
+# One executable, a file per idea; export/plan_fixtures.hpp is what they share.
+iceplan_add_gtest(export_test export/geo_reference_test.cpp export/plan_directory_test.cpp
+                  export/thinning_test.cpp export/formats_test.cpp export/export_cli_test.cpp)
 target_link_libraries(export_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(export_test iceplan)
 iceplan_add_gtest(export_mission_test export/mission_options_test.cpp export/zones_test.cpp)

@@ -21,6 +21,7 @@
 
 #include "iceplan/geo.hpp"
 #include "iceplan/scenario.hpp"
+#include "iceplan/summary.hpp"
 
 namespace iceplan {
 
@@ -45,43 +46,6 @@ struct PlanNode {
   std::vector<double> extras;  // one value per ExportPlan::extra_columns
 };
 
-struct ExportTarget {
-  std::string name;
-  double north_m = 0.0;  // at t = 0
-  double east_m = 0.0;
-  double drift_north_mps = 0.0;
-  double drift_east_mps = 0.0;
-
-  bool drifts() const { return drift_north_mps != 0.0 || drift_east_mps != 0.0; }
-};
-
-// A circle zone of summary.json ("zones"): the vessel's keep-out circle, a radio range to stay
-// in. Its centre at time t is (north_m + drift_north_mps t, east_m + drift_east_mps t).
-struct ExportZone {
-  enum class Kind { kKeepOut, kKeepIn };
-  std::string name;
-  Kind kind = Kind::kKeepOut;
-  bool centred_on_vessel = false;  // summary.json centre "vessel": it moves with the ship
-  double north_m = 0.0;            // the centre at t = 0
-  double east_m = 0.0;
-  double radius_m = 0.0;  // the real zone
-  double margin_m = 0.0;  // what the planner added to the radius to keep clear of it
-  double drift_north_mps = 0.0;
-  double drift_east_mps = 0.0;
-
-  // A zone that moves has no one place for an autopilot's (fixed) geofence.
-  bool moves() const {
-    return centred_on_vessel || drift_north_mps != 0.0 || drift_east_mps != 0.0;
-  }
-};
-
-// summary.json's "recovery": where the vessel will be at the end of the horizon.
-struct ExportRecovery {
-  double north_m = 0.0;
-  double east_m = 0.0;
-  double radius_m = 0.0;  // the recovery circle around it
-};
-
 struct ExportPlan {
   std::string directory;
   std::string scenario;   // summary.json "scenario"
@@ -89,11 +53,11 @@ struct ExportPlan {
   // Per-node values besides the state, in file order: accel_mps2, bank_rad (inputs.csv),
   // U_<target> (uncertainty.csv), or whatever else flown.csv carries.
   std::vector<std::string> extra_columns;
-  std::vector<PlanNode> nodes;  // at least two
-  std::vector<ExportTarget> targets;
-  std::optional<GeoReference> geo;  // summary.json "geo", when the scenario had a geo: section
-  std::vector<ExportZone> zones;    // summary.json "zones"; none in a plan without them
-  std::optional<ExportRecovery> recovery;
+  std::vector<PlanNode> nodes;         // at least two
+  std::vector<SummaryTarget> targets;  // summary.json "targets"
+  std::optional<GeoReference> geo;     // summary.json "geo", when the scenario had a geo: section
+  std::vector<Zone> zones;             // summary.json "zones"; none in a plan without them
+  std::optional<SummaryRecovery> recovery;  // where the vessel will be at the horizon's end
 };
 
 // Reads summary.json and the path: waypoints.csv (with inputs.csv and uncertainty.csv when
@@ -130,14 +94,8 @@ struct Thinning {
 // Throws InputError unless every >= 1 and tolerance_m is finite and >= 0.
 void validate_thinning(const Thinning& thinning);
 
-// Indices of the kept nodes, ascending, always with the first and the last.
-std::vector<std::size_t> thin_every(std::size_t num_nodes, int every);
-
-// Douglas-Peucker on the north/east plane: every dropped node lies within tolerance_m of the
-// kept polyline, and so (the dropped stretch being a connected curve between two kept nodes)
-// every point of either polyline lies within tolerance_m of the other.
-std::vector<std::size_t> thin_to_tolerance(const std::vector<LocalPoint>& path, double tolerance_m);
-
+// The kept nodes' indices, ascending, always with the first and the last: every Nth, or
+// Douglas-Peucker within the tolerance (src/export/thinning.hpp).
 std::vector<std::size_t> thin_nodes(const ExportPlan& plan, const Thinning& thinning);
 
 // ---- The geo-referenced mission ------------------------------------------------------------
@@ -149,7 +107,7 @@ struct MissionWaypoint {
 };
 
 struct MissionTarget {
-  ExportTarget target;
+  SummaryTarget target;
   GeoPoint position;            // at the first waypoint's time; height_m: origin_alt_m
   std::vector<GeoPoint> track;  // when it drifts: positions at the first and last node time
 };
@@ -166,14 +124,14 @@ std::size_t zone_outline_vertices(double radius_m);
 std::vector<LocalPoint> zone_outline(double centre_north_m, double centre_east_m, double radius_m);
 
 struct MissionZone {
-  ExportZone zone;
+  Zone zone;
   double t_s = 0.0;               // the time the centre and outline show: the first waypoint's
   GeoPoint centre;                // height_m: origin_alt_m
   std::vector<GeoPoint> outline;  // zone_outline at t_s; height_m: origin_alt_m
 };
 
 struct MissionRecovery {
-  ExportRecovery recovery;
+  SummaryRecovery recovery;
   double t_s = 0.0;   // the end of the plan (the last node's time)
   GeoPoint position;  // height_m: origin_alt_m
 };
@@ -301,5 +259,30 @@ std::string export_text(const GeoMission& mission, ExportFormat format,
 // and the recovery point a WPL file cannot carry.
 std::vector<std::string> export_warnings(const GeoMission& mission, ExportFormat format,
                                          const MissionOptions& options);
+
+// Where an export's mission file goes, and when iceplan may replace a file already there: the
+// rule of output directories (iceplan never overwrites a file it did not write) for one file
+// (src/export/mission_file.cpp).
+
+// Lists, one name a line, the mission files iceplan wrote into a plan directory that is not
+// iceplan's own (one without OutputDirectory's marker, e.g. a copy of a plan's files).
+inline constexpr const char* kExportRecordFile = ".iceplan-exports";
+
+struct MissionFileTarget {
+  std::string plan_directory;
+  std::string output;  // -o FILE; "" for plan_directory/mission.<ext>
+  ExportFormat format = ExportFormat::kQgcPlan;
+  bool force = false;  // --force: replace an existing file whoever wrote it
+};
+
+// The path the mission file will have. Throws InputError, before anything is written, when the
+// path is a symbolic link or not a regular file, or holds a file iceplan may not replace: an
+// existing -o FILE, or a mission.<ext> in a directory that is not iceplan's and whose record
+// does not name it (both allowed with --force).
+std::string checked_mission_path(const MissionFileTarget& target);
+
+// Writes `text` atomically to checked_mission_path(target) and, in a plan directory that is
+// not iceplan's, records the default mission file as iceplan's. Returns the path written.
+std::string write_mission_file(const MissionFileTarget& target, const std::string& text);
 
 }  // namespace iceplan

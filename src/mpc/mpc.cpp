@@ -15,8 +15,20 @@
 #include "mpc/plant.hpp"
 #include "mpc/reroute.hpp"
 #include "mpc/warm_start.hpp"
+#include "spelling.hpp"
 
 namespace iceplan {
+namespace {
+
+constexpr Spelling<Fallback> kFallbacks[] = {
+    {"none", Fallback::kNone},
+    {"previous_plan", Fallback::kPreviousPlan},
+    {"straight_level", Fallback::kStraightLevel},
+};
+
+}  // namespace
+
+const char* to_string(Fallback fallback) { return spelling_of(kFallbacks, fallback); }
 
 double percentile(std::vector<double> values, double p) {
   if (values.empty()) return 0.0;
@@ -63,11 +75,13 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
   s.zones = zone_clearances(flown.t_s, flown.states, scenario.zones);
   s.final_vessel_distance_m = final_vessel_distance_m(flown.t_s, flown.states, scenario.vessel);
   s.final_heading_error_rad = final_heading_error_rad(flown.states, scenario.recovery);
+  InputEffort effort;
   for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(flown.t_s.size());
        k += kSimulationSubsteps) {
-    s.accel_effort += flown.inputs(k, 0) * flown.inputs(k, 0);
-    s.bank_effort += flown.inputs(k, 1) * flown.inputs(k, 1);
+    effort.add(flown.inputs.row(k));
   }
+  s.accel_effort = effort.accel;
+  s.bank_effort = effort.bank;
   return s;
 }
 
