@@ -58,59 +58,62 @@ double detour_m(const std::vector<AirCircle>& keep_out, double a_north, double a
   return extra;
 }
 
-std::optional<Intercept> intercept(const TourProblem& problem, const Pose& from, double t_s,
-                                   const MovingPoint& point, double max_s, double reach_m) {
+namespace {
+
+// The fixed point of tau = L(tau) / V, where leg(tau) gives the leg to `goal` as it is at
+// t_s + tau (its length, and the pose on arrival); empty when the goal outruns the UAV or tau
+// exceeds max_s. The arrival moves with the goal to the converged time.
+template <class Leg>
+std::optional<Intercept> fixed_point_leg(const TourProblem& problem, const MovingPoint& goal,
+                                         double t_s, double max_s, const Leg& leg) {
   double tau = 0.0;
-  PointPath path{};
-  double leg_m = 0.0, cut = 0.0;
   for (int iteration = 0; iteration < kMaxInterceptIterations; ++iteration) {
-    const double north = point.north_at(t_s + tau), east = point.east_at(t_s + tau);
-    path = shortest_path_to_point(from, north, east, problem.turn_radius_m);
-    cut = std::min(reach_m, path.final_straight_m);
-    leg_m = path.length_m - cut +
-            detour_m(problem.keep_out, from.north_m, from.east_m, north, east, t_s + 0.5 * tau);
-    const double next = leg_m / problem.airspeed_mps;
+    Intercept result = leg(tau);
+    const double next = result.length_m / problem.airspeed_mps;
     if (!std::isfinite(next) || next > max_s) return std::nullopt;
     const bool converged = std::abs(next - tau) < kInterceptTolerance_s;
+    const double moved_s = next - tau;
     tau = next;
     if (converged) {
-      Intercept result;
       result.time_s = t_s + tau;
-      result.length_m = leg_m;
-      result.arrival = {point.north_at(result.time_s) - cut * std::cos(path.arrival_heading_rad),
-                        point.east_at(result.time_s) - cut * std::sin(path.arrival_heading_rad),
-                        path.arrival_heading_rad};
+      result.arrival.north_m += goal.velocity_north_mps * moved_s;
+      result.arrival.east_m += goal.velocity_east_mps * moved_s;
       return result;
     }
   }
-  return std::nullopt;  // the point moves away about as fast as the UAV closes
+  return std::nullopt;  // the goal moves away about as fast as the UAV closes
+}
+
+}  // namespace
+
+std::optional<Intercept> intercept(const TourProblem& problem, const Pose& from, double t_s,
+                                   const MovingPoint& point, double max_s, double reach_m) {
+  return fixed_point_leg(problem, point, t_s, max_s, [&](double tau) {
+    const double north = point.north_at(t_s + tau), east = point.east_at(t_s + tau);
+    const PointPath path = shortest_path_to_point(from, north, east, problem.turn_radius_m);
+    const double cut = std::min(reach_m, path.final_straight_m);
+    Intercept leg;
+    leg.length_m =
+        path.length_m - cut +
+        detour_m(problem.keep_out, from.north_m, from.east_m, north, east, t_s + 0.5 * tau);
+    leg.arrival = {north - cut * std::cos(path.arrival_heading_rad),
+                   east - cut * std::sin(path.arrival_heading_rad), path.arrival_heading_rad};
+    return leg;
+  });
 }
 
 std::optional<Intercept> home_intercept(const TourProblem& problem, const Pose& from, double t_s,
                                         double max_s) {
   if (!problem.home_heading_rad) return intercept(problem, from, t_s, *problem.home, max_s);
   const MovingPoint& home = *problem.home;
-  double tau = 0.0;
-  for (int iteration = 0; iteration < kMaxInterceptIterations; ++iteration) {
-    const Pose arrival{home.north_at(t_s + tau), home.east_at(t_s + tau),
-                       *problem.home_heading_rad};
-    const double leg_m = shortest_dubins_path(from, arrival, problem.turn_radius_m).length_m() +
-                         detour_m(problem.keep_out, from.north_m, from.east_m, arrival.north_m,
-                                  arrival.east_m, t_s + 0.5 * tau);
-    const double next = leg_m / problem.airspeed_mps;
-    if (!std::isfinite(next) || next > max_s) return std::nullopt;
-    const bool converged = std::abs(next - tau) < kInterceptTolerance_s;
-    tau = next;
-    if (converged) {
-      Intercept result;
-      result.time_s = t_s + tau;
-      result.length_m = leg_m;
-      result.arrival = {home.north_at(result.time_s), home.east_at(result.time_s),
-                        arrival.heading_rad};
-      return result;
-    }
-  }
-  return std::nullopt;
+  return fixed_point_leg(problem, home, t_s, max_s, [&](double tau) {
+    Intercept leg;
+    leg.arrival = {home.north_at(t_s + tau), home.east_at(t_s + tau), *problem.home_heading_rad};
+    leg.length_m = shortest_dubins_path(from, leg.arrival, problem.turn_radius_m).length_m() +
+                   detour_m(problem.keep_out, from.north_m, from.east_m, leg.arrival.north_m,
+                            leg.arrival.east_m, t_s + 0.5 * tau);
+    return leg;
+  });
 }
 
 std::optional<Schedule> schedule(const TourProblem& problem, const std::vector<int>& order) {
