@@ -127,7 +127,7 @@ class Guide {
   }
 
   Aim goal_position(double t_s) const {
-    if (phase_ == Phase::kHome) {
+    if (phase_ == Phase::kHome || phase_ == Phase::kApproach) {
       const Vessel& v = *scenario_.vessel;
       return {v.north_at(t_s), v.east_at(t_s), speed_lo_};
     }
