@@ -117,10 +117,17 @@ void print_windows_line(const Solution& solution) {
 }
 
 // The mesh refinement's passes, when it ran.
-void print_mesh_line(const Solution& solution) {
+void print_mesh_line(const Scenario& scenario, const Solution& solution) {
   const std::optional<MeshRefinement>& m = solution.summary.mesh_refinement;
   if (!m) return;
   const MeshPass& first = m->passes.front();
+  if (first.segments != scenario.horizon.segments) {
+    // The first pass split the file's segments until they resolve the observation rate.
+    fmt::print(
+        "  first mesh  {} segments of {} s (the scenario's {} of {} s, split until b T <= 5)\n",
+        first.segments, format_number(first.longest_s), scenario.horizon.segments,
+        format_number(scenario.horizon.segment_length_s));
+  }
   const MeshPass& returned = m->passes[static_cast<std::size_t>(m->returned_pass)];
   if (m->passes.size() == 1) {
     fmt::print("  mesh        uniform, {} segments: flown within {} m of the plan ({})\n",
@@ -151,7 +158,7 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
              s.wall_time_s, s.ipopt_cpu_time_s, s.function_evaluation_cpu_time_s);
   fmt::print("  RK4 check   max position deviation {} m\n",
              fixed(report.rk4_max_position_deviation_m, 3));
-  print_mesh_line(solution);
+  print_mesh_line(scenario, solution);
   print_windows_line(solution);
   for (const TargetReport& t : report.targets) {
     fmt::print("  {:<11} closest {} m at t = {} s\n", t.name, fixed(t.min_distance_m, 2),

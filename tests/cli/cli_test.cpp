@@ -60,6 +60,21 @@ TEST(Cli, SolveWritesEveryOutputAndExitsZero) {
   fs::remove_all(out);
 }
 
+// B9 unpinned at T = 2 s (b = 5): the first pass runs on 1 s segments, and the summary says so
+// beside the mesh line.
+TEST(Cli, TheFirstMeshSplitIsPrinted) {
+  const fs::path out = scratch_dir("first_mesh");
+  const CliRun run = run_cli("solve " + kScenario + " --quiet --out " + out.string() +
+                             " --set horizon.mesh=refined --set horizon.segments=15" +
+                             " --set horizon.segment_length_s=2");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("first mesh  30 segments of 1 s (the scenario's 15 of 2 s, split "
+                            "until b T <= 5)"),
+            std::string::npos)
+      << run.output;
+  fs::remove_all(out);
+}
+
 TEST(Cli, SetOverridesReachIpoptOptions) {
   const fs::path out = scratch_dir("set");
   const CliRun run = run_cli("solve " + kScenario + " --quiet --out " + out.string() +
