@@ -12,6 +12,8 @@ namespace iceplan {
 
 // "out_of_reach", "inside_zone", "not_selected", "unreported", "recently_seen"
 const char* to_string(RouteExclusion why);
+// The same for a crew: "no tour reaches it within the horizon", ...
+const char* describe(RouteExclusion why);
 
 // The tour of `scenario` (its targets, horizon, wind and target drift as `planner:` says, its
 // vessel and zones). Deterministic. Bounded in time for thousands of targets: candidate moves

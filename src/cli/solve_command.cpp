@@ -46,14 +46,8 @@ void print_field_lines(const Scenario& scenario, const Solution& solution,
         format_number(std::round(route->tour_length_m)), 100.0 * route->gap_to_bound(),
         order.empty() ? "(none)" : order);
     for (const RouteSkip& skip : route->skipped) {
-      fmt::print(
-          "  not routed  {}: {}\n", scenario.targets[static_cast<std::size_t>(skip.target)].name,
-          skip.why == RouteExclusion::kOutOfReach   ? "no tour reaches it within the horizon"
-          : skip.why == RouteExclusion::kInsideZone ? "it lies in a zone the UAV may not enter"
-          : skip.why == RouteExclusion::kUnreported ? "not reported yet"
-          : skip.why == RouteExclusion::kRecentlySeen
-              ? "its uncertainty is below a fifth of the field's largest"
-              : "not reachable together with the others");
+      fmt::print("  not routed  {}: {}\n",
+                 scenario.targets[static_cast<std::size_t>(skip.target)].name, describe(skip.why));
     }
   }
   std::string field = fmt::format("{} of {} targets observed (within 1/k), {} overflown",

@@ -71,6 +71,22 @@ const char* to_string(RouteExclusion why) {
   return "unknown";
 }
 
+const char* describe(RouteExclusion why) {
+  switch (why) {
+    case RouteExclusion::kOutOfReach:
+      return "no tour reaches it within the horizon";
+    case RouteExclusion::kInsideZone:
+      return "it lies in a zone the UAV may not enter";
+    case RouteExclusion::kNotSelected:
+      return "not reachable together with the others";
+    case RouteExclusion::kUnreported:
+      return "not reported yet";
+    case RouteExclusion::kRecentlySeen:
+      return "its uncertainty is below a fifth of the field's largest";
+  }
+  return "unknown";
+}
+
 Route plan_route(const Scenario& scenario) {
   const auto started = std::chrono::steady_clock::now();
   const Wind wind = planner_model(scenario).wind;
