@@ -14,6 +14,7 @@
 #include "cli/zone_lines.hpp"
 #include "iceplan/batch.hpp"
 #include "iceplan/report.hpp"
+#include "iceplan/route.hpp"
 #include "iceplan/solve.hpp"
 #include "iceplan/writers.hpp"
 #include "text.hpp"
