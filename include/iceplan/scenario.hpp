@@ -171,6 +171,10 @@ struct Weights {
 Weights thesis_typical_weights(ObjectiveKind kind);
 std::map<ObjectiveKind, Weights> thesis_weights_by_kind();  // every kind
 
+// objective.min_bank_share's default with initial_guess: route (docs/solver.md: measured on
+// the field rows, where it made f06 and f09 converge and f03 take 695 iterations, not 2345).
+inline constexpr double kFieldMinBankShare = 0.01;
+
 struct Objective {
   ObjectiveKind kind = ObjectiveKind::kUncertainty;
   Weights weights;
@@ -178,6 +182,14 @@ struct Objective {
   // kind (iceplan batch's objective axis). Holds every kind; a kind the file does not list
   // keeps thesis_typical_weights(). Not used by a plain solve.
   std::map<ObjectiveKind, Weights> weights_by_kind = thesis_weights_by_kind();
+  // `objective.min_bank_share`, for the uncertainty objective: the NLP's bank weight is raised
+  // to the one at which banking at the bound throughout costs this share of the target term of
+  // a flight that observes nothing (effective_bank_weight, src/nlp/kernel_params.hpp). Over a
+  // field of minutes the thesis's weights leave the bank free: the plan weaves from bound to
+  // bound between nodes and Ipopt does not converge. 0 keeps the weight as given, as the
+  // thesis; the loader's default is kFieldMinBankShare with the route start (the field's
+  // pipeline) and 0 otherwise.
+  double min_bank_share = 0.0;
 };
 
 // One Ipopt option passed verbatim: Ipopt has string, integer and numeric options.

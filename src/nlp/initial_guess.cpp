@@ -140,6 +140,34 @@ Eigen::VectorXd rollout_guess(const Scenario& scenario, const Layout& layout,
   return z;
 }
 
+// Each modelled target's uncertainty at nodes 1..S made to satisfy its Hermite-Simpson defect
+// exactly, node by node from node 0, along the UAV states and inputs already in z. The rollout's
+// U is the RK4 flight's, and at b T of a few the collocation's U differs from it by more than
+// the rest of the start's defects together (438 on f09's first pass, the UAV rows 0.04): Ipopt's
+// first iterations then spend themselves on feasibility. The defect is linear in U at node s+1,
+// so two evaluations of the generated kernel give its root. A root below 0 (not seen: the
+// scheme's amplification factor for constant beta is positive) is clamped to the bound.
+void make_uncertainty_consistent(const Scenario& scenario, const Layout& layout,
+                                 Eigen::VectorXd& z) {
+  using generated::UncertaintyDefect;
+  const KernelParameters params(scenario, layout);
+  for (int s = 0; s < layout.num_segments(); ++s) {
+    for (const int t : layout.segment_targets(s)) {
+      const Locals<UncertaintyDefect> where = layout.target_locals(s, t);
+      std::array<double, UncertaintyDefect::kNumVars> local{};
+      for (int i = 0; i < UncertaintyDefect::kNumVars; ++i) local[i] = z[where[i]];
+      double at_zero = 0.0, at_one = 0.0;
+      local[UncertaintyDefect::kLocalUncertainty1] = 0.0;
+      UncertaintyDefect::eval(local.data(), params.target(s, t), &at_zero);
+      local[UncertaintyDefect::kLocalUncertainty1] = 1.0;
+      UncertaintyDefect::eval(local.data(), params.target(s, t), &at_one);
+      const double slope = at_one - at_zero;
+      if (slope == 0.0 || !std::isfinite(slope)) continue;
+      z[where[UncertaintyDefect::kLocalUncertainty1]] = std::max(0.0, -at_zero / slope);
+    }
+  }
+}
+
 }  // namespace
 
 Eigen::VectorXd straight_flight_guess(const Scenario& scenario, const Layout& layout) {
@@ -226,6 +254,10 @@ Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout, in
     z = straight_flight_guess(scenario, layout);
   }
   move_nodes_out_of_zones(scenario, layout, z);
+  // The route start is the one promised feasible; the thesis's starts stay as published.
+  if (start_index == 0 && scenario.initial_guess == InitialGuessKind::kRoute) {
+    make_uncertainty_consistent(scenario, layout, z);
+  }
   return z;
 }
 

@@ -20,6 +20,25 @@ int recovery_node(const Scenario& scenario) {
   return std::max(1, mesh.nearest_node(*scenario.recovery->within_s));
 }
 
+double effective_bank_weight(const Scenario& scenario) {
+  const Objective& objective = scenario.objective;
+  const double given = objective.weights.bank;
+  if (objective.kind != ObjectiveKind::kUncertainty || objective.min_bank_share <= 0.0) {
+    return given;
+  }
+  const double horizon_s = scenario.horizon.segments * scenario.horizon.segment_length_s;
+  double mean_uncertainty = 0.0;
+  for (const TargetMotion& target : planner_targets(scenario)) {
+    const UncertaintyModel& m = target.uncertainty;
+    mean_uncertainty += route::free_uncertainty_integral(m, m.initial, horizon_s) / horizon_s;
+  }
+  const double bank_bound =
+      std::max(std::abs(scenario.bounds.bank_min_rad), std::abs(scenario.bounds.bank_max_rad));
+  const double floor = objective.min_bank_share * objective.weights.target * mean_uncertainty /
+                       (bank_bound * bank_bound);
+  return std::isfinite(floor) ? std::max(given, floor) : given;
+}
+
 KernelParameters::KernelParameters(const Scenario& scenario, const Layout& layout)
     : num_segments_(layout.num_segments()),
       num_modelled_targets_(layout.num_modelled_targets()),
@@ -89,6 +108,7 @@ void KernelParameters::assign(const Scenario& scenario) {
     }
   }
   const Weights& w = scenario.objective.weights;
+  const double bank_weight = effective_bank_weight(scenario);
   for (int j = 0; j <= num_segments_; ++j) {
     const double weight = mesh.node_weight(j, scenario.horizon.segment_length_s);
     for (int t = 0; t < num_objective_targets_; ++t) {
@@ -165,7 +185,7 @@ void KernelParameters::assign(const Scenario& scenario) {
     }
     double* effort = &effort_[j * kEffortStride];
     effort[InputEffort::kParamWeightAccel] = weight * w.accel;
-    effort[InputEffort::kParamWeightBank] = weight * w.bank;
+    effort[InputEffort::kParamWeightBank] = weight * bank_weight;
   }
   // Outside a target's window its uncertainty follows the closed form (nlp/target_windows.hpp):
   // from U(0) before the window, a constant; after it U_j = c_j U_last + o_j from the window's

@@ -20,6 +20,13 @@ namespace iceplan {
 // the one nearest recovery.within_s (an online flight whose end is within the horizon).
 int recovery_node(const Scenario& scenario);
 
+// The bank weight the NLP uses: objective.weights.bank, raised for the uncertainty objective to
+// min_bank_share * W_T * mean_t(sum_targets U_free(t)) / phi_max^2, with U_free the uncertainty
+// of a target never observed (its closed form) and phi_max the larger bank bound. Per node,
+// banking at phi_max then costs that share of what the targets' terms cost without observation.
+// It depends on the scenario alone, so every pass of a solve optimises the same objective.
+double effective_bank_weight(const Scenario& scenario);
+
 class KernelParameters {
  public:
   // Room for the widest distance-term parameter tuple: one stride serves every kind.

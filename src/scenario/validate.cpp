@@ -165,6 +165,7 @@ void check_objective(const Checker& check, const Scenario& scenario) {
     weights(std::string("objective.weights_by_kind.") + to_string(kind), w);
   }
   check.number("objective.exponential_k", scenario.exponential_k, kExponentialK_per_m);
+  check.number("objective.min_bank_share", scenario.objective.min_bank_share, kShare);
 }
 
 void check_targets(const Checker& check, const Scenario& scenario, double horizon_s) {

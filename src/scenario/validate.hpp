@@ -107,6 +107,8 @@ inline constexpr double kMaxUncertaintyGrowth = 30.0;
 // beyond 1e6 one term makes the others vanish below the solver's tolerance. exponential_k, 1/m:
 // 1/k is the distance over which exp(-k d) fades e-fold, from 10 cm (the thesis: 0.007, 140 m).
 inline constexpr Limit kWeight = closed(0.0, 1.0e6);
+// A share of an objective term: a fraction.
+inline constexpr Limit kShare = closed(0.0, 1.0);
 inline constexpr Limit kExponentialK_per_m = positive_up_to(10.0);
 
 // The solver's settings (not quantities: what Ipopt and the memory estimate accept).

@@ -57,7 +57,7 @@ TEST(RouteStart, StaysInsideEveryBoundWithSmallDefects) {
       EXPECT_GT(phi, s.bounds.bank_min_rad);
       EXPECT_LT(phi, s.bounds.bank_max_rad);
       for (int t = 0; t < layout.num_modelled_targets(); ++t)
-        EXPECT_GT(z[layout.uncertainty(j, t)], 0.0);
+        EXPECT_GE(z[layout.uncertainty(j, t)], 0.0);
     }
     // The UAV rows' defects: RK4 at T/10 against Hermite-Simpson, small for these segments.
     std::vector<double> g(layout.num_constraints());
@@ -69,6 +69,20 @@ TEST(RouteStart, StaysInsideEveryBoundWithSmallDefects) {
       }
     }
     EXPECT_LT(worst_uav, T <= 1.0 ? 0.05 : 0.5) << "T = " << T;
+    // The uncertainties are made to satisfy their own defects (not the RK4 flight's U, which
+    // misses them by hundreds at b T = 5): to rounding, relative to U. At b T = 10 a segment
+    // that enters the footprint has no root with U >= 0 (Hermite-Simpson's midpoint overshoots):
+    // there the start keeps the bound.
+    if (T > 1.0) continue;
+    double worst_target = 0.0, largest_u = 0.0;
+    for (int seg = 0; seg < layout.num_segments(); ++seg) {
+      for (const int t : layout.segment_targets(seg)) {
+        worst_target = std::max(worst_target, std::abs(g[layout.target_row(seg, t)]));
+        largest_u = std::max(largest_u, z[layout.uncertainty(seg + 1, t)]);
+      }
+    }
+    EXPECT_GT(largest_u, 1000.0);
+    EXPECT_LT(worst_target, 1e-10 * largest_u) << "T = " << T;
   }
 }
 
