@@ -16,6 +16,7 @@
 
 #include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
+#include "iceplan/simulate.hpp"
 #include "iceplan/solution.hpp"
 #include "iceplan/solve.hpp"
 
@@ -73,22 +74,13 @@ struct MpcStep {
   double cold_solve_wall_ms = -1.0;
 };
 
-// A plan the planner produced (failed solves produce none).
+// A plan the planner produced (failed solves produce none): the step's Solution, its node j at
+// flight time start_time_s + the mesh's time of node j. Only the last good plan keeps its
+// primal-dual point (Solution::z and the multipliers), for the next hot start.
 struct MpcPlan {
   int step = 0;               // the step that solved it
   double start_time_s = 0.0;  // flight time of its node 0
-  Eigen::MatrixXd states;     // (S + 1) x n, as Solution::states
-  Eigen::MatrixXd inputs;     // (S + 1) x 2
-  SolveSummary summary;
-};
-
-// The plant's flight sampled every RK4 step (T/10). Row k: time, state at that time, the input
-// applied from that time on (the last row: the input at the end), each target's true position.
-struct FlownPath {
-  std::vector<double> t_s;
-  Eigen::MatrixXd states;   // N, E, V, psi, then U of every target (true model)
-  Eigen::MatrixXd inputs;   // a, phi
-  Eigen::MatrixXd targets;  // per target: north, east (true position p0 + v t)
+  Solution solution;
 };
 
 // The offline plan's yardstick (report.hpp), here over the flown samples and to each target's
@@ -124,9 +116,11 @@ struct MpcSummary {
   std::optional<double> final_heading_error_rad;  // with recovery.heading_rad
 };
 
+// The plant's flight sampled every RK4 step (T/10): time, state (N, E, V, psi, then U of every
+// target in the true model), the input applied from that time on, each target's true position.
 struct MpcResult {
-  FlownPath flown;
-  FlownPath open_loop;  // the first step's inputs flown open loop over its whole horizon
+  Trajectory flown;
+  Trajectory open_loop;  // the first step's inputs flown open loop over its whole horizon
   std::vector<MpcPlan> plans;
   std::vector<MpcStep> log;
   MpcSummary summary;

@@ -65,9 +65,15 @@ class FirstOrderHoldFlight {
   double last_step_s_;  // the whole step unless the flight ends between two step boundaries
 };
 
+// A flight sampled in time, the one sampled-path type: row k of each matrix is at t_s[k]. The
+// rollout below fills t_s and states; the online planner's plant (src/mpc/plant.hpp), which
+// samples its flight at every RK4 step (T/10), also records the input applied from that time on
+// (the last row: the input at the end) and each target's true position (p0 + v t).
 struct Trajectory {
   std::vector<double> t_s;
-  Eigen::MatrixXd states;  // one row per time, columns as the model's state
+  Eigen::MatrixXd states;   // one row per time, columns as the model's state
+  Eigen::MatrixXd inputs;   // a, phi; empty unless recorded
+  Eigen::MatrixXd targets;  // per target: north, east; empty unless recorded
 };
 
 // The flight of all of `inputs`' segments from x0, sampled at every RK4 step boundary (row

@@ -114,7 +114,7 @@ void fall_back(const std::vector<MpcPlan>& plans, int last_good, int elapsed_nod
     return;
   }
   const MpcPlan& plan = plans[static_cast<std::size_t>(last_good)];
-  sequence.topRows(S + 1 - elapsed_nodes) = plan.inputs.bottomRows(S + 1 - elapsed_nodes);
+  sequence.topRows(S + 1 - elapsed_nodes) = plan.solution.inputs.bottomRows(S + 1 - elapsed_nodes);
   step.fallback = Fallback::kPreviousPlan;
   step.flown_plan = last_good;
   step.event += fmt::format("; flying the remaining inputs of the plan solved at t = {} s",

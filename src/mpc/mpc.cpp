@@ -66,7 +66,7 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
   s.solve_ms_max = times_ms.empty() ? 0.0 : *std::max_element(times_ms.begin(), times_ms.end());
   s.iterations_median = percentile(iterations, 0.5);
   // The same yardstick as an offline plan's re-simulation, along the flight in the true world.
-  const FlownPath& flown = result.flown;
+  const Trajectory& flown = result.flown;
   PathScore along = score_sampled_path(flown.t_s, flown.states, true_model(scenario).targets,
                                        s.overflight_radius_m);
   s.path_length_m = along.path_length_m;
@@ -83,6 +83,14 @@ MpcSummary summarize(const Scenario& scenario, const MpcResult& result) {
   s.accel_effort = effort.accel;
   s.bank_effort = effort.bank;
   return s;
+}
+
+// A plan superseded by a newer good one: no hot start will read its primal-dual point again.
+void drop_primal_dual(Solution& solution) {
+  solution.z.resize(0);
+  solution.constraint_multipliers.resize(0);
+  solution.lower_bound_multipliers.resize(0);
+  solution.upper_bound_multipliers.resize(0);
 }
 
 }  // namespace
@@ -109,7 +117,6 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
   result.plans.reserve(static_cast<std::size_t>(periods.count));
   Eigen::MatrixXd sequence = Eigen::MatrixXd::Zero(S + 1, 2);  // the inputs flown this step
   int last_good = -1;                                          // index into result.plans
-  Solution last_solution;
 
   for (int k = 0; k < periods.count; ++k) {
     const double t = periods.start_s(k);
@@ -125,7 +132,8 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
     // Hot-started while the last good plan still reaches past now and its beliefs hold.
     const bool hot =
         scenario.mpc->warm_start && last_good >= 0 && elapsed_nodes < S && reroute_reason.empty();
-    Solution solution = solver.solve(next, hot ? &last_solution : nullptr, elapsed_nodes, step);
+    Solution solution =
+        solver.solve(next, hot ? &result.plans[last_good].solution : nullptr, elapsed_nodes, step);
     if (!step.warm_start) reroute.routed(next, t);  // a cold solve starts from a new route
     if (!reroute_reason.empty()) {
       step.rerouted = true;
@@ -133,16 +141,10 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
     }
 
     if (step.solved) {
-      MpcPlan plan;
-      plan.step = k;
-      plan.start_time_s = t;
-      plan.states = solution.states;
-      plan.inputs = solution.inputs;
-      plan.summary = solution.summary;
-      result.plans.push_back(std::move(plan));
+      if (last_good >= 0) drop_primal_dual(result.plans[last_good].solution);
+      result.plans.push_back({k, t, std::move(solution)});
       last_good = static_cast<int>(result.plans.size()) - 1;
-      last_solution = std::move(solution);
-      sequence = result.plans[last_good].inputs;
+      sequence = result.plans[last_good].solution.inputs;
       step.flown_plan = last_good;
     } else {
       fall_back(result.plans, last_good, elapsed_nodes, sequence, step);

@@ -15,7 +15,7 @@ namespace {
 namespace schema = csv_schema;
 namespace column = csv_schema::column;
 
-std::string path_csv(const Scenario& scenario, const FlownPath& path) {
+std::string path_csv(const Scenario& scenario, const Trajectory& path) {
   std::vector<std::string> columns = schema::then(
       schema::then({column::kTime_s}, schema::uav_state_columns()), schema::input_columns());
   for (const Target& t : scenario.targets) {
@@ -54,15 +54,16 @@ std::string plans_csv(const Scenario& scenario, const MpcResult& result) {
   const double T = scenario.horizon.segment_length_s;
   for (std::size_t p = 0; p < result.plans.size(); ++p) {
     const MpcPlan& plan = result.plans[p];
-    for (Eigen::Index j = 0; j < plan.states.rows(); ++j) {
+    for (Eigen::Index j = 0; j < plan.solution.states.rows(); ++j) {
       std::vector<std::string> cells = {
           std::to_string(p), std::to_string(plan.step), std::to_string(j),
           format_number(plan.start_time_s + static_cast<double>(j) * T)};
-      for (int i = 0; i < state::kNumUav; ++i) cells.push_back(format_number(plan.states(j, i)));
-      cells.push_back(format_number(plan.inputs(j, input::kAccel)));
-      cells.push_back(format_number(plan.inputs(j, input::kBank)));
+      for (int i = 0; i < state::kNumUav; ++i)
+        cells.push_back(format_number(plan.solution.states(j, i)));
+      cells.push_back(format_number(plan.solution.inputs(j, input::kAccel)));
+      cells.push_back(format_number(plan.solution.inputs(j, input::kBank)));
       for (int t = 0; t < modelled; ++t) {
-        cells.push_back(format_number(plan.states(j, state::uncertainty(t))));
+        cells.push_back(format_number(plan.solution.states(j, state::uncertainty(t))));
       }
       out += csv_line(cells);
     }

@@ -25,9 +25,9 @@ Plant::Plant(const Scenario& scenario, const ReplanPeriods& periods)
   flown_ = sized_path(rows);
 }
 
-FlownPath Plant::sized_path(int rows) const {
+Trajectory Plant::sized_path(int rows) const {
   const auto num_targets = static_cast<int>(truth_.targets.size());
-  FlownPath path;
+  Trajectory path;
   path.t_s.assign(static_cast<std::size_t>(rows), 0.0);
   path.states.setZero(rows, state::kNumUav + num_targets);
   path.inputs.setZero(rows, input::kCount);
@@ -39,15 +39,16 @@ void Plant::fly(const Eigen::MatrixXd& inputs, double t_s, double duration_s, bo
   next_row_ = fly_into(inputs, t_s, duration_s, last_period, x_, flown_, next_row_);
 }
 
-FlownPath Plant::fly_open_loop(const Eigen::MatrixXd& inputs, double t_s, double duration_s) const {
-  FlownPath path = sized_path(FirstOrderHoldFlight::num_steps(duration_s, segment_length_s_) + 1);
+Trajectory Plant::fly_open_loop(const Eigen::MatrixXd& inputs, double t_s,
+                                double duration_s) const {
+  Trajectory path = sized_path(FirstOrderHoldFlight::num_steps(duration_s, segment_length_s_) + 1);
   Eigen::VectorXd x = x_;
   fly_into(inputs, t_s, duration_s, true, x, path, 0);
   return path;
 }
 
 int Plant::fly_into(const Eigen::MatrixXd& inputs, double t_s, double duration_s, bool end,
-                    Eigen::VectorXd& x, FlownPath& path, int row) const {
+                    Eigen::VectorXd& x, Trajectory& path, int row) const {
   // Row r: the time, the state, the input applied from then on, every target's true position.
   const auto record = [&](double time_s, const Input& u) {
     path.t_s[static_cast<std::size_t>(row)] = time_s;

@@ -8,8 +8,8 @@
 #include <utility>
 
 #include "iceplan/dynamics.hpp"
-#include "iceplan/mpc.hpp"
 #include "iceplan/scenario.hpp"
+#include "iceplan/simulate.hpp"
 
 namespace iceplan {
 
@@ -42,22 +42,22 @@ class Plant {
   void fly(const Eigen::MatrixXd& inputs, double t_s, double duration_s, bool last_period);
   // `inputs` flown from the current state at flight time t_s for duration_s, recorded to the
   // end, without moving the plant.
-  FlownPath fly_open_loop(const Eigen::MatrixXd& inputs, double t_s, double duration_s) const;
+  Trajectory fly_open_loop(const Eigen::MatrixXd& inputs, double t_s, double duration_s) const;
 
   // The record, handed over once the flight is over.
-  FlownPath take_flown() { return std::move(flown_); }
+  Trajectory take_flown() { return std::move(flown_); }
 
  private:
   // Flies inputs from x, writing a row per step start into `path` from `row` on and, with
   // `end`, one at the end. Returns the next free row.
   int fly_into(const Eigen::MatrixXd& inputs, double t_s, double duration_s, bool end,
-               Eigen::VectorXd& x, FlownPath& path, int row) const;
-  FlownPath sized_path(int rows) const;
+               Eigen::VectorXd& x, Trajectory& path, int row) const;
+  Trajectory sized_path(int rows) const;
 
   ContinuousModel truth_;
   double segment_length_s_;
   Eigen::VectorXd x_;
-  FlownPath flown_;
+  Trajectory flown_;
   int next_row_ = 0;
 };
 

@@ -61,11 +61,11 @@ TEST(Mpc, InjectedFailuresFlyThePreviousPlansRemainingInputs) {
       const double node = std::round(tau / T);
       if (std::abs(tau - node * T) < kTimeTolerance_s) {
         const auto j = static_cast<Eigen::Index>(node);
-        EXPECT_EQ(result.flown.inputs(row, 0), previous.inputs(j, 0)) << "t = " << t;
-        EXPECT_EQ(result.flown.inputs(row, 1), previous.inputs(j, 1)) << "t = " << t;
+        EXPECT_EQ(result.flown.inputs(row, 0), previous.solution.inputs(j, 0)) << "t = " << t;
+        EXPECT_EQ(result.flown.inputs(row, 1), previous.solution.inputs(j, 1)) << "t = " << t;
         ++nodes_checked;
       }
-      const Input expected = held_input(previous.inputs, T, tau);
+      const Input expected = held_input(previous.solution.inputs, T, tau);
       EXPECT_NEAR(result.flown.inputs(row, 0), expected.accel_mps2, 1e-12) << "t = " << t;
       EXPECT_NEAR(result.flown.inputs(row, 1), expected.bank_rad, 1e-12) << "t = " << t;
     }
@@ -121,7 +121,7 @@ TEST(Mpc, FlightPathLengthAndEffortsAreTheYardsticks) {
 
   const Scenario scenario = load("still_air.yaml");
   const MpcResult result = run_mpc(scenario);
-  const FlownPath& flown = result.flown;
+  const Trajectory& flown = result.flown;
   double accel = 0.0, bank = 0.0;
   const double T = scenario.horizon.segment_length_s;
   for (int j = 0; j * T <= scenario.mpc->duration_s + kTimeTolerance_s; ++j) {
@@ -162,7 +162,8 @@ TEST(Mpc, FallbackPastTheLastPlansHorizonIsStraightAndLevel) {
   for (std::size_t r = 0; r < result.flown.t_s.size(); ++r) {
     const double t = result.flown.t_s[r];
     const auto row = static_cast<Eigen::Index>(r);
-    const Input expected = t < 12.0 - kTimeTolerance_s ? held_input(plan.inputs, T, t) : Input{};
+    const Input expected =
+        t < 12.0 - kTimeTolerance_s ? held_input(plan.solution.inputs, T, t) : Input{};
     EXPECT_NEAR(result.flown.inputs(row, 0), expected.accel_mps2, 1e-12) << "t = " << t;
     EXPECT_NEAR(result.flown.inputs(row, 1), expected.bank_rad, 1e-12) << "t = " << t;
   }

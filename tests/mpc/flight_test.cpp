@@ -72,20 +72,22 @@ TEST(Mpc, WindFlightFliesItsFullDurationWithZeroFailedSolves) {
   Solution plan;
   plan.num_segments = S;
   plan.mesh = scenario.horizon.node_mesh();
-  plan.states = first.states;
-  plan.inputs = first.inputs;
+  plan.states = first.solution.states;
+  plan.inputs = first.solution.inputs;
   const double rk4 = evaluate_plan(scenario, plan).rk4_max_position_deviation_m;
   const auto end = static_cast<Eigen::Index>(result.open_loop.t_s.size()) - 1;
   EXPECT_NEAR(result.open_loop.t_s.back(), horizon_s, kTimeTolerance_s);
-  EXPECT_NEAR(result.open_loop.states(end, 0) - first.states(S, 0), -5.0 * horizon_s, rk4 + 1e-6);
-  EXPECT_NEAR(result.open_loop.states(end, 1) - first.states(S, 1), 0.0, rk4 + 1e-6);
+  EXPECT_NEAR(result.open_loop.states(end, 0) - first.solution.states(S, 0), -5.0 * horizon_s,
+              rk4 + 1e-6);
+  EXPECT_NEAR(result.open_loop.states(end, 1) - first.solution.states(S, 1), 0.0, rk4 + 1e-6);
   // And every re-plan starts from the drifted plant, not from where the last plan said.
   for (std::size_t p = 1; p < result.plans.size(); ++p) {
     const MpcPlan& previous = result.plans[p - 1];
     const double elapsed_s = result.plans[p].start_time_s - previous.start_time_s;
     const auto node =
         static_cast<Eigen::Index>(std::lround(elapsed_s / scenario.horizon.segment_length_s));
-    EXPECT_LT(result.plans[p].states(0, 0), previous.states(node, 0) - 5.0) << "plan " << p;
+    EXPECT_LT(result.plans[p].solution.states(0, 0), previous.solution.states(node, 0) - 5.0)
+        << "plan " << p;
   }
 }
 
@@ -98,8 +100,8 @@ TEST(Mpc, OpenLoopFlightIsTheOfflineReSimulationToTheBit) {
   Solution plan;
   plan.num_segments = scenario.horizon.segments;
   plan.mesh = scenario.horizon.node_mesh();
-  plan.states = result.plans[0].states;
-  plan.inputs = result.plans[0].inputs;
+  plan.states = result.plans[0].solution.states;
+  plan.inputs = result.plans[0].solution.inputs;
   const PlanReport report = evaluate_plan(scenario, plan);
   EXPECT_EQ(result.open_loop.t_s, report.simulation.t_s);
   EXPECT_EQ(result.open_loop.states.leftCols(state::kNumUav), report.simulation.states);

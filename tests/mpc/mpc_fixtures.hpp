@@ -29,7 +29,7 @@ inline Scenario load(const std::string& name, const std::vector<std::string>& ov
 }
 
 // The row of the flown path at flight time t (every step start and node time is a row).
-inline Eigen::Index row_at(const FlownPath& path, double t_s) {
+inline Eigen::Index row_at(const Trajectory& path, double t_s) {
   for (std::size_t k = 0; k < path.t_s.size(); ++k) {
     if (std::abs(path.t_s[k] - t_s) < kTimeTolerance_s) return static_cast<Eigen::Index>(k);
   }

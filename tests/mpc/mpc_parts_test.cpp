@@ -53,7 +53,7 @@ TEST(Plant, RecordsEveryStepOfTheTrueWorldAndTheEndOnce) {
   for (int k = 0; k < periods.count; ++k) {
     plant.fly(inputs, periods.start_s(k), periods.length_s(k), k == periods.count - 1);
   }
-  const FlownPath flown = plant.take_flown();
+  const Trajectory flown = plant.take_flown();
   ASSERT_EQ(flown.t_s.size(), 5u * kSimulationSubsteps + 1);  // 2 + 2 + 1 s, and the end
   EXPECT_NEAR(flown.t_s.back(), 5.0, kFlightTimeTolerance_s);
   // Each period flies the inputs from their node 0 from the plant's state, in the true world:
@@ -77,7 +77,7 @@ TEST(Plant, RecordsEveryStepOfTheTrueWorldAndTheEndOnce) {
 TEST(Plant, OpenLoopFlightLeavesThePlantWhereItWas) {
   const Scenario s = flight();
   const Plant plant(s, ReplanPeriods(s));
-  const FlownPath open = plant.fly_open_loop(turning_inputs(), 0.0, kSegments * 1.0);
+  const Trajectory open = plant.fly_open_loop(turning_inputs(), 0.0, kSegments * 1.0);
   ASSERT_EQ(open.t_s.size(), kSegments * kSimulationSubsteps + 1u);
   EXPECT_NEAR(open.t_s.back(), kSegments * 1.0, kFlightTimeTolerance_s);
   EXPECT_EQ(plant.state(), start_state(s, 2));
@@ -111,7 +111,7 @@ TEST(Beliefs, ThePlannerHearsTheLastReportExtrapolatedOnlyIfItModelsTheDrift) {
 TEST(FallBack, TheRestOfTheLastGoodPlanZeroPastItsEnd) {
   MpcPlan plan;
   plan.start_time_s = 2.0;
-  plan.inputs = turning_inputs();
+  plan.solution.inputs = turning_inputs();
   const std::vector<MpcPlan> plans{plan};
   Eigen::MatrixXd sequence = Eigen::MatrixXd::Constant(kSegments + 1, 2, 9.0);
   MpcStep step;
@@ -119,7 +119,7 @@ TEST(FallBack, TheRestOfTheLastGoodPlanZeroPastItsEnd) {
   fall_back(plans, 0, 4, sequence, step);
   EXPECT_EQ(step.fallback, Fallback::kPreviousPlan);
   EXPECT_EQ(step.flown_plan, 0);
-  EXPECT_EQ(sequence.topRows(3), plan.inputs.bottomRows(3));
+  EXPECT_EQ(sequence.topRows(3), plan.solution.inputs.bottomRows(3));
   EXPECT_TRUE(sequence.bottomRows(4).isZero(0.0));
   EXPECT_EQ(step.event,
             "solve failed (Maximum_CpuTime_Exceeded); flying the remaining inputs of the plan "
@@ -128,7 +128,7 @@ TEST(FallBack, TheRestOfTheLastGoodPlanZeroPastItsEnd) {
 
 TEST(FallBack, StraightAndLevelWithoutAPlanOrWithNoneOfItLeft) {
   MpcPlan plan;
-  plan.inputs = turning_inputs();
+  plan.solution.inputs = turning_inputs();
   const std::vector<MpcPlan> plans{plan};
   for (const auto& [last_good, elapsed] : {std::pair{-1, 0}, std::pair{0, kSegments}}) {
     Eigen::MatrixXd sequence = Eigen::MatrixXd::Constant(kSegments + 1, 2, 9.0);

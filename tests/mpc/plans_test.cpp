@@ -37,8 +37,8 @@ TEST(Mpc, FlownPathFollowsTheFirstPlanWithinItsRk4DeviationForTheFirstPeriod) {
   Solution plan;
   plan.num_segments = scenario.horizon.segments;
   plan.mesh = scenario.horizon.node_mesh();
-  plan.states = first.states;
-  plan.inputs = first.inputs;
+  plan.states = first.solution.states;
+  plan.inputs = first.solution.inputs;
   const double deviation = evaluate_plan(scenario, plan).rk4_max_position_deviation_m;
   EXPECT_LT(deviation, 1.0);  // a plan worth following: Hermite-Simpson against RK4, < 1 m
   const double tolerance = deviation + 1e-9;
@@ -47,8 +47,8 @@ TEST(Mpc, FlownPathFollowsTheFirstPlanWithinItsRk4DeviationForTheFirstPeriod) {
   double largest_off = 0.0;
   for (int j = 0; j <= period_nodes; ++j) {
     const Eigen::Index row = row_at(result.flown, j * T);
-    const double off = std::hypot(result.flown.states(row, 0) - first.states(j, 0),
-                                  result.flown.states(row, 1) - first.states(j, 1));
+    const double off = std::hypot(result.flown.states(row, 0) - first.solution.states(j, 0),
+                                  result.flown.states(row, 1) - first.solution.states(j, 1));
     EXPECT_LE(off, tolerance) << "node " << j;
     largest_off = std::max(largest_off, off);
   }
@@ -76,7 +76,7 @@ TEST(Mpc, EveryPlanStartsFromThePlantsStateUncertaintyIncluded) {
     const MpcPlan& plan = result.plans[p];
     const Eigen::Index row = row_at(result.flown, plan.start_time_s);
     for (int i = 0; i < n; ++i) {
-      EXPECT_DOUBLE_EQ(plan.states(0, i), result.flown.states(row, i))
+      EXPECT_DOUBLE_EQ(plan.solution.states(0, i), result.flown.states(row, i))
           << "plan " << p << " (step " << plan.step << ") state " << i;
     }
     if (p > 0) {
@@ -84,9 +84,9 @@ TEST(Mpc, EveryPlanStartsFromThePlantsStateUncertaintyIncluded) {
       const auto node = static_cast<Eigen::Index>(std::lround(
           (plan.start_time_s - previous.start_time_s) / scenario.horizon.segment_length_s));
       for (int t = 0; t < 2; ++t) {
-        largest_prediction_error =
-            std::max(largest_prediction_error,
-                     std::abs(previous.states(node, 4 + t) - plan.states(0, 4 + t)));
+        largest_prediction_error = std::max(
+            largest_prediction_error,
+            std::abs(previous.solution.states(node, 4 + t) - plan.solution.states(0, 4 + t)));
       }
     }
   }
