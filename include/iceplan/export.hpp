@@ -9,11 +9,13 @@
 //   GeoMission + MissionOptions --qgc_plan_text | waypoint_file_text | geojson_text |
 //                                kml_text--> file text
 //
+// The inner stages (thin_nodes, the zone outlines, the MAVLink items and their constants, the
+// geo-reference's checks) are declared beside their code in src/export/'s private headers.
+//
 // Every error a user can fix (no geo origin, a partial directory, a bad option) is an
 // InputError whose message names the file or option and what to do.
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -25,15 +27,8 @@
 
 namespace iceplan {
 
-// ---- Geo-reference -------------------------------------------------------------------------
-
 // North/east become WGS84 through iceplan/geo.hpp, as everywhere in iceplan. The exporters carry
 // altitudes separately (see GeoMission), so only the horizontal positions come from there.
-
-// Throws InputError naming `source` (e.g. "--origin", "summary.json") unless the latitude is
-// in [-90, 90], the longitude in [-180, 180], every value finite and the flight altitude at
-// least kMinFlightAltitude_m.
-void validate_geo_reference(const GeoReference& geo, const std::string& source);
 
 // ---- A plan's output directory -------------------------------------------------------------
 
@@ -65,10 +60,6 @@ struct ExportPlan {
 // naming the missing or malformed file.
 ExportPlan read_plan_directory(const std::string& directory);
 
-// The lowest flight altitude above the origin an export accepts: a mission at or below its home
-// altitude would fly into the ground (or the sea) at every waypoint.
-inline constexpr double kMinFlightAltitude_m = 1.0;
-
 // `--origin LAT,LON[,ALT]` and `--altitude-m`, each overriding summary.json's geo.
 struct GeoOverride {
   std::optional<double> origin_lat_deg;
@@ -94,10 +85,6 @@ struct Thinning {
 // Throws InputError unless every >= 1 and tolerance_m is finite and >= 0.
 void validate_thinning(const Thinning& thinning);
 
-// The kept nodes' indices, ascending, always with the first and the last: every Nth, or
-// Douglas-Peucker within the tolerance (src/export/thinning.hpp).
-std::vector<std::size_t> thin_nodes(const ExportPlan& plan, const Thinning& thinning);
-
 // ---- The geo-referenced mission ------------------------------------------------------------
 
 struct MissionWaypoint {
@@ -111,17 +98,6 @@ struct MissionTarget {
   GeoPoint position;            // at the first waypoint's time; height_m: origin_alt_m
   std::vector<GeoPoint> track;  // when it drifts: positions at the first and last node time
 };
-
-// The outline drawn for a circle zone: a regular polygon that encloses the circle (its edges
-// touch it: the vertices lie at radius / cos(pi / n)), with n the vertex count that keeps it
-// within kZoneOutlineMaxBulge_m of the circle, and at least kZoneOutlineMinVertices.
-inline constexpr std::size_t kZoneOutlineMinVertices = 72;
-inline constexpr std::size_t kZoneOutlineMaxVertices = 1440;
-inline constexpr double kZoneOutlineMaxBulge_m = 1.0;
-std::size_t zone_outline_vertices(double radius_m);
-// The closed ring (the first vertex repeated last), counter-clockwise seen from above, as
-// RFC 7946 wants a polygon's exterior ring; on the local north/east plane.
-std::vector<LocalPoint> zone_outline(double centre_north_m, double centre_east_m, double radius_m);
 
 struct MissionZone {
   Zone zone;
@@ -151,17 +127,7 @@ struct GeoMission {
 GeoMission make_geo_mission(const ExportPlan& plan, const GeoReference& geo,
                             const Thinning& thinning);
 
-// ---- MAVLink mission items (shared by .plan and WPL) ---------------------------------------
-
-inline constexpr int kMavCmdNavWaypoint = 16;         // MAV_CMD_NAV_WAYPOINT
-inline constexpr int kMavCmdNavLoiterUnlim = 17;      // MAV_CMD_NAV_LOITER_UNLIM
-inline constexpr int kMavCmdNavReturnToLaunch = 20;   // MAV_CMD_NAV_RETURN_TO_LAUNCH
-inline constexpr int kMavCmdDoChangeSpeed = 178;      // MAV_CMD_DO_CHANGE_SPEED
-inline constexpr int kMavFrameGlobal = 0;             // MAV_FRAME_GLOBAL (AMSL altitude)
-inline constexpr int kMavFrameMission = 2;            // MAV_FRAME_MISSION (not a position)
-inline constexpr int kMavFrameGlobalRelativeAlt = 3;  // altitude above home
-inline constexpr int kMavTypeFixedWing = 1;           // MAV_TYPE_FIXED_WING
-inline constexpr int kMavAutopilotPx4 = 12;           // MAV_AUTOPILOT_PX4
+// ---- Mission options (the MAVLink items: src/export/mission_items.hpp) ---------------------
 
 inline constexpr double kDefaultSpeedStep_mps = 1.0;
 inline constexpr double kDefaultAcceptance_m = 10.0;
@@ -200,38 +166,6 @@ const char* to_string(AltitudeFrame frame);
 // and > 0, and max_items >= 1.
 void validate_mission_options(const MissionOptions& options);
 
-struct MavlinkMissionItem {
-  int command = kMavCmdNavWaypoint;
-  int frame = kMavFrameGlobalRelativeAlt;
-  std::array<double, 7> params{};  // param1..4, x = lat, y = lon, z = alt; NaN = unset
-  bool auto_continue = true;
-};
-
-// One NAV_WAYPOINT per mission waypoint (the first is the start; param2 the acceptance radius),
-// and a DO_CHANGE_SPEED to the planned speed after the first waypoint and after every later one
-// whose planned speed differs from the last commanded by more than speed_step_mps (the last
-// waypoint gets none). A DO item takes effect when the preceding waypoint is reached. Last,
-// the end item: NAV_LOITER_UNLIM at the last waypoint, or NAV_RETURN_TO_LAUNCH. Positions
-// are in options.altitude_frame.
-std::vector<MavlinkMissionItem> mavlink_mission_items(const GeoMission& mission,
-                                                      const MissionOptions& options);
-
-// The altitude the waypoints carry in `frame`.
-double mission_altitude_m(const GeoReference& geo, AltitudeFrame frame);
-
-// InputError, before anything is written, when the mission has more than max_items items:
-// the message states the count and suggests --tolerance-m.
-void require_within_item_limit(std::size_t num_items, std::size_t max_items);
-
-// Consecutive waypoints closer than a distance (on the plan's north/east plane): an autopilot
-// counts both as reached at once, and may skip the second.
-struct CloseWaypoints {
-  std::size_t pairs = 0;    // how many consecutive pairs are closer
-  std::size_t closest = 0;  // the closest pair: waypoints closest and closest + 1 (0-based)
-  double closest_m = 0.0;   // their distance
-};
-std::optional<CloseWaypoints> waypoints_closer_than(const GeoMission& mission, double distance_m);
-
 // ---- Formats -------------------------------------------------------------------------------
 
 enum class ExportFormat { kQgcPlan, kWaypointFile, kGeoJson, kKml };
@@ -250,7 +184,8 @@ std::string geojson_text(const GeoMission& mission, const MissionOptions& option
 std::string kml_text(const GeoMission& mission, const MissionOptions& options);
 
 // The file's text, after validate_mission_options and, for the MAVLink formats,
-// require_within_item_limit: InputError before anything is written.
+// require_within_item_limit (src/export/mission_items.hpp): InputError before anything is
+// written.
 std::string export_text(const GeoMission& mission, ExportFormat format,
                         const MissionOptions& options);
 

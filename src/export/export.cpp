@@ -15,6 +15,10 @@
 #include <system_error>
 #include <utility>
 
+#include "export/geo_reference.hpp"
+#include "export/mission_items.hpp"
+#include "export/thinning.hpp"
+#include "export/zones.hpp"
 #include "iceplan/errors.hpp"
 #include "output/summary_json.hpp"
 #include "spelling.hpp"

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "export/mission_items.hpp"
 #include "iceplan/export.hpp"
 #include "text.hpp"
 

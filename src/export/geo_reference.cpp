@@ -6,6 +6,7 @@
 #include <system_error>
 #include <vector>
 
+#include "export/geo_reference.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
 #include "text.hpp"

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "export/mission_items.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
 #include "spelling.hpp"

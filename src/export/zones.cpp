@@ -6,7 +6,7 @@
 #include <numbers>
 #include <vector>
 
-#include "iceplan/export.hpp"
+#include "export/zones.hpp"
 
 namespace iceplan {
 

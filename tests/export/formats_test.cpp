@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "export/format_checks.hpp"
+#include "export/mission_items.hpp"
 #include "export/plan_fixtures.hpp"
 #include "export/thinning.hpp"
 #include "iceplan/export.hpp"

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "export/geo_reference.hpp"
 #include "export/plan_fixtures.hpp"
 #include "iceplan/export.hpp"
 

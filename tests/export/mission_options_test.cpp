@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "export/format_checks.hpp"
+#include "export/mission_items.hpp"
 #include "export/plan_fixtures.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"

@@ -14,6 +14,7 @@
 
 #include "export/format_checks.hpp"
 #include "export/plan_fixtures.hpp"
+#include "export/zones.hpp"
 #include "iceplan/export.hpp"
 #include "support/cli_runner.hpp"
 #include "support/file_snapshot.hpp"
