@@ -29,7 +29,7 @@
 
 #include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
-#include "iceplan/writers.hpp"  // StartOutcome
+#include "iceplan/summary.hpp"  // StartOutcome
 
 namespace iceplan {
 

@@ -54,18 +54,4 @@ std::vector<std::pair<std::string, std::string>> solve_output_files(const Scenar
 void write_solve_outputs(const std::string& directory, const Scenario& scenario,
                          const Solution& solution, const PlanReport& report);
 
-// One start of a multi-start, as its `iceplan solve` child process ended.
-struct StartOutcome {
-  int index = 0;
-  std::string initial_guess;  // the scenario's own ("straight", "collocation") or "turn"
-  double heading_change_rad = 0.0;
-  int exit_code = -1;                 // -1 when it did not exit normally
-  std::string signal;                 // what ended it ("SIGSEGV"), "" when it exited
-  std::optional<std::string> status;  // from its summary.json; absent when it wrote none
-  std::optional<long long> iterations;
-  std::optional<double> objective_value;
-  double wall_time_s = 0.0;  // from spawn to exit
-  bool passed = false;       // exit 0: Optimal or Acceptable, re-simulated, outputs written
-};
-
 }  // namespace iceplan

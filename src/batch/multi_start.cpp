@@ -149,8 +149,10 @@ MultiStartResult run_multi_start(const MultiStartRequest& request) {
   result.files = files_of(kept_dir);
   for (auto& [name, content] : result.files) {
     if (name == kSummaryFileName) {
-      content = summary_with_starts(content, result.starts, result.kept, request.jobs,
-                                    result.wall_time_s);
+      SummaryFile summary = parse_summary(content, (kept_dir / name).string());
+      summary.starts = SummaryStarts{static_cast<long long>(result.starts.size()), request.jobs,
+                                     result.kept, result.wall_time_s, result.starts};
+      content = summary_text(summary);
     }
   }
   result.kept_stdout = read_start_file(specs[result.kept].stdout_path);

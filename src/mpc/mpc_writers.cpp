@@ -1,6 +1,5 @@
 #include "iceplan/mpc.hpp"
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -106,59 +105,35 @@ std::string log_csv(const MpcResult& result, bool with_cold) {
   return out;
 }
 
-nlohmann::json summary_json(const Scenario& scenario, const MpcResult& result) {
-  namespace key = summary_key;
-  const MpcSummary& s = result.summary;
-  const MpcSettings& mpc = *scenario.mpc;
+SummaryFile mpc_summary(const Scenario& scenario, const MpcResult& result) {
+  const MpcSummary& m = result.summary;
   double solve_s = 0.0;
   for (const MpcStep& step : result.log) solve_s += 1e-3 * step.solve_wall_ms;
-  nlohmann::json j = shared_summary_json(
-      scenario, {s.overflight_radius_m, s.path_length_m, s.accel_effort, s.bank_effort, s.targets,
-                 s.zones, s.final_vessel_distance_m, s.final_heading_error_rad, s.duration_s});
-  j[key::kCommand] = "mpc";
-  j[key::kMpc] = {{key::mpc::kDuration_s, mpc.duration_s},
-                  {key::mpc::kReplanEvery_s, mpc.replan_every_s},
-                  {key::mpc::kTargetUpdateEvery_s, mpc.target_update_every_s},
-                  {key::mpc::kWarmStart, mpc.warm_start},
-                  {key::mpc::kMaxCpuTime_s, mpc.max_cpu_time_s},
-                  {key::mpc::kInjectFailuresAtSteps, mpc.inject_failures_at_steps},
-                  {key::mpc::kReroute, mpc.reroute}};
-  nlohmann::json reports = nlohmann::json::array();
-  for (const LateReport& report : mpc.reports) {
-    reports.push_back(
-        {{key::mpc::kReportTarget, report.target}, {key::mpc::kReportAt_s, report.at_s}});
-  }
-  j[key::kMpc][key::mpc::kReports] = reports;
+  SummaryFile s = shared_summary(
+      scenario, {m.overflight_radius_m, m.path_length_m, m.accel_effort, m.bank_effort, m.targets,
+                 m.zones, m.final_vessel_distance_m, m.final_heading_error_rad, m.duration_s});
+  s.command = kSummaryCommandMpc;
+  s.mpc = *scenario.mpc;
   // The flight always completes; "solved" says whether every step had its own plan.
-  j[key::kStatus] = "Flight_Completed";
-  j[key::kSolved] = s.failed_steps == 0;
-  j[key::kSteps] = s.steps;
-  j[key::kFlownDuration_s] = s.duration_s;
-  j[key::kFailures] = s.failed_steps;
-  j[key::kFailedAttempts] = s.failed_attempts;
-  j[key::kRetries] = s.retries;
-  j[key::kFallbacks] = {
-      {key::fallbacks::kPreviousPlan, s.fallbacks_previous_plan},
-      {key::fallbacks::kStraightLevel, s.fallbacks_straight_level},
-      {key::fallbacks::kTotal, s.fallbacks_previous_plan + s.fallbacks_straight_level}};
-  j[key::kWarmSteps] = s.warm_steps;
-  j[key::kReroutes] = s.reroutes;
-  j[key::kSolveTime_ms] = {{key::solve_time::kMedian, s.solve_ms_median},
-                           {key::solve_time::kP95, s.solve_ms_p95},
-                           {key::solve_time::kMax, s.solve_ms_max}};
-  j[key::kIterationsMedian] = s.iterations_median;
-  j[key::kIterations] = s.total_iterations;  // summed over the flight
-  j[key::kWallTime_s] = solve_s;             // solve wall time summed over the flight
-  nlohmann::json events = nlohmann::json::array();
+  s.status = "Flight_Completed";
+  s.solved = m.failed_steps == 0;
+  s.steps = m.steps;
+  s.flown_duration_s = m.duration_s;
+  s.failures = m.failed_steps;
+  s.failed_attempts = m.failed_attempts;
+  s.retries = m.retries;
+  s.fallbacks = SummaryFallbacks{m.fallbacks_previous_plan, m.fallbacks_straight_level,
+                                 m.fallbacks_previous_plan + m.fallbacks_straight_level};
+  s.warm_steps = m.warm_steps;
+  s.reroutes = m.reroutes;
+  s.solve_time_ms = SummarySolveTimes{m.solve_ms_median, m.solve_ms_p95, m.solve_ms_max};
+  s.iterations_median = m.iterations_median;
+  s.iterations = m.total_iterations;  // summed over the flight
+  s.wall_time_s = solve_s;            // solve wall time summed over the flight
   for (const MpcStep& step : result.log) {
-    if (!step.event.empty()) {
-      events.push_back({{key::event::kStep, step.step},
-                        {key::event::kTime_s, step.t_s},
-                        {key::event::kEvent, step.event}});
-    }
+    if (!step.event.empty()) s.events.push_back({step.step, step.t_s, step.event});
   }
-  j[key::kEvents] = events;
-  return j;
+  return s;
 }
 
 }  // namespace
@@ -171,7 +146,7 @@ std::vector<std::pair<std::string, std::string>> mpc_output_files(const Scenario
           {schema::kOpenLoopFile, path_csv(scenario, result.open_loop)},
           {schema::kPlansFile, plans_csv(scenario, result)},
           {schema::kMpcLogFile, log_csv(result, with_cold)},
-          {kSummaryFileName, summary_json(scenario, result).dump(2) + "\n"}};
+          {kSummaryFileName, summary_text(mpc_summary(scenario, result))}};
 }
 
 }  // namespace iceplan

@@ -1,8 +1,8 @@
 // summary.json of `iceplan solve` and `iceplan mpc` (docs/outputs.md), owned here: its key
-// names, the one writer of each part both commands share (what was planned, the yardstick per
-// target, the world the plan was made for) and of solve's own part, and the one typed reader
-// (its records: iceplan/summary.hpp).
-// mpc's own part (mpc/mpc_writers.cpp) writes through the same key names.
+// names, the one record both commands fill (SummaryFile, iceplan/summary.hpp) with the parts
+// they share (what was planned, the yardstick per target, the world the plan was made for) and
+// solve's own, the one writer of that record and its one reader. mpc's own part
+// (mpc/mpc_writers.cpp) is filled into the same record; no code outside src/output/ spells a key.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -14,7 +14,6 @@
 #include "iceplan/scenario.hpp"
 #include "iceplan/solution.hpp"
 #include "iceplan/summary.hpp"
-#include "iceplan/writers.hpp"  // StartOutcome
 
 namespace iceplan {
 
@@ -321,17 +320,18 @@ struct SummaryYardstick {
 // (each target's position and drift with its yardstick values); wind, planner and, when the
 // scenario is geo-referenced, geo (and every position in degrees too); zones (each with its
 // clearance), vessel and recovery when the scenario has them.
-nlohmann::json shared_summary_json(const Scenario& scenario, const SummaryYardstick& yardstick);
+SummaryFile shared_summary(const Scenario& scenario, const SummaryYardstick& yardstick);
 
 // The whole summary.json of iceplan solve: the shared part and the solve's own.
-nlohmann::json solve_summary_json(const Scenario& scenario, const Solution& solution,
-                                  const PlanReport& report);
+SummaryFile solve_summary(const Scenario& scenario, const Solution& solution,
+                          const PlanReport& report);
 
-// `summary_text` (a summary.json of iceplan solve) with the starts record of a multi-start
-// added: the count, the jobs run at a time, the kept start's index, the total wall time and
-// every start.
-std::string summary_with_starts(const std::string& summary_text,
-                                const std::vector<StartOutcome>& starts, int kept, int jobs,
-                                double wall_time_s);
+// The record as JSON (what summary_text writes), and as the file's text.
+nlohmann::json to_json(const SummaryFile& summary);
+std::string summary_text(const SummaryFile& summary);
+
+// `text`, a summary.json read from `path` (named in errors), as read_summary reads it: what
+// summary_text wrote reads back to a record that summary_text writes to the same text.
+SummaryFile parse_summary(const std::string& text, const std::string& path);
 
 }  // namespace iceplan

@@ -169,8 +169,7 @@ std::vector<std::pair<std::string, std::string>> solve_output_files(const Scenar
     }
     files.emplace_back(schema::kRouteFile, std::move(route));
   }
-  files.emplace_back(kSummaryFileName,
-                     solve_summary_json(scenario, solution, report).dump(2) + "\n");
+  files.emplace_back(kSummaryFileName, summary_text(solve_summary(scenario, solution, report)));
   return files;
 }
 

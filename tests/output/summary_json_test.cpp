@@ -62,7 +62,7 @@ TEST(SummaryJson, WhatSolveWritesReadsBackTyped) {
   report.targets[0] = {"t0", 1.5, 4.0, 2, 900.0, 20.0};
   report.targets[1] = {"t1", 8.0, 6.0, 0, 1200.0, 60.0};
   const std::string path =
-      write_summary("solve", solve_summary_json(scenario, solution, report).dump(2));
+      write_summary("solve", to_json(solve_summary(scenario, solution, report)).dump(2));
 
   const SummaryFile s = read_summary(path);
   EXPECT_EQ(s.path, path);
@@ -124,7 +124,7 @@ recovery: {radius_m: 30.0}
   report.targets.resize(1);
   report.zones.resize(1);
   report.final_vessel_distance_m = 12.0;
-  const nlohmann::json j = solve_summary_json(scenario, solution, report);
+  const nlohmann::json j = to_json(solve_summary(scenario, solution, report));
 
   const auto expect_degrees = [&](const nlohmann::json& object, double lat, double lon) {
     EXPECT_NEAR(object.at("lat_deg").get<double>(), lat, 1e-11) << object.dump();
@@ -147,12 +147,86 @@ recovery: {radius_m: 30.0}
   // Without geo: metres only.
   Scenario local = scenario;
   local.geo.reset();
-  const nlohmann::json plain = solve_summary_json(local, solution, report);
+  const nlohmann::json plain = to_json(solve_summary(local, solution, report));
   for (const char* section : {"start", "vessel", "recovery"}) {
     EXPECT_FALSE(plain.at(section).contains("lat_deg")) << section;
   }
   EXPECT_FALSE(plain.at("targets").at(0).contains("lon_deg"));
   EXPECT_FALSE(plain.at("zones").at(0).contains("lat_deg"));
+}
+
+// The one record both ways: what either command writes reads back to a record that writes the
+// same text, every part included (a multi-start rewrites its kept start's summary.json so).
+TEST(SummaryJson, WhatEitherCommandWritesReadsBackToTheSameText) {
+  const std::string text = R"(name: every-part
+horizon: {segments: 3, segment_length_s: 1.0}
+geo: {origin_lat_deg: 75.0, origin_lon_deg: -40.0}
+uav:
+  start: {lat_deg: 75.0002, lon_deg: -40.0003, speed_mps: 12.0, heading_rad: 0.0}
+targets:
+  - {name: berg-a, lat_deg: 75.004, lon_deg: -39.99, drift_north_mps: 0.25}
+  - {name: berg-b, north_m: 300.0, east_m: -20.0}
+objective:
+  kind: uncertainty
+  weights: {target: 1.0, accel: 0.5, bank: 0.25}
+vessel: {lat_deg: 74.999, lon_deg: -40.002, speed_mps: 3.0, course_rad: 1.0}
+zones:
+  - {name: ship, kind: keep_out, lat_deg: 75.002, lon_deg: -40.01, radius_m: 20.0}
+  - {name: area, kind: keep_in, north_m: 0.0, east_m: 0.0, radius_m: 5000.0}
+recovery: {radius_m: 30.0, heading_rad: 1.5}
+)";
+  const Scenario scenario = load_scenario_text(text, "inline.yaml");
+  Solution solution;
+  solution.num_segments = 3;
+  solution.mesh = Mesh::uniform(3, 1.0);
+  solution.summary.status = "Solve_Succeeded";
+  solution.summary.objective_value = std::numeric_limits<double>::quiet_NaN();
+  solution.summary.coarse_solve = CoarseSolve{2, "Solve_Succeeded", 9, 14, 16, 0.05, true};
+  MeshRefinement refinement;
+  refinement.passes.push_back({});
+  refinement.passes[0].max_deviation_m = std::numeric_limits<double>::infinity();
+  refinement.stop_reason = "pass_failed";
+  solution.summary.mesh_refinement = refinement;
+  solution.summary.target_windows = TargetWindowsRecord{{{0.0, 2.0}, {1.0, 0.5}}, 1, 1.5, 2};
+  Route route;
+  route.visits.push_back({1, 20.0, 300.0, -20.0, 0.5});
+  route.skipped.push_back({0, RouteExclusion::kNotSelected});
+  route.tour_length_m = 400.0;
+  route.length_lower_bound_m = 300.0;
+  solution.route = route;
+  PlanReport report;
+  report.targets.resize(2);
+  report.targets[0] = {"berg-a", 1.5, 4.0, 2, 900.0, 20.0};
+  report.zones.resize(2);
+  report.zones[0].violated = true;
+  report.zones[0].min_clearance_m = -2.0;
+  report.final_vessel_distance_m = 12.0;
+  report.route_start_uncertainty_integral = 950.0;
+  SummaryFile solve = solve_summary(scenario, solution, report);
+  StartOutcome start;
+  start.status = "Solve_Succeeded";
+  start.iterations = 12;
+  solve.starts = SummaryStarts{2, 1, 0, 1.5, {start, StartOutcome{}}};
+  const std::string solve_text = summary_text(solve);
+  EXPECT_EQ(summary_text(parse_summary(solve_text, "solve.json")), solve_text);
+
+  SummaryFile mpc = shared_summary(
+      scenario, {5.0, 100.0, 1.0, 2.0, report.targets, report.zones, std::nullopt, 0.1, 3.0});
+  mpc.command = kSummaryCommandMpc;
+  MpcSettings settings;
+  settings.inject_failures_at_steps = {1, 3};
+  settings.reports.push_back({"berg-b", 2.0});
+  mpc.mpc = settings;
+  mpc.status = "Flight_Completed";
+  mpc.solved = false;
+  mpc.iterations = 40;
+  mpc.steps = 4;
+  mpc.fallbacks = SummaryFallbacks{1, 1, 2};
+  mpc.solve_time_ms = SummarySolveTimes{10.0, 20.0, 30.0};
+  mpc.events.push_back({1, 2.0, "solve failed"});
+  const std::string mpc_text = summary_text(mpc);
+  EXPECT_NE(mpc_text.find("\"command\": \"mpc\""), std::string::npos);
+  EXPECT_EQ(summary_text(parse_summary(mpc_text, "mpc.json")), mpc_text);
 }
 
 TEST(SummaryJson, CoarseToFineIsWrittenOnlyWhenItRan) {
@@ -162,11 +236,11 @@ TEST(SummaryJson, CoarseToFineIsWrittenOnlyWhenItRan) {
   solution.mesh = scenario.horizon.node_mesh();
   PlanReport report;
   report.targets.resize(1);
-  EXPECT_FALSE(solve_summary_json(scenario, solution, report).contains("coarse_to_fine"));
+  EXPECT_FALSE(to_json(solve_summary(scenario, solution, report)).contains("coarse_to_fine"));
 
   solution.summary.iterations = 230;
   solution.summary.coarse_solve = CoarseSolve{15, "Solve_Succeeded", 90, 140, 160, 0.05, true};
-  const nlohmann::json j = solve_summary_json(scenario, solution, report);
+  const nlohmann::json j = to_json(solve_summary(scenario, solution, report));
   EXPECT_EQ(j.at("iterations"), 230);
   const nlohmann::json& coarse = j.at("coarse_to_fine");
   EXPECT_EQ(coarse.at("coarse_segments"), 15);
