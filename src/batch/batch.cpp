@@ -24,6 +24,7 @@
 #include "iceplan/exit_codes.hpp"
 #include "iceplan/writers.hpp"
 #include "input_file.hpp"
+#include "output/csv_schema.hpp"
 #include "output/summary_json.hpp"
 #include "spelling.hpp"
 #include "text.hpp"
@@ -36,8 +37,8 @@ using nlohmann::json;
 
 constexpr std::size_t kStderrTailBytes = 2000;
 constexpr const char* kManifestFile = "batch.json";
-constexpr const char* kSummaryCsvFile = "summary.csv";
-constexpr const char* kSummaryMdFile = "summary.md";
+constexpr const char* kSummaryCsvFile = csv_schema::kBatchSummaryFile;
+constexpr const char* kSummaryMdFile = csv_schema::kBatchSummaryMarkdownFile;
 constexpr const char* kRunRecordFile = "run.json";
 
 constexpr Spelling<RunOutcome> kRunOutcomes[] = {

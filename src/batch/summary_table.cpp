@@ -16,39 +16,38 @@
 #include "batch/process_pool.hpp"
 #include "iceplan/batch.hpp"
 #include "iceplan/errors.hpp"
+#include "output/csv_schema.hpp"
 #include "text.hpp"
 
 namespace iceplan {
 namespace {
 
 using nlohmann::json;
+namespace schema = csv_schema;
+namespace column = csv_schema::batch_column;
 
 const std::vector<std::string>& head_columns() {
-  static const std::vector<std::string> columns = {"run", "run_dir"};
+  static const std::vector<std::string> columns = {column::kRun, column::kRunDir};
   return columns;
 }
 
 const std::vector<std::string>& target_metrics() {
-  static const std::vector<std::string> metrics = {"min_distance_m", "min_distance_t_s",
-                                                   "overflights", "uncertainty_integral_s",
-                                                   "uncertainty_final"};
+  static const std::vector<std::string> metrics = {
+      column::kTargetMinDistance_m, column::kTargetMinDistanceTime_s, column::kTargetOverflights,
+      column::kTargetUncertaintyIntegral_s, column::kTargetUncertaintyFinal};
   return metrics;
 }
 
 // Per zone of the scenario, from summary.json's zones (the RK4 re-simulation of the plan).
-std::string zone_column(const std::string& zone, const char* metric) {
-  return "zone_" + zone + "_" + metric;
-}
-
 const std::vector<std::string>& zone_metrics() {
-  static const std::vector<std::string> metrics = {"min_clearance_m", "violated"};
+  static const std::vector<std::string> metrics = {column::kZoneMinClearance_m,
+                                                   column::kZoneViolated};
   return metrics;
 }
 
-constexpr const char* kFinalVesselDistanceColumn = "final_vessel_distance_m";
-
 const std::set<std::string>& timing_columns() {
-  static const std::set<std::string> columns = {"solve_wall_ms", "run_wall_ms", "overhead_ms"};
+  static const std::set<std::string> columns = {column::kSolveWall_ms, column::kRunWall_ms,
+                                                column::kOverhead_ms};
   return columns;
 }
 
@@ -72,39 +71,39 @@ std::string milliseconds_cell(double ms) { return format_number(std::round(ms * 
 std::map<std::string, std::string> row_cells(const LoadedRun& run) {
   std::map<std::string, std::string> cells;
   const json& r = run.record;
-  cells["run"] = cell(field(r, "index"));
-  cells["run_dir"] = cell(field(r, "name"));
-  cells["objective"] = cell(field(r, "objective"));
-  cells["weight_target"] = cell(field(field(r, "weights"), "target"));
-  cells["weight_accel"] = cell(field(field(r, "weights"), "accel"));
-  cells["weight_bank"] = cell(field(field(r, "weights"), "bank"));
-  cells["hessian"] = cell(field(r, "hessian"));
-  cells["horizon_segments"] = cell(field(r, "segments"));
-  cells["horizon_segment_length_s"] = cell(field(r, "segment_length_s"));
-  cells["num_targets"] = std::to_string(r.value("targets", json::array()).size());
-  cells["outcome"] = cell(field(r, "outcome"));
+  cells[column::kRun] = cell(field(r, "index"));
+  cells[column::kRunDir] = cell(field(r, "name"));
+  cells[column::kObjective] = cell(field(r, "objective"));
+  cells[column::kWeightTarget] = cell(field(field(r, "weights"), "target"));
+  cells[column::kWeightAccel] = cell(field(field(r, "weights"), "accel"));
+  cells[column::kWeightBank] = cell(field(field(r, "weights"), "bank"));
+  cells[column::kHessian] = cell(field(r, "hessian"));
+  cells[column::kHorizonSegments] = cell(field(r, "segments"));
+  cells[column::kHorizonSegmentLength_s] = cell(field(r, "segment_length_s"));
+  cells[column::kNumTargets] = std::to_string(r.value("targets", json::array()).size());
+  cells[column::kOutcome] = cell(field(r, "outcome"));
   const int signal = r.value("signal", 0);
   const bool started = r.value("start_error", std::string()).empty();
-  cells["exit_code"] = signal == 0 && started ? cell(field(r, "exit_code")) : "";
-  cells["signal"] = signal != 0 ? signal_name(signal) : "";
+  cells[column::kExitCode] = signal == 0 && started ? cell(field(r, "exit_code")) : "";
+  cells[column::kSignal] = signal != 0 ? signal_name(signal) : "";
   const std::optional<double> run_ms = number_of(r, "wall_ms");
-  cells["run_wall_ms"] = run_ms ? milliseconds_cell(*run_ms) : "";
+  cells[column::kRunWall_ms] = run_ms ? milliseconds_cell(*run_ms) : "";
   if (!run.summary) return cells;
 
   const SummaryFile& s = *run.summary;
-  cells["status"] = s.status.value_or("");
-  cells["iterations"] = integer_cell(s.iterations);
-  cells["objective_value"] = number_cell(s.objective_value);
-  cells["max_constraint_violation"] = number_cell(s.max_constraint_violation);
-  if (s.wall_time_s) cells["solve_wall_ms"] = milliseconds_cell(*s.wall_time_s * 1000.0);
+  cells[column::kStatus] = s.status.value_or("");
+  cells[column::kIterations] = integer_cell(s.iterations);
+  cells[column::kObjectiveValue] = number_cell(s.objective_value);
+  cells[column::kMaxConstraintViolation] = number_cell(s.max_constraint_violation);
+  if (s.wall_time_s) cells[column::kSolveWall_ms] = milliseconds_cell(*s.wall_time_s * 1000.0);
   if (s.wall_time_s && run_ms) {
-    cells["overhead_ms"] = milliseconds_cell(*run_ms - *s.wall_time_s * 1000.0);
+    cells[column::kOverhead_ms] = milliseconds_cell(*run_ms - *s.wall_time_s * 1000.0);
   }
-  cells["rk4_max_position_deviation_m"] = number_cell(s.rk4_max_position_deviation_m);
-  cells["accel_effort_m2ps4"] = number_cell(s.accel_effort_m2ps4);
-  cells["bank_effort_rad2"] = number_cell(s.bank_effort_rad2);
-  cells["path_length_m"] = number_cell(s.path_length_m);
-  cells["overflight_radius_m"] = number_cell(s.overflight_radius_m);
+  cells[column::kRk4MaxPositionDeviation_m] = number_cell(s.rk4_max_position_deviation_m);
+  cells[column::kAccelEffort_m2ps4] = number_cell(s.accel_effort_m2ps4);
+  cells[column::kBankEffort_rad2] = number_cell(s.bank_effort_rad2);
+  cells[column::kPathLength_m] = number_cell(s.path_length_m);
+  cells[column::kOverflightRadius_m] = number_cell(s.overflight_radius_m);
   int overflown = 0;
   long long overflights = 0;
   double worst = -1.0;
@@ -115,11 +114,16 @@ std::map<std::string, std::string> row_cells(const LoadedRun& run) {
   bool uncertainties = !s.targets.empty();
   for (const SummaryTarget& t : s.targets) {
     const long long passes = t.overflights.value_or(0);
-    cells[t.name + "/min_distance_m"] = number_cell(t.min_distance_m);
-    cells[t.name + "/min_distance_t_s"] = number_cell(t.min_distance_t_s);
-    cells[t.name + "/overflights"] = std::to_string(passes);
-    cells[t.name + "/uncertainty_integral_s"] = number_cell(t.uncertainty_integral);
-    cells[t.name + "/uncertainty_final"] = number_cell(t.uncertainty_final);
+    cells[schema::target_metric_column(t.name, column::kTargetMinDistance_m)] =
+        number_cell(t.min_distance_m);
+    cells[schema::target_metric_column(t.name, column::kTargetMinDistanceTime_s)] =
+        number_cell(t.min_distance_t_s);
+    cells[schema::target_metric_column(t.name, column::kTargetOverflights)] =
+        std::to_string(passes);
+    cells[schema::target_metric_column(t.name, column::kTargetUncertaintyIntegral_s)] =
+        number_cell(t.uncertainty_integral);
+    cells[schema::target_metric_column(t.name, column::kTargetUncertaintyFinal)] =
+        number_cell(t.uncertainty_final);
     overflights += passes;
     if (passes > 0) ++overflown;
     if (t.min_distance_m) {
@@ -135,27 +139,28 @@ std::map<std::string, std::string> row_cells(const LoadedRun& run) {
       uncertainties = false;
     }
   }
-  cells["targets_overflown"] = std::to_string(overflown);
+  cells[column::kTargetsOverflown] = std::to_string(overflown);
   // The field yardstick (summary.json `field`): observed within 1/k, and the route's visits.
   const SummaryFieldCounts field_counts = s.field.value_or(SummaryFieldCounts{});
-  cells["targets_observed"] = integer_cell(field_counts.observed);
-  cells["route_visits"] = integer_cell(field_counts.route_visits);
-  cells["overflights_total"] = std::to_string(overflights);
+  cells[column::kTargetsObserved] = integer_cell(field_counts.observed);
+  cells[column::kRouteVisits] = integer_cell(field_counts.route_visits);
+  cells[column::kOverflightsTotal] = std::to_string(overflights);
   if (distances) {
-    cells["min_distance_worst_m"] = format_number(worst);
-    cells["min_distance_mean_m"] =
+    cells[column::kMinDistanceWorst_m] = format_number(worst);
+    cells[column::kMinDistanceMean_m] =
         format_number(distance_sum / static_cast<double>(s.targets.size()));
   }
   if (uncertainties) {
-    cells["uncertainty_integral_total_s"] = format_number(integral_sum);
-    cells["uncertainty_final_total"] = format_number(final_sum);
+    cells[column::kUncertaintyIntegralTotal_s] = format_number(integral_sum);
+    cells[column::kUncertaintyFinalTotal] = format_number(final_sum);
   }
   for (const SummaryZone& z : s.zones) {
-    cells[zone_column(z.zone.name, "min_clearance_m")] = number_cell(z.min_clearance_m);
-    cells[zone_column(z.zone.name, "violated")] =
+    cells[schema::zone_metric_column(z.zone.name, column::kZoneMinClearance_m)] =
+        number_cell(z.min_clearance_m);
+    cells[schema::zone_metric_column(z.zone.name, column::kZoneViolated)] =
         z.violated ? (*z.violated ? "true" : "false") : "";
   }
-  cells[kFinalVesselDistanceColumn] =
+  cells[column::kFinalVesselDistance_m] =
       number_cell(s.recovery ? s.recovery->final_distance_m : std::nullopt);
   return cells;
 }
@@ -168,7 +173,7 @@ struct SortKey {
 
 SortKey parse_sort(const std::string& text) {
   SortKey key;
-  key.column = text.empty() ? "run" : text;
+  key.column = text.empty() ? column::kRun : text;
   for (const std::string suffix : {":desc", ":asc"}) {
     if (key.column.size() > suffix.size() &&
         key.column.compare(key.column.size() - suffix.size(), suffix.size(), suffix) == 0) {
@@ -262,7 +267,9 @@ std::vector<std::string> table_columns(const std::vector<std::string>& axis_name
     }
   }
   for (const std::string& target : targets) {
-    for (const std::string& metric : target_metrics()) columns.push_back(target + "/" + metric);
+    for (const std::string& metric : target_metrics()) {
+      columns.push_back(schema::target_metric_column(target, metric.c_str()));
+    }
   }
   std::vector<std::string> zones;
   bool vessel = false;
@@ -279,9 +286,9 @@ std::vector<std::string> table_columns(const std::vector<std::string>& axis_name
   }
   for (const std::string& zone : zones) {
     for (const std::string& metric : zone_metrics())
-      columns.push_back(zone_column(zone, metric.c_str()));
+      columns.push_back(schema::zone_metric_column(zone, metric.c_str()));
   }
-  if (vessel) columns.push_back(kFinalVesselDistanceColumn);
+  if (vessel) columns.push_back(column::kFinalVesselDistance_m);
   return columns;
 }
 
@@ -404,39 +411,39 @@ void check_sort_metric(const Sweep& sweep, const std::vector<SweepRun>& runs,
 bool is_timing_column(const std::string& column) { return timing_columns().count(column) > 0; }
 
 const std::vector<std::string>& summary_metric_columns() {
-  static const std::vector<std::string> columns = {"run",
-                                                   "run_dir",
-                                                   "objective",
-                                                   "weight_target",
-                                                   "weight_accel",
-                                                   "weight_bank",
-                                                   "hessian",
-                                                   "horizon_segments",
-                                                   "horizon_segment_length_s",
-                                                   "num_targets",
-                                                   "outcome",
-                                                   "exit_code",
-                                                   "signal",
-                                                   "status",
-                                                   "iterations",
-                                                   "objective_value",
-                                                   "max_constraint_violation",
-                                                   "solve_wall_ms",
-                                                   "run_wall_ms",
-                                                   "overhead_ms",
-                                                   "rk4_max_position_deviation_m",
-                                                   "accel_effort_m2ps4",
-                                                   "bank_effort_rad2",
-                                                   "path_length_m",
-                                                   "overflight_radius_m",
-                                                   "targets_overflown",
-                                                   "targets_observed",
-                                                   "route_visits",
-                                                   "overflights_total",
-                                                   "min_distance_worst_m",
-                                                   "min_distance_mean_m",
-                                                   "uncertainty_integral_total_s",
-                                                   "uncertainty_final_total"};
+  static const std::vector<std::string> columns = {column::kRun,
+                                                   column::kRunDir,
+                                                   column::kObjective,
+                                                   column::kWeightTarget,
+                                                   column::kWeightAccel,
+                                                   column::kWeightBank,
+                                                   column::kHessian,
+                                                   column::kHorizonSegments,
+                                                   column::kHorizonSegmentLength_s,
+                                                   column::kNumTargets,
+                                                   column::kOutcome,
+                                                   column::kExitCode,
+                                                   column::kSignal,
+                                                   column::kStatus,
+                                                   column::kIterations,
+                                                   column::kObjectiveValue,
+                                                   column::kMaxConstraintViolation,
+                                                   column::kSolveWall_ms,
+                                                   column::kRunWall_ms,
+                                                   column::kOverhead_ms,
+                                                   column::kRk4MaxPositionDeviation_m,
+                                                   column::kAccelEffort_m2ps4,
+                                                   column::kBankEffort_rad2,
+                                                   column::kPathLength_m,
+                                                   column::kOverflightRadius_m,
+                                                   column::kTargetsOverflown,
+                                                   column::kTargetsObserved,
+                                                   column::kRouteVisits,
+                                                   column::kOverflightsTotal,
+                                                   column::kMinDistanceWorst_m,
+                                                   column::kMinDistanceMean_m,
+                                                   column::kUncertaintyIntegralTotal_s,
+                                                   column::kUncertaintyFinalTotal};
   return columns;
 }
 

@@ -1,6 +1,6 @@
 // The CSV files of iceplan's output directories (docs/outputs.md): their names and column names,
-// one spelling for every writer (output/writers.cpp, mpc/mpc_writers.cpp) and reader
-// (export/plan_directory.cpp), so that a renamed column cannot leave a reader behind.
+// one spelling for every writer (output/writers.cpp, mpc/mpc_writers.cpp, batch/summary_table.cpp)
+// and reader (export/plan_directory.cpp), so that a renamed column cannot leave a reader behind.
 #pragma once
 
 #include <string>
@@ -66,6 +66,65 @@ inline const std::vector<std::string>& uav_state_columns() {
 inline const std::vector<std::string>& input_columns() {
   static const std::vector<std::string> columns = {column::kAccel_mps2, column::kBank_rad};
   return columns;
+}
+
+// The summary table of iceplan batch (summary.csv and summary.md: docs/outputs.md, "iceplan
+// batch"), one row per run: the run and its scenario (from run.json), then the run's
+// summary.json through its typed record, in this order; after the axes' columns and before the
+// per-target and per-zone ones.
+inline constexpr const char* kBatchSummaryFile = "summary.csv";
+inline constexpr const char* kBatchSummaryMarkdownFile = "summary.md";
+namespace batch_column {
+inline constexpr const char* kRun = "run";
+inline constexpr const char* kRunDir = "run_dir";
+inline constexpr const char* kObjective = "objective";
+inline constexpr const char* kWeightTarget = "weight_target";
+inline constexpr const char* kWeightAccel = "weight_accel";
+inline constexpr const char* kWeightBank = "weight_bank";
+inline constexpr const char* kHessian = "hessian";
+inline constexpr const char* kHorizonSegments = "horizon_segments";
+inline constexpr const char* kHorizonSegmentLength_s = "horizon_segment_length_s";
+inline constexpr const char* kNumTargets = "num_targets";
+inline constexpr const char* kOutcome = "outcome";
+inline constexpr const char* kExitCode = "exit_code";
+inline constexpr const char* kSignal = "signal";
+inline constexpr const char* kStatus = "status";
+inline constexpr const char* kIterations = "iterations";
+inline constexpr const char* kObjectiveValue = "objective_value";
+inline constexpr const char* kMaxConstraintViolation = "max_constraint_violation";
+inline constexpr const char* kSolveWall_ms = "solve_wall_ms";
+inline constexpr const char* kRunWall_ms = "run_wall_ms";
+inline constexpr const char* kOverhead_ms = "overhead_ms";
+inline constexpr const char* kRk4MaxPositionDeviation_m = "rk4_max_position_deviation_m";
+inline constexpr const char* kAccelEffort_m2ps4 = "accel_effort_m2ps4";
+inline constexpr const char* kBankEffort_rad2 = "bank_effort_rad2";
+inline constexpr const char* kPathLength_m = "path_length_m";
+inline constexpr const char* kOverflightRadius_m = "overflight_radius_m";
+inline constexpr const char* kTargetsOverflown = "targets_overflown";
+inline constexpr const char* kTargetsObserved = "targets_observed";
+inline constexpr const char* kRouteVisits = "route_visits";
+inline constexpr const char* kOverflightsTotal = "overflights_total";
+inline constexpr const char* kMinDistanceWorst_m = "min_distance_worst_m";
+inline constexpr const char* kMinDistanceMean_m = "min_distance_mean_m";
+inline constexpr const char* kUncertaintyIntegralTotal_s = "uncertainty_integral_total_s";
+inline constexpr const char* kUncertaintyFinalTotal = "uncertainty_final_total";
+// Per target and per zone of the runs: <target>/<metric>, zone_<zone>_<metric>.
+inline constexpr const char* kTargetMinDistance_m = "min_distance_m";
+inline constexpr const char* kTargetMinDistanceTime_s = "min_distance_t_s";
+inline constexpr const char* kTargetOverflights = "overflights";
+inline constexpr const char* kTargetUncertaintyIntegral_s = "uncertainty_integral_s";
+inline constexpr const char* kTargetUncertaintyFinal = "uncertainty_final";
+inline constexpr const char* kZoneMinClearance_m = "min_clearance_m";
+inline constexpr const char* kZoneViolated = "violated";
+// With a vessel in any run: the distance from the plan's end to the vessel.
+inline constexpr const char* kFinalVesselDistance_m = "final_vessel_distance_m";
+}  // namespace batch_column
+
+inline std::string target_metric_column(const std::string& target, const char* metric) {
+  return target + "/" + metric;
+}
+inline std::string zone_metric_column(const std::string& zone, const char* metric) {
+  return "zone_" + zone + "_" + metric;
 }
 
 // A header's columns: `leading`, then `more` (the UAV's states, its inputs).
