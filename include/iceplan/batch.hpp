@@ -211,19 +211,14 @@ struct MultiStartRequest {
 
 struct MultiStartResult {
   std::vector<StartOutcome> starts;  // by index
-  int kept = -1;                     // choose_start's pick; -1 when no start wrote outputs
-  bool interrupted = false;          // a stop was requested: nothing is kept
+  int kept = -1;             // the kept start (batch/multi_start.hpp); -1: none wrote outputs
+  bool interrupted = false;  // a stop was requested: nothing is kept
   double wall_time_s = 0.0;
   // The kept start's output files, summary.json with the starts record added, by name.
   std::vector<std::pair<std::string, std::string>> files;
   std::string kept_stdout;  // what the kept start printed
   std::string kept_stderr;
 };
-
-// The start to keep: the lowest objective among those that passed, the lowest index of equal
-// ones (the same file gives the same plan); when none passed, the lowest index that reported a
-// status (start 0 unless it crashed), as a single failed solve would; -1 when none did.
-int choose_start(const std::vector<StartOutcome>& starts);
 
 // Runs the starts and collects the kept one's files. The temporary directory is removed before
 // it returns.

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "batch/multi_start.hpp"
 #include "batch/process_pool.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/exit_codes.hpp"

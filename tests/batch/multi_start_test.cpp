@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "batch/multi_start.hpp"
 #include "iceplan/batch.hpp"
 #include "support/cli_runner.hpp"
 #include "support/file_snapshot.hpp"
