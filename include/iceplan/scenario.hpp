@@ -171,9 +171,9 @@ struct Weights {
 Weights thesis_typical_weights(ObjectiveKind kind);
 std::map<ObjectiveKind, Weights> thesis_weights_by_kind();  // every kind
 
-// objective.min_bank_share's default with initial_guess: route (docs/solver.md: measured on
-// the field rows, where it made f06 and f09 converge and f03 take 695 iterations, not 2345).
-inline constexpr double kFieldMinBankShare = 0.01;
+// objective.min_bank_share's default with initial_guess: route (docs/solver.md: on the field
+// rows f06, f08 and f09 stop at 3000 iterations without it; with 0.03 all ten end Optimal).
+inline constexpr double kFieldMinBankShare = 0.03;
 
 struct Objective {
   ObjectiveKind kind = ObjectiveKind::kUncertainty;

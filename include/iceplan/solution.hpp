@@ -68,9 +68,10 @@ struct SolveSummary {
   bool solved = false;             // optimal or acceptable
   int iterations = 0;
   double objective_value = 0.0;
-  double max_constraint_violation = 0.0;        // max |g| at the returned point
-  double wall_time_s = 0.0;                     // OptimizeTNLP, measured around the call
-  double ipopt_cpu_time_s = 0.0;                // Ipopt's CPU time without function evaluations
+  double max_constraint_violation = 0.0;  // max |g| at the returned point
+  double bank_weight = 0.0;               // the bank weight the NLP used (effective_bank_weight)
+  double wall_time_s = 0.0;               // OptimizeTNLP, measured around the call
+  double ipopt_cpu_time_s = 0.0;          // Ipopt's CPU time without function evaluations
   double function_evaluation_cpu_time_s = 0.0;  // as Ipopt reports it
   double evaluation_wall_time_s = 0.0;          // wall time inside our callbacks (own timer)
   int num_variables = 0;

@@ -32,6 +32,8 @@ struct SummaryWeights {
   double target = 0.0;
   double accel = 0.0;
   double bank = 0.0;
+  double min_bank_share = 0.0;
+  std::optional<double> bank_used;  // iceplan solve: the weight the NLP used (SolveSummary)
 };
 
 struct SummaryStart {

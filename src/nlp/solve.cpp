@@ -15,6 +15,7 @@
 #include "kkt/kkt_solver.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
+#include "nlp/kernel_params.hpp"
 #include "nlp/memory_estimate.hpp"
 #include "nlp/shifted_start.hpp"
 #include "nlp/target_windows.hpp"
@@ -245,6 +246,7 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
   const StatusText text = describe(status);
   summary.status = text.name;
   summary.status_message = text.message;
+  summary.bank_weight = effective_bank_weight(scenario);
   summary.solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   summary.wall_time_s = wall_s;
   summary.evaluation_wall_time_s = nlp.evaluation_wall_time_s();

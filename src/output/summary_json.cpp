@@ -38,7 +38,8 @@ SummaryFile shared_summary(const Scenario& scenario, const SummaryYardstick& yar
   s.scenario_file = scenario.source_path;
   s.objective = to_string(scenario.objective.kind);
   const auto& weights = scenario.objective.weights;
-  s.weights = SummaryWeights{weights.target, weights.accel, weights.bank};
+  s.weights = SummaryWeights{weights.target, weights.accel, weights.bank,
+                             scenario.objective.min_bank_share, std::nullopt};
   s.hessian = to_string(scenario.solver.hessian);
   s.horizon = SummaryHorizon{scenario.horizon.segments, scenario.horizon.segment_length_s, {}, {}};
   const UavState& start = scenario.start;
@@ -110,6 +111,7 @@ SummaryFile solve_summary(const Scenario& scenario, const Solution& solution,
                  report.bank_effort, report.targets, report.zones, report.final_vessel_distance_m,
                  report.final_heading_error_rad, solution.time_s(solution.num_nodes() - 1)});
   s.initial_guess = to_string(scenario.initial_guess);
+  s.weights->bank_used = ss.bank_weight;
   s.status = ss.status;
   s.status_message = ss.status_message;
   s.solved = ss.solved;
@@ -273,7 +275,9 @@ void put_shared(json& j, const SummaryFile& s) {
   j[key::kObjective] = or_null(s.objective);
   j[key::kWeights] = s.weights ? json{{key::weights::kTarget, s.weights->target},
                                       {key::weights::kAccel, s.weights->accel},
-                                      {key::weights::kBank, s.weights->bank}}
+                                      {key::weights::kBank, s.weights->bank},
+                                      {key::weights::kMinBankShare, s.weights->min_bank_share},
+                                      {key::weights::kBankUsed, or_null(s.weights->bank_used)}}
                                : json(nullptr);
   j[key::kHessian] = or_null(s.hessian);
   if (s.horizon) {
@@ -835,7 +839,9 @@ void read_shared_objects(const SummaryReader& in, const nlohmann::json& j, Summa
     const std::string where = key::kWeights;
     s.weights = SummaryWeights{in.plain_number(*w, key::weights::kTarget, where),
                                in.plain_number(*w, key::weights::kAccel, where),
-                               in.plain_number(*w, key::weights::kBank, where)};
+                               in.plain_number(*w, key::weights::kBank, where),
+                               in.plain_number(*w, key::weights::kMinBankShare, where),
+                               in.number(*w, key::weights::kBankUsed, where)};
   }
   if (const nlohmann::json* start = in.object(j, key::kStart, top)) {
     namespace k = key::start;

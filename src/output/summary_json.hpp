@@ -113,6 +113,10 @@ namespace weights {
 inline constexpr const char* kTarget = "target";
 inline constexpr const char* kAccel = "accel";
 inline constexpr const char* kBank = "bank";
+// objective.min_bank_share, and the bank weight the NLP used with it (iceplan solve; null from
+// iceplan mpc, whose re-plans each have their own).
+inline constexpr const char* kMinBankShare = "min_bank_share";
+inline constexpr const char* kBankUsed = "bank_used";
 }  // namespace weights
 namespace horizon {
 inline constexpr const char* kSegments = "segments";
