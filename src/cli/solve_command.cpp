@@ -149,6 +149,12 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
              s.iterations);
   fmt::print("  objective   {:.6g}    max constraint violation {:.2e}\n", s.objective_value,
              s.max_constraint_violation);
+  // A user who wrote the weights is told when the NLP solved with another bank weight.
+  if (s.bank_weight > scenario.objective.weights.bank) {
+    fmt::print("  weights     bank {:.3g} in place of {} (objective.min_bank_share {})\n",
+               s.bank_weight, format_number(scenario.objective.weights.bank),
+               format_number(scenario.objective.min_bank_share));
+  }
   fmt::print("  time        {:.3f} s wall; Ipopt {:.3f} s CPU, function evaluations {:.3f} s CPU\n",
              s.wall_time_s, s.ipopt_cpu_time_s, s.function_evaluation_cpu_time_s);
   fmt::print("  RK4 check   max position deviation {} m\n",

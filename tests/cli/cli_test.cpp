@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -72,6 +73,26 @@ TEST(Cli, TheFirstMeshSplitIsPrinted) {
                             "until b T <= 5)"),
             std::string::npos)
       << run.output;
+  fs::remove_all(out);
+}
+
+// The bank floor raised the weight the file gives (B9: W_r = 1; floor c W_T U_mean / phi_max^2 =
+// 0.01 * 100 * 1600 / (pi/6)^2 = 5836): the summary says so, and summary.json holds both.
+TEST(Cli, ARaisedBankWeightIsPrinted) {
+  const fs::path out = scratch_dir("bank_floor");
+  const CliRun run = run_cli("solve " + kScenario + " --quiet --out " + out.string() +
+                             " --set objective.min_bank_share=0.01");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("weights     bank 5.84e+03 in place of 1 (objective.min_bank_share "
+                            "0.01)"),
+            std::string::npos)
+      << run.output;
+  std::ifstream in(out / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  EXPECT_EQ(summary["weights"]["bank"].get<double>(), 1.0);
+  EXPECT_EQ(summary["weights"]["min_bank_share"].get<double>(), 0.01);
+  EXPECT_NEAR(summary["weights"]["bank_used"].get<double>(), 1600.0 / std::pow(M_PI / 6.0, 2),
+              1e-6);
   fs::remove_all(out);
 }
 
