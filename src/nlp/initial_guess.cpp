@@ -145,8 +145,8 @@ Eigen::VectorXd rollout_guess(const Scenario& scenario, const Layout& layout,
 // U is the RK4 flight's, and at b T of a few the collocation's U differs from it by more than
 // the rest of the start's defects together (438 on f09's first pass, the UAV rows 0.04): Ipopt's
 // first iterations then spend themselves on feasibility. The defect is linear in U at node s+1,
-// so two evaluations of the generated kernel give its root. A root below 0 (not seen: the
-// scheme's amplification factor for constant beta is positive) is clamped to the bound.
+// so two evaluations of the generated kernel give its root. A root below 0 (at b T = 10, where a
+// segment enters a footprint and the collocation point overshoots) is clamped to the bound.
 void make_uncertainty_consistent(const Scenario& scenario, const Layout& layout,
                                  Eigen::VectorXd& z) {
   using generated::UncertaintyDefect;
@@ -154,8 +154,7 @@ void make_uncertainty_consistent(const Scenario& scenario, const Layout& layout,
   for (int s = 0; s < layout.num_segments(); ++s) {
     for (const int t : layout.segment_targets(s)) {
       const Locals<UncertaintyDefect> where = layout.target_locals(s, t);
-      std::array<double, UncertaintyDefect::kNumVars> local{};
-      for (int i = 0; i < UncertaintyDefect::kNumVars; ++i) local[i] = z[where[i]];
+      auto local = gather<UncertaintyDefect>(where, z.data());
       double at_zero = 0.0, at_one = 0.0;
       local[UncertaintyDefect::kLocalUncertainty1] = 0.0;
       UncertaintyDefect::eval(local.data(), params.target(s, t), &at_zero);
