@@ -6,13 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
+#include <vector>
 
 #include "iceplan/dynamics.hpp"
 #include "iceplan/simulate.hpp"
 #include "iceplan/solve.hpp"
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/initial_guess.hpp"
+#include "nlp/memory_estimate.hpp"
 #include "route/uncertainty_growth.hpp"
 #include "support/test_scenarios.hpp"
 
@@ -93,6 +96,32 @@ TEST(TargetWindows, NodeWindowsCoverTheirSpans) {
   EXPECT_EQ(w[1].last, 11);
   EXPECT_TRUE(w[2].empty());
   EXPECT_TRUE(node_windows(testing::small_scenario(ObjectiveKind::kUncertainty, 20, 3)).empty());
+}
+
+// The memory estimate of a windowed scenario counts the windowed Layout's sizes (a node holds
+// only the targets of its windows), so that refinement is not refused for the full model's
+// blocks: every variable, every constraint, and the stage blocks' entries.
+TEST(TargetWindows, MemoryEstimateCountsTheWindowedLayout) {
+  Scenario s = windowed_scenario();
+  s.zones.push_back(Zone{});
+  s.recovery = Recovery{};
+  const Layout layout(s.horizon.segments, s.num_modelled_targets(),
+                      static_cast<int>(s.zones.size()), true, node_windows(s));
+  const MemoryEstimate estimate = estimate_memory(s);
+  EXPECT_EQ(estimate.variables, layout.num_variables());
+  EXPECT_EQ(estimate.constraints, layout.num_constraints());
+  std::vector<double> rows(static_cast<std::size_t>(layout.num_stages()), 0.0);
+  for (int z = 0; z < layout.num_variables(); ++z) ++rows[layout.variable_stage(z)];
+  for (int g = 0; g < layout.num_constraints(); ++g) ++rows[layout.constraint_stage(g)];
+  double entries = 0.0;
+  for (const double r : rows) entries += r * r;
+  EXPECT_EQ(estimate.stage_rows, *std::max_element(rows.begin(), rows.end()));
+  EXPECT_DOUBLE_EQ(estimate.bytes,
+                   kBytesPerRow * (layout.num_variables() + layout.num_constraints()) +
+                       kStageBlockCopies * entries * static_cast<double>(sizeof(double)));
+  Scenario full = s;
+  full.uncertainty_windows_s.clear();
+  EXPECT_GT(estimate_memory(full).bytes, estimate.bytes);
 }
 
 // With every uncertainty outside its window on the closed form, the windowed objective (its
