@@ -190,6 +190,12 @@ struct Objective {
   // thesis; the loader's default is kFieldMinBankShare with the route start (the field's
   // pipeline) and 0 otherwise.
   double min_bank_share = 0.0;
+  // `objective.observe_routed`, for the uncertainty objective with the route start and target
+  // windows: every target the route visits must be observed in its window, as a bound on its
+  // uncertainty at the window's end (observation_bound, src/nlp/target_windows.hpp). Without it
+  // the objective may trade a routed berg for time at the next. The loader's default is true
+  // with the route start and false otherwise.
+  bool observe_routed = false;
 };
 
 // One Ipopt option passed verbatim: Ipopt has string, integer and numeric options.
@@ -285,6 +291,19 @@ struct Scenario {
   // a scenario file: each modelled target's window, the time in which its uncertainty is a state
   // of the NLP (src/nlp/target_windows.hpp). Empty: every target over the whole horizon.
   std::vector<TimeSpan> uncertainty_windows_s;
+  // Set by the offline solve's passes with objective.observe_routed, never by a scenario file:
+  // the modelled targets whose uncertainty at the end of their window is bounded by
+  // observation_bound (src/nlp/target_windows.hpp), the route's visits.
+  std::vector<int> observed_targets;
+  // Set by the offline solve's passes with objective.observe_routed, never by a scenario file: a
+  // routed target the plan passed outside its footprint is to be within radius_m at the node
+  // nearest time_s (the plan's closest approach), a row of the NLP (src/nlp/layout.hpp).
+  struct RequiredVisit {
+    int target = 0;
+    double time_s = 0.0;
+    double radius_m = 0.0;
+  };
+  std::vector<RequiredVisit> required_visits;
   // Set by iceplan mpc's beliefs, never by a scenario file: the flight ends this long after the
   // plan's time 0, so the route need not plan visits past it. Empty: the horizon's end.
   std::optional<double> flight_left_s;

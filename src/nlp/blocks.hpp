@@ -58,6 +58,11 @@ void for_each_constraint_block(const Layout& layout, const KernelParameters& par
                                               params.recovery(j), layout.recovery_row(j));
     }
   }
+  for (int v = 0; v < layout.num_visits(); ++v) {
+    visit_constraint<generated::ZoneAtNode>(
+        visit, layout.position_locals<generated::ZoneAtNode>(layout.visit_node(v)), params.visit(v),
+        layout.visit_row(v));
+  }
 }
 
 template <class Visitor>

@@ -122,6 +122,16 @@ struct HessianValues {
   }
 };
 
+// The node of each required visit: the one nearest its time, 1 at the earliest.
+std::vector<int> visit_nodes(const Scenario& scenario) {
+  const Mesh mesh = scenario.horizon.node_mesh();
+  std::vector<int> nodes;
+  for (const Scenario::RequiredVisit& visit : scenario.required_visits) {
+    nodes.push_back(std::max(1, mesh.nearest_node(visit.time_s)));
+  }
+  return nodes;
+}
+
 std::vector<ZoneKind> zone_kinds(const Scenario& scenario) {
   std::vector<ZoneKind> kinds;
   for (const Zone& zone : scenario.zones) kinds.push_back(zone.kind);
@@ -143,7 +153,7 @@ CollocationNlp::CollocationNlp(const Scenario& scenario)
     : zone_kinds_(zone_kinds(scenario)),
       layout_(scenario.horizon.segments, scenario.num_modelled_targets(),
               static_cast<int>(scenario.zones.size()), scenario.recovery.has_value(),
-              node_windows(scenario)),
+              node_windows(scenario), visit_nodes(scenario)),
       params_(scenario, layout_),
       sparsity_(build_sparsity(layout_, params_)),
       sizes_(quantity_sizes(scenario)),
@@ -159,8 +169,10 @@ void CollocationNlp::update(const Scenario& scenario) {
   const auto same_kind = [](const Zone& zone, ZoneKind kind) { return zone.kind == kind; };
   if (!std::equal(scenario.zones.begin(), scenario.zones.end(), zone_kinds_.begin(),
                   zone_kinds_.end(), same_kind) ||
-      scenario.recovery.has_value() != layout_.has_recovery()) {
-    throw std::invalid_argument("CollocationNlp::update: the zones or the recovery changed");
+      scenario.recovery.has_value() != layout_.has_recovery() ||
+      static_cast<int>(scenario.required_visits.size()) != layout_.num_visits()) {
+    throw std::invalid_argument(
+        "CollocationNlp::update: the zones, the recovery or the visits changed");
   }
   params_.assign(scenario);
   sizes_ = quantity_sizes(scenario);
@@ -185,6 +197,10 @@ void CollocationNlp::constraint_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& 
       lower[layout_.recovery_row(j)] = -kInfinity;
       upper[layout_.recovery_row(j)] = 1.0;
     }
+  }
+  for (int v = 0; v < layout_.num_visits(); ++v) {
+    lower[layout_.visit_row(v)] = -kInfinity;
+    upper[layout_.visit_row(v)] = 1.0;
   }
 }
 
@@ -237,6 +253,13 @@ void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& 
     const double u = route::free_uncertainty(model, model.initial, mesh.time_s(window.first));
     lower[layout_.uncertainty(window.first, t)] = u;
     upper[layout_.uncertainty(window.first, t)] = u;
+  }
+  for (const int t : scenario.observed_targets) {
+    const NodeWindow& window = layout_.window(t);
+    if (window.empty()) continue;
+    const UncertaintyModel& model = scenario.targets[static_cast<std::size_t>(t)].uncertainty;
+    upper[layout_.uncertainty(window.last, t)] = observation_bound(
+        model, mesh.time_s(window.first), mesh.time_s(window.last), scenario.bounds.speed_max_mps);
   }
   if (const std::optional<ApproachHeading> approach = approach_heading(scenario, layout_)) {
     bound_heading_near(*approach,

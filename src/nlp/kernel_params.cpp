@@ -1,5 +1,6 @@
 #include "nlp/kernel_params.hpp"
 
+#include "iceplan/dynamics.hpp"
 #include "route/uncertainty_growth.hpp"
 
 #include <algorithm>
@@ -53,10 +54,12 @@ KernelParameters::KernelParameters(const Scenario& scenario, const Layout& layou
       zone_node_(static_cast<std::size_t>(layout.num_nodes() * num_zones_ * kZoneNodeStride)),
       zone_midpoint_(static_cast<std::size_t>(num_segments_ * num_zones_ * kZoneMidpointStride)),
       recovery_(has_recovery_ ? static_cast<std::size_t>(layout.num_nodes() * kZoneNodeStride) : 0),
+      visit_(static_cast<std::size_t>(layout.num_visits() * kZoneNodeStride)),
       uncertainty_level_(static_cast<std::size_t>(layout.num_nodes() * num_modelled_targets_ *
                                                   kUncertaintyLevelStride)),
       effort_(static_cast<std::size_t>(layout.num_nodes() * kEffortStride)),
       windows_(layout.windows()) {
+  for (int v = 0; v < layout.num_visits(); ++v) visit_nodes_.push_back(layout.visit_node(v));
   assign(scenario);
 }
 
@@ -66,7 +69,8 @@ void KernelParameters::assign(const Scenario& scenario) {
       static_cast<int>(scenario.targets.size()) != num_objective_targets_ ||
       scenario.objective.kind != objective_kind_ ||
       static_cast<int>(scenario.zones.size()) != num_zones_ ||
-      (scenario.recovery.has_value() && scenario.vessel.has_value()) != has_recovery_) {
+      (scenario.recovery.has_value() && scenario.vessel.has_value()) != has_recovery_ ||
+      scenario.required_visits.size() != visit_nodes_.size()) {
     throw std::invalid_argument("KernelParameters::assign: the scenario changed shape");
   }
   using generated::ExponentialDistance;
@@ -175,6 +179,16 @@ void KernelParameters::assign(const Scenario& scenario) {
             ZoneAtNode::kParamInverseRadiusSquared, scenario.vessel->north_at(mesh.time_s(j)),
             scenario.vessel->east_at(mesh.time_s(j)), scenario.recovery->radius_m);
       if (j != at_node) p[ZoneAtNode::kParamInverseRadiusSquared] = 0.0;
+    }
+  }
+  if (!visit_nodes_.empty()) {
+    for (std::size_t v = 0; v < visit_nodes_.size(); ++v) {
+      const Scenario::RequiredVisit& visit = scenario.required_visits[v];
+      const TargetMotion& target = beliefs[static_cast<std::size_t>(visit.target)];
+      const double t_s = mesh.time_s(visit_nodes_[v]);
+      place(&visit_[v * kZoneNodeStride], ZoneAtNode::kParamCentreNorth,
+            ZoneAtNode::kParamCentreEast, ZoneAtNode::kParamInverseRadiusSquared,
+            target.north_at(t_s), target.east_at(t_s), visit.radius_m);
     }
   }
   for (int j = 0; j <= num_segments_; ++j) {

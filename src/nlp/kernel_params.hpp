@@ -59,6 +59,8 @@ class KernelParameters {
     return &zone_midpoint_[(segment * num_zones_ + zone) * kZoneMidpointStride];
   }
   const double* recovery(int node) const { return &recovery_[node * kZoneNodeStride]; }
+  // Required visit v's circle about its target at the visit's node.
+  const double* visit(int visit) const { return &visit_[visit * kZoneNodeStride]; }
   const double* uncertainty_term(int node, int target) const {
     return &uncertainty_level_[(node * num_modelled_targets_ + target) * kUncertaintyLevelStride];
   }
@@ -87,6 +89,8 @@ class KernelParameters {
   std::vector<double> zone_node_;
   std::vector<double> zone_midpoint_;
   std::vector<double> recovery_;
+  std::vector<double> visit_;
+  std::vector<int> visit_nodes_;
   std::vector<double> uncertainty_level_;  // per node and target: W_T times the node's weight
   std::vector<double> effort_;
   std::vector<NodeWindow> windows_;

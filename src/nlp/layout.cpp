@@ -6,16 +6,20 @@
 namespace iceplan {
 
 Layout::Layout(int num_segments, int num_modelled_targets, int num_zones, bool recovery,
-               std::vector<NodeWindow> windows)
+               std::vector<NodeWindow> windows, std::vector<int> visit_nodes)
     : num_segments_(num_segments),
       num_modelled_targets_(num_modelled_targets),
       num_zones_(num_zones),
       recovery_(recovery),
-      windows_(std::move(windows)) {
+      windows_(std::move(windows)),
+      visit_nodes_(std::move(visit_nodes)) {
   if (num_segments <= 0) throw std::invalid_argument("Layout: num_segments must be > 0");
   if (num_modelled_targets < 0) throw std::invalid_argument("Layout: negative target count");
   if (num_zones < 0) throw std::invalid_argument("Layout: negative zone count");
   const int S = num_segments, K = num_modelled_targets;
+  for (const int node : visit_nodes_) {
+    if (node < 1 || node > S) throw std::invalid_argument("Layout: a visit beyond nodes 1..S");
+  }
   if (windows_.empty()) windows_.assign(static_cast<std::size_t>(K), NodeWindow{0, S});
   if (static_cast<int>(windows_.size()) != K) {
     throw std::invalid_argument("Layout: expected one window per modelled target");
@@ -104,6 +108,7 @@ int Layout::constraint_stage(int g_row) const {
     const auto after = std::upper_bound(segment_begin_.begin(), segment_begin_.end(), g_row);
     return static_cast<int>(after - segment_begin_.begin());  // segment + 1
   }
+  if (num_visits() > 0 && g_row >= visit_row(0)) return visit_node(g_row - visit_row(0));
   if (recovery_ && g_row >= recovery_row(1)) return g_row - recovery_row(1) + 1;
   const int zone_row = g_row - num_defects();
   // Node rows are numbered from node 1; a midpoint row of segment s touches node s + 1.

@@ -10,7 +10,8 @@
 // start, checked by the scenario loader), every zone at each segment's collocation point, and
 // a recovery row at nodes 1..S, of which the parameters make one binding (the node where the
 // flight is to end: S offline, earlier once an online flight's end is within the horizon) and
-// the others constant 0, so that the structure never changes during a flight.
+// the others constant 0, so that the structure never changes during a flight; and a visit row
+// for each required visit, at its own node (a target's circle, as a keep-in zone at one node).
 // This is the only place that does index arithmetic on z and g.
 #pragma once
 
@@ -57,9 +58,10 @@ class Layout {
   static constexpr int kAccel = input::kAccel;
   static constexpr int kBank = input::kBank;
 
-  // `windows`: one per modelled target, or empty for every target on every node.
+  // `windows`: one per modelled target, or empty for every target on every node. `visit_nodes`:
+  // the node (1..S) of each visit row.
   Layout(int num_segments, int num_modelled_targets, int num_zones = 0, bool recovery = false,
-         std::vector<NodeWindow> windows = {});
+         std::vector<NodeWindow> windows = {}, std::vector<int> visit_nodes = {});
 
   // The sizes of the NLP a scenario would give, in floating point so that a scenario too large
   // for int indices can be measured (and refused) before a Layout is made.
@@ -88,8 +90,10 @@ class Layout {
   int num_zones() const { return num_zones_; }
   bool has_recovery() const { return recovery_; }
   int num_defects() const { return segment_begin_.back(); }
+  int num_visits() const { return static_cast<int>(visit_nodes_.size()); }
+  int visit_node(int visit) const { return visit_nodes_[static_cast<unsigned>(visit)]; }
   int num_path_rows() const {
-    return 2 * num_segments_ * num_zones_ + (recovery_ ? num_segments_ : 0);
+    return 2 * num_segments_ * num_zones_ + (recovery_ ? num_segments_ : 0) + num_visits();
   }
   int num_constraints() const { return num_defects() + num_path_rows(); }
 
@@ -140,6 +144,9 @@ class Layout {
   int recovery_row(int node) const {  // node 1..S
     return num_defects() + 2 * num_segments_ * num_zones_ + node - 1;
   }
+  int visit_row(int visit) const {
+    return num_defects() + 2 * num_segments_ * num_zones_ + (recovery_ ? num_segments_ : 0) + visit;
+  }
 
   // Ipopt's user scaling (the scaled variable is scale * z): every entry of z by 1 / the size of
   // its quantity; every defect row of g by 1 / the size of the state it integrates (the defect
@@ -189,6 +196,7 @@ class Layout {
   int num_zones_;
   bool recovery_;
   std::vector<NodeWindow> windows_;
+  std::vector<int> visit_nodes_;
   bool full_ = true;
   std::vector<int> node_begin_;     // S + 2 entries: node j's first index in z; the last, |z|
   std::vector<int> segment_begin_;  // S + 1 entries: segment s's first defect row; the last, all

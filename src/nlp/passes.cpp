@@ -1,6 +1,7 @@
 // The offline solve in passes (iceplan/solve.hpp says which): the one place that re-solves.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -155,6 +156,38 @@ Solution with_flown_uncertainty(const Solution& best, const Scenario& current,
   return start;
 }
 
+// The routed targets (objective.observe_routed) that `plan` passes outside their footprint 1/k
+// less half the tolerance at every node, and that have no visit yet: each to be within 1/k less
+// the tolerance at the plan's node closest to it, so that the flight, within the tolerance of
+// the plan, observes it. The plan's own closest node keeps the time it chose.
+std::vector<Scenario::RequiredVisit> visits_needed(const Scenario& scenario, const Solution& plan) {
+  std::vector<Scenario::RequiredVisit> visits;
+  const std::vector<TargetMotion> beliefs = planner_targets(scenario);
+  const double tolerance_m = scenario.horizon.max_deviation_m;
+  for (const int t : scenario.observed_targets) {
+    const auto has_visit = [t](const Scenario::RequiredVisit& v) { return v.target == t; };
+    if (std::any_of(scenario.required_visits.begin(), scenario.required_visits.end(), has_visit))
+      continue;
+    const TargetMotion& target = beliefs[static_cast<std::size_t>(t)];
+    int closest = 1;
+    double closest_m = std::numeric_limits<double>::infinity();
+    for (int j = 1; j < plan.num_nodes(); ++j) {
+      const double t_s = plan.mesh.time_s(j);
+      const double d = std::hypot(plan.states(j, state::kNorth) - target.north_at(t_s),
+                                  plan.states(j, state::kEast) - target.east_at(t_s));
+      if (d < closest_m) {
+        closest_m = d;
+        closest = j;
+      }
+    }
+    const double footprint_m = 1.0 / target.uncertainty.k;
+    if (closest_m <= footprint_m - 0.5 * tolerance_m) continue;
+    visits.push_back(
+        {t, plan.mesh.time_s(closest), std::max(0.5 * footprint_m, footprint_m - tolerance_m)});
+  }
+  return visits;
+}
+
 // Pass 2 with solver.target_windows: the start (the route's, or the scenario's guess) made on the
 // full model, each target's window where that start brings the UAV near it, and the windowed NLP
 // solved from the start.
@@ -171,6 +204,9 @@ Solution solve_windowed(const Scenario& scenario, const SolveOptions& options, S
   const Mesh mesh = scenario.horizon.node_mesh();
   windowed = scenario;
   windowed.uncertainty_windows_s = spans_from_flight(scenario, mesh, states);
+  if (route && scenario.objective.observe_routed) {
+    for (const RouteVisit& visit : route->visits) windowed.observed_targets.push_back(visit.target);
+  }
   Planner planner(windowed, options);
   WarmStart start;
   const Eigen::MatrixXd inputs = full.inputs_of(guess);
@@ -224,12 +260,17 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     }
     const bool widen =
         !widening.targets.empty() && (split || window_only_passes < kMaxWindowOnlyPasses);
-    if (!split && !widen) {
+    const std::vector<Scenario::RequiredVisit> visits = visits_needed(current, best);
+    const bool visit =
+        !visits.empty() && (split || widen || window_only_passes < kMaxWindowOnlyPasses);
+    if (!split && !widen && !visit) {
       refinement.stop_reason = within ? "within_tolerance" : "max_passes";
       break;
     }
     Scenario next = current;
     if (widen) next.uncertainty_windows_s = widening.spans;
+    if (visit)
+      next.required_visits.insert(next.required_visits.end(), visits.begin(), visits.end());
     if (split) {
       next = on_mesh(next, best.mesh.split(refinement_pieces(best_errors, last.max_deviation_m,
                                                              refinement.tolerance_m, max_pieces)));
@@ -242,7 +283,10 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     Solution solved = resolve(next, current, start, options);
     std::vector<SegmentError> errors = segment_errors(next, solved);
     refinement.passes.push_back(mesh_pass(next, solved, errors));
-    refinement.passes.back().kind = split ? (widen ? "refined+windows" : "refined") : "windows";
+    std::string kind = split ? "refined" : "";
+    if (widen) kind += kind.empty() ? "windows" : "+windows";
+    if (visit) kind += kind.empty() ? "visits" : "+visits";
+    refinement.passes.back().kind = kind;
     refined_passes += split ? 1 : 0;
     window_only_passes += split ? 0 : 1;
     if (!solved.summary.solved) {

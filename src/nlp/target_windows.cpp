@@ -46,6 +46,15 @@ TimeSpan near_span(const TargetMotion& target, const Mesh& mesh, const Eigen::Ma
 
 }  // namespace
 
+double observation_bound(const UncertaintyModel& model, double first_s, double last_s,
+                         double top_speed_mps) {
+  // int b exp(-k sqrt(d^2 + V^2 t^2)) dt over a straight pass at d = 1/k is 2 K1(1) b / (k V).
+  constexpr double kBesselK1AtOne = 0.6019072301972346;
+  const double at_start = route::free_uncertainty(model, model.initial, first_s);
+  const double left = at_start * std::pow(route::pass_factor(model, top_speed_mps), kBesselK1AtOne);
+  return route::free_uncertainty(model, left, last_s - first_s);
+}
+
 std::vector<NodeWindow> node_windows(const Scenario& scenario) {
   if (scenario.uncertainty_windows_s.empty()) return {};
   const Mesh mesh = scenario.horizon.node_mesh();

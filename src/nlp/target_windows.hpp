@@ -23,6 +23,14 @@ inline constexpr double kWindowBetaTolerance = 1e-3;
 // that moves its passes a little stays inside it.
 inline constexpr double kWindowPadding_s = 10.0;
 
+// The largest uncertainty a target observed in its window [first_s, last_s] may have at the
+// window's end: what remains of its uncertainty at the window's start after a pass at the
+// sensor footprint 1/k at top_speed_mps (exp(-2 K1(1) b / (k V)), K1 the modified Bessel
+// function), plus all the growth of the window without observation. A pass within 1/k at any
+// speed up to top_speed_mps meets it; a flight that keeps away does not.
+double observation_bound(const UncertaintyModel& model, double first_s, double last_s,
+                         double top_speed_mps);
+
 // The windows as node ranges of the scenario's mesh, from scenario.uncertainty_windows_s (empty:
 // no windows, every target on every node).
 std::vector<NodeWindow> node_windows(const Scenario& scenario);

@@ -20,13 +20,20 @@ constexpr double kHeadingGain_per_s = 0.8;
 constexpr double kSpeedGain_per_s = 0.5;
 constexpr double kMinLoopSegments = 2.0;
 // The way home is started when the time left is this factor over the straight-line estimate
-// (and a turn), plus time to settle into the loiter over the vessel.
-constexpr double kHomeTimeFactor = 1.5;
+// (and a turn), plus time to settle into the loiter over the vessel. At 1.5 the start of f10
+// (scenarios/field/) turned home with three routed visits left, 2 km out; at 1.2 it flies them
+// and ends 2 m from the vessel (f03 34 m, f09 22 m, against 73 m and 97 m).
+constexpr double kHomeTimeFactor = 1.2;
 constexpr double kHomeSettle_s = 10.0;
 // The approach's Dubins path turns this much wider than the guidance's bank allows.
 constexpr double kApproachRadiusFactor = 1.5;
 // Halvings of the approach's final straight: to a millimetre over kilometres.
 constexpr int kApproachBisections = 24;
+// Beyond this many approach radii of path the approach is flown at up to the cruise speed: only
+// its last turns need the loiter's speed (at the loiter's speed throughout, a recovery 2 km away
+// made the approach due 200 s before the end, and f10's start left five visits unflown; at 4
+// radii a final turn was entered too fast, RouteStart.ComesHomeOnTheApproachHeading).
+constexpr double kApproachFastRadii = 8.0;
 // Keep-out circles are passed this much wider than their planning radius.
 constexpr double kZoneClearanceFactor = 1.3;
 // The fixed point of a segment: node j+1's input depends on the state it reaches.
@@ -173,7 +180,9 @@ class Guide {
     if (!recovering() || !scenario_.recovery->heading_rad) return false;
     Pose from;
     const double length_m = approach_path(x, t_s, 0.0, from).length_m();
-    return recovery_time_s() - t_s <= kHomeTimeFactor * length_m / speed_lo_ + kHomeSettle_s;
+    const double slow_m = std::min(length_m, kApproachFastRadii * approach_radius_m_);
+    const double needed_s = (length_m - slow_m) / cruise_speed() + slow_m / speed_lo_;
+    return recovery_time_s() - t_s <= kHomeTimeFactor * needed_s + kHomeSettle_s;
   }
 
   // Steer along the approach path (its heading a segment's flight further on), with the final
@@ -204,14 +213,22 @@ class Guide {
       const double wanted = pose_along(from, path, look_ahead_m).heading_rad;
       turn_rate = wrap_to_pi(wanted - x[state::kHeading]) * speed / look_ahead_m;
     }
-    // No faster than the speed whose turns the approach radius allows.
+    // Near the end no faster than the speed whose turns the approach radius allows.
+    const double top_speed =
+        path.length_m() > kApproachFastRadii * approach_radius_m_
+            ? speed_hi_
+            : std::min(speed_hi_, std::sqrt(kApproachRadiusFactor) * speed_lo_);
     const double aim_speed =
         std::clamp((path.length_m() + extra_m) / std::max(time_left_s, approach_margin_s_),
-                   speed_lo_, std::min(speed_hi_, std::sqrt(kApproachRadiusFactor) * speed_lo_));
+                   speed_lo_, top_speed);
     Input u;
     u.bank_rad = std::clamp(std::atan(speed * turn_rate / kGravity_mps2), bank_lo_, bank_hi_);
     u.accel_mps2 = std::clamp(speed_gain_ * (aim_speed - speed), accel_lo_, accel_hi_);
     return u;
+  }
+
+  double cruise_speed() const {
+    return std::clamp(route_.cruise_airspeed_mps, speed_lo_, speed_hi_);
   }
 
   bool recovering() const { return scenario_.recovery.has_value() && scenario_.vessel.has_value(); }

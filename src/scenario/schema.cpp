@@ -118,8 +118,8 @@ constexpr auto kGridKeys =
 // targets_from: FILE, or the map form with the property that names each feature.
 constexpr std::array<std::string_view, 2> kTargetsFromKeys = {"file", "name_property"};
 
-constexpr std::array<std::string_view, 5> kObjectiveKeys = {"kind", "weights", "exponential_k",
-                                                            "weights_by_kind", "min_bank_share"};
+constexpr std::array<std::string_view, 6> kObjectiveKeys = {
+    "kind", "weights", "exponential_k", "weights_by_kind", "min_bank_share", "observe_routed"};
 constexpr std::array<std::string_view, 3> kWeightKeys = {"target", "accel", "bank"};
 constexpr std::array<std::string_view, 11> kSolverKeys = {
     "hessian",        "linear_solver", "tol",
@@ -548,6 +548,9 @@ Scenario read_scenario(const Value& root, std::vector<std::string>* target_entri
   scenario.objective.min_bank_share =
       top["objective"].map(kObjectiveKeys)["min_bank_share"].number_or(
           scenario.initial_guess == InitialGuessKind::kRoute ? kFieldMinBankShare : 0.0);
+  scenario.objective.observe_routed =
+      top["objective"].map(kObjectiveKeys)["observe_routed"].boolean_or(scenario.initial_guess ==
+                                                                        InitialGuessKind::kRoute);
   scenario.output_dir = top["output"].text_or("out/" + scenario.name, "an output directory path");
   scenario.wind = read_wind(top["wind"]);
   scenario.planner = read_planner(top["planner"]);
