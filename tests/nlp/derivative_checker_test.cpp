@@ -28,6 +28,7 @@ struct Instance {
   ObjectiveKind kind;
   bool refined;  // segments of 0.5, 1.25, 0.75 and 1.5 s: node-weighted terms, per-segment T
   bool windowed = false;  // each target modelled on part of the horizon (solver.target_windows)
+  bool visits = false;    // required visits (objective.observe_routed): a visit row per target
 };
 
 class DerivativeCheckerTest : public ::testing::TestWithParam<Instance> {};
@@ -39,6 +40,7 @@ TEST_P(DerivativeCheckerTest, ReportsNoErrors) {
   Scenario s = testing::with_zones(testing::small_scenario(GetParam().kind, 4, 2));
   if (GetParam().refined) s.horizon.refined_node_times_s = {0.0, 0.5, 1.75, 2.5, 4.0};
   if (GetParam().windowed) s.uncertainty_windows_s = {{1.5, 4.0}, {0.0, 2.5}};
+  if (GetParam().visits) s.required_visits = {{0, 2.0, 15.0}, {1, 3.0, 10.0}};
   s.targets[0].north_m = 20.0, s.targets[0].east_m = 40.0;
   s.targets[1].north_m = 35.0, s.targets[1].east_m = 20.0;
   s.objective.weights = {1.0, 1.0, 1.0};
@@ -47,7 +49,8 @@ TEST_P(DerivativeCheckerTest, ReportsNoErrors) {
   const std::filesystem::path log =
       std::filesystem::temp_directory_path() /
       ("iceplan_derivative_checker_" + std::string(to_string(GetParam().kind)) +
-       (GetParam().refined ? "_refined" : "") + (GetParam().windowed ? "_windows" : "") + ".txt");
+       (GetParam().refined ? "_refined" : "") + (GetParam().windowed ? "_windows" : "") +
+       (GetParam().visits ? "_visits" : "") + ".txt");
   SolveOptions options;
   options.print_log = false;
   options.extra_ipopt_options = {{"derivative_test", std::string("second-order")},
@@ -83,11 +86,14 @@ INSTANTIATE_TEST_SUITE_P(EveryObjective, DerivativeCheckerTest,
                                            Instance{ObjectiveKind::kUncertainty, false},
                                            Instance{ObjectiveKind::kQuadratic, true},
                                            Instance{ObjectiveKind::kUncertainty, true},
-                                           Instance{ObjectiveKind::kUncertainty, false, true}),
+                                           Instance{ObjectiveKind::kUncertainty, false, true},
+                                           Instance{ObjectiveKind::kUncertainty, false, true,
+                                                    true}),
                          [](const ::testing::TestParamInfo<Instance>& param_info) {
                            return std::string(to_string(param_info.param.kind)) +
                                   (param_info.param.refined ? "_refined_mesh" : "") +
-                                  (param_info.param.windowed ? "_windows" : "");
+                                  (param_info.param.windowed ? "_windows" : "") +
+                                  (param_info.param.visits ? "_visits" : "");
                          });
 
 }  // namespace
