@@ -48,10 +48,10 @@ struct ExportPlan {
   // Per-node values besides the state, in file order: accel_mps2, bank_rad (inputs.csv),
   // U_<target> (uncertainty.csv), or whatever else flown.csv carries.
   std::vector<std::string> extra_columns;
-  std::vector<PlanNode> nodes;         // at least two
-  std::vector<SummaryTarget> targets;  // summary.json "targets"
-  std::optional<GeoReference> geo;     // summary.json "geo", when the scenario had a geo: section
-  std::vector<Zone> zones;             // summary.json "zones"; none in a plan without them
+  std::vector<PlanNode> nodes;      // at least two
+  std::vector<Target> targets;      // summary.json "targets"
+  std::optional<GeoReference> geo;  // summary.json "geo", when the scenario had a geo: section
+  std::vector<Zone> zones;          // summary.json "zones"; none in a plan without them
   std::optional<SummaryRecovery> recovery;  // where the vessel will be at the horizon's end
 };
 
@@ -94,7 +94,7 @@ struct MissionWaypoint {
 };
 
 struct MissionTarget {
-  SummaryTarget target;
+  Target target;
   GeoPoint position;            // at the first waypoint's time; height_m: origin_alt_m
   std::vector<GeoPoint> track;  // when it drifts: positions at the first and last node time
 };

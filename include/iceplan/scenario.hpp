@@ -59,6 +59,8 @@ struct Target {
   // has no observation rate for it (b = 0, planner_model) and the route leaves it out. The
   // simulated world has it all along.
   bool reported = true;
+
+  bool drifts() const { return drift_north_mps != 0.0 || drift_east_mps != 0.0; }
 };
 
 struct UavState {

@@ -44,13 +44,12 @@ struct SummaryStart {
   double heading_rad = 0.0;
 };
 
+// A target as the scenario had it (its name, position at t = 0 and drift: the scenario's
+// Target), with how the plan or the flight passed it. summary.json carries neither the target's
+// uncertainty model nor its exponential_k: read back, they are Target's defaults.
 struct SummaryTarget {
-  std::string name;
-  double north_m = 0.0;  // at t = 0
-  double east_m = 0.0;
-  std::optional<SummaryDegrees> degrees;
-  double drift_north_mps = 0.0;  // 0 when absent
-  double drift_east_mps = 0.0;
+  Target target;                          // drifts 0 when absent
+  std::optional<SummaryDegrees> degrees;  // at t = 0
   std::optional<double> min_distance_m;
   std::optional<double> min_distance_t_s;
   std::optional<long long> overflights;
@@ -59,8 +58,6 @@ struct SummaryTarget {
   std::optional<double> flown_min_distance_m;
   std::optional<double> sensor_footprint_m;  // 1/k
   std::optional<bool> observed;              // flown_min_distance_m <= 1/k
-
-  bool drifts() const { return drift_north_mps != 0.0 || drift_east_mps != 0.0; }
 };
 
 // A circle zone as the scenario had it (its kind, centre and drift: the scenario's Zone), with

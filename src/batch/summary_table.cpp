@@ -113,16 +113,16 @@ std::map<std::string, std::string> row_cells(const LoadedRun& run) {
   bool distances = !s.targets.empty();
   bool uncertainties = !s.targets.empty();
   for (const SummaryTarget& t : s.targets) {
+    const std::string& name = t.target.name;
     const long long passes = t.overflights.value_or(0);
-    cells[schema::target_metric_column(t.name, column::kTargetMinDistance_m)] =
+    cells[schema::target_metric_column(name, column::kTargetMinDistance_m)] =
         number_cell(t.min_distance_m);
-    cells[schema::target_metric_column(t.name, column::kTargetMinDistanceTime_s)] =
+    cells[schema::target_metric_column(name, column::kTargetMinDistanceTime_s)] =
         number_cell(t.min_distance_t_s);
-    cells[schema::target_metric_column(t.name, column::kTargetOverflights)] =
-        std::to_string(passes);
-    cells[schema::target_metric_column(t.name, column::kTargetUncertaintyIntegral_s)] =
+    cells[schema::target_metric_column(name, column::kTargetOverflights)] = std::to_string(passes);
+    cells[schema::target_metric_column(name, column::kTargetUncertaintyIntegral_s)] =
         number_cell(t.uncertainty_integral);
-    cells[schema::target_metric_column(t.name, column::kTargetUncertaintyFinal)] =
+    cells[schema::target_metric_column(name, column::kTargetUncertaintyFinal)] =
         number_cell(t.uncertainty_final);
     overflights += passes;
     if (passes > 0) ++overflown;

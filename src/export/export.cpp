@@ -139,7 +139,7 @@ GeoMission make_geo_mission(const ExportPlan& plan, const GeoReference& geo,
   }
   const double t_first_s = plan.nodes.front().t_s;
   const double t_last_s = plan.nodes.back().t_s;
-  for (const SummaryTarget& target : plan.targets) {
+  for (const Target& target : plan.targets) {
     auto at = [&](double t_s) {
       return horizontal_position(geo, target.north_m + target.drift_north_mps * t_s,
                                  target.east_m + target.drift_east_mps * t_s, geo.origin_alt_m);
@@ -319,7 +319,7 @@ std::string geojson_text(const GeoMission& mission, const MissionOptions& option
         {{"type", "Point"}, {"coordinates", geojson_position(waypoint.position)}}, properties));
   }
   for (const MissionTarget& placed : mission.targets) {
-    const SummaryTarget& target = placed.target;
+    const Target& target = placed.target;
     features.push_back(
         geojson_feature({{"type", "Point"}, {"coordinates", geojson_position(placed.position)}},
                         {{"kind", "target"},

@@ -203,7 +203,7 @@ void require_same_nodes(const NumberTable& sibling, const NumberTable& waypoints
 // recovery point.
 void add_summary(const SummaryFile& summary, ExportPlan& plan) {
   plan.scenario = summary.scenario.value_or(fs::path(plan.directory).filename().string());
-  plan.targets = summary.targets;
+  for (const SummaryTarget& t : summary.targets) plan.targets.push_back(t.target);
   plan.geo = summary.geo;
   for (const SummaryZone& z : summary.zones) plan.zones.push_back(z.zone);
   plan.recovery = summary.recovery;

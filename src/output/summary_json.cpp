@@ -54,12 +54,10 @@ SummaryFile shared_summary(const Scenario& scenario, const SummaryYardstick& yar
   for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
     const Target& target = scenario.targets[t];
     const TargetReport& r = yardstick.targets[t];
-    s.targets.push_back({target.name, target.north_m, target.east_m,
-                         degrees_of(scenario.geo, target.north_m, target.east_m),
-                         target.drift_north_mps, target.drift_east_mps, r.min_distance_m,
-                         r.min_distance_t_s, r.overflights, r.uncertainty_integral,
-                         r.uncertainty_final, r.flown_min_distance_m, r.sensor_footprint_m,
-                         r.observed});
+    s.targets.push_back({target, degrees_of(scenario.geo, target.north_m, target.east_m),
+                         r.min_distance_m, r.min_distance_t_s, r.overflights,
+                         r.uncertainty_integral, r.uncertainty_final, r.flown_min_distance_m,
+                         r.sensor_footprint_m, r.observed});
   }
   const FieldCounts counts = field_counts(yardstick.targets);
   SummaryFieldCounts& field = s.field.emplace();
@@ -199,11 +197,12 @@ void put_degrees(json& object, const std::optional<SummaryDegrees>& degrees, con
 
 json target_json(const SummaryTarget& t) {
   namespace k = key::target;
-  json entry = {{k::kName, t.name},
-                {k::kNorth_m, t.north_m},
-                {k::kEast_m, t.east_m},
-                {k::kDriftNorth_mps, t.drift_north_mps},
-                {k::kDriftEast_mps, t.drift_east_mps},
+  const Target& target = t.target;
+  json entry = {{k::kName, target.name},
+                {k::kNorth_m, target.north_m},
+                {k::kEast_m, target.east_m},
+                {k::kDriftNorth_mps, target.drift_north_mps},
+                {k::kDriftEast_mps, target.drift_east_mps},
                 {k::kMinDistance_m, or_null(t.min_distance_m)},
                 {k::kMinDistanceTime_s, or_null(t.min_distance_t_s)},
                 {k::kOverflights, or_null(t.overflights)},
@@ -698,12 +697,13 @@ SummaryTarget read_target(const SummaryReader& in, const nlohmann::json& entry,
     throw in.error(where, "expected an object with a name");
   }
   SummaryTarget t;
-  t.name = name->get<std::string>();
-  t.north_m = in.required_number(entry, k::kNorth_m, where);
-  t.east_m = in.required_number(entry, k::kEast_m, where);
+  Target& target = t.target;
+  target.name = name->get<std::string>();
+  target.north_m = in.required_number(entry, k::kNorth_m, where);
+  target.east_m = in.required_number(entry, k::kEast_m, where);
   t.degrees = read_degrees(in, entry, where, k::kLat_deg, k::kLon_deg);
-  t.drift_north_mps = in.number(entry, k::kDriftNorth_mps, where).value_or(0.0);
-  t.drift_east_mps = in.number(entry, k::kDriftEast_mps, where).value_or(0.0);
+  target.drift_north_mps = in.number(entry, k::kDriftNorth_mps, where).value_or(0.0);
+  target.drift_east_mps = in.number(entry, k::kDriftEast_mps, where).value_or(0.0);
   t.min_distance_m = in.number(entry, k::kMinDistance_m, where);
   t.min_distance_t_s = in.number(entry, k::kMinDistanceTime_s, where);
   t.overflights = in.integer(entry, k::kOverflights, where);

@@ -80,11 +80,12 @@ TEST(SummaryJson, WhatSolveWritesReadsBackTyped) {
   EXPECT_EQ(s.bank_effort_rad2, 0.5);
   EXPECT_EQ(s.path_length_m, 300.0);
   ASSERT_EQ(s.targets.size(), 2u);
-  EXPECT_EQ(s.targets[1].name, scenario.targets[1].name);
-  EXPECT_EQ(s.targets[1].north_m, scenario.targets[1].north_m);
-  EXPECT_EQ(s.targets[1].east_m, scenario.targets[1].east_m);
-  EXPECT_EQ(s.targets[1].drift_north_mps, 0.5);
-  EXPECT_EQ(s.targets[1].drift_east_mps, 0.0);
+  EXPECT_EQ(s.targets[1].target.name, scenario.targets[1].name);
+  EXPECT_EQ(s.targets[1].target.north_m, scenario.targets[1].north_m);
+  EXPECT_EQ(s.targets[1].target.east_m, scenario.targets[1].east_m);
+  EXPECT_EQ(s.targets[1].target.drift_north_mps, 0.5);
+  EXPECT_EQ(s.targets[1].target.drift_east_mps, 0.0);
+  EXPECT_TRUE(s.targets[1].target.drifts());
   EXPECT_EQ(s.targets[0].min_distance_m, 1.5);
   EXPECT_EQ(s.targets[0].min_distance_t_s, 4.0);
   EXPECT_EQ(s.targets[0].overflights, 2);
@@ -142,7 +143,7 @@ recovery: {radius_m: 30.0}
 
   const SummaryFile back = read_summary(write_summary("in_degrees", j.dump(2)));
   ASSERT_EQ(back.targets.size(), 1u);
-  EXPECT_EQ(back.targets[0].north_m, scenario.targets[0].north_m);
+  EXPECT_EQ(back.targets[0].target.north_m, scenario.targets[0].north_m);
 
   // Without geo: metres only.
   Scenario local = scenario;
@@ -261,7 +262,8 @@ TEST(SummaryJson, AbsentKeysAreEmptyAndDefaultsApply) {
   EXPECT_FALSE(s.status.has_value());
   EXPECT_FALSE(s.iterations.has_value());
   ASSERT_EQ(s.targets.size(), 1u);
-  EXPECT_EQ(s.targets[0].drift_east_mps, 0.0);
+  EXPECT_EQ(s.targets[0].target.drift_east_mps, 0.0);
+  EXPECT_FALSE(s.targets[0].target.drifts());
   EXPECT_FALSE(s.targets[0].overflights.has_value());
   ASSERT_TRUE(s.geo.has_value());
   EXPECT_EQ(s.geo->altitude_m, GeoReference{}.altitude_m);
