@@ -82,17 +82,19 @@ struct SummaryVessel {
   double course_rad = 0.0;
 };
 
+// The recovery as the scenario asked for it (its radius and approach heading: the scenario's
+// Recovery), with where the plan or the flight ended against it.
 struct SummaryRecovery {
-  double radius_m = 0.0;  // > 0
+  // radius_m > 0. heading_tolerance_rad is written only beside heading_rad (Recovery's default
+  // when absent); within_s, the online planner's, is not written.
+  Recovery recovery;
   std::optional<bool> at_end;
   double north_m = 0.0;  // the recovery point: the vessel at the end of the horizon
   double east_m = 0.0;
   std::optional<SummaryDegrees> degrees;
   std::optional<double> final_distance_m;
-  // When the scenario asks for an approach heading (heading_rad): the heading, its tolerance
-  // and the final heading's error.
-  std::optional<double> heading_rad;
-  std::optional<double> heading_tolerance_rad;
+  // When the scenario asks for an approach heading (recovery.heading_rad): the final heading's
+  // error.
   std::optional<double> final_heading_error_rad;
 };
 

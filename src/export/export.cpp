@@ -361,13 +361,14 @@ std::string geojson_text(const GeoMission& mission, const MissionOptions& option
                          {"vertices", placed.outline.size() - 1}}));
   }
   if (mission.recovery) {
-    const MissionRecovery& recovery = *mission.recovery;
+    const MissionRecovery& placed = *mission.recovery;
+    const SummaryRecovery& recovery = placed.recovery;
     features.push_back(
-        geojson_feature({{"type", "Point"}, {"coordinates", geojson_position(recovery.position)}},
+        geojson_feature({{"type", "Point"}, {"coordinates", geojson_position(placed.position)}},
                         {{"kind", "recovery"},
-                         {"t_s", recovery.t_s},
-                         {"north_m", recovery.recovery.north_m},
-                         {"east_m", recovery.recovery.east_m},
+                         {"t_s", placed.t_s},
+                         {"north_m", recovery.north_m},
+                         {"east_m", recovery.east_m},
                          {"radius_m", recovery.recovery.radius_m}}));
   }
   // Names come from the plan's files (column headers, the directory's name when summary.json
@@ -489,7 +490,7 @@ std::string kml_text(const GeoMission& mission, const MissionOptions& options) {
         "    <Placemark><name>recovery</name>{}<description>the vessel at t = {} s, recovery "
         "radius {} m</description><Point><coordinates>{}</coordinates></Point></Placemark>\n",
         kml_kind("recovery"), format_number(mission.recovery->t_s),
-        format_number(mission.recovery->recovery.radius_m),
+        format_number(mission.recovery->recovery.recovery.radius_m),
         kml_coordinate(mission.recovery->position, false));
   }
   kml += "  </Folder>\n</Document>\n</kml>\n";

@@ -86,15 +86,13 @@ SummaryFile shared_summary(const Scenario& scenario, const SummaryYardstick& yar
   }
   if (scenario.recovery && scenario.vessel) {
     SummaryRecovery& r = s.recovery.emplace();
-    r.radius_m = scenario.recovery->radius_m;
+    r.recovery = *scenario.recovery;
     r.at_end = true;
     r.north_m = scenario.vessel->north_at(yardstick.end_time_s);
     r.east_m = scenario.vessel->east_at(yardstick.end_time_s);
     r.degrees = degrees_of(scenario.geo, r.north_m, r.east_m);
     r.final_distance_m = yardstick.final_vessel_distance_m;
     if (scenario.recovery->heading_rad) {
-      r.heading_rad = *scenario.recovery->heading_rad;
-      r.heading_tolerance_rad = scenario.recovery->heading_tolerance_rad;
       r.final_heading_error_rad = yardstick.final_heading_error_rad;
     }
   }
@@ -252,15 +250,16 @@ json field_json(const SummaryFieldCounts& f) {
 
 json recovery_json(const SummaryRecovery& r) {
   namespace k = key::recovery;
-  json j = {{k::kRadius_m, r.radius_m},
+  const Recovery& recovery = r.recovery;
+  json j = {{k::kRadius_m, recovery.radius_m},
             {k::kAtEnd, or_null(r.at_end)},
             {k::kNorth_m, r.north_m},
             {k::kEast_m, r.east_m},
             {k::kFinalDistance_m, or_null(r.final_distance_m)}};
   put_degrees(j, r.degrees, k::kLat_deg, k::kLon_deg);
-  if (r.heading_rad) {
-    j[k::kHeading_rad] = *r.heading_rad;
-    j[k::kHeadingTolerance_rad] = or_null(r.heading_tolerance_rad);
+  if (recovery.heading_rad) {
+    j[k::kHeading_rad] = *recovery.heading_rad;
+    j[k::kHeadingTolerance_rad] = recovery.heading_tolerance_rad;
     j[k::kFinalHeadingError_rad] = or_null(r.final_heading_error_rad);
   }
   return j;
@@ -805,15 +804,19 @@ SummaryRecovery read_recovery(const SummaryReader& in, const nlohmann::json& obj
   const std::string where = key::kRecovery;
   if (!object.is_object()) throw in.error(where, "expected an object, got " + object.dump());
   SummaryRecovery r;
-  r.radius_m =
+  Recovery& recovery = r.recovery;
+  recovery.radius_m =
       in.required_number_where(object, k::kRadius_m, where, is_positive, "a radius in metres > 0");
   r.at_end = in.flag(object, k::kAtEnd, where);
   r.north_m = in.required_number(object, k::kNorth_m, where);
   r.east_m = in.required_number(object, k::kEast_m, where);
   r.degrees = read_degrees(in, object, where, k::kLat_deg, k::kLon_deg);
   r.final_distance_m = in.number(object, k::kFinalDistance_m, where);
-  r.heading_rad = in.number(object, k::kHeading_rad, where);
-  r.heading_tolerance_rad = in.number(object, k::kHeadingTolerance_rad, where);
+  recovery.heading_rad = in.number(object, k::kHeading_rad, where);
+  // Absent: Recovery's default. Null (a NaN when written) reads as NaN, which writes back null.
+  if (object.contains(k::kHeadingTolerance_rad)) {
+    recovery.heading_tolerance_rad = in.plain_number(object, k::kHeadingTolerance_rad, where);
+  }
   r.final_heading_error_rad = in.number(object, k::kFinalHeadingError_rad, where);
   return r;
 }

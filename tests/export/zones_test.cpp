@@ -57,7 +57,7 @@ TEST(ExportZones, PlanDirectoryReadsZonesAndRecoveryFromSummary) {
   ASSERT_TRUE(plan.recovery.has_value());
   EXPECT_EQ(plan.recovery->north_m, 120.0);
   EXPECT_EQ(plan.recovery->east_m, 30.0);
-  EXPECT_EQ(plan.recovery->radius_m, 50.0);
+  EXPECT_EQ(plan.recovery->recovery.radius_m, 50.0);
 
   const ExportPlan old = read_plan_directory(kOfflinePlanDir.string());
   EXPECT_TRUE(old.zones.empty()) << "a plan from before zones has none";

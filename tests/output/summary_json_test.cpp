@@ -365,7 +365,8 @@ TEST(SummaryJson, ZonesVesselAndRecoveryReadBackTyped) {
   EXPECT_EQ(s.vessel->speed_mps, 2.06);
   EXPECT_EQ(s.vessel->course_rad, 0.245);
   ASSERT_TRUE(s.recovery.has_value());
-  EXPECT_EQ(s.recovery->radius_m, 50.0);
+  EXPECT_EQ(s.recovery->recovery.radius_m, 50.0);
+  EXPECT_FALSE(s.recovery->recovery.heading_rad.has_value());
   EXPECT_EQ(s.recovery->at_end, true);
   EXPECT_EQ(s.recovery->north_m, 120.0);
   EXPECT_EQ(s.recovery->east_m, 30.0);
@@ -376,6 +377,30 @@ TEST(SummaryJson, ZonesVesselAndRecoveryReadBackTyped) {
   EXPECT_TRUE(old.zones.empty());
   EXPECT_FALSE(old.vessel.has_value());
   EXPECT_FALSE(old.recovery.has_value());
+}
+
+// The approach heading reads back into the scenario's Recovery; its tolerance is written only
+// beside it, and a file without the tolerance has Recovery's default.
+TEST(SummaryJson, RecoveryHeadingReadsBackIntoTheScenariosRecovery) {
+  const SummaryFile s = read_summary(write_summary("heading", R"({"recovery": {
+      "radius_m": 50.0, "north_m": 1.0, "east_m": 2.0, "heading_rad": 3.0,
+      "heading_tolerance_rad": 0.2, "final_heading_error_rad": 0.05}})"));
+  ASSERT_TRUE(s.recovery.has_value());
+  EXPECT_EQ(s.recovery->recovery.heading_rad, 3.0);
+  EXPECT_EQ(s.recovery->recovery.heading_tolerance_rad, 0.2);
+  EXPECT_EQ(s.recovery->final_heading_error_rad, 0.05);
+
+  const SummaryFile untold = read_summary(write_summary("heading_alone", R"({"recovery": {
+      "radius_m": 50.0, "north_m": 1.0, "east_m": 2.0, "heading_rad": 3.0}})"));
+  ASSERT_TRUE(untold.recovery.has_value());
+  EXPECT_EQ(untold.recovery->recovery.heading_tolerance_rad, Recovery{}.heading_tolerance_rad);
+
+  SummaryFile any_heading = s;
+  any_heading.recovery->recovery.heading_rad.reset();
+  const nlohmann::json written = to_json(any_heading).at("recovery");
+  EXPECT_FALSE(written.contains("heading_rad"));
+  EXPECT_FALSE(written.contains("heading_tolerance_rad"));
+  EXPECT_FALSE(written.contains("final_heading_error_rad"));
 }
 
 TEST(SummaryJson, MalformedZonesNameTheZoneAndTheKey) {
