@@ -203,7 +203,7 @@ std::vector<std::string> export_warnings(const GeoMission& mission, ExportFormat
 // iceplan's own (one without OutputDirectory's marker, e.g. a copy of a plan's files).
 inline constexpr const char* kExportRecordFile = ".iceplan-exports";
 
-struct MissionFileTarget {
+struct MissionFileDestination {
   std::string plan_directory;
   std::string output;  // -o FILE; "" for plan_directory/mission.<ext>
   ExportFormat format = ExportFormat::kQgcPlan;
@@ -214,10 +214,10 @@ struct MissionFileTarget {
 // path is a symbolic link or not a regular file, or holds a file iceplan may not replace: an
 // existing -o FILE, or a mission.<ext> in a directory that is not iceplan's and whose record
 // does not name it (both allowed with --force).
-std::string checked_mission_path(const MissionFileTarget& target);
+std::string checked_mission_path(const MissionFileDestination& destination);
 
-// Writes `text` atomically to checked_mission_path(target) and, in a plan directory that is
+// Writes `text` atomically to checked_mission_path(destination) and, in a plan directory that is
 // not iceplan's, records the default mission file as iceplan's. Returns the path written.
-std::string write_mission_file(const MissionFileTarget& target, const std::string& text);
+std::string write_mission_file(const MissionFileDestination& destination, const std::string& text);
 
 }  // namespace iceplan

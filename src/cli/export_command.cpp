@@ -100,14 +100,15 @@ Command add_export_command(CLI::App& app) {
             options.max_items = static_cast<std::size_t>(args->max_items);
             validate_mission_options(options);
 
-            const MissionFileTarget target{args->directory, args->output, format, args->force};
-            checked_mission_path(target);  // a file in the way is bad input before any work
+            const MissionFileDestination destination{args->directory, args->output, format,
+                                                     args->force};
+            checked_mission_path(destination);  // a file in the way is bad input before any work
             require_complete_output(args->directory);
             const ExportPlan plan = read_plan_directory(args->directory);
             const GeoReference geo = resolve_geo_reference(plan, override_geo);
             const GeoMission mission = make_geo_mission(plan, geo, thinning);
             const std::string path =
-                write_mission_file(target, export_text(mission, format, options));
+                write_mission_file(destination, export_text(mission, format, options));
             for (const std::string& warning : export_warnings(mission, format, options)) {
               fmt::print(stderr, "iceplan: warning: {}\n", warning);
             }

@@ -48,15 +48,15 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 
 }  // namespace
 
-std::string checked_mission_path(const MissionFileTarget& target) {
-  const fs::path directory(target.plan_directory);
-  const bool default_path = target.output.empty();
-  const std::string name = default_export_file_name(target.format);
-  const std::string path = default_path ? (directory / name).string() : target.output;
+std::string checked_mission_path(const MissionFileDestination& destination) {
+  const fs::path directory(destination.plan_directory);
+  const bool default_path = destination.output.empty();
+  const std::string name = default_export_file_name(destination.format);
+  const std::string path = default_path ? (directory / name).string() : destination.output;
   require_replaceable(path);
   if (default_path) require_replaceable(directory / kExportRecordFile);
   std::error_code ec;
-  if (target.force || !fs::exists(fs::symlink_status(path, ec))) return path;
+  if (destination.force || !fs::exists(fs::symlink_status(path, ec))) return path;
   if (!default_path) {
     throw InputError(path +
                      ": exists, and iceplan does not replace a file it may not have written; "
@@ -67,18 +67,19 @@ std::string checked_mission_path(const MissionFileTarget& target) {
     return path;
   }
   throw InputError(path + ": exists, and iceplan may not have written it ('" +
-                   target.plan_directory + "' has no " + OutputDirectory::kMarker + " and its " +
-                   kExportRecordFile + " does not name the file); choose -o FILE or pass --force");
+                   destination.plan_directory + "' has no " + OutputDirectory::kMarker +
+                   " and its " + kExportRecordFile +
+                   " does not name the file); choose -o FILE or pass --force");
 }
 
-std::string write_mission_file(const MissionFileTarget& target, const std::string& text) {
-  const std::string path = checked_mission_path(target);
+std::string write_mission_file(const MissionFileDestination& destination, const std::string& text) {
+  const std::string path = checked_mission_path(destination);
   write_file_atomically(path, text);
-  const fs::path directory(target.plan_directory);
-  if (target.output.empty() && !directory_is_iceplans(directory)) {
+  const fs::path directory(destination.plan_directory);
+  if (destination.output.empty() && !directory_is_iceplans(directory)) {
     const fs::path record = directory / kExportRecordFile;
     std::vector<std::string> names = recorded_exports(record);
-    const std::string name = default_export_file_name(target.format);
+    const std::string name = default_export_file_name(destination.format);
     if (!contains(names, name)) {
       names.push_back(name);
       std::string lines;
