@@ -139,7 +139,7 @@ GeoMission make_geo_mission(const ExportPlan& plan, const GeoReference& geo,
   }
   const double t_first_s = plan.nodes.front().t_s;
   const double t_last_s = plan.nodes.back().t_s;
-  for (const SummaryTarget& target : plan.targets) {
+  for (const Target& target : plan.targets) {
     auto at = [&](double t_s) {
       return horizontal_position(geo, target.north_m + target.drift_north_mps * t_s,
                                  target.east_m + target.drift_east_mps * t_s, geo.origin_alt_m);
@@ -319,7 +319,7 @@ std::string geojson_text(const GeoMission& mission, const MissionOptions& option
         {{"type", "Point"}, {"coordinates", geojson_position(waypoint.position)}}, properties));
   }
   for (const MissionTarget& placed : mission.targets) {
-    const SummaryTarget& target = placed.target;
+    const Target& target = placed.target;
     features.push_back(
         geojson_feature({{"type", "Point"}, {"coordinates", geojson_position(placed.position)}},
                         {{"kind", "target"},
@@ -361,13 +361,14 @@ std::string geojson_text(const GeoMission& mission, const MissionOptions& option
                          {"vertices", placed.outline.size() - 1}}));
   }
   if (mission.recovery) {
-    const MissionRecovery& recovery = *mission.recovery;
+    const MissionRecovery& placed = *mission.recovery;
+    const SummaryRecovery& recovery = placed.recovery;
     features.push_back(
-        geojson_feature({{"type", "Point"}, {"coordinates", geojson_position(recovery.position)}},
+        geojson_feature({{"type", "Point"}, {"coordinates", geojson_position(placed.position)}},
                         {{"kind", "recovery"},
-                         {"t_s", recovery.t_s},
-                         {"north_m", recovery.recovery.north_m},
-                         {"east_m", recovery.recovery.east_m},
+                         {"t_s", placed.t_s},
+                         {"north_m", recovery.north_m},
+                         {"east_m", recovery.east_m},
                          {"radius_m", recovery.recovery.radius_m}}));
   }
   // Names come from the plan's files (column headers, the directory's name when summary.json
@@ -489,7 +490,7 @@ std::string kml_text(const GeoMission& mission, const MissionOptions& options) {
         "    <Placemark><name>recovery</name>{}<description>the vessel at t = {} s, recovery "
         "radius {} m</description><Point><coordinates>{}</coordinates></Point></Placemark>\n",
         kml_kind("recovery"), format_number(mission.recovery->t_s),
-        format_number(mission.recovery->recovery.radius_m),
+        format_number(mission.recovery->recovery.recovery.radius_m),
         kml_coordinate(mission.recovery->position, false));
   }
   kml += "  </Folder>\n</Document>\n</kml>\n";

@@ -54,12 +54,10 @@ SummaryFile shared_summary(const Scenario& scenario, const SummaryYardstick& yar
   for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
     const Target& target = scenario.targets[t];
     const TargetReport& r = yardstick.targets[t];
-    s.targets.push_back({target.name, target.north_m, target.east_m,
-                         degrees_of(scenario.geo, target.north_m, target.east_m),
-                         target.drift_north_mps, target.drift_east_mps, r.min_distance_m,
-                         r.min_distance_t_s, r.overflights, r.uncertainty_integral,
-                         r.uncertainty_final, r.flown_min_distance_m, r.sensor_footprint_m,
-                         r.observed});
+    s.targets.push_back({target, degrees_of(scenario.geo, target.north_m, target.east_m),
+                         r.min_distance_m, r.min_distance_t_s, r.overflights,
+                         r.uncertainty_integral, r.uncertainty_final, r.flown_min_distance_m,
+                         r.sensor_footprint_m, r.observed});
   }
   const FieldCounts counts = field_counts(yardstick.targets);
   SummaryFieldCounts& field = s.field.emplace();
@@ -88,15 +86,13 @@ SummaryFile shared_summary(const Scenario& scenario, const SummaryYardstick& yar
   }
   if (scenario.recovery && scenario.vessel) {
     SummaryRecovery& r = s.recovery.emplace();
-    r.radius_m = scenario.recovery->radius_m;
+    r.recovery = *scenario.recovery;
     r.at_end = true;
     r.north_m = scenario.vessel->north_at(yardstick.end_time_s);
     r.east_m = scenario.vessel->east_at(yardstick.end_time_s);
     r.degrees = degrees_of(scenario.geo, r.north_m, r.east_m);
     r.final_distance_m = yardstick.final_vessel_distance_m;
     if (scenario.recovery->heading_rad) {
-      r.heading_rad = *scenario.recovery->heading_rad;
-      r.heading_tolerance_rad = scenario.recovery->heading_tolerance_rad;
       r.final_heading_error_rad = yardstick.final_heading_error_rad;
     }
   }
@@ -199,11 +195,12 @@ void put_degrees(json& object, const std::optional<SummaryDegrees>& degrees, con
 
 json target_json(const SummaryTarget& t) {
   namespace k = key::target;
-  json entry = {{k::kName, t.name},
-                {k::kNorth_m, t.north_m},
-                {k::kEast_m, t.east_m},
-                {k::kDriftNorth_mps, t.drift_north_mps},
-                {k::kDriftEast_mps, t.drift_east_mps},
+  const Target& target = t.target;
+  json entry = {{k::kName, target.name},
+                {k::kNorth_m, target.north_m},
+                {k::kEast_m, target.east_m},
+                {k::kDriftNorth_mps, target.drift_north_mps},
+                {k::kDriftEast_mps, target.drift_east_mps},
                 {k::kMinDistance_m, or_null(t.min_distance_m)},
                 {k::kMinDistanceTime_s, or_null(t.min_distance_t_s)},
                 {k::kOverflights, or_null(t.overflights)},
@@ -253,15 +250,16 @@ json field_json(const SummaryFieldCounts& f) {
 
 json recovery_json(const SummaryRecovery& r) {
   namespace k = key::recovery;
-  json j = {{k::kRadius_m, r.radius_m},
+  const Recovery& recovery = r.recovery;
+  json j = {{k::kRadius_m, recovery.radius_m},
             {k::kAtEnd, or_null(r.at_end)},
             {k::kNorth_m, r.north_m},
             {k::kEast_m, r.east_m},
             {k::kFinalDistance_m, or_null(r.final_distance_m)}};
   put_degrees(j, r.degrees, k::kLat_deg, k::kLon_deg);
-  if (r.heading_rad) {
-    j[k::kHeading_rad] = *r.heading_rad;
-    j[k::kHeadingTolerance_rad] = or_null(r.heading_tolerance_rad);
+  if (recovery.heading_rad) {
+    j[k::kHeading_rad] = *recovery.heading_rad;
+    j[k::kHeadingTolerance_rad] = recovery.heading_tolerance_rad;
     j[k::kFinalHeadingError_rad] = or_null(r.final_heading_error_rad);
   }
   return j;
@@ -698,12 +696,13 @@ SummaryTarget read_target(const SummaryReader& in, const nlohmann::json& entry,
     throw in.error(where, "expected an object with a name");
   }
   SummaryTarget t;
-  t.name = name->get<std::string>();
-  t.north_m = in.required_number(entry, k::kNorth_m, where);
-  t.east_m = in.required_number(entry, k::kEast_m, where);
+  Target& target = t.target;
+  target.name = name->get<std::string>();
+  target.north_m = in.required_number(entry, k::kNorth_m, where);
+  target.east_m = in.required_number(entry, k::kEast_m, where);
   t.degrees = read_degrees(in, entry, where, k::kLat_deg, k::kLon_deg);
-  t.drift_north_mps = in.number(entry, k::kDriftNorth_mps, where).value_or(0.0);
-  t.drift_east_mps = in.number(entry, k::kDriftEast_mps, where).value_or(0.0);
+  target.drift_north_mps = in.number(entry, k::kDriftNorth_mps, where).value_or(0.0);
+  target.drift_east_mps = in.number(entry, k::kDriftEast_mps, where).value_or(0.0);
   t.min_distance_m = in.number(entry, k::kMinDistance_m, where);
   t.min_distance_t_s = in.number(entry, k::kMinDistanceTime_s, where);
   t.overflights = in.integer(entry, k::kOverflights, where);
@@ -805,15 +804,19 @@ SummaryRecovery read_recovery(const SummaryReader& in, const nlohmann::json& obj
   const std::string where = key::kRecovery;
   if (!object.is_object()) throw in.error(where, "expected an object, got " + object.dump());
   SummaryRecovery r;
-  r.radius_m =
+  Recovery& recovery = r.recovery;
+  recovery.radius_m =
       in.required_number_where(object, k::kRadius_m, where, is_positive, "a radius in metres > 0");
   r.at_end = in.flag(object, k::kAtEnd, where);
   r.north_m = in.required_number(object, k::kNorth_m, where);
   r.east_m = in.required_number(object, k::kEast_m, where);
   r.degrees = read_degrees(in, object, where, k::kLat_deg, k::kLon_deg);
   r.final_distance_m = in.number(object, k::kFinalDistance_m, where);
-  r.heading_rad = in.number(object, k::kHeading_rad, where);
-  r.heading_tolerance_rad = in.number(object, k::kHeadingTolerance_rad, where);
+  recovery.heading_rad = in.number(object, k::kHeading_rad, where);
+  // Absent: Recovery's default. Null (a NaN when written) reads as NaN, which writes back null.
+  if (object.contains(k::kHeadingTolerance_rad)) {
+    recovery.heading_tolerance_rad = in.plain_number(object, k::kHeadingTolerance_rad, where);
+  }
   r.final_heading_error_rad = in.number(object, k::kFinalHeadingError_rad, where);
   return r;
 }

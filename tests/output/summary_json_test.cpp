@@ -80,11 +80,12 @@ TEST(SummaryJson, WhatSolveWritesReadsBackTyped) {
   EXPECT_EQ(s.bank_effort_rad2, 0.5);
   EXPECT_EQ(s.path_length_m, 300.0);
   ASSERT_EQ(s.targets.size(), 2u);
-  EXPECT_EQ(s.targets[1].name, scenario.targets[1].name);
-  EXPECT_EQ(s.targets[1].north_m, scenario.targets[1].north_m);
-  EXPECT_EQ(s.targets[1].east_m, scenario.targets[1].east_m);
-  EXPECT_EQ(s.targets[1].drift_north_mps, 0.5);
-  EXPECT_EQ(s.targets[1].drift_east_mps, 0.0);
+  EXPECT_EQ(s.targets[1].target.name, scenario.targets[1].name);
+  EXPECT_EQ(s.targets[1].target.north_m, scenario.targets[1].north_m);
+  EXPECT_EQ(s.targets[1].target.east_m, scenario.targets[1].east_m);
+  EXPECT_EQ(s.targets[1].target.drift_north_mps, 0.5);
+  EXPECT_EQ(s.targets[1].target.drift_east_mps, 0.0);
+  EXPECT_TRUE(s.targets[1].target.drifts());
   EXPECT_EQ(s.targets[0].min_distance_m, 1.5);
   EXPECT_EQ(s.targets[0].min_distance_t_s, 4.0);
   EXPECT_EQ(s.targets[0].overflights, 2);
@@ -142,7 +143,7 @@ recovery: {radius_m: 30.0}
 
   const SummaryFile back = read_summary(write_summary("in_degrees", j.dump(2)));
   ASSERT_EQ(back.targets.size(), 1u);
-  EXPECT_EQ(back.targets[0].north_m, scenario.targets[0].north_m);
+  EXPECT_EQ(back.targets[0].target.north_m, scenario.targets[0].north_m);
 
   // Without geo: metres only.
   Scenario local = scenario;
@@ -261,7 +262,8 @@ TEST(SummaryJson, AbsentKeysAreEmptyAndDefaultsApply) {
   EXPECT_FALSE(s.status.has_value());
   EXPECT_FALSE(s.iterations.has_value());
   ASSERT_EQ(s.targets.size(), 1u);
-  EXPECT_EQ(s.targets[0].drift_east_mps, 0.0);
+  EXPECT_EQ(s.targets[0].target.drift_east_mps, 0.0);
+  EXPECT_FALSE(s.targets[0].target.drifts());
   EXPECT_FALSE(s.targets[0].overflights.has_value());
   ASSERT_TRUE(s.geo.has_value());
   EXPECT_EQ(s.geo->altitude_m, GeoReference{}.altitude_m);
@@ -363,7 +365,8 @@ TEST(SummaryJson, ZonesVesselAndRecoveryReadBackTyped) {
   EXPECT_EQ(s.vessel->speed_mps, 2.06);
   EXPECT_EQ(s.vessel->course_rad, 0.245);
   ASSERT_TRUE(s.recovery.has_value());
-  EXPECT_EQ(s.recovery->radius_m, 50.0);
+  EXPECT_EQ(s.recovery->recovery.radius_m, 50.0);
+  EXPECT_FALSE(s.recovery->recovery.heading_rad.has_value());
   EXPECT_EQ(s.recovery->at_end, true);
   EXPECT_EQ(s.recovery->north_m, 120.0);
   EXPECT_EQ(s.recovery->east_m, 30.0);
@@ -374,6 +377,30 @@ TEST(SummaryJson, ZonesVesselAndRecoveryReadBackTyped) {
   EXPECT_TRUE(old.zones.empty());
   EXPECT_FALSE(old.vessel.has_value());
   EXPECT_FALSE(old.recovery.has_value());
+}
+
+// The approach heading reads back into the scenario's Recovery; its tolerance is written only
+// beside it, and a file without the tolerance has Recovery's default.
+TEST(SummaryJson, RecoveryHeadingReadsBackIntoTheScenariosRecovery) {
+  const SummaryFile s = read_summary(write_summary("heading", R"({"recovery": {
+      "radius_m": 50.0, "north_m": 1.0, "east_m": 2.0, "heading_rad": 3.0,
+      "heading_tolerance_rad": 0.2, "final_heading_error_rad": 0.05}})"));
+  ASSERT_TRUE(s.recovery.has_value());
+  EXPECT_EQ(s.recovery->recovery.heading_rad, 3.0);
+  EXPECT_EQ(s.recovery->recovery.heading_tolerance_rad, 0.2);
+  EXPECT_EQ(s.recovery->final_heading_error_rad, 0.05);
+
+  const SummaryFile untold = read_summary(write_summary("heading_alone", R"({"recovery": {
+      "radius_m": 50.0, "north_m": 1.0, "east_m": 2.0, "heading_rad": 3.0}})"));
+  ASSERT_TRUE(untold.recovery.has_value());
+  EXPECT_EQ(untold.recovery->recovery.heading_tolerance_rad, Recovery{}.heading_tolerance_rad);
+
+  SummaryFile any_heading = s;
+  any_heading.recovery->recovery.heading_rad.reset();
+  const nlohmann::json written = to_json(any_heading).at("recovery");
+  EXPECT_FALSE(written.contains("heading_rad"));
+  EXPECT_FALSE(written.contains("heading_tolerance_rad"));
+  EXPECT_FALSE(written.contains("final_heading_error_rad"));
 }
 
 TEST(SummaryJson, MalformedZonesNameTheZoneAndTheKey) {
