@@ -156,12 +156,18 @@ Solution with_flown_uncertainty(const Solution& best, const Scenario& current,
   return start;
 }
 
-// The routed targets (objective.observe_routed) that `plan` passes outside their footprint 1/k
-// less half the tolerance at every node, and that have no visit yet: each to be within 1/k less
-// the tolerance at the plan's node closest to it, so that the flight, within the tolerance of
-// the plan, observes it. The plan's own closest node keeps the time it chose.
-std::vector<Scenario::RequiredVisit> visits_needed(const Scenario& scenario, const Solution& plan) {
-  std::vector<Scenario::RequiredVisit> visits;
+// Visit rows for the routed targets (objective.observe_routed) that have none yet: each target
+// to be within 1/k less the tolerance at the plan's node closest to it, so that the flight,
+// within the tolerance of the plan, observes it; the closest node keeps the time the plan chose.
+// A re-solve is needed when one of them is passed outside 1/k less half the tolerance; whenever
+// there is a re-solve every routed target gets its row, so that no later pass can drift out of
+// a footprint it was inside (on f08, rows for the outside ones only took two more re-solves).
+struct VisitRows {
+  std::vector<Scenario::RequiredVisit> rows;
+  bool needed = false;
+};
+VisitRows visit_rows(const Scenario& scenario, const Solution& plan) {
+  VisitRows visits;
   const std::vector<TargetMotion> beliefs = planner_targets(scenario);
   const double tolerance_m = scenario.horizon.max_deviation_m;
   for (const int t : scenario.observed_targets) {
@@ -181,8 +187,8 @@ std::vector<Scenario::RequiredVisit> visits_needed(const Scenario& scenario, con
       }
     }
     const double footprint_m = 1.0 / target.uncertainty.k;
-    if (closest_m <= footprint_m - 0.5 * tolerance_m) continue;
-    visits.push_back(
+    visits.needed = visits.needed || closest_m > footprint_m - 0.5 * tolerance_m;
+    visits.rows.push_back(
         {t, plan.mesh.time_s(closest), std::max(0.5 * footprint_m, footprint_m - tolerance_m)});
   }
   return visits;
@@ -260,17 +266,16 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     }
     const bool widen =
         !widening.targets.empty() && (split || window_only_passes < kMaxWindowOnlyPasses);
-    const std::vector<Scenario::RequiredVisit> visits = visits_needed(current, best);
+    const VisitRows visits = visit_rows(current, best);
     const bool visit =
-        !visits.empty() && (split || widen || window_only_passes < kMaxWindowOnlyPasses);
+        visits.needed && (split || widen || window_only_passes < kMaxWindowOnlyPasses);
     if (!split && !widen && !visit) {
       refinement.stop_reason = within ? "within_tolerance" : "max_passes";
       break;
     }
     Scenario next = current;
     if (widen) next.uncertainty_windows_s = widening.spans;
-    if (visit)
-      next.required_visits.insert(next.required_visits.end(), visits.begin(), visits.end());
+    next.required_visits.insert(next.required_visits.end(), visits.rows.begin(), visits.rows.end());
     if (split) {
       next = on_mesh(next, best.mesh.split(refinement_pieces(best_errors, last.max_deviation_m,
                                                              refinement.tolerance_m, max_pieces)));
@@ -285,7 +290,7 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     refinement.passes.push_back(mesh_pass(next, solved, errors));
     std::string kind = split ? "refined" : "";
     if (widen) kind += kind.empty() ? "windows" : "+windows";
-    if (visit) kind += kind.empty() ? "visits" : "+visits";
+    if (!visits.rows.empty()) kind += kind.empty() ? "visits" : "+visits";
     refinement.passes.back().kind = kind;
     refined_passes += split ? 1 : 0;
     window_only_passes += split ? 0 : 1;
@@ -368,8 +373,18 @@ Solution solve(const Scenario& asked, const SolveOptions& options, Planner* plan
   // A caller's Planner is built for the grid it asked for.
   const bool same_grid = scenario.horizon.segments == asked.horizon.segments;
   Solution plan = solve_own_grid(scenario, options, same_grid ? planner : nullptr);
-  if (scenario.horizon.mesh != MeshKind::kRefined) return plan;
-  return refine(scenario, scenario, options, std::move(plan), std::nullopt);
+  // Without windows the routed targets are observed by visit rows alone (their "window" is the
+  // horizon), from the plan of the route start's solve.
+  Scenario solved_on = scenario;
+  if (scenario.objective.observe_routed && plan.route && plan.summary.solved) {
+    for (const RouteVisit& visit : plan.route->visits) {
+      solved_on.observed_targets.push_back(visit.target);
+    }
+  }
+  if (scenario.horizon.mesh != MeshKind::kRefined && solved_on.observed_targets.empty()) {
+    return plan;
+  }
+  return refine(scenario, solved_on, options, std::move(plan), std::nullopt);
 }
 
 }  // namespace iceplan

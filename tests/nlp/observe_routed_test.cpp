@@ -7,6 +7,7 @@
 #include <string>
 
 #include "iceplan/dynamics.hpp"
+#include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
 #include "iceplan/simulate.hpp"
 #include "iceplan/solve.hpp"
@@ -93,6 +94,34 @@ INSTANTIATE_TEST_SUITE_P(BothLinearSolvers, RequiredVisit,
                                                   ? "structured"
                                                   : "mumps");
                          });
+
+// Field row F1's six bergs over 1.2 km in 3 minutes, through the whole offline pipeline (route
+// start, windows, refinement): the flight observes every target the route visits, and flies less
+// uncertainty than the route start alone.
+TEST(ObserveRouted, TheFlightObservesEveryRoutedTarget) {
+  Scenario s = testing::small_scenario(ObjectiveKind::kUncertainty, 180, 0);
+  s.start = {0.0, 0.0, 15.0, 0.8};
+  const double bergs[6][2] = {{250, 180}, {620, -150}, {900, 420},
+                              {480, 760}, {1150, 980}, {150, 1100}};
+  for (int i = 0; i < 6; ++i) {
+    s.targets.push_back(testing::make_target("b" + std::to_string(i), bergs[i][0], bergs[i][1]));
+  }
+  s.initial_guess = InitialGuessKind::kRoute;
+  s.horizon.mesh = MeshKind::kRefined;
+  s.solver.target_windows = true;
+  s.objective.min_bank_share = kFieldMinBankShare;
+  s.objective.observe_routed = true;
+  SolveOptions options;
+  options.print_log = false;
+  const Solution plan = solve(s, options);
+  ASSERT_TRUE(plan.summary.solved) << plan.summary.status;
+  ASSERT_TRUE(plan.route.has_value());
+  const PlanReport report = evaluate_plan(s, plan);
+  EXPECT_EQ(report.observed, static_cast<int>(plan.route->visits.size()));
+  ASSERT_TRUE(report.route_start_uncertainty_integral.has_value());
+  EXPECT_LT(report.uncertainty_integral, *report.route_start_uncertainty_integral);
+  EXPECT_LE(report.rk4_max_position_deviation_m, s.horizon.max_deviation_m);
+}
 
 // The loader's default goes with the route start, as the bank floor's.
 TEST(ObserveRouted, TheLoaderDefaultFollowsTheInitialGuess) {
