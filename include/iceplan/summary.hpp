@@ -58,6 +58,9 @@ struct SummaryTarget {
   std::optional<double> flown_min_distance_m;
   std::optional<double> sensor_footprint_m;  // 1/k
   std::optional<bool> observed;              // flown_min_distance_m <= 1/k
+  // iceplan solve with objective.observe_routed: the plan's visit row for it (written only then).
+  std::optional<double> required_visit_t_s;
+  std::optional<double> required_visit_radius_m;
 };
 
 // A circle zone as the scenario had it (its kind, centre and drift: the scenario's Zone), with

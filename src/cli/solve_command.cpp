@@ -111,6 +111,15 @@ void print_windows_line(const Solution& solution) {
           : count_of(static_cast<std::size_t>(w->widenings), "re-solve") + " with wider windows");
 }
 
+// The routed targets the plan holds within their footprint (objective.observe_routed).
+void print_visits_line(const Solution& solution) {
+  const std::vector<VisitRecord>& visits = solution.summary.required_visits;
+  if (visits.empty()) return;
+  fmt::print(
+      "  visits      {} held within {} m at the plan's closest node (objective.observe_routed)\n",
+      count_of(visits.size(), "routed target"), format_number(visits.front().radius_m));
+}
+
 // The mesh refinement's passes, when it ran.
 void print_mesh_line(const Scenario& scenario, const Solution& solution) {
   const std::optional<MeshRefinement>& m = solution.summary.mesh_refinement;
@@ -161,6 +170,7 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
              fixed(report.rk4_max_position_deviation_m, 3));
   print_mesh_line(scenario, solution);
   print_windows_line(solution);
+  print_visits_line(solution);
   for (const TargetReport& t : report.targets) {
     fmt::print("  {:<11} closest {} m at t = {} s\n", t.name, fixed(t.min_distance_m, 2),
                fixed(t.min_distance_t_s, 2));

@@ -323,6 +323,9 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
   // The returned plan's own record, with the counts and times of every pass.
   add_totals(others, best.summary);
   best.summary.coarse_solve = first_coarse_solve;
+  for (const Scenario::RequiredVisit& visit : current.required_visits) {
+    best.summary.required_visits.push_back({visit.target, visit.time_s, visit.radius_m});
+  }
   if (refining) best.summary.mesh_refinement = std::move(refinement);
   if (windows) {
     TargetWindowsRecord record = windows_record(current);

@@ -57,7 +57,7 @@ SummaryFile shared_summary(const Scenario& scenario, const SummaryYardstick& yar
     s.targets.push_back({target, degrees_of(scenario.geo, target.north_m, target.east_m),
                          r.min_distance_m, r.min_distance_t_s, r.overflights,
                          r.uncertainty_integral, r.uncertainty_final, r.flown_min_distance_m,
-                         r.sensor_footprint_m, r.observed});
+                         r.sensor_footprint_m, r.observed, std::nullopt, std::nullopt});
   }
   const FieldCounts counts = field_counts(yardstick.targets);
   SummaryFieldCounts& field = s.field.emplace();
@@ -134,6 +134,12 @@ SummaryFile solve_summary(const Scenario& scenario, const Solution& solution,
   s.horizon->mesh = to_string(solution.mesh.is_uniform() ? MeshKind::kUniform : MeshKind::kRefined);
   if (!solution.mesh.is_uniform()) s.horizon->nodes = solution.num_nodes();
   s.mesh_refinement = ss.mesh_refinement;
+  for (const VisitRecord& visit : ss.required_visits) {
+    if (visit.target < 0 || static_cast<std::size_t>(visit.target) >= s.targets.size()) continue;
+    SummaryTarget& target = s.targets[static_cast<std::size_t>(visit.target)];
+    target.required_visit_t_s = visit.time_s;
+    target.required_visit_radius_m = visit.radius_m;
+  }
   if (ss.target_windows) {
     const TargetWindowsRecord& w = *ss.target_windows;
     SummaryTargetWindows& windows = s.target_windows.emplace();
@@ -209,6 +215,8 @@ json target_json(const SummaryTarget& t) {
                 {k::kFlownMinDistance_m, or_null(t.flown_min_distance_m)},
                 {k::kSensorFootprint_m, or_null(t.sensor_footprint_m)},
                 {k::kObserved, or_null(t.observed)}};
+  if (t.required_visit_t_s) entry[k::kRequiredVisitTime_s] = *t.required_visit_t_s;
+  if (t.required_visit_radius_m) entry[k::kRequiredVisitRadius_m] = *t.required_visit_radius_m;
   put_degrees(entry, t.degrees, k::kLat_deg, k::kLon_deg);
   return entry;
 }
@@ -711,6 +719,8 @@ SummaryTarget read_target(const SummaryReader& in, const nlohmann::json& entry,
   t.flown_min_distance_m = in.number(entry, k::kFlownMinDistance_m, where);
   t.sensor_footprint_m = in.number(entry, k::kSensorFootprint_m, where);
   t.observed = in.flag(entry, k::kObserved, where);
+  t.required_visit_t_s = in.number(entry, k::kRequiredVisitTime_s, where);
+  t.required_visit_radius_m = in.number(entry, k::kRequiredVisitRadius_m, where);
   return t;
 }
 

@@ -186,6 +186,9 @@ inline constexpr const char* kUncertaintyFinal = "uncertainty_final";
 inline constexpr const char* kFlownMinDistance_m = "flown_min_distance_m";
 inline constexpr const char* kSensorFootprint_m = "sensor_footprint_m";  // 1/k
 inline constexpr const char* kObserved = "observed";  // flown_min_distance_m <= 1/k
+// Only with a visit row (objective.observe_routed).
+inline constexpr const char* kRequiredVisitTime_s = "required_visit_t_s";
+inline constexpr const char* kRequiredVisitRadius_m = "required_visit_radius_m";
 }  // namespace target
 // The field yardstick over all targets, along the flown path (an object of these members).
 inline constexpr const char* kField = "field";

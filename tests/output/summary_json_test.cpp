@@ -189,6 +189,7 @@ recovery: {radius_m: 30.0, heading_rad: 1.5}
   refinement.stop_reason = "pass_failed";
   solution.summary.mesh_refinement = refinement;
   solution.summary.target_windows = TargetWindowsRecord{{{0.0, 2.0}, {1.0, 0.5}}, 1, 1.5, 2};
+  solution.summary.required_visits = {{1, 2.0, 19.0}};
   Route route;
   route.visits.push_back({1, 20.0, 300.0, -20.0, 0.5});
   route.skipped.push_back({0, RouteExclusion::kNotSelected});
@@ -204,6 +205,9 @@ recovery: {radius_m: 30.0, heading_rad: 1.5}
   report.final_vessel_distance_m = 12.0;
   report.route_start_uncertainty_integral = 950.0;
   SummaryFile solve = solve_summary(scenario, solution, report);
+  EXPECT_FALSE(solve.targets[0].required_visit_t_s.has_value());
+  EXPECT_EQ(solve.targets[1].required_visit_t_s, 2.0);
+  EXPECT_EQ(solve.targets[1].required_visit_radius_m, 19.0);
   StartOutcome start;
   start.status = "Solve_Succeeded";
   start.iterations = 12;
