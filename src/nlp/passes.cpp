@@ -162,6 +162,8 @@ Solution with_flown_uncertainty(const Solution& best, const Scenario& current,
 // A re-solve is needed when one of them is passed outside 1/k less half the tolerance; whenever
 // there is a re-solve every routed target gets its row, so that no later pass can drift out of
 // a footprint it was inside (on f08, rows for the outside ones only took two more re-solves).
+constexpr double kMaxVisitReachFootprints = 3.0;
+
 struct VisitRows {
   std::vector<Scenario::RequiredVisit> rows;
   bool needed = false;
@@ -187,6 +189,9 @@ VisitRows visit_rows(const Scenario& scenario, const Solution& plan) {
       }
     }
     const double footprint_m = 1.0 / target.uncertainty.k;
+    // Farther off, the closest node is no time to be there: a row would pull the plan across the
+    // field (f10's start before the guidance's fix: rows at 200 m made the pass infeasible).
+    if (closest_m > kMaxVisitReachFootprints * footprint_m) continue;
     visits.needed = visits.needed || closest_m > footprint_m - 0.5 * tolerance_m;
     visits.rows.push_back(
         {t, plan.mesh.time_s(closest), std::max(0.5 * footprint_m, footprint_m - tolerance_m)});
@@ -248,6 +253,7 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
   SolveSummary others;
   int refined_passes = 0, window_only_passes = 0;
   int max_pieces = kMaxPiecesPerPass;  // kRetryPiecesPerPass once a refined pass failed
+  bool holding_visits = true;          // false once a pass with new visit rows failed
   // After each pass: split where the flight leaves the plan, widen where it comes near a target
   // outside its window, both in one re-solve; on the same mesh when only windows must widen.
   while (true) {
@@ -266,7 +272,7 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     }
     const bool widen =
         !widening.targets.empty() && (split || window_only_passes < kMaxWindowOnlyPasses);
-    const VisitRows visits = visit_rows(current, best);
+    const VisitRows visits = holding_visits ? visit_rows(current, best) : VisitRows{};
     const bool visit =
         visits.needed && (split || widen || window_only_passes < kMaxWindowOnlyPasses);
     if (!split && !widen && !visit) {
@@ -299,6 +305,14 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
       // docs/benchmarks/2026-12-23-mesh-refinement.md); the same step in smaller pieces, from
       // the same plan, converged there. It replaces the failed pass in the count.
       add_totals(solved.summary, others);
+      // New visit rows may ask what the plan cannot fly: the same pass again without them, so
+      // that the refinement and the windows still go on.
+      if (!visits.rows.empty()) {
+        holding_visits = false;
+        refined_passes -= split ? 1 : 0;
+        window_only_passes -= split ? 0 : 1;
+        continue;
+      }
       if (split && max_pieces > kRetryPiecesPerPass) {
         max_pieces = kRetryPiecesPerPass;
         --refined_passes;
