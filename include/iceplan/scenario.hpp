@@ -294,9 +294,11 @@ struct Scenario {
   // of the NLP (src/nlp/target_windows.hpp). Empty: every target over the whole horizon.
   std::vector<TimeSpan> uncertainty_windows_s;
   // Set by the offline solve's passes with objective.observe_routed, never by a scenario file:
-  // the modelled targets whose uncertainty at the end of their window is bounded by
-  // observation_bound (src/nlp/target_windows.hpp), the route's visits.
+  // the route's visits, which visit rows hold within their footprint (required_visits); and
+  // those of them whose uncertainty at the end of their window is bounded by observation_bound
+  // (src/nlp/target_windows.hpp): the ones the route start passes within 2/k.
   std::vector<int> observed_targets;
+  std::vector<int> uncertainty_bounded_targets;
   // Set by the offline solve's passes with objective.observe_routed, never by a scenario file: a
   // routed target the plan passed outside its footprint is to be within radius_m at the node
   // nearest time_s (the plan's closest approach), a row of the NLP (src/nlp/layout.hpp).

@@ -254,7 +254,7 @@ void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& 
     lower[layout_.uncertainty(window.first, t)] = u;
     upper[layout_.uncertainty(window.first, t)] = u;
   }
-  for (const int t : scenario.observed_targets) {
+  for (const int t : scenario.uncertainty_bounded_targets) {
     const NodeWindow& window = layout_.window(t);
     if (window.empty()) continue;
     const UncertaintyModel& model = scenario.targets[static_cast<std::size_t>(t)].uncertainty;

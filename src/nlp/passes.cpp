@@ -163,6 +163,7 @@ Solution with_flown_uncertainty(const Solution& best, const Scenario& current,
 // there is a re-solve every routed target gets its row, so that no later pass can drift out of
 // a footprint it was inside (on f08, rows for the outside ones only took two more re-solves).
 constexpr double kMaxVisitReachFootprints = 3.0;
+constexpr double kBoundReachFootprints = 2.0;
 
 struct VisitRows {
   std::vector<Scenario::RequiredVisit> rows;
@@ -216,7 +217,22 @@ Solution solve_windowed(const Scenario& scenario, const SolveOptions& options, S
   windowed = scenario;
   windowed.uncertainty_windows_s = spans_from_flight(scenario, mesh, states);
   if (route && scenario.objective.observe_routed) {
-    for (const RouteVisit& visit : route->visits) windowed.observed_targets.push_back(visit.target);
+    // The bound asks the plan to observe what its start nearly does: a start that passes far
+    // from a routed target could make the first pass infeasible with it.
+    const std::vector<TargetMotion> beliefs = planner_targets(scenario);
+    for (const RouteVisit& visit : route->visits) {
+      windowed.observed_targets.push_back(visit.target);
+      const TargetMotion& target = beliefs[static_cast<std::size_t>(visit.target)];
+      double closest_m = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < mesh.num_nodes(); ++j) {
+        const double t_s = mesh.time_s(j);
+        closest_m = std::min(closest_m, std::hypot(states(j, state::kNorth) - target.north_at(t_s),
+                                                   states(j, state::kEast) - target.east_at(t_s)));
+      }
+      if (closest_m <= kBoundReachFootprints / target.uncertainty.k) {
+        windowed.uncertainty_bounded_targets.push_back(visit.target);
+      }
+    }
   }
   Planner planner(windowed, options);
   WarmStart start;
