@@ -163,6 +163,23 @@ Solution with_flown_uncertainty(const Solution& best, const Scenario& current,
 // there is a re-solve every routed target gets its row, so that no later pass can drift out of
 // a footprint it was inside (on f08, rows for the outside ones only took two more re-solves).
 constexpr double kMaxVisitReachFootprints = 3.0;
+
+// The node (1..S) where `states` (rows: N, E, ... at the mesh's nodes) come closest to `target`.
+struct ClosestNode {
+  int node = 1;
+  double distance_m = std::numeric_limits<double>::infinity();
+};
+ClosestNode closest_node(const TargetMotion& target, const Mesh& mesh,
+                         const Eigen::MatrixXd& states) {
+  ClosestNode closest;
+  for (int j = 1; j < mesh.num_nodes(); ++j) {
+    const double t_s = mesh.time_s(j);
+    const double d = std::hypot(states(j, state::kNorth) - target.north_at(t_s),
+                                states(j, state::kEast) - target.east_at(t_s));
+    if (d < closest.distance_m) closest = {j, d};
+  }
+  return closest;
+}
 constexpr double kBoundReachFootprints = 2.0;
 
 struct VisitRows {
@@ -178,17 +195,7 @@ VisitRows visit_rows(const Scenario& scenario, const Solution& plan) {
     if (std::any_of(scenario.required_visits.begin(), scenario.required_visits.end(), has_visit))
       continue;
     const TargetMotion& target = beliefs[static_cast<std::size_t>(t)];
-    int closest = 1;
-    double closest_m = std::numeric_limits<double>::infinity();
-    for (int j = 1; j < plan.num_nodes(); ++j) {
-      const double t_s = plan.mesh.time_s(j);
-      const double d = std::hypot(plan.states(j, state::kNorth) - target.north_at(t_s),
-                                  plan.states(j, state::kEast) - target.east_at(t_s));
-      if (d < closest_m) {
-        closest_m = d;
-        closest = j;
-      }
-    }
+    const auto [closest, closest_m] = closest_node(target, plan.mesh, plan.states);
     const double footprint_m = 1.0 / target.uncertainty.k;
     // Farther off, the closest node is no time to be there: a row would pull the plan across the
     // field (f10's start before the guidance's fix: rows at 200 m made the pass infeasible).
@@ -223,13 +230,8 @@ Solution solve_windowed(const Scenario& scenario, const SolveOptions& options, S
     for (const RouteVisit& visit : route->visits) {
       windowed.observed_targets.push_back(visit.target);
       const TargetMotion& target = beliefs[static_cast<std::size_t>(visit.target)];
-      double closest_m = std::numeric_limits<double>::infinity();
-      for (int j = 0; j < mesh.num_nodes(); ++j) {
-        const double t_s = mesh.time_s(j);
-        closest_m = std::min(closest_m, std::hypot(states(j, state::kNorth) - target.north_at(t_s),
-                                                   states(j, state::kEast) - target.east_at(t_s)));
-      }
-      if (closest_m <= kBoundReachFootprints / target.uncertainty.k) {
+      if (closest_node(target, mesh, states).distance_m <=
+          kBoundReachFootprints / target.uncertainty.k) {
         windowed.uncertainty_bounded_targets.push_back(visit.target);
       }
     }
