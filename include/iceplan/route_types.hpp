@@ -17,8 +17,8 @@ struct RouteVisit {
 
 // Why a target is not on the tour.
 enum class RouteExclusion {
-  kOutOfReach,   // no tour reaches it within the horizon (and back to the vessel if asked)
-  kInsideZone,   // it lies inside a keep-out zone or outside a keep-in zone
+  kOutOfReach,    // no tour reaches it within the horizon (and back to the vessel if asked)
+  kInsideZone,    // it lies inside a keep-out zone or outside a keep-in zone
   kNotSelected,   // reachable alone, but not with the targets the tour visits
   kUnreported,    // iceplan mpc has not been told of it yet (mpc.reports)
   kRecentlySeen,  // its uncertainty is below a fifth of the field's largest: seen moments ago

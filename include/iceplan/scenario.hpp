@@ -161,6 +161,14 @@ struct TimeSpan {
   bool empty() const { return to_s <= from_s; }
 };
 
+// objective.observe_routed: a routed target to be within radius_m of its believed position at
+// the node nearest time_s (the plan's closest approach), a visit row of the NLP.
+struct RequiredVisit {
+  int target = 0;  // index into scenario.targets
+  double time_s = 0.0;
+  double radius_m = 0.0;
+};
+
 struct Weights {
   double target = 1.0;  // W_T
   double accel = 1.0;   // W_a
@@ -299,14 +307,8 @@ struct Scenario {
   // (src/nlp/target_windows.hpp): the ones the route start passes within 2/k.
   std::vector<int> observed_targets;
   std::vector<int> uncertainty_bounded_targets;
-  // Set by the offline solve's passes with objective.observe_routed, never by a scenario file: a
-  // routed target the plan passed outside its footprint is to be within radius_m at the node
-  // nearest time_s (the plan's closest approach), a row of the NLP (src/nlp/layout.hpp).
-  struct RequiredVisit {
-    int target = 0;
-    double time_s = 0.0;
-    double radius_m = 0.0;
-  };
+  // Set by the offline solve's passes with objective.observe_routed, never by a scenario file:
+  // the visit rows of the NLP (src/nlp/layout.hpp).
   std::vector<RequiredVisit> required_visits;
   // Set by iceplan mpc's beliefs, never by a scenario file: the flight ends this long after the
   // plan's time 0, so the route need not plan visits past it. Empty: the horizon's end.

@@ -9,6 +9,7 @@
 
 #include "iceplan/mesh.hpp"
 #include "iceplan/route_types.hpp"
+#include "iceplan/scenario.hpp"  // TimeSpan, RequiredVisit
 
 namespace iceplan {
 
@@ -62,14 +63,6 @@ struct TargetWindowsRecord {
   int max_targets_per_node = 0;
 };
 
-// objective.observe_routed: a routed target held within radius_m of its believed position at the
-// plan's node at time_s (a visit row of the NLP).
-struct VisitRecord {
-  int target = 0;  // index into scenario.targets
-  double time_s = 0.0;
-  double radius_m = 0.0;
-};
-
 struct SolveSummary {
   std::string status = "Not_Run";  // Ipopt's ApplicationReturnStatus name, e.g. Solve_Succeeded
   std::string status_message;      // Ipopt's words, e.g. "Optimal Solution Found"
@@ -100,7 +93,7 @@ struct SolveSummary {
   std::optional<CoarseSolve> coarse_solve;
   std::optional<MeshRefinement> mesh_refinement;
   std::optional<TargetWindowsRecord> target_windows;
-  std::vector<VisitRecord> required_visits;  // the returned plan's visit rows
+  std::vector<RequiredVisit> required_visits;  // the returned plan's visit rows
 };
 
 struct Solution {

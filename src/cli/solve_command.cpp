@@ -113,7 +113,7 @@ void print_windows_line(const Solution& solution) {
 
 // The routed targets the plan holds within their footprint (objective.observe_routed).
 void print_visits_line(const Solution& solution) {
-  const std::vector<VisitRecord>& visits = solution.summary.required_visits;
+  const std::vector<RequiredVisit>& visits = solution.summary.required_visits;
   if (visits.empty()) return;
   fmt::print(
       "  visits      {} held within {} m at the plan's closest node (objective.observe_routed)\n",

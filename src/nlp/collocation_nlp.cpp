@@ -126,7 +126,7 @@ struct HessianValues {
 std::vector<int> visit_nodes(const Scenario& scenario) {
   const Mesh mesh = scenario.horizon.node_mesh();
   std::vector<int> nodes;
-  for (const Scenario::RequiredVisit& visit : scenario.required_visits) {
+  for (const RequiredVisit& visit : scenario.required_visits) {
     nodes.push_back(std::max(1, mesh.nearest_node(visit.time_s)));
   }
   return nodes;

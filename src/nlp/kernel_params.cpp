@@ -181,15 +181,13 @@ void KernelParameters::assign(const Scenario& scenario) {
       if (j != at_node) p[ZoneAtNode::kParamInverseRadiusSquared] = 0.0;
     }
   }
-  if (!visit_nodes_.empty()) {
-    for (std::size_t v = 0; v < visit_nodes_.size(); ++v) {
-      const Scenario::RequiredVisit& visit = scenario.required_visits[v];
-      const TargetMotion& target = beliefs[static_cast<std::size_t>(visit.target)];
-      const double t_s = mesh.time_s(visit_nodes_[v]);
-      place(&visit_[v * kZoneNodeStride], ZoneAtNode::kParamCentreNorth,
-            ZoneAtNode::kParamCentreEast, ZoneAtNode::kParamInverseRadiusSquared,
-            target.north_at(t_s), target.east_at(t_s), visit.radius_m);
-    }
+  for (std::size_t v = 0; v < visit_nodes_.size(); ++v) {
+    const RequiredVisit& visit = scenario.required_visits[v];
+    const TargetMotion& target = beliefs[static_cast<std::size_t>(visit.target)];
+    const double t_s = mesh.time_s(visit_nodes_[v]);
+    place(&visit_[v * kZoneNodeStride], ZoneAtNode::kParamCentreNorth, ZoneAtNode::kParamCentreEast,
+          ZoneAtNode::kParamInverseRadiusSquared, target.north_at(t_s), target.east_at(t_s),
+          visit.radius_m);
   }
   for (int j = 0; j <= num_segments_; ++j) {
     const double weight = mesh.node_weight(j, scenario.horizon.segment_length_s);

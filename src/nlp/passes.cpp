@@ -156,13 +156,12 @@ Solution with_flown_uncertainty(const Solution& best, const Scenario& current,
   return start;
 }
 
-// Visit rows for the routed targets (objective.observe_routed) that have none yet: each target
-// to be within 1/k less the tolerance at the plan's node closest to it, so that the flight,
-// within the tolerance of the plan, observes it; the closest node keeps the time the plan chose.
-// A re-solve is needed when one of them is passed outside 1/k less half the tolerance; whenever
-// there is a re-solve every routed target gets its row, so that no later pass can drift out of
-// a footprint it was inside (on f08, rows for the outside ones only took two more re-solves).
-constexpr double kMaxVisitReachFootprints = 3.0;
+// The targets the route visits, in its order: those objective.observe_routed holds.
+std::vector<int> visited_targets(const Route& route) {
+  std::vector<int> targets;
+  for (const RouteVisit& visit : route.visits) targets.push_back(visit.target);
+  return targets;
+}
 
 // The node (1..S) where `states` (rows: N, E, ... at the mesh's nodes) come closest to `target`.
 struct ClosestNode {
@@ -180,10 +179,20 @@ ClosestNode closest_node(const TargetMotion& target, const Mesh& mesh,
   }
   return closest;
 }
-constexpr double kBoundReachFootprints = 2.0;
 
+// The uncertainty bound goes to the routed targets the start passes within this many 1/k.
+constexpr double kBoundReachFootprints = 2.0;
+// Visit rows go to the routed targets the plan passes within this many 1/k.
+constexpr double kMaxVisitReachFootprints = 3.0;
+
+// Visit rows for the routed targets (objective.observe_routed) that have none yet: each target
+// to be within 1/k less the tolerance at the plan's node closest to it, so that the flight,
+// within the tolerance of the plan, observes it; the closest node keeps the time the plan chose.
+// A re-solve is needed when one of them is passed outside 1/k less half the tolerance; whenever
+// there is a re-solve every routed target gets its row, so that no later pass can drift out of
+// a footprint it was inside (on f08, rows for the outside ones only took two more re-solves).
 struct VisitRows {
-  std::vector<Scenario::RequiredVisit> rows;
+  std::vector<RequiredVisit> rows;
   bool needed = false;
 };
 VisitRows visit_rows(const Scenario& scenario, const Solution& plan) {
@@ -191,7 +200,7 @@ VisitRows visit_rows(const Scenario& scenario, const Solution& plan) {
   const std::vector<TargetMotion> beliefs = planner_targets(scenario);
   const double tolerance_m = scenario.horizon.max_deviation_m;
   for (const int t : scenario.observed_targets) {
-    const auto has_visit = [t](const Scenario::RequiredVisit& v) { return v.target == t; };
+    const auto has_visit = [t](const RequiredVisit& v) { return v.target == t; };
     if (std::any_of(scenario.required_visits.begin(), scenario.required_visits.end(), has_visit))
       continue;
     const TargetMotion& target = beliefs[static_cast<std::size_t>(t)];
@@ -227,12 +236,12 @@ Solution solve_windowed(const Scenario& scenario, const SolveOptions& options, S
     // The bound asks the plan to observe what its start nearly does: a start that passes far
     // from a routed target could make the first pass infeasible with it.
     const std::vector<TargetMotion> beliefs = planner_targets(scenario);
-    for (const RouteVisit& visit : route->visits) {
-      windowed.observed_targets.push_back(visit.target);
-      const TargetMotion& target = beliefs[static_cast<std::size_t>(visit.target)];
+    windowed.observed_targets = visited_targets(*route);
+    for (const int t : windowed.observed_targets) {
+      const TargetMotion& target = beliefs[static_cast<std::size_t>(t)];
       if (closest_node(target, mesh, states).distance_m <=
           kBoundReachFootprints / target.uncertainty.k) {
-        windowed.uncertainty_bounded_targets.push_back(visit.target);
+        windowed.uncertainty_bounded_targets.push_back(t);
       }
     }
   }
@@ -355,9 +364,7 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
   // The returned plan's own record, with the counts and times of every pass.
   add_totals(others, best.summary);
   best.summary.coarse_solve = first_coarse_solve;
-  for (const Scenario::RequiredVisit& visit : current.required_visits) {
-    best.summary.required_visits.push_back({visit.target, visit.time_s, visit.radius_m});
-  }
+  best.summary.required_visits = current.required_visits;
   if (refining) best.summary.mesh_refinement = std::move(refinement);
   if (windows) {
     TargetWindowsRecord record = windows_record(current);
@@ -412,9 +419,7 @@ Solution solve(const Scenario& asked, const SolveOptions& options, Planner* plan
   // horizon), from the plan of the route start's solve.
   Scenario solved_on = scenario;
   if (scenario.objective.observe_routed && plan.route && plan.summary.solved) {
-    for (const RouteVisit& visit : plan.route->visits) {
-      solved_on.observed_targets.push_back(visit.target);
-    }
+    solved_on.observed_targets = visited_targets(*plan.route);
   }
   if (scenario.horizon.mesh != MeshKind::kRefined && solved_on.observed_targets.empty()) {
     return plan;

@@ -134,7 +134,7 @@ SummaryFile solve_summary(const Scenario& scenario, const Solution& solution,
   s.horizon->mesh = to_string(solution.mesh.is_uniform() ? MeshKind::kUniform : MeshKind::kRefined);
   if (!solution.mesh.is_uniform()) s.horizon->nodes = solution.num_nodes();
   s.mesh_refinement = ss.mesh_refinement;
-  for (const VisitRecord& visit : ss.required_visits) {
+  for (const RequiredVisit& visit : ss.required_visits) {
     if (visit.target < 0 || static_cast<std::size_t>(visit.target) >= s.targets.size()) continue;
     SummaryTarget& target = s.targets[static_cast<std::size_t>(visit.target)];
     target.required_visit_t_s = visit.time_s;

@@ -148,8 +148,7 @@ class Guide {
     if (phase_ == Phase::kHome) {
       const double d = std::hypot(aim.north_m - x[state::kNorth], aim.east_m - x[state::kEast]);
       // Cruise home, slow down for the loiter once near.
-      if (d > 4.0 * route_.turn_radius_m)
-        aim.speed_mps = std::clamp(route_.cruise_airspeed_mps, speed_lo_, speed_hi_);
+      if (d > 4.0 * route_.turn_radius_m) aim.speed_mps = cruise_speed();
     }
     return aim;
   }
