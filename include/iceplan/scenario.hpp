@@ -137,6 +137,19 @@ struct UavBounds {
   double bank_max_rad = 0.52359877559829882;
 };
 
+// Several UAVs in one field (`uavs:`) is at most this many: the NLP's team kernels are
+// generated for 2 .. kMaxTeamUavs (codegen/model.py).
+inline constexpr int kMaxTeamUavs = 3;
+
+// One UAV of a team (`uavs:` entry): `uav:` is a team of one, named "uav".
+struct TeamUav {
+  std::string name;  // unique within the team; a file-name stem (mission_<name>.plan)
+  UavState start;
+  UavBounds bounds;  // Table 3.1 unless the entry says
+  // `geo.uav_altitudes_m.<name>`: this UAV's flight altitude in the exports; empty: geo's.
+  std::optional<double> altitude_m;
+};
+
 struct Horizon {
   int segments = 30;              // S > 0
   double segment_length_s = 1.0;  // T > 0
@@ -280,8 +293,17 @@ struct Scenario {
   std::string name;
   std::string source_path;  // the file it was loaded from ("" when built in code)
   Horizon horizon;
+  // The (first) UAV: `uav:`, or `uavs:`' first entry (team[0].start and .bounds).
   UavState start;
   UavBounds bounds;
+  // `uavs:`, 2 .. kMaxTeamUavs UAVs planned together on the shared uncertainty; empty with
+  // `uav:`. Invariant: team[0]'s start and bounds are `start` and `bounds`.
+  std::vector<TeamUav> team;
+  // `separation_m` (with `uavs:`): the least horizontal distance between any two UAVs at every
+  // node and collocation point. Two UAVs that start closer (a shared launch point) are held
+  // to a distance that grows from theirs as fast as the bounds let two UAVs part, at half that
+  // rate (separation_radius_m, src/nlp/kernel_params.hpp), up to separation_m. 0: none.
+  double separation_m = 0.0;
   std::vector<Target> targets;   // unique names
   UncertaintyModel uncertainty;  // scenario-wide defaults (already applied to each target)
   Objective objective;
@@ -316,6 +338,9 @@ struct Scenario {
 
   // The number of uncertainty states K in the NLP: one per target for the uncertainty
   // objective, none otherwise.
+  // 1 with `uav:`, team.size() with `uavs:`.
+  int num_uavs() const { return team.empty() ? 1 : static_cast<int>(team.size()); }
+
   int num_modelled_targets() const {
     return objective.kind == ObjectiveKind::kUncertainty ? static_cast<int>(targets.size()) : 0;
   }
