@@ -96,7 +96,7 @@ iceplan_add_stage(scenario
   DEPENDS support geo
   LIBRARIES yaml-cpp nlohmann_json::nlohmann_json)
 iceplan_add_stage(model
-  SOURCES src/model/dynamics.cpp src/model/simulate.cpp src/model/report.cpp
+  SOURCES src/model/dynamics.cpp src/model/simulate.cpp src/model/report.cpp src/model/team.cpp
   DEPENDS scenario)
 iceplan_add_stage(route
   SOURCES src/route/dubins.cpp src/route/tour.cpp src/route/route.cpp src/route/guidance.cpp

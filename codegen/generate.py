@@ -102,13 +102,26 @@ def _constant_names(symbols, prefix, kernel):
     """`static constexpr int kLocalNorth0 = 0;` lines: each tuple entry by its model name."""
     names = []
     for symbol in symbols:
-        stem = model.CONSTANT_NAMES.get(str(symbol))
+        base, _, uav = str(symbol).partition(model.UAV_SUFFIX)
+        stem = model.CONSTANT_NAMES.get(base)
+        if stem is not None and uav:
+            stem += "Uav" + uav
         if stem is None:
             raise SystemExit("%s: symbol %s has no entry in model.CONSTANT_NAMES" % (kernel.name, symbol))
         names.append(prefix + stem)
     if len(set(names)) != len(names):
         raise SystemExit("%s: two %s entries share a name: %s" % (kernel.name, prefix, names))
     return ["  static constexpr int %s = %d;" % (name, i) for i, name in enumerate(names)]
+
+
+def _uav_stride(kernel):
+    """A team kernel's kNumUavs and kUavStride: UAV u's locals are UAV 0's moved by u * stride."""
+    suffixes = [str(v).partition(model.UAV_SUFFIX)[2] for v in kernel.variables]
+    if not any(suffixes):
+        return []
+    stride = suffixes.index("1")
+    return ["  static constexpr int kNumUavs = %d;" % (max(int(s) for s in suffixes if s) + 1),
+            "  static constexpr int kUavStride = %d;" % stride]
 
 
 def _check_kind(kernel):
@@ -145,6 +158,7 @@ def _emit_kernel(kernel, printer):
     out.append("  // Entries by name: z[kLocal...], p[kParam...].")
     out.extend(_constant_names(kernel.variables, "kLocal", kernel))
     out.extend(_constant_names(kernel.parameters, "kParam", kernel))
+    out.extend(_uav_stride(kernel))
     out.append("  static void eval(const double* z, const double* p, double* out);")
     out.append("  static void eval_jac(const double* z, const double* p, double* jac_nz);")
     out.append("  static void eval_hess(const double* z, const double* p, const double* lambda, double* hess_nz);")

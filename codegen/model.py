@@ -129,6 +129,85 @@ def uncertainty_defect() -> Kernel:
     )
 
 
+UAV_SUFFIX = "_u"  # symbols of UAV u >= 1 of a team kernel: N0_u1 is UAV 1's N0
+
+
+def _uav_symbols(uav):
+    """One UAV's segment locals, in UavDefect's order; UAV 0's are UavDefect's own names."""
+    names = "N0 E0 V0 psi0 a0 phi0 N1 E1 V1 psi1 a1 phi1".split()
+    suffix = "" if uav == 0 else UAV_SUFFIX + str(uav)
+    return _symbols(" ".join(name + suffix for name in names))
+
+
+def _collocation_position(locals12, T, wN, wE):
+    """The HS collocation point's N and E of one UAV from its 12 segment locals."""
+    N0, E0, V0, psi0, a0, phi0, N1, E1, V1, psi1, a1, phi1 = locals12
+    x0, x1 = [N0, E0, V0, psi0], [N1, E1, V1, psi1]
+    f0 = uav_rates(*x0, a0, phi0, wN, wE)
+    f1 = uav_rates(*x1, a1, phi1, wN, wE)
+    xc = _collocation_state(x0, x1, f0, f1, T)
+    return xc[0], xc[1]
+
+
+def team_uncertainty_defect(num_uavs) -> Kernel:
+    """UncertaintyDefect with the observation rates of num_uavs UAVs summed:
+    dU/dt = U (alpha - sum_i b exp(-k rho_i)) + gamma."""
+    uavs = [_uav_symbols(u) for u in range(num_uavs)]
+    U0, U1 = _symbols("U0 U1")
+    T, wN, wE = _symbols("T wind_N wind_E")
+    tn0, te0, tnc, tec, tn1, te1 = _symbols("TN0 TE0 TNc TEc TN1 TE1")
+    alpha, b, k, gamma, eps = _symbols("alpha b k gamma eps")
+
+    def observation(north, east, tn, te):
+        return b * sp.exp(-k * smoothed_distance(north, east, tn, te, eps))
+
+    beta0 = sum(observation(u[0], u[1], tn0, te0) for u in uavs)
+    beta1 = sum(observation(u[6], u[7], tn1, te1) for u in uavs)
+    midpoints = [_collocation_position(u, T, wN, wE) for u in uavs]
+    betac = sum(observation(n, e, tnc, tec) for n, e in midpoints)
+    f0 = U0 * (alpha - beta0) + gamma
+    f1 = U1 * (alpha - beta1) + gamma
+    uc = (U0 + U1) / 2 + T / 8 * (f0 - f1)
+    fc = uc * (alpha - betac) + gamma
+    udot_c = _collocation_slope(U0, U1, f0, f1, T)
+    return Kernel(
+        name="UncertaintyDefect%dUavs" % num_uavs,
+        doc=("UncertaintyDefect of a team of %d UAVs: their observation rates add. Locals: each "
+             "UAV's 12 segment locals in UavDefect's order (UAV u's from u * kUavStride), then "
+             "U0 U1." % num_uavs),
+        kind=DEFECT,
+        variables=[v for u in uavs for v in u] + [U0, U1],
+        parameters=[T, wN, wE, tn0, te0, tnc, tec, tn1, te1, alpha, b, k, gamma, eps],
+        outputs=[fc - udot_c],
+    )
+
+
+def separation_at_node() -> Kernel:
+    N, E, N_other, E_other = _symbols("N E N_u1 E_u1")
+    (inv_r2,) = _symbols("inv_r2")
+    return Kernel(
+        "SeparationAtNode",
+        "Squared distance between two UAVs over the squared separation, at one node: >= 1 keeps "
+        "them apart.",
+        PATH, [N, E, N_other, E_other], [inv_r2],
+        [_scaled_squared_distance(N, E, N_other, E_other, inv_r2)])
+
+
+def separation_at_midpoint() -> Kernel:
+    first, second = _uav_symbols(0), _uav_symbols(1)
+    T, wN, wE = _symbols("T wind_N wind_E")
+    (inv_r2,) = _symbols("inv_r2")
+    n_a, e_a = _collocation_position(first, T, wN, wE)
+    n_b, e_b = _collocation_position(second, T, wN, wE)
+    return Kernel(
+        "SeparationAtMidpoint",
+        "SeparationAtNode at a segment's collocation point, each UAV at its own Hermite-Simpson "
+        "midpoint. Locals: each UAV's 12 segment locals in UavDefect's order (the second's from "
+        "kUavStride).",
+        PATH, first + second, [T, wN, wE, inv_r2],
+        [_scaled_squared_distance(n_a, e_a, n_b, e_b, inv_r2)])
+
+
 def _scaled_squared_distance(north, east, centre_north, centre_east, inv_r2):
     """(rho / r)^2: 1 on the circle's edge, so every zone's row is of order one whatever its size."""
     return ((north - centre_north) ** 2 + (east - centre_east) ** 2) * inv_r2
@@ -205,7 +284,9 @@ def all_kernels():
     return [
         ("uav_defect", [uav_defect()]),
         ("uncertainty_defect", [uncertainty_defect()]),
+        ("team_uncertainty_defect", [team_uncertainty_defect(n) for n in (2, 3)]),
         ("zone_terms", [zone_at_node(), zone_at_midpoint()]),
+        ("separation_terms", [separation_at_node(), separation_at_midpoint()]),
         ("objective_terms", [quadratic_distance(), norm_distance(), exponential_distance(),
                              uncertainty_level(), input_effort()]),
     ]

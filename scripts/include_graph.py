@@ -31,6 +31,7 @@ PUBLIC_HEADERS = {
     # The plan and the tour it started from: made by nlp/ and route/, read by the model's
     # rollout and yardstick.
     "solution.hpp": "model",
+    "team.hpp": "model",
     "route_types.hpp": "model",
     "route.hpp": "route",
     "solve.hpp": "nlp",

@@ -96,6 +96,17 @@ struct SolveSummary {
   std::vector<RequiredVisit> required_visits;  // the returned plan's visit rows
 };
 
+// One UAV's part of a team plan (Scenario::team): its states and inputs at the nodes, with the
+// columns of Solution::states (its N, E, V, psi, then the team's shared U_0 .. U_{K-1}), and the
+// tour its start flew.
+struct UavPlan {
+  std::string name;
+  Eigen::MatrixXd states;
+  Eigen::MatrixXd inputs;
+  std::optional<Route> route;
+  Eigen::MatrixXd route_start_inputs;
+};
+
 struct Solution {
   int num_segments = 0;
   Mesh mesh;               // the nodes' times: uniform, or refined (horizon.mesh: refined)
@@ -111,6 +122,9 @@ struct Solution {
   std::optional<Route> route;
   Eigen::MatrixXd route_start_inputs;  // the inputs of that start, one row per node of
   Mesh route_start_mesh;               // the first pass's mesh; empty otherwise
+  // A team's plan: every UAV's part, the first's also in states, inputs and route above
+  // (uav_solution, iceplan/team.hpp, makes each a one-UAV Solution). Empty for one UAV.
+  std::vector<UavPlan> team;
 
   int num_nodes() const { return num_segments + 1; }
   double time_s(int node) const { return mesh.time_s(node); }

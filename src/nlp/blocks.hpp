@@ -28,40 +28,103 @@ void visit_objective(Visitor& visit, const Locals<K>& locals, const double* para
   visit.template objective<K>(locals, params);
 }
 
+// A team's uncertainty defects share the one-UAV kernel's parameter tuple (KernelParameters
+// fills one per segment and target for every team size).
+template <class K>
+constexpr bool kSameTargetParameters =
+    K::kNumParams == generated::UncertaintyDefect::kNumParams &&
+    K::kParamSegmentLength == generated::UncertaintyDefect::kParamSegmentLength &&
+    K::kParamWindNorth == generated::UncertaintyDefect::kParamWindNorth &&
+    K::kParamWindEast == generated::UncertaintyDefect::kParamWindEast &&
+    K::kParamTargetNorth0 == generated::UncertaintyDefect::kParamTargetNorth0 &&
+    K::kParamTargetEast0 == generated::UncertaintyDefect::kParamTargetEast0 &&
+    K::kParamTargetNorthMid == generated::UncertaintyDefect::kParamTargetNorthMid &&
+    K::kParamTargetEastMid == generated::UncertaintyDefect::kParamTargetEastMid &&
+    K::kParamTargetNorth1 == generated::UncertaintyDefect::kParamTargetNorth1 &&
+    K::kParamTargetEast1 == generated::UncertaintyDefect::kParamTargetEast1 &&
+    K::kParamAlpha == generated::UncertaintyDefect::kParamAlpha &&
+    K::kParamB == generated::UncertaintyDefect::kParamB &&
+    K::kParamK == generated::UncertaintyDefect::kParamK &&
+    K::kParamGamma == generated::UncertaintyDefect::kParamGamma &&
+    K::kParamSmoothing == generated::UncertaintyDefect::kParamSmoothing;
+static_assert(kSameTargetParameters<generated::UncertaintyDefect2Uavs>);
+static_assert(kSameTargetParameters<generated::UncertaintyDefect3Uavs>);
+static_assert(kMaxTeamUavs == generated::UncertaintyDefect3Uavs::kNumUavs);
+
+template <class TeamKernel, class Visitor>
+void visit_team_target_defects(Visitor& visit, const Layout& layout,
+                               const KernelParameters& params, int segment) {
+  for (const int t : layout.segment_targets(segment)) {
+    visit_constraint<TeamKernel>(visit, layout.team_target_locals<TeamKernel>(segment, t),
+                                 params.target(segment, t), layout.target_row(segment, t));
+  }
+}
+
 template <class Visitor>
 void for_each_constraint_block(const Layout& layout, const KernelParameters& params,
                                Visitor& visit) {
+  const int n = layout.num_uavs();
   for (int s = 0; s < layout.num_segments(); ++s) {
-    visit_constraint<generated::UavDefect>(visit, layout.uav_locals(s), params.uav(s),
-                                           layout.uav_rows(s));
-    for (const int t : layout.segment_targets(s)) {
-      visit_constraint<generated::UncertaintyDefect>(visit, layout.target_locals(s, t),
-                                                     params.target(s, t), layout.target_row(s, t));
+    for (int uav = 0; uav < n; ++uav) {
+      visit_constraint<generated::UavDefect>(visit, layout.uav_locals(s, uav), params.uav(s),
+                                             layout.uav_rows(s, uav));
+    }
+    switch (n) {
+      case 1:
+        for (const int t : layout.segment_targets(s)) {
+          visit_constraint<generated::UncertaintyDefect>(
+              visit, layout.target_locals(s, t), params.target(s, t), layout.target_row(s, t));
+        }
+        break;
+      case 2:
+        visit_team_target_defects<generated::UncertaintyDefect2Uavs>(visit, layout, params, s);
+        break;
+      default:
+        visit_team_target_defects<generated::UncertaintyDefect3Uavs>(visit, layout, params, s);
+        break;
     }
   }
   for (int z = 0; z < layout.num_zones(); ++z) {
     for (int j = 1; j < layout.num_nodes(); ++j) {
-      visit_constraint<generated::ZoneAtNode>(
-          visit, layout.position_locals<generated::ZoneAtNode>(j), params.zone_at_node(j, z),
-          layout.zone_node_row(j, z));
+      for (int uav = 0; uav < n; ++uav) {
+        visit_constraint<generated::ZoneAtNode>(
+            visit, layout.position_locals<generated::ZoneAtNode>(j, uav), params.zone_at_node(j, z),
+            layout.zone_node_row(j, z, uav));
+      }
     }
     for (int s = 0; s < layout.num_segments(); ++s) {
-      visit_constraint<generated::ZoneAtMidpoint>(visit, layout.midpoint_locals(s),
-                                                  params.zone_at_midpoint(s, z),
-                                                  layout.zone_midpoint_row(s, z));
+      for (int uav = 0; uav < n; ++uav) {
+        visit_constraint<generated::ZoneAtMidpoint>(visit, layout.midpoint_locals(s, uav),
+                                                    params.zone_at_midpoint(s, z),
+                                                    layout.zone_midpoint_row(s, z, uav));
+      }
     }
   }
   if (layout.has_recovery()) {
     for (int j = 1; j < layout.num_nodes(); ++j) {
-      visit_constraint<generated::ZoneAtNode>(visit,
-                                              layout.position_locals<generated::ZoneAtNode>(j),
-                                              params.recovery(j), layout.recovery_row(j));
+      for (int uav = 0; uav < n; ++uav) {
+        visit_constraint<generated::ZoneAtNode>(
+            visit, layout.position_locals<generated::ZoneAtNode>(j, uav), params.recovery(j),
+            layout.recovery_row(j, uav));
+      }
     }
   }
   for (int v = 0; v < layout.num_visits(); ++v) {
     visit_constraint<generated::ZoneAtNode>(
         visit, layout.position_locals<generated::ZoneAtNode>(layout.visit_node(v)), params.visit(v),
         layout.visit_row(v));
+  }
+  for (int p = 0; p < layout.num_uav_pairs(); ++p) {
+    for (int j = 1; j < layout.num_nodes(); ++j) {
+      visit_constraint<generated::SeparationAtNode>(visit, layout.separation_locals(j, p),
+                                                    params.separation_at_node(j, p),
+                                                    layout.separation_node_row(j, p));
+    }
+    for (int s = 0; s < layout.num_segments(); ++s) {
+      visit_constraint<generated::SeparationAtMidpoint>(
+          visit, layout.separation_midpoint_locals(s, p), params.separation_at_midpoint(s, p),
+          layout.separation_midpoint_row(s, p));
+    }
   }
 }
 
@@ -95,7 +158,10 @@ void for_each_objective_term(const Layout& layout, const KernelParameters& param
           break;
       }
     }
-    visit_objective<generated::InputEffort>(visit, layout.input_locals(j), params.input_effort(j));
+    for (int uav = 0; uav < layout.num_uavs(); ++uav) {
+      visit_objective<generated::InputEffort>(visit, layout.input_locals(j, uav),
+                                              params.input_effort(j));
+    }
   }
 }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "iceplan/dynamics.hpp"
+#include "iceplan/team.hpp"
 #include "nlp/blocks.hpp"
 #include "nlp/scaling.hpp"
 #include "nlp/target_windows.hpp"
@@ -153,7 +154,8 @@ CollocationNlp::CollocationNlp(const Scenario& scenario)
     : zone_kinds_(zone_kinds(scenario)),
       layout_(scenario.horizon.segments, scenario.num_modelled_targets(),
               static_cast<int>(scenario.zones.size()), scenario.recovery.has_value(),
-              node_windows(scenario), visit_nodes(scenario)),
+              node_windows(scenario), visit_nodes(scenario), scenario.num_uavs(),
+              scenario.separation_m > 0.0),
       params_(scenario, layout_),
       sparsity_(build_sparsity(layout_, params_)),
       sizes_(quantity_sizes(scenario)),
@@ -170,9 +172,10 @@ void CollocationNlp::update(const Scenario& scenario) {
   if (!std::equal(scenario.zones.begin(), scenario.zones.end(), zone_kinds_.begin(),
                   zone_kinds_.end(), same_kind) ||
       scenario.recovery.has_value() != layout_.has_recovery() ||
-      static_cast<int>(scenario.required_visits.size()) != layout_.num_visits()) {
+      static_cast<int>(scenario.required_visits.size()) != layout_.num_visits() ||
+      scenario.num_uavs() != layout_.num_uavs()) {
     throw std::invalid_argument(
-        "CollocationNlp::update: the zones, the recovery or the visits changed");
+        "CollocationNlp::update: the zones, the recovery, the visits or the team changed");
   }
   params_.assign(scenario);
   sizes_ = quantity_sizes(scenario);
@@ -189,13 +192,27 @@ void CollocationNlp::constraint_bounds(Eigen::VectorXd& lower, Eigen::VectorXd& 
       lower[row] = keep_out ? 1.0 : -kInfinity;
       upper[row] = keep_out ? kInfinity : 1.0;
     };
-    for (int j = 1; j < layout_.num_nodes(); ++j) bound(layout_.zone_node_row(j, z));
-    for (int s = 0; s < layout_.num_segments(); ++s) bound(layout_.zone_midpoint_row(s, z));
+    for (int uav = 0; uav < layout_.num_uavs(); ++uav) {
+      for (int j = 1; j < layout_.num_nodes(); ++j) bound(layout_.zone_node_row(j, z, uav));
+      for (int s = 0; s < layout_.num_segments(); ++s) bound(layout_.zone_midpoint_row(s, z, uav));
+    }
   }
   if (layout_.has_recovery()) {
+    for (int uav = 0; uav < layout_.num_uavs(); ++uav) {
+      for (int j = 1; j < layout_.num_nodes(); ++j) {
+        lower[layout_.recovery_row(j, uav)] = -kInfinity;
+        upper[layout_.recovery_row(j, uav)] = 1.0;
+      }
+    }
+  }
+  for (int p = 0; p < layout_.num_uav_pairs(); ++p) {
     for (int j = 1; j < layout_.num_nodes(); ++j) {
-      lower[layout_.recovery_row(j)] = -kInfinity;
-      upper[layout_.recovery_row(j)] = 1.0;
+      lower[layout_.separation_node_row(j, p)] = 1.0;
+      upper[layout_.separation_node_row(j, p)] = kInfinity;
+    }
+    for (int s = 0; s < layout_.num_segments(); ++s) {
+      lower[layout_.separation_midpoint_row(s, p)] = 1.0;
+      upper[layout_.separation_midpoint_row(s, p)] = kInfinity;
     }
   }
   for (int v = 0; v < layout_.num_visits(); ++v) {
@@ -220,16 +237,19 @@ void bound_heading_near(const Approach& approach, double reference_rad, Eigen::V
 void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& lower,
                                      Eigen::VectorXd& upper,
                                      const Eigen::VectorXd* reference) const {
-  const UavBounds& b = scenario.bounds;
   lower.setConstant(layout_.num_variables(), -kInfinity);
   upper.setConstant(layout_.num_variables(), kInfinity);
-  for (int j = 0; j < layout_.num_nodes(); ++j) {
-    lower[layout_.state(j, Layout::kSpeed)] = b.speed_min_mps;
-    upper[layout_.state(j, Layout::kSpeed)] = b.speed_max_mps;
-    lower[layout_.input(j, Layout::kAccel)] = b.accel_min_mps2;
-    upper[layout_.input(j, Layout::kAccel)] = b.accel_max_mps2;
-    lower[layout_.input(j, Layout::kBank)] = b.bank_min_rad;
-    upper[layout_.input(j, Layout::kBank)] = b.bank_max_rad;
+  for (int uav = 0; uav < layout_.num_uavs(); ++uav) {
+    const UavBounds& b =
+        scenario.team.empty() ? scenario.bounds : scenario.team[static_cast<std::size_t>(uav)].bounds;
+    for (int j = 0; j < layout_.num_nodes(); ++j) {
+      lower[layout_.uav_state(j, uav, Layout::kSpeed)] = b.speed_min_mps;
+      upper[layout_.uav_state(j, uav, Layout::kSpeed)] = b.speed_max_mps;
+      lower[layout_.uav_input(j, uav, Layout::kAccel)] = b.accel_min_mps2;
+      upper[layout_.uav_input(j, uav, Layout::kAccel)] = b.accel_max_mps2;
+      lower[layout_.uav_input(j, uav, Layout::kBank)] = b.bank_min_rad;
+      upper[layout_.uav_input(j, uav, Layout::kBank)] = b.bank_max_rad;
+    }
   }
   if (scenario.solver.uncertainty_nonnegative) {
     for (int j = 0; j < layout_.num_nodes(); ++j) {
@@ -243,6 +263,13 @@ void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& 
     if (!layout_.holds(0, i)) continue;
     lower[layout_.state(0, i)] = x0[i];
     upper[layout_.state(0, i)] = x0[i];
+  }
+  for (int uav = 1; uav < layout_.num_uavs(); ++uav) {
+    const Eigen::VectorXd start = start_state(uav_scenario(scenario, uav), 0);
+    for (int i = 0; i < Layout::kNumUavStates; ++i) {
+      lower[layout_.uav_state(0, uav, i)] = start[i];
+      upper[layout_.uav_state(0, uav, i)] = start[i];
+    }
   }
   // A window that opens after the start opens on the closed form's value (nlp/target_windows.hpp).
   const Mesh mesh = scenario.horizon.node_mesh();

@@ -40,12 +40,32 @@ double effective_bank_weight(const Scenario& scenario) {
   return std::isfinite(floor) ? std::max(given, floor) : given;
 }
 
+double separation_radius_m(const Scenario& scenario, int a, int b, double t_s) {
+  const TeamUav& first = scenario.team.at(static_cast<std::size_t>(a));
+  const TeamUav& second = scenario.team.at(static_cast<std::size_t>(b));
+  const double start_distance = std::hypot(first.start.north_m - second.start.north_m,
+                                           first.start.east_m - second.start.east_m);
+  if (start_distance >= scenario.separation_m) return scenario.separation_m;
+  const double speed = std::min(first.start.speed_mps, second.start.speed_mps);
+  const auto tightest_bank = [](const UavBounds& bounds) {
+    return std::min(std::abs(bounds.bank_min_rad), std::abs(bounds.bank_max_rad));
+  };
+  const double bank = std::min(tightest_bank(first.bounds), tightest_bank(second.bounds));
+  const double turn_rate = kGravity_mps2 * std::tan(bank) / speed;
+  const double turn_radius = speed / turn_rate;
+  const double angle = turn_rate * t_s;
+  const double parting = angle <= M_PI ? turn_radius * (1.0 - std::cos(angle))
+                                       : 2.0 * turn_radius + speed * (t_s - M_PI / turn_rate);
+  return std::min(scenario.separation_m, start_distance + parting);
+}
+
 KernelParameters::KernelParameters(const Scenario& scenario, const Layout& layout)
     : num_segments_(layout.num_segments()),
       num_modelled_targets_(layout.num_modelled_targets()),
       num_objective_targets_(static_cast<int>(scenario.targets.size())),
       num_zones_(layout.num_zones()),
       has_recovery_(layout.has_recovery()),
+      num_pairs_(layout.num_uav_pairs()),
       objective_kind_(scenario.objective.kind),
       uav_(static_cast<std::size_t>(num_segments_ * kUavStride)),
       target_(static_cast<std::size_t>(num_segments_ * num_modelled_targets_ * kTargetStride)),
@@ -55,11 +75,16 @@ KernelParameters::KernelParameters(const Scenario& scenario, const Layout& layou
       zone_midpoint_(static_cast<std::size_t>(num_segments_ * num_zones_ * kZoneMidpointStride)),
       recovery_(has_recovery_ ? static_cast<std::size_t>(layout.num_nodes() * kZoneNodeStride) : 0),
       visit_(static_cast<std::size_t>(layout.num_visits() * kZoneNodeStride)),
+      separation_node_(
+          static_cast<std::size_t>(layout.num_nodes() * num_pairs_ * kSeparationNodeStride)),
+      separation_midpoint_(
+          static_cast<std::size_t>(num_segments_ * num_pairs_ * kSeparationMidpointStride)),
       uncertainty_level_(static_cast<std::size_t>(layout.num_nodes() * num_modelled_targets_ *
                                                   kUncertaintyLevelStride)),
       effort_(static_cast<std::size_t>(layout.num_nodes() * kEffortStride)),
       windows_(layout.windows()) {
   for (int v = 0; v < layout.num_visits(); ++v) visit_nodes_.push_back(layout.visit_node(v));
+  for (int p = 0; p < num_pairs_; ++p) pairs_.push_back(layout.uav_pair(p));
   assign(scenario);
 }
 
@@ -70,7 +95,8 @@ void KernelParameters::assign(const Scenario& scenario) {
       scenario.objective.kind != objective_kind_ ||
       static_cast<int>(scenario.zones.size()) != num_zones_ ||
       (scenario.recovery.has_value() && scenario.vessel.has_value()) != has_recovery_ ||
-      scenario.required_visits.size() != visit_nodes_.size()) {
+      scenario.required_visits.size() != visit_nodes_.size() ||
+      (num_pairs_ > 0 && static_cast<int>(scenario.team.size()) * (static_cast<int>(scenario.team.size()) - 1) / 2 != num_pairs_)) {
     throw std::invalid_argument("KernelParameters::assign: the scenario changed shape");
   }
   using generated::ExponentialDistance;
@@ -188,6 +214,27 @@ void KernelParameters::assign(const Scenario& scenario) {
     place(&visit_[v * kZoneNodeStride], ZoneAtNode::kParamCentreNorth, ZoneAtNode::kParamCentreEast,
           ZoneAtNode::kParamInverseRadiusSquared, target.north_at(t_s), target.east_at(t_s),
           visit.radius_m);
+  }
+  using generated::SeparationAtMidpoint;
+  using generated::SeparationAtNode;
+  for (int p = 0; p < num_pairs_; ++p) {
+    const auto [a, b] = pairs_[static_cast<std::size_t>(p)];
+    const auto inverse_square = [&](double t_s) {
+      const double r = separation_radius_m(scenario, a, b, t_s);
+      return 1.0 / (r * r);
+    };
+    for (int j = 0; j <= num_segments_; ++j) {
+      separation_node_[(j * num_pairs_ + p) * kSeparationNodeStride +
+                       SeparationAtNode::kParamInverseRadiusSquared] =
+          inverse_square(mesh.time_s(j));
+    }
+    for (int s = 0; s < num_segments_; ++s) {
+      double* q = &separation_midpoint_[(s * num_pairs_ + p) * kSeparationMidpointStride];
+      q[SeparationAtMidpoint::kParamSegmentLength] = mesh.length_s(s);
+      q[SeparationAtMidpoint::kParamWindNorth] = wind.north_mps;
+      q[SeparationAtMidpoint::kParamWindEast] = wind.east_mps;
+      q[SeparationAtMidpoint::kParamInverseRadiusSquared] = inverse_square(mesh.midpoint_s(s));
+    }
   }
   for (int j = 0; j <= num_segments_; ++j) {
     const double weight = mesh.node_weight(j, scenario.horizon.segment_length_s);

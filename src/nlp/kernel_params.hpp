@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <vector>
 
 #include "iceplan/dynamics.hpp"
@@ -26,6 +27,12 @@ int recovery_node(const Scenario& scenario);
 // banking at phi_max then costs that share of what the targets' terms cost without observation.
 // It depends on the scenario alone, so every pass of a solve optimises the same objective.
 double effective_bank_weight(const Scenario& scenario);
+
+// The least distance the separation rows hold UAVs a and b of scenario.team to at plan time t:
+// separation_m, or for two that start closer (a shared launch point) their start distance grown
+// by half of what two UAVs part by when each turns away at the bank bound from the slower start
+// speed (R (1 - cos wt) for wt <= pi, then at that speed), up to separation_m.
+double separation_radius_m(const Scenario& scenario, int a, int b, double t_s);
 
 class KernelParameters {
  public:
@@ -61,6 +68,13 @@ class KernelParameters {
   const double* recovery(int node) const { return &recovery_[node * kZoneNodeStride]; }
   // Required visit v's circle about its target at the visit's node.
   const double* visit(int visit) const { return &visit_[visit * kZoneNodeStride]; }
+  // Separation pair p (Layout::uav_pair) at node j (1..S) and at segment s's collocation point.
+  const double* separation_at_node(int node, int pair) const {
+    return &separation_node_[(node * num_pairs_ + pair) * kSeparationNodeStride];
+  }
+  const double* separation_at_midpoint(int segment, int pair) const {
+    return &separation_midpoint_[(segment * num_pairs_ + pair) * kSeparationMidpointStride];
+  }
   const double* uncertainty_term(int node, int target) const {
     return &uncertainty_level_[(node * num_modelled_targets_ + target) * kUncertaintyLevelStride];
   }
@@ -76,12 +90,16 @@ class KernelParameters {
   static constexpr int kZoneMidpointStride = generated::ZoneAtMidpoint::kNumParams;
   static constexpr int kUncertaintyLevelStride = generated::UncertaintyLevel::kNumParams;
   static constexpr int kEffortStride = generated::InputEffort::kNumParams;
+  static constexpr int kSeparationNodeStride = generated::SeparationAtNode::kNumParams;
+  static constexpr int kSeparationMidpointStride = generated::SeparationAtMidpoint::kNumParams;
 
   int num_segments_;
   int num_modelled_targets_;
   int num_objective_targets_;
   int num_zones_;
   bool has_recovery_;
+  int num_pairs_;
+  std::vector<std::pair<int, int>> pairs_;
   ObjectiveKind objective_kind_;
   std::vector<double> uav_;
   std::vector<double> target_;
@@ -90,6 +108,8 @@ class KernelParameters {
   std::vector<double> zone_midpoint_;
   std::vector<double> recovery_;
   std::vector<double> visit_;
+  std::vector<double> separation_node_;
+  std::vector<double> separation_midpoint_;
   std::vector<int> visit_nodes_;
   std::vector<double> uncertainty_level_;  // per node and target: W_T times the node's weight
   std::vector<double> effort_;

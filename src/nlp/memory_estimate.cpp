@@ -61,7 +61,8 @@ MemoryEstimate estimate_memory(const Scenario& scenario) {
   if (!scenario.uncertainty_windows_s.empty()) return windowed_estimate(scenario);
   const Layout::Size size =
       Layout::size_of(scenario.horizon.segments, scenario.num_modelled_targets(),
-                      static_cast<double>(scenario.zones.size()), scenario.recovery.has_value());
+                      static_cast<double>(scenario.zones.size()), scenario.recovery.has_value(),
+                      scenario.num_uavs());
   MemoryEstimate estimate;
   estimate.variables = size.variables;
   estimate.constraints = size.constraints;

@@ -72,18 +72,71 @@ struct Case<generated::UncertaintyDefect> {
   using K = generated::UncertaintyDefect;
   static void sample(Sampler& s, double* z, double* p) {
     sample_segment<K>(s, z, p);
-    z[K::kLocalUncertainty0] = s.uniform(0, 200);
-    z[K::kLocalUncertainty1] = s.uniform(0, 200);
+    sample_target(s, z, p);
+  }
+  // The uncertainty entries and target parameters, the same names in a team's kernel.
+  template <class Team = K>
+  static void sample_target(Sampler& s, double* z, double* p) {
+    z[Team::kLocalUncertainty0] = s.uniform(0, 200);
+    z[Team::kLocalUncertainty1] = s.uniform(0, 200);
     for (int target_position :
-         {K::kParamTargetNorth0, K::kParamTargetEast0, K::kParamTargetNorthMid,
-          K::kParamTargetEastMid, K::kParamTargetNorth1, K::kParamTargetEast1}) {
+         {Team::kParamTargetNorth0, Team::kParamTargetEast0, Team::kParamTargetNorthMid,
+          Team::kParamTargetEastMid, Team::kParamTargetNorth1, Team::kParamTargetEast1}) {
       p[target_position] = s.uniform(50, 200);
     }
-    p[K::kParamAlpha] = s.uniform(-0.1, 0.1);
-    p[K::kParamB] = s.uniform(1, 6);
-    p[K::kParamK] = s.uniform(0.005, 0.06);
-    p[K::kParamGamma] = s.uniform(50, 150);
-    p[K::kParamSmoothing] = 0.01;
+    p[Team::kParamAlpha] = s.uniform(-0.1, 0.1);
+    p[Team::kParamB] = s.uniform(1, 6);
+    p[Team::kParamK] = s.uniform(0.005, 0.06);
+    p[Team::kParamGamma] = s.uniform(50, 150);
+    p[Team::kParamSmoothing] = 0.01;
+  }
+};
+
+// Every UAV's 12 segment locals of a team kernel (UAV u's kUavStride * u after UAV 0's).
+template <class K>
+void sample_team_segment(Sampler& s, double* z, double* p) {
+  sample_segment<K>(s, z, p);
+  for (int uav = 1; uav < K::kNumUavs; ++uav) {
+    for (const UavLocal& entry : segment_uav_locals<K>()) {
+      z[entry.local + uav * K::kUavStride] = sample_uav_entry(s, entry);
+    }
+  }
+}
+
+template <class K>
+struct TeamUncertaintyCase {
+  static void sample(Sampler& s, double* z, double* p) {
+    sample_team_segment<K>(s, z, p);
+    Case<generated::UncertaintyDefect>::sample_target<K>(s, z, p);
+  }
+};
+template <>
+struct Case<generated::UncertaintyDefect2Uavs>
+    : TeamUncertaintyCase<generated::UncertaintyDefect2Uavs> {};
+template <>
+struct Case<generated::UncertaintyDefect3Uavs>
+    : TeamUncertaintyCase<generated::UncertaintyDefect3Uavs> {};
+
+// Two UAVs about as far apart as the separation: pairs fall on both sides of it.
+template <>
+struct Case<generated::SeparationAtNode> {
+  using K = generated::SeparationAtNode;
+  static void sample(Sampler& s, double* z, double* p) {
+    for (int local : {K::kLocalNorth, K::kLocalEast, K::kLocalNorthUav1, K::kLocalEastUav1}) {
+      z[local] = s.uniform(-50, 250);
+    }
+    const double separation = s.uniform(20, 150);
+    p[K::kParamInverseRadiusSquared] = 1.0 / (separation * separation);
+  }
+};
+
+template <>
+struct Case<generated::SeparationAtMidpoint> {
+  using K = generated::SeparationAtMidpoint;
+  static void sample(Sampler& s, double* z, double* p) {
+    sample_team_segment<K>(s, z, p);
+    const double separation = s.uniform(20, 150);
+    p[K::kParamInverseRadiusSquared] = 1.0 / (separation * separation);
   }
 };
 
@@ -271,6 +324,14 @@ TYPED_TEST(KernelTest, DerivativesMatchAtEdgeCases) {
     p[K::kParamTargetEast0] = p[K::kParamTargetEastMid] = p[K::kParamTargetEast1] =
         z[K::kLocalEast0];
     z[K::kLocalNorth1] = z[K::kLocalNorth0], z[K::kLocalEast1] = z[K::kLocalEast0];
+  }
+  if constexpr (requires { K::kUavStride; }) {
+    // Every UAV of a team kernel flies UAV 0's level segment: all of them over one target.
+    for (int uav = 1; uav < K::kNumUavs; ++uav) {
+      for (const UavLocal& entry : segment_uav_locals<K>()) {
+        z[entry.local + uav * K::kUavStride] = z[entry.local];
+      }
+    }
   }
   if constexpr (kNodeTarget) {
     // The UAV exactly over the target: only the eps smoothing keeps the Hessian finite.

@@ -4,7 +4,9 @@
 
 #include "nlp/generated/uav_defect.hpp"
 #include "nlp/generated/uncertainty_defect.hpp"
+#include "nlp/generated/team_uncertainty_defect.hpp"
 #include "nlp/generated/zone_terms.hpp"
+#include "nlp/generated/separation_terms.hpp"
 #include "nlp/generated/objective_terms.hpp"
 
 namespace iceplan::generated {
@@ -14,11 +16,11 @@ template <class... Kernels>
 struct KernelList {};
 
 // Every kernel of codegen/model.py.
-using AllKernels = KernelList<UavDefect, UncertaintyDefect, ZoneAtNode, ZoneAtMidpoint, QuadraticDistance, NormDistance, ExponentialDistance, UncertaintyLevel, InputEffort>;
+using AllKernels = KernelList<UavDefect, UncertaintyDefect, UncertaintyDefect2Uavs, UncertaintyDefect3Uavs, ZoneAtNode, ZoneAtMidpoint, SeparationAtNode, SeparationAtMidpoint, QuadraticDistance, NormDistance, ExponentialDistance, UncertaintyLevel, InputEffort>;
 // Kernels whose rows are constraints g = 0 of one segment.
-using DefectKernels = KernelList<UavDefect, UncertaintyDefect>;
+using DefectKernels = KernelList<UavDefect, UncertaintyDefect, UncertaintyDefect2Uavs, UncertaintyDefect3Uavs>;
 // Kernels whose rows are inequality constraints at one node or segment midpoint.
-using PathKernels = KernelList<ZoneAtNode, ZoneAtMidpoint>;
+using PathKernels = KernelList<ZoneAtNode, ZoneAtMidpoint, SeparationAtNode, SeparationAtMidpoint>;
 // Kernels of one row: a term summed into the objective.
 using ObjectiveKernels = KernelList<QuadraticDistance, NormDistance, ExponentialDistance, UncertaintyLevel, InputEffort>;
 
