@@ -180,18 +180,22 @@ std::optional<std::pair<double, double>> read_interval(const Value& value) {
   return std::make_pair(ends[0].number(), ends[1].number());
 }
 
-void read_uav(const Value& value, Scenario& scenario) {
-  const Map uav = value.required_map(kUavKeys);
+// `uav.start`.
+UavState read_start(const Value& value, const std::optional<GeoReference>& geo) {
+  const Map start = value.required_map(kStartKeys);
+  const PlanePosition position = read_position(start, geo);
+  UavState state;
+  state.north_m = position.north_m;
+  state.east_m = position.east_m;
+  state.speed_mps = start["speed_mps"].number();
+  state.heading_rad = start["heading_rad"].number();
+  return state;
+}
 
-  const Map start = uav["start"].required_map(kStartKeys);
-  const PlanePosition position = read_position(start, scenario.geo);
-  scenario.start.north_m = position.north_m;
-  scenario.start.east_m = position.east_m;
-  scenario.start.speed_mps = start["speed_mps"].number();
-  scenario.start.heading_rad = start["heading_rad"].number();
-
-  const Map bounds = uav["bounds"].map(kBoundsKeys);
-  UavBounds& b = scenario.bounds;
+// `uav.bounds`: Table 3.1 where absent.
+UavBounds read_bounds(const Value& value) {
+  const Map bounds = value.map(kBoundsKeys);
+  UavBounds b;
   if (const auto speed = read_interval(bounds["speed_mps"])) {
     std::tie(b.speed_min_mps, b.speed_max_mps) = *speed;
   }
@@ -202,6 +206,13 @@ void read_uav(const Value& value, Scenario& scenario) {
     b.bank_min_rad = degrees_to_radians(bank->first);
     b.bank_max_rad = degrees_to_radians(bank->second);
   }
+  return b;
+}
+
+void read_uav(const Value& value, Scenario& scenario) {
+  const Map uav = value.required_map(kUavKeys);
+  scenario.start = read_start(uav["start"], scenario.geo);
+  scenario.bounds = read_bounds(uav["bounds"]);
 }
 
 void read_uncertainty_fields(const Map& map, UncertaintyModel& model) {

@@ -135,23 +135,24 @@ void check_horizon(const Checker& check, const Horizon& horizon) {
   }
 }
 
-void check_uav(const Checker& check, const Scenario& scenario) {
-  const UavBounds& b = scenario.bounds;
-  check.interval("uav.bounds.speed_mps", b.speed_min_mps, b.speed_max_mps, kAirspeed_mps);
-  check.interval("uav.bounds.accel_mps2", b.accel_min_mps2, b.accel_max_mps2, kAcceleration_mps2);
-  check.interval("uav.bounds.bank_deg", radians_to_degrees(b.bank_min_rad),
+// One UAV's bounds and start, at `key` (uav).
+void check_uav(const Checker& check, const UavState& start, const UavBounds& b,
+               const std::string& key) {
+  const std::string speed_key = key + ".bounds.speed_mps";
+  check.interval(speed_key, b.speed_min_mps, b.speed_max_mps, kAirspeed_mps);
+  check.interval(key + ".bounds.accel_mps2", b.accel_min_mps2, b.accel_max_mps2,
+                 kAcceleration_mps2);
+  check.interval(key + ".bounds.bank_deg", radians_to_degrees(b.bank_min_rad),
                  radians_to_degrees(b.bank_max_rad), kBank_deg);
 
-  const UavState& start = scenario.start;
-  check.position("uav.start", start.north_m, start.east_m);
+  check.position(key + ".start", start.north_m, start.east_m);
   // The start is node 0 of the NLP, whose speed is bounded: outside the bounds is infeasible.
   if (start.speed_mps < b.speed_min_mps || start.speed_mps > b.speed_max_mps) {
-    check.fail_got("uav.start.speed_mps", start.speed_mps,
-                   "expected a speed within uav.bounds.speed_mps [" +
-                       format_number(b.speed_min_mps) + ", " + format_number(b.speed_max_mps) +
-                       "]");
+    check.fail_got(key + ".start.speed_mps", start.speed_mps,
+                   "expected a speed within " + speed_key + " [" + format_number(b.speed_min_mps) +
+                       ", " + format_number(b.speed_max_mps) + "]");
   }
-  check.number("uav.start.heading_rad", start.heading_rad, kAngle_rad);
+  check.number(key + ".start.heading_rad", start.heading_rad, kAngle_rad);
 }
 
 void check_objective(const Checker& check, const Scenario& scenario) {
@@ -327,7 +328,7 @@ void validate(const Scenario& scenario, const SiteOf& site_of) {
   check_horizon(check, scenario.horizon);
   const double horizon_s = scenario.horizon.segments * scenario.horizon.segment_length_s;
   if (scenario.geo) check_geo(check, *scenario.geo);
-  check_uav(check, scenario);
+  check_uav(check, scenario.start, scenario.bounds, "uav");
   check_uncertainty(check, "uncertainty.", scenario.uncertainty, horizon_s);
   check_objective(check, scenario);
   check_targets(check, scenario, horizon_s);
