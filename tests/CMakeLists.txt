@@ -38,6 +38,8 @@ iceplan_add_gtest(geo_positions_test scenario/geo_positions_test.cpp)
 add_dependencies(geo_positions_test iceplan)
 iceplan_add_gtest(scenario_validate_test scenario/ranges_test.cpp scenario/check_refuses_test.cpp)
 iceplan_add_gtest(mesh_test scenario/mesh_test.cpp)
+# Several UAVs (uavs:): the loader and validate() of a team.
+iceplan_add_gtest(team_loader_test scenario/team_loader_test.cpp)
 add_dependencies(scenario_validate_test iceplan)
 # Every scenario shipped under scenarios/ passes `iceplan check`.
 add_test(NAME scenarios_pass_check

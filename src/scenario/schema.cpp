@@ -77,13 +77,16 @@ constexpr std::array<std::string_view, N + M> concat(const std::array<std::strin
   return out;
 }
 
-constexpr std::array<std::string_view, 17> kTopKeys = {
-    "name",      "horizon", "uav",           "targets", "targets_from", "uncertainty",
-    "objective", "solver",  "initial_guess", "output",  "wind",         "planner",
-    "geo",       "mpc",     "zones",         "vessel",  "recovery"};
+constexpr std::array<std::string_view, 19> kTopKeys = {
+    "name",          "horizon",      "uav",         "uavs",      "separation_m",
+    "targets",       "targets_from", "uncertainty", "objective", "solver",
+    "initial_guess", "output",       "wind",        "planner",   "geo",
+    "mpc",           "zones",        "vessel",      "recovery"};
 constexpr std::array<std::string_view, 5> kHorizonKeys = {
     "segments", "segment_length_s", "mesh", "max_deviation_m", "max_refinement_passes"};
 constexpr std::array<std::string_view, 2> kUavKeys = {"start", "bounds"};
+// A `uavs:` entry: a `uav:` with a name.
+constexpr auto kTeamUavKeys = concat(std::array<std::string_view, 1>{"name"}, kUavKeys);
 constexpr auto kStartKeys =
     concat(kPositionKeys.all(), std::array<std::string_view, 2>{"speed_mps", "heading_rad"});
 constexpr std::array<std::string_view, 3> kBoundsKeys = {"speed_mps", "accel_mps2", "bank_deg"};
@@ -128,8 +131,8 @@ constexpr std::array<std::string_view, 11> kSolverKeys = {
     "target_windows", "ipopt"};
 constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
 constexpr std::array<std::string_view, 2> kPlannerKeys = {"targets", "wind"};
-constexpr std::array<std::string_view, 4> kGeoKeys = {"origin_lat_deg", "origin_lon_deg",
-                                                      "origin_alt_m", "altitude_m"};
+constexpr std::array<std::string_view, 5> kGeoKeys = {
+    "origin_lat_deg", "origin_lon_deg", "origin_alt_m", "altitude_m", "uav_altitudes_m"};
 constexpr std::array<std::string_view, 8> kMpcKeys = {
     "duration_s", "replan_every_s", "target_update_every_s",
     "warm_start", "max_cpu_time_s", "inject_failures_at_steps",
@@ -180,7 +183,7 @@ std::optional<std::pair<double, double>> read_interval(const Value& value) {
   return std::make_pair(ends[0].number(), ends[1].number());
 }
 
-// `uav.start`.
+// `uav.start` and a `uavs:` entry's `start`.
 UavState read_start(const Value& value, const std::optional<GeoReference>& geo) {
   const Map start = value.required_map(kStartKeys);
   const PlanePosition position = read_position(start, geo);
@@ -192,7 +195,7 @@ UavState read_start(const Value& value, const std::optional<GeoReference>& geo) 
   return state;
 }
 
-// `uav.bounds`: Table 3.1 where absent.
+// `uav.bounds` and a `uavs:` entry's `bounds`: Table 3.1 where absent.
 UavBounds read_bounds(const Value& value) {
   const Map bounds = value.map(kBoundsKeys);
   UavBounds b;
@@ -213,6 +216,82 @@ void read_uav(const Value& value, Scenario& scenario) {
   const Map uav = value.required_map(kUavKeys);
   scenario.start = read_start(uav["start"], scenario.geo);
   scenario.bounds = read_bounds(uav["bounds"]);
+}
+
+// `uavs:`, each entry a named `uav:`; how many is validate()'s (2 .. kMaxTeamUavs).
+std::vector<TeamUav> read_team(const Value& value, const std::optional<GeoReference>& geo) {
+  const std::vector<Value> entries = value.list("a list of UAVs {name, start, bounds}");
+  if (entries.empty()) {
+    value.fail("expected a list of 2 to " + std::to_string(kMaxTeamUavs) +
+               " UAVs {name, start, bounds}, got " + value.got());
+  }
+  std::vector<TeamUav> team;
+  std::map<std::string, std::string> first_use;  // name -> where it was given
+  for (const Value& entry : entries) {
+    const Map map = entry.required_map(kTeamUavKeys);
+    TeamUav uav;
+    uav.name = map["name"].name();
+    if (const auto [it, inserted] = first_use.emplace(uav.name, map["name"].path()); !inserted) {
+      map["name"].fail("expected unique UAV names, got " + quote(uav.name) + " again (first at " +
+                       it->second + ")");
+    }
+    uav.start = read_start(map["start"], geo);
+    uav.bounds = read_bounds(map["bounds"]);
+    team.push_back(std::move(uav));
+  }
+  return team;
+}
+
+// `uav:` or `uavs:`, exactly one; with a team, `start` and `bounds` are its first UAV's. A null
+// one is not given (so that --set uav=null --set uavs=[...] turns a file into a team).
+void read_uavs(const Map& top, Scenario& scenario) {
+  const auto given = [&](std::string_view key) {
+    return top.has(key) && !top[key].node().IsNull();
+  };
+  if (given("uav") && given("uavs")) {
+    top["uavs"].fail_at_key("expected either uav: or uavs:, not both");
+  }
+  if (!given("uav") && !given("uavs")) {
+    top[top.has("uavs") ? "uavs" : "uav"].fail("expected uav: (one UAV) or uavs: (a list of 2 to " +
+                                               std::to_string(kMaxTeamUavs) + ")");
+  }
+  if (given("uav")) {
+    read_uav(top["uav"], scenario);
+    return;
+  }
+  scenario.team = read_team(top["uavs"], scenario.geo);
+  scenario.start = scenario.team.front().start;
+  scenario.bounds = scenario.team.front().bounds;
+}
+
+// `separation_m` and `geo.uav_altitudes_m`, which only a team (`uavs:`) has.
+void read_team_options(const Map& top, Scenario& scenario) {
+  if (const Value separation = top["separation_m"]; separation.present()) {
+    if (scenario.team.empty()) {
+      separation.fail_at_key(
+          "separation_m needs uavs: (the least distance between two UAVs of a team; uav: flies "
+          "one)");
+    }
+    scenario.separation_m = separation.number();
+  }
+  if (!top["geo"].present()) return;
+  const Value altitudes = top["geo"].map(kGeoKeys)["uav_altitudes_m"];
+  if (!altitudes.present()) return;
+  if (scenario.team.empty()) {
+    altitudes.fail_at_key("geo.uav_altitudes_m needs uavs: (uav: flies at geo.altitude_m)");
+  }
+  std::vector<std::string> names;
+  for (const TeamUav& uav : scenario.team) names.push_back(uav.name);
+  const Map by_name = altitudes.free_map("a map of the names of uavs: to altitudes");
+  for (const auto& [name, altitude] : by_name.entries()) {
+    const auto uav = std::find_if(scenario.team.begin(), scenario.team.end(),
+                                  [&](const TeamUav& u) { return u.name == name; });
+    if (uav == scenario.team.end()) {
+      altitude.fail_at_key("expected the name of a UAV of uavs: (" + join(names, ", ") + "), got " +
+                           quote(name));
+    }
+    uav->altitude_m = altitude.number();
+  }
 }
 
 void read_uncertainty_fields(const Map& map, UncertaintyModel& model) {
@@ -526,7 +605,8 @@ Scenario read_scenario(const Value& root, std::vector<std::string>* target_entri
   if (top["geo"].present()) scenario.geo = read_geo(top["geo"]);
   scenario.name = top["name"].name();
   scenario.horizon = read_horizon(top["horizon"]);
-  read_uav(top["uav"], scenario);
+  read_uavs(top, scenario);
+  read_team_options(top, scenario);
   read_uncertainty_fields(top["uncertainty"].map(kUncertaintyKeys), scenario.uncertainty);
   read_objective(top["objective"], scenario);
 

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "iceplan/errors.hpp"
 #include "text.hpp"
@@ -135,7 +136,23 @@ void check_horizon(const Checker& check, const Horizon& horizon) {
   }
 }
 
-// One UAV's bounds and start, at `key` (uav).
+// A UAV of the scenario as the file names it: `uav`, or `uavs[i]` of a team.
+struct UavEntry {
+  std::string key;
+  const UavState* start;
+  const UavBounds* bounds;
+};
+
+std::vector<UavEntry> uav_entries(const Scenario& scenario) {
+  if (scenario.team.empty()) return {{"uav", &scenario.start, &scenario.bounds}};
+  std::vector<UavEntry> entries;
+  for (std::size_t i = 0; i < scenario.team.size(); ++i) {
+    entries.push_back({index_key("uavs", i), &scenario.team[i].start, &scenario.team[i].bounds});
+  }
+  return entries;
+}
+
+// One UAV's bounds and start, at `key` (uav, uavs[1]).
 void check_uav(const Checker& check, const UavState& start, const UavBounds& b,
                const std::string& key) {
   const std::string speed_key = key + ".bounds.speed_mps";
@@ -155,7 +172,67 @@ void check_uav(const Checker& check, const UavState& start, const UavBounds& b,
   check.number(key + ".start.heading_rad", start.heading_rad, kAngle_rad);
 }
 
+bool same_start_and_bounds(const Scenario& scenario, const TeamUav& first) {
+  const UavState& a = scenario.start;
+  const UavState& b = first.start;
+  const UavBounds& p = scenario.bounds;
+  const UavBounds& q = first.bounds;
+  return a.north_m == b.north_m && a.east_m == b.east_m && a.speed_mps == b.speed_mps &&
+         a.heading_rad == b.heading_rad && p.speed_min_mps == q.speed_min_mps &&
+         p.speed_max_mps == q.speed_max_mps && p.accel_min_mps2 == q.accel_min_mps2 &&
+         p.accel_max_mps2 == q.accel_max_mps2 && p.bank_min_rad == q.bank_min_rad &&
+         p.bank_max_rad == q.bank_max_rad;
+}
+
+// `uav:`, or the team of `uavs:` with its separation_m and geo.uav_altitudes_m.
+void check_uavs(const Checker& check, const Scenario& scenario) {
+  if (scenario.team.empty()) {
+    check_uav(check, scenario.start, scenario.bounds, "uav");
+    if (scenario.separation_m != 0.0) {
+      check.fail_got("separation_m", scenario.separation_m,
+                     "separation_m needs uavs: (the least distance between two UAVs of a team; "
+                     "uav: flies one)");
+    }
+    return;
+  }
+  const std::size_t size = scenario.team.size();
+  if (size == 1) {
+    check.fail("uavs", "expected 2 to " + std::to_string(kMaxTeamUavs) +
+                           " UAVs, got 1: one UAV is written uav: {start, bounds}, without a "
+                           "name");
+  }
+  if (!kTeamSize.contains(static_cast<double>(size))) {
+    check.fail("uavs", "expected at most " + std::to_string(kMaxTeamUavs) +
+                           " UAVs (kMaxTeamUavs: the NLP's team kernels are generated for 2 to " +
+                           std::to_string(kMaxTeamUavs) + "), got " + std::to_string(size));
+  }
+  if (!same_start_and_bounds(scenario, scenario.team.front())) {
+    check.fail("uavs[0]",
+               "expected the scenario's start and bounds to be those of uavs[0] (a Scenario with "
+               "a team holds its first UAV's start and bounds in start and bounds)");
+  }
+  for (const UavEntry& uav : uav_entries(scenario)) {
+    check_uav(check, *uav.start, *uav.bounds, uav.key);
+  }
+  check.number("separation_m", scenario.separation_m, kSeparation_m);
+  for (const TeamUav& uav : scenario.team) {
+    if (!uav.altitude_m) continue;
+    const std::string key = "geo.uav_altitudes_m." + uav.name;
+    if (!scenario.geo) {
+      check.fail(key, "expected a geo: section for a UAV's altitude (geo.uav_altitudes_m)");
+    }
+    check.number(key, *uav.altitude_m, kFlightAltitude_m);
+  }
+}
+
 void check_objective(const Checker& check, const Scenario& scenario) {
+  if (!scenario.team.empty() && scenario.objective.kind != ObjectiveKind::kUncertainty) {
+    check.fail("objective.kind",
+               std::string("with several UAVs (uavs:) the distance objectives have no assignment "
+                           "of UAVs to targets; use objective.kind: uncertainty, whose "
+                           "observations add over the UAVs (got ") +
+                   to_string(scenario.objective.kind) + ")");
+  }
   const auto weights = [&](const std::string& parent, const Weights& w) {
     check.number(parent + ".target", w.target, kWeight);
     check.number(parent + ".accel", w.accel, kWeight);
@@ -181,11 +258,16 @@ void check_targets(const Checker& check, const Scenario& scenario, double horizo
   }
 }
 
-void check_solver(const Checker& check, const SolverSettings& solver) {
+void check_solver(const Checker& check, const Scenario& scenario) {
+  const SolverSettings& solver = scenario.solver;
   check.number("solver.tol", solver.tol, kSolverTolerance);
   check.integer("solver.max_iter", solver.max_iter, kSolverMaxIterations);
   check.integer("solver.max_memory_mb", solver.max_memory_mb, kSolverMemory_mb);
   check.integer("solver.starts", solver.starts, kSolverStarts);
+  if (!scenario.team.empty() && solver.starts > 1) {
+    check.fail_got("solver.starts", solver.starts,
+                   "expected 1 with several UAVs (uavs:): a multi-start is for one UAV");
+  }
 }
 
 void check_geo(const Checker& check, const GeoReference& geo) {
@@ -271,13 +353,14 @@ void check_zones(const Checker& check, const Scenario& scenario) {
           key + ".margin_m", zone.margin_m,
           "expected a margin below the keep-in radius of " + format_number(zone.radius_m) + " m");
     }
-    const double from_centre =
-        std::hypot(scenario.start.north_m - zone.north_m, scenario.start.east_m - zone.east_m);
-    const double planned = zone.planning_radius_m();
-    const bool start_forbidden =
-        zone.kind == ZoneKind::kKeepOut ? from_centre < planned : from_centre > planned;
-    if (start_forbidden) {
-      check.fail(key, "the UAV's start (uav.start) is " + format_number(from_centre) +
+    for (const UavEntry& uav : uav_entries(scenario)) {
+      const double from_centre =
+          std::hypot(uav.start->north_m - zone.north_m, uav.start->east_m - zone.east_m);
+      const double planned = zone.planning_radius_m();
+      const bool start_forbidden =
+          zone.kind == ZoneKind::kKeepOut ? from_centre < planned : from_centre > planned;
+      if (!start_forbidden) continue;
+      check.fail(key, "the UAV's start (" + uav.key + ".start) is " + format_number(from_centre) +
                           " m from the centre of zone " + quote(zone.name) + ", " +
                           (zone.kind == ZoneKind::kKeepOut ? "inside" : "outside") + " its " +
                           to_string(zone.kind) + " radius of " + format_number(planned) +
@@ -328,14 +411,17 @@ void validate(const Scenario& scenario, const SiteOf& site_of) {
   check_horizon(check, scenario.horizon);
   const double horizon_s = scenario.horizon.segments * scenario.horizon.segment_length_s;
   if (scenario.geo) check_geo(check, *scenario.geo);
-  check_uav(check, scenario.start, scenario.bounds, "uav");
+  check_uavs(check, scenario);
   check_uncertainty(check, "uncertainty.", scenario.uncertainty, horizon_s);
   check_objective(check, scenario);
   check_targets(check, scenario, horizon_s);
-  check_solver(check, scenario.solver);
+  check_solver(check, scenario);
   check.number("wind.north_mps", scenario.wind.north_mps, kWind_mps);
   check.number("wind.east_mps", scenario.wind.east_mps, kWind_mps);
   if (scenario.mpc) {
+    if (!scenario.team.empty()) {
+      check.fail("mpc", "iceplan mpc flies one UAV; uavs: is planned offline (iceplan solve)");
+    }
     check_mpc(check, scenario.horizon, *scenario.mpc);
     check_reports(check, scenario, *scenario.mpc);
   }

@@ -49,6 +49,16 @@ inline constexpr Limit kBank_deg = open(-90.0, 90.0);
 // turns) no heading is meant, and the NLP's heading variable loses the digits of its turn rate.
 inline constexpr Limit kAngle_rad = closed(-1000.0, 1000.0);
 
+// A team (`uavs:`): two UAVs at least (one is `uav:`), kMaxTeamUavs at most (the NLP's team
+// kernels are generated for 2 .. kMaxTeamUavs, codegen/model.py).
+inline constexpr Limit kTeamSize = closed(2.0, kMaxTeamUavs);
+// separation_m, the least distance between two UAVs of a team: from none to a kilometre. A small
+// UAV's wingspan, its GPS error and a gust's push between two nodes ask for tens of metres;
+// a kilometre no longer keeps two UAVs apart but divides the field between them, which the
+// shared uncertainty already does, and two UAVs launched from one deck would spend minutes of
+// the horizon parting to it (separation_radius_m grows at half the rate the bounds allow).
+inline constexpr Limit kSeparation_m = closed(0.0, 1000.0);
+
 // Every position (north and east of the origin: the UAV's start, a target, a zone's centre, the
 // vessel) within a survey extent of 1000 km: beyond a small UAV's range from its ship, and where
 // the flat tangent plane is already 78 km off the sea surface (docs/usage.md, positions).
@@ -56,8 +66,9 @@ inline constexpr Limit kPosition_m = closed(-1.0e6, 1.0e6);
 // The geo: origin. Latitude and longitude as the world has them; the origin's height above the
 // WGS84 ellipsoid from the deepest dry land (-430 m) to above Everest (8849 m), the sea surface
 // lying within 110 m of the ellipsoid; the flight's altitude above the origin from the surface to
-// 20 km, above any small UAV's ceiling. (The loader checks the latitude and longitude itself, as
-// it reads them: it places positions given in degrees about them.)
+// 20 km, above any small UAV's ceiling (for geo.altitude_m and each of geo.uav_altitudes_m). (The
+// loader checks the latitude and longitude itself, as it reads them: it places positions given in
+// degrees about them.)
 inline constexpr Limit kLatitudeRange = closed(-90.0, 90.0);
 inline constexpr Limit kLongitudeRange = closed(-180.0, 180.0);
 inline constexpr Limit kOriginAltitude_m = closed(-500.0, 9000.0);
