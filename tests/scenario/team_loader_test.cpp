@@ -49,6 +49,9 @@ objective:
   weights: {target: 10.0, accel: 1.0, bank: 0.1}
 )";
 
+const std::string kExample =
+    std::string(ICEPLAN_SOURCE_DIR) + "/scenarios/examples/two_uavs_field.yaml";
+
 std::vector<Override> overrides_of(const std::vector<std::string>& sets) {
   std::vector<Override> overrides;
   for (const std::string& set : sets) overrides.push_back(parse_override(set));
@@ -171,6 +174,31 @@ TEST(TeamLoader, OneUavHasNoTeam) {
   EXPECT_EQ(s.num_uavs(), 1);
   EXPECT_DOUBLE_EQ(s.separation_m, 0.0);
   EXPECT_DOUBLE_EQ(s.start.heading_rad, 0.6);
+}
+
+TEST(TeamLoader, TheExampleFileLoads) {
+  const Scenario s = load_scenario(kExample);
+  ASSERT_EQ(s.team.size(), 2u);
+  EXPECT_EQ(s.team[0].name, "alpha");
+  EXPECT_EQ(s.team[1].name, "bravo");
+  for (const TeamUav& uav : s.team) {
+    EXPECT_DOUBLE_EQ(uav.start.north_m, 0.0);
+    EXPECT_DOUBLE_EQ(uav.start.east_m, 0.0);
+    EXPECT_DOUBLE_EQ(uav.start.speed_mps, 15.0);
+    expect_table_3_1(uav.bounds);
+  }
+  EXPECT_DOUBLE_EQ(s.team[0].start.heading_rad, 0.6);
+  EXPECT_DOUBLE_EQ(s.team[1].start.heading_rad, 1.0);
+  EXPECT_DOUBLE_EQ(s.separation_m, 30.0);
+  EXPECT_EQ(s.targets.size(), 8u);
+  EXPECT_EQ(s.objective.kind, ObjectiveKind::kUncertainty);
+  EXPECT_DOUBLE_EQ(s.objective.weights.target, 10.0);
+  EXPECT_DOUBLE_EQ(s.objective.weights.accel, 1.0);
+  EXPECT_DOUBLE_EQ(s.objective.weights.bank, 0.1);
+  EXPECT_EQ(s.horizon.segments, 120);
+  EXPECT_DOUBLE_EQ(s.horizon.segment_length_s, 2.0);
+  EXPECT_DOUBLE_EQ(s.uncertainty.k, 0.05);
+  EXPECT_DOUBLE_EQ(s.uncertainty.gamma, 100.0);
 }
 
 // ------------------------------------------------------------------------------------------
