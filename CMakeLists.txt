@@ -100,6 +100,7 @@ iceplan_add_stage(model
   DEPENDS scenario)
 iceplan_add_stage(route
   SOURCES src/route/dubins.cpp src/route/tour.cpp src/route/route.cpp src/route/guidance.cpp
+          src/route/team_routes.cpp
   DEPENDS model)
 iceplan_add_stage(nlp
   SOURCES

@@ -5,6 +5,8 @@
 // target more than a few 1/k away, and the order is combinatorial.
 #pragma once
 
+#include <vector>
+
 #include "iceplan/route_types.hpp"
 #include "iceplan/scenario.hpp"
 
@@ -19,5 +21,10 @@ const char* describe(RouteExclusion why);
 // vessel and zones). Deterministic. Bounded in time for thousands of targets: candidate moves
 // are limited to near neighbours and the improvement passes to a fixed budget.
 Route plan_route(const Scenario& scenario);
+
+// One tour per UAV of scenario.team (a single one for one UAV): the field split among them
+// (src/route/team_routes.cpp), each tour flown from its UAV's start within its bounds. A target
+// is on at most one tour; each tour's `skipped` lists the targets of its share it leaves out.
+std::vector<Route> plan_team_routes(const Scenario& scenario);
 
 }  // namespace iceplan

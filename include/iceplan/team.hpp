@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "iceplan/dynamics.hpp"
+#include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
 #include "iceplan/simulate.hpp"
 #include "iceplan/solution.hpp"
@@ -25,7 +27,55 @@ Solution uav_solution(const Solution& plan, int uav);
 // all of them with the observation rates summed; each UAV's position at a step's midpoint is the
 // cubic Hermite interpolant of its step's ends. Per UAV: rows at every RK4 step boundary, columns
 // as the model's state (N, E, V, psi, then the team's U_0 .. U_{K-1}).
-std::vector<Trajectory> fly_team(const Scenario& scenario, const std::vector<Eigen::MatrixXd>& inputs,
-                                 const Mesh& mesh, int substeps = kSimulationSubsteps);
+std::vector<Trajectory> fly_team(const Scenario& scenario,
+                                 const std::vector<Eigen::MatrixXd>& inputs, const Mesh& mesh,
+                                 int substeps = kSimulationSubsteps);
+// The same in `model` (its wind and targets): the planner's, or the scoring one of a report.
+std::vector<Trajectory> fly_team(const Scenario& scenario, const ContinuousModel& model,
+                                 const std::vector<Eigen::MatrixXd>& inputs, const Mesh& mesh,
+                                 int substeps = kSimulationSubsteps);
+
+// The least distance the separation rows hold UAVs a and b of scenario.team to at plan time t:
+// separation_m, or for two that start closer (a shared launch point) their start distance grown
+// by half of what two UAVs part by when each turns away at the bank bound from the slower start
+// speed (R (1 - cos wt) for wt <= pi, then at that speed), up to separation_m.
+double separation_radius_m(const Scenario& scenario, int a, int b, double t_s);
+
+// A flight keeps the separation when no pair comes closer than separation_radius_m less this (a
+// cm, as a zone's kZoneViolationTolerance_m: the rows hold at the nodes and collocation points).
+inline constexpr double kSeparationTolerance_m = 0.01;
+
+// The team's yardstick for one target: which UAVs' flights observed it (within 1/k) and passed
+// over it, and when each came closest; its uncertainty is the team's.
+struct TeamTargetReport {
+  std::string name;
+  std::vector<int> observed_by;  // UAV indices, in team order
+  std::vector<int> overflown_by;
+  std::vector<double> flown_min_distance_m;  // per UAV, along its flight
+  double uncertainty_integral = 0.0;         // int U dt along the team's flight
+  double uncertainty_final = 0.0;
+};
+
+struct TeamReport {
+  // Each UAV's own yardstick (evaluate_plan of its view), its uncertainty the team's.
+  std::vector<PlanReport> uavs;
+  std::vector<TeamTargetReport> targets;
+  // Counted once per target whatever the number of UAVs that saw it; the information (int U dt)
+  // has every UAV's observation in it.
+  int observed = 0;
+  int overflown = 0;
+  double uncertainty_integral = 0.0;
+  std::optional<double> route_start_uncertainty_integral;  // the team's route start, flown
+  // Along the RK4 flights (at every step boundary), over every pair: the least distance, when,
+  // and whether it fell below separation_radius_m by more than kSeparationTolerance_m.
+  double min_separation_m = 0.0;
+  double min_separation_t_s = 0.0;
+  bool separation_violated = false;
+  double rk4_max_position_deviation_m = 0.0;  // the worst UAV's
+};
+
+// The yardstick of a team plan (solution.team non-empty): every UAV's report and the team's.
+TeamReport evaluate_team_plan(const Scenario& scenario, const Solution& solution,
+                              double overflight_radius_m = kDefaultOverflightRadius_m);
 
 }  // namespace iceplan

@@ -10,6 +10,7 @@
 #include "iceplan/report.hpp"
 #include "iceplan/scenario.hpp"
 #include "iceplan/solution.hpp"
+#include "iceplan/team.hpp"
 
 namespace iceplan {
 
@@ -53,5 +54,11 @@ std::vector<std::pair<std::string, std::string>> solve_output_files(const Scenar
 
 void write_solve_outputs(const std::string& directory, const Scenario& scenario,
                          const Solution& solution, const PlanReport& report);
+
+// A team plan (solution.team): each UAV's one-UAV file set (solve_output_files of its views,
+// uav_scenario and uav_solution) into <directory>/<name>/, then team_summary.json (docs/outputs.md)
+// into <directory>, last: its presence says every UAV's set was written.
+void write_team_outputs(const std::string& directory, const Scenario& scenario,
+                        const Solution& solution, const TeamReport& report);
 
 }  // namespace iceplan

@@ -1,5 +1,6 @@
 // `iceplan solve` and `iceplan check`.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include "iceplan/report.hpp"
 #include "iceplan/route.hpp"
 #include "iceplan/solve.hpp"
+#include "iceplan/team.hpp"
 #include "iceplan/writers.hpp"
 #include "text.hpp"
 
@@ -181,6 +183,73 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
   fmt::print("  wrote       {}/\n", out_dir);
 }
 
+// A team plan: the solve's lines, each UAV's route and yardstick, who observed each target, and
+// the team's yardstick with the separation its flights kept.
+void print_team_summary(const Scenario& scenario, const Solution& solution,
+                        const TeamReport& report, const std::string& out_dir) {
+  const SolveSummary& s = solution.summary;
+  fmt::print("\niceplan: {}\n", scenario.name);
+  fmt::print("  problem     {}, {} UAVs\n", describe_problem(scenario), scenario.team.size());
+  fmt::print("  size        {} variables, {} constraints, {} Jacobian / {} Hessian nonzeros\n",
+             s.num_variables, s.num_constraints, s.jacobian_nonzeros, s.hessian_nonzeros);
+  fmt::print("  status      {} ({}) after {} iterations\n", s.status_message, s.status,
+             s.iterations);
+  fmt::print("  objective   {:.6g}    max constraint violation {:.2e}\n", s.objective_value,
+             s.max_constraint_violation);
+  fmt::print("  time        {:.3f} s wall; Ipopt {:.3f} s CPU, function evaluations {:.3f} s CPU\n",
+             s.wall_time_s, s.ipopt_cpu_time_s, s.function_evaluation_cpu_time_s);
+  fmt::print("  RK4 check   max position deviation {} m (the worst UAV's)\n",
+             fixed(report.rk4_max_position_deviation_m, 3));
+  print_mesh_line(scenario, solution);
+  const auto name_of = [&](int uav) { return scenario.team[static_cast<std::size_t>(uav)].name; };
+  for (std::size_t uav = 0; uav < solution.team.size(); ++uav) {
+    const PlanReport& own = report.uavs[uav];
+    std::string order = "(no route)";
+    if (const std::optional<Route>& route = solution.team[uav].route) {
+      order.clear();
+      for (const RouteVisit& v : route->visits) {
+        order +=
+            (order.empty() ? "" : " ") + scenario.targets[static_cast<std::size_t>(v.target)].name;
+      }
+      order = fmt::format("route {} in {} s: {}", route->visits.size(),
+                          format_number(std::round(route->tour_time_s)),
+                          order.empty() ? "(none)" : order);
+    }
+    fmt::print("  {:<11} {} observed, {} overflown, {} m flown; {}\n",
+               name_of(static_cast<int>(uav)), own.observed, own.overflown,
+               format_number(std::round(own.path_length_m)), order);
+  }
+  for (const TeamTargetReport& t : report.targets) {
+    std::string by;
+    for (const int uav : t.observed_by) {
+      by += fmt::format("{}{} ({} m)", by.empty() ? "" : ", ", name_of(uav),
+                        fixed(t.flown_min_distance_m[static_cast<std::size_t>(uav)], 1));
+    }
+    fmt::print("  {:<11} {}\n", t.name, by.empty() ? "not observed" : "observed by " + by);
+  }
+  fmt::print(
+      "  team        {} of {} targets observed (within 1/k), {} overflown; flown sum of int U dt "
+      "{:.6g}",
+      report.observed, scenario.targets.size(), report.overflown, report.uncertainty_integral);
+  if (report.route_start_uncertainty_integral) {
+    fmt::print(" (route start {:.6g})", *report.route_start_uncertainty_integral);
+  }
+  fmt::print("\n  separation  closest {} m at t = {} s along the flights ({}){}\n",
+             fixed(report.min_separation_m, 2), fixed(report.min_separation_t_s, 2),
+             scenario.separation_m > 0.0 ? "separation_m " + format_number(scenario.separation_m)
+                                         : std::string("no separation_m"),
+             report.separation_violated ? ": VIOLATED" : "");
+  fmt::print("  wrote       {}/ ({}/ each, team_summary.json)\n", out_dir,
+             fmt::format("{}", fmt::join(
+                                   [&] {
+                                     std::vector<std::string> names;
+                                     for (const TeamUav& uav : scenario.team)
+                                       names.push_back(uav.name);
+                                     return names;
+                                   }(),
+                                   "/, ")));
+}
+
 // Everything but the last line, the child's "wrote" line (print_summary ends with it).
 std::string without_last_line(const std::string& text) {
   const std::size_t end = text.find_last_of('\n', text.size() >= 2 ? text.size() - 2 : 0);
@@ -271,6 +340,13 @@ Command add_solve_command(CLI::App& app) {
               return solve_from_starts(request, directory);
             }
             const Solution solution = solve(scenario, options, &planner);
+            if (!solution.team.empty()) {
+              const TeamReport report =
+                  evaluate_team_plan(scenario, solution, args->overflight_radius_m);
+              write_team_outputs(out_dir, scenario, solution, report);
+              print_team_summary(scenario, solution, report, out_dir);
+              return solution.summary.solved ? kExitSolved : kExitSolverFailed;
+            }
             const PlanReport report = evaluate_plan(scenario, solution, args->overflight_radius_m);
             directory.write_files(solve_output_files(scenario, solution, report));
             print_summary(scenario, solution, report, out_dir);

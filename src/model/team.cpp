@@ -1,6 +1,7 @@
 #include "iceplan/team.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "iceplan/dynamics.hpp"
@@ -56,8 +57,10 @@ Eigen::VectorXd team_uncertainty_rates(const ContinuousModel& model, double t_s,
     const UncertaintyModel& c = target.uncertainty;
     double beta = 0.0;
     for (const Position& p : uavs) {
-      beta += c.b * std::exp(-c.k * smoothed_distance(p.north_m, p.east_m, target.north_at(t_s),
-                                                       target.east_at(t_s)));
+      const double target_t_s = t_s + model.time_offset_s;
+      beta +=
+          c.b * std::exp(-c.k * smoothed_distance(p.north_m, p.east_m, target.north_at(target_t_s),
+                                                  target.east_at(target_t_s)));
     }
     rates[t] = uncertainty[t] * (c.alpha - beta) + c.gamma;
   }
@@ -70,9 +73,11 @@ Position position_at(const Trajectory& flight, Eigen::Index row) {
 
 // The cubic Hermite interpolant's midpoint between two step boundaries: (p0 + p1) / 2 +
 // h (v0 - v1) / 8, v the ground velocity of each.
-Position hermite_midpoint(const Trajectory& flight, Eigen::Index row, double h_s, const Wind& wind) {
+Position hermite_midpoint(const Trajectory& flight, Eigen::Index row, double h_s,
+                          const Wind& wind) {
   const auto velocity = [&](Eigen::Index r) {
-    const double speed = flight.states(r, state::kSpeed), heading = flight.states(r, state::kHeading);
+    const double speed = flight.states(r, state::kSpeed),
+                 heading = flight.states(r, state::kHeading);
     return Position{speed * std::cos(heading) + wind.north_mps,
                     speed * std::sin(heading) + wind.east_mps};
   };
@@ -84,13 +89,19 @@ Position hermite_midpoint(const Trajectory& flight, Eigen::Index row, double h_s
 
 }  // namespace
 
-std::vector<Trajectory> fly_team(const Scenario& scenario, const std::vector<Eigen::MatrixXd>& inputs,
-                                 const Mesh& mesh, int substeps) {
+std::vector<Trajectory> fly_team(const Scenario& scenario,
+                                 const std::vector<Eigen::MatrixXd>& inputs, const Mesh& mesh,
+                                 int substeps) {
+  return fly_team(scenario, planner_model(scenario), inputs, mesh, substeps);
+}
+
+std::vector<Trajectory> fly_team(const Scenario& scenario, const ContinuousModel& model,
+                                 const std::vector<Eigen::MatrixXd>& inputs, const Mesh& mesh,
+                                 int substeps) {
   const int n = scenario.num_uavs();
   if (static_cast<int>(inputs.size()) != n) {
     throw std::invalid_argument("fly_team: expected the inputs of every UAV");
   }
-  const ContinuousModel model = planner_model(scenario);
   ContinuousModel kinematics = model;
   kinematics.targets.clear();
   std::vector<Trajectory> flights;
@@ -131,6 +142,108 @@ std::vector<Trajectory> fly_team(const Scenario& scenario, const std::vector<Eig
     flight.states = std::move(states);
   }
   return flights;
+}
+
+double separation_radius_m(const Scenario& scenario, int a, int b, double t_s) {
+  const TeamUav& first = scenario.team.at(static_cast<std::size_t>(a));
+  const TeamUav& second = scenario.team.at(static_cast<std::size_t>(b));
+  const double start_distance = std::hypot(first.start.north_m - second.start.north_m,
+                                           first.start.east_m - second.start.east_m);
+  if (start_distance >= scenario.separation_m) return scenario.separation_m;
+  const double speed = std::min(first.start.speed_mps, second.start.speed_mps);
+  const auto tightest_bank = [](const UavBounds& bounds) {
+    return std::min(std::abs(bounds.bank_min_rad), std::abs(bounds.bank_max_rad));
+  };
+  const double bank = std::min(tightest_bank(first.bounds), tightest_bank(second.bounds));
+  const double turn_rate = kGravity_mps2 * std::tan(bank) / speed;
+  const double turn_radius = speed / turn_rate;
+  const double angle = turn_rate * t_s;
+  const double parting = angle <= M_PI ? turn_radius * (1.0 - std::cos(angle))
+                                       : 2.0 * turn_radius + speed * (t_s - M_PI / turn_rate);
+  return std::min(scenario.separation_m, start_distance + parting);
+}
+
+TeamReport evaluate_team_plan(const Scenario& scenario, const Solution& solution,
+                              double overflight_radius_m) {
+  const int n = static_cast<int>(solution.team.size());
+  if (n < 2 || n != scenario.num_uavs()) {
+    throw std::invalid_argument("evaluate_team_plan: expected a team plan of the scenario's team");
+  }
+  TeamReport report;
+  // As evaluate_plan: the planner's wind, every target's true motion and uncertainty.
+  ContinuousModel scoring = planner_model(scenario);
+  scoring.targets = true_model(scenario).targets;
+  std::vector<Eigen::MatrixXd> inputs;
+  for (const UavPlan& part : solution.team) inputs.push_back(part.inputs);
+  const std::vector<Trajectory> flights = fly_team(scenario, scoring, inputs, solution.mesh);
+  const Trajectory& first = flights.front();
+  const PathScore team_score =
+      score_sampled_path(first.t_s, first.states, scoring.targets, overflight_radius_m);
+  for (int uav = 0; uav < n; ++uav) {
+    PlanReport own = evaluate_plan(uav_scenario(scenario, uav), uav_solution(solution, uav),
+                                   overflight_radius_m);
+    for (std::size_t t = 0; t < own.targets.size(); ++t) {
+      own.targets[t].uncertainty_integral = team_score.targets[t].uncertainty_integral;
+      own.targets[t].uncertainty_final = team_score.targets[t].uncertainty_final;
+    }
+    own.uncertainty_integral = field_counts(team_score.targets).uncertainty_integral;
+    own.route_start_uncertainty_integral.reset();
+    report.rk4_max_position_deviation_m =
+        std::max(report.rk4_max_position_deviation_m, own.rk4_max_position_deviation_m);
+    report.uavs.push_back(std::move(own));
+  }
+  for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
+    TeamTargetReport target;
+    target.name = scenario.targets[t].name;
+    target.uncertainty_integral = team_score.targets[t].uncertainty_integral;
+    target.uncertainty_final = team_score.targets[t].uncertainty_final;
+    for (int uav = 0; uav < n; ++uav) {
+      const TargetReport& own = report.uavs[static_cast<std::size_t>(uav)].targets[t];
+      if (own.observed) target.observed_by.push_back(uav);
+      if (own.overflights > 0) target.overflown_by.push_back(uav);
+      target.flown_min_distance_m.push_back(own.flown_min_distance_m);
+    }
+    report.observed += target.observed_by.empty() ? 0 : 1;
+    report.overflown += target.overflown_by.empty() ? 0 : 1;
+    report.uncertainty_integral += target.uncertainty_integral;
+    report.targets.push_back(std::move(target));
+  }
+  bool all_routed = true;
+  std::vector<Eigen::MatrixXd> start_inputs;
+  for (const UavPlan& part : solution.team) {
+    all_routed = all_routed && part.route_start_inputs.size() > 0;
+    start_inputs.push_back(part.route_start_inputs);
+  }
+  if (all_routed) {
+    const std::vector<Trajectory> start =
+        fly_team(scenario, scoring, start_inputs, solution.route_start_mesh);
+    report.route_start_uncertainty_integral =
+        field_counts(score_sampled_path(start.front().t_s, start.front().states, scoring.targets,
+                                        overflight_radius_m)
+                         .targets)
+            .uncertainty_integral;
+  }
+  report.min_separation_m = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      const Trajectory& fa = flights[static_cast<std::size_t>(a)];
+      const Trajectory& fb = flights[static_cast<std::size_t>(b)];
+      for (Eigen::Index row = 0; row < fa.states.rows(); ++row) {
+        const double t_s = fa.t_s[static_cast<std::size_t>(row)];
+        const double d = std::hypot(fa.states(row, state::kNorth) - fb.states(row, state::kNorth),
+                                    fa.states(row, state::kEast) - fb.states(row, state::kEast));
+        if (d < report.min_separation_m) {
+          report.min_separation_m = d;
+          report.min_separation_t_s = t_s;
+        }
+        if (scenario.separation_m > 0.0 && row > 0 &&
+            d < separation_radius_m(scenario, a, b, t_s) - kSeparationTolerance_m) {
+          report.separation_violated = true;
+        }
+      }
+    }
+  }
+  return report;
 }
 
 }  // namespace iceplan

@@ -32,28 +32,28 @@ void visit_objective(Visitor& visit, const Locals<K>& locals, const double* para
 // fills one per segment and target for every team size).
 template <class K>
 constexpr bool kSameTargetParameters =
-    K::kNumParams == generated::UncertaintyDefect::kNumParams &&
-    K::kParamSegmentLength == generated::UncertaintyDefect::kParamSegmentLength &&
-    K::kParamWindNorth == generated::UncertaintyDefect::kParamWindNorth &&
-    K::kParamWindEast == generated::UncertaintyDefect::kParamWindEast &&
-    K::kParamTargetNorth0 == generated::UncertaintyDefect::kParamTargetNorth0 &&
-    K::kParamTargetEast0 == generated::UncertaintyDefect::kParamTargetEast0 &&
-    K::kParamTargetNorthMid == generated::UncertaintyDefect::kParamTargetNorthMid &&
-    K::kParamTargetEastMid == generated::UncertaintyDefect::kParamTargetEastMid &&
-    K::kParamTargetNorth1 == generated::UncertaintyDefect::kParamTargetNorth1 &&
-    K::kParamTargetEast1 == generated::UncertaintyDefect::kParamTargetEast1 &&
-    K::kParamAlpha == generated::UncertaintyDefect::kParamAlpha &&
-    K::kParamB == generated::UncertaintyDefect::kParamB &&
-    K::kParamK == generated::UncertaintyDefect::kParamK &&
-    K::kParamGamma == generated::UncertaintyDefect::kParamGamma &&
-    K::kParamSmoothing == generated::UncertaintyDefect::kParamSmoothing;
+    K::kNumParams == generated::UncertaintyDefect::kNumParams&& K::kParamSegmentLength ==
+    generated::UncertaintyDefect::kParamSegmentLength&& K::kParamWindNorth ==
+    generated::UncertaintyDefect::kParamWindNorth&& K::kParamWindEast ==
+    generated::UncertaintyDefect::kParamWindEast&& K::kParamTargetNorth0 ==
+    generated::UncertaintyDefect::kParamTargetNorth0&& K::kParamTargetEast0 ==
+    generated::UncertaintyDefect::kParamTargetEast0&& K::kParamTargetNorthMid ==
+    generated::UncertaintyDefect::kParamTargetNorthMid&& K::kParamTargetEastMid ==
+    generated::UncertaintyDefect::kParamTargetEastMid&& K::kParamTargetNorth1 ==
+    generated::UncertaintyDefect::kParamTargetNorth1&& K::kParamTargetEast1 ==
+    generated::UncertaintyDefect::kParamTargetEast1&& K::kParamAlpha ==
+    generated::UncertaintyDefect::kParamAlpha&& K::kParamB ==
+    generated::UncertaintyDefect::kParamB&& K::kParamK ==
+    generated::UncertaintyDefect::kParamK&& K::kParamGamma ==
+    generated::UncertaintyDefect::kParamGamma&& K::kParamSmoothing ==
+    generated::UncertaintyDefect::kParamSmoothing;
 static_assert(kSameTargetParameters<generated::UncertaintyDefect2Uavs>);
 static_assert(kSameTargetParameters<generated::UncertaintyDefect3Uavs>);
 static_assert(kMaxTeamUavs == generated::UncertaintyDefect3Uavs::kNumUavs);
 
 template <class TeamKernel, class Visitor>
-void visit_team_target_defects(Visitor& visit, const Layout& layout,
-                               const KernelParameters& params, int segment) {
+void visit_team_target_defects(Visitor& visit, const Layout& layout, const KernelParameters& params,
+                               int segment) {
   for (const int t : layout.segment_targets(segment)) {
     visit_constraint<TeamKernel>(visit, layout.team_target_locals<TeamKernel>(segment, t),
                                  params.target(segment, t), layout.target_row(segment, t));

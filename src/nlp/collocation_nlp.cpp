@@ -240,8 +240,9 @@ void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& 
   lower.setConstant(layout_.num_variables(), -kInfinity);
   upper.setConstant(layout_.num_variables(), kInfinity);
   for (int uav = 0; uav < layout_.num_uavs(); ++uav) {
-    const UavBounds& b =
-        scenario.team.empty() ? scenario.bounds : scenario.team[static_cast<std::size_t>(uav)].bounds;
+    const UavBounds& b = scenario.team.empty()
+                             ? scenario.bounds
+                             : scenario.team[static_cast<std::size_t>(uav)].bounds;
     for (int j = 0; j < layout_.num_nodes(); ++j) {
       lower[layout_.uav_state(j, uav, Layout::kSpeed)] = b.speed_min_mps;
       upper[layout_.uav_state(j, uav, Layout::kSpeed)] = b.speed_max_mps;

@@ -8,6 +8,7 @@
 
 #include "iceplan/dynamics.hpp"
 #include "iceplan/simulate.hpp"
+#include "iceplan/team.hpp"
 #include "nlp/kernel.hpp"
 #include "nlp/kernel_params.hpp"
 #include "route/guidance.hpp"
@@ -101,34 +102,58 @@ void move_nodes_out_of_zones(const Scenario& scenario, const Layout& layout, Eig
     const bool keep_out = zone.kind == ZoneKind::kKeepOut;
     const double target_radius =
         zone.planning_radius_m() * (keep_out ? kKeepOutGuessFactor : kKeepInGuessFactor);
-    for (int j = 1; j < layout.num_nodes(); ++j) {
-      double& north = z[layout.state(j, Layout::kNorth)];
-      double& east = z[layout.state(j, Layout::kEast)];
-      const double cn = zone.north_at(mesh.time_s(j)), ce = zone.east_at(mesh.time_s(j));
-      const double dn = north - cn, de = east - ce;
-      const double d = std::hypot(dn, de);
-      if (keep_out ? d >= target_radius : d <= target_radius) continue;
-      if (!keep_out) {
-        north = cn + target_radius * dn / d;
-        east = ce + target_radius * de / d;
-        continue;
+    for (int uav = 0; uav < layout.num_uavs(); ++uav) {
+      for (int j = 1; j < layout.num_nodes(); ++j) {
+        double& north = z[layout.uav_state(j, uav, Layout::kNorth)];
+        double& east = z[layout.uav_state(j, uav, Layout::kEast)];
+        const double cn = zone.north_at(mesh.time_s(j)), ce = zone.east_at(mesh.time_s(j));
+        const double dn = north - cn, de = east - ce;
+        const double d = std::hypot(dn, de);
+        if (keep_out ? d >= target_radius : d <= target_radius) continue;
+        if (!keep_out) {
+          north = cn + target_radius * dn / d;
+          east = ce + target_radius * de / d;
+          continue;
+        }
+        const double heading = z[layout.uav_state(j, uav, Layout::kHeading)];
+        const double un = std::cos(heading), ue = std::sin(heading);
+        const double along = dn * un + de * ue;
+        const double across = -dn * ue + de * un;  // > 0: right of the heading
+        const double side = across > 0.0 ? 1.0 : -1.0;
+        const double reach =
+            std::sqrt(std::max(0.0, target_radius * target_radius - along * along));
+        north = cn + along * un - side * reach * ue;
+        east = ce + along * ue + side * reach * un;
       }
-      const double heading = z[layout.state(j, Layout::kHeading)];
-      const double un = std::cos(heading), ue = std::sin(heading);
-      const double along = dn * un + de * ue;
-      const double across = -dn * ue + de * un;  // > 0: right of the heading
-      const double side = across > 0.0 ? 1.0 : -1.0;
-      const double reach = std::sqrt(std::max(0.0, target_radius * target_radius - along * along));
-      north = cn + along * un - side * reach * ue;
-      east = ce + along * ue + side * reach * un;
     }
   }
+}
+
+// A team's: every UAV's inputs (one row [a, phi] per node each) flown by fly_team, the shared
+// uncertainty along all of them.
+Eigen::VectorXd team_rollout_guess(const Scenario& scenario, const Layout& layout,
+                                   const std::vector<Eigen::MatrixXd>& inputs) {
+  const std::vector<Trajectory> flights = fly_team(scenario, inputs, scenario.horizon.node_mesh());
+  std::vector<Eigen::MatrixXd> states;
+  for (const Trajectory& flight : flights) {
+    Eigen::MatrixXd nodes(layout.num_nodes(), flight.states.cols());
+    for (int j = 0; j < layout.num_nodes(); ++j) {
+      nodes.row(j) = flight.states.row(j * kSimulationSubsteps);
+    }
+    states.push_back(std::move(nodes));
+  }
+  return layout.point(states, inputs);
 }
 
 // Node-wise inputs (one row [a, phi] per node) flown by the one rollout from the start state:
 // the states and the inputs of z.
 Eigen::VectorXd rollout_guess(const Scenario& scenario, const Layout& layout,
                               const Eigen::MatrixXd& inputs) {
+  if (layout.num_uavs() > 1) {  // every UAV flies the same inputs
+    return team_rollout_guess(
+        scenario, layout,
+        std::vector<Eigen::MatrixXd>(static_cast<std::size_t>(layout.num_uavs()), inputs));
+  }
   const Trajectory flown =
       simulate_inputs(planner_model(scenario), start_state(scenario, layout.num_modelled_targets()),
                       inputs, scenario.horizon.node_mesh());
@@ -140,6 +165,16 @@ Eigen::VectorXd rollout_guess(const Scenario& scenario, const Layout& layout,
   return z;
 }
 
+// Segment s's uncertainty-defect locals of target t, the team's kernel for a team.
+template <class K>
+Locals<K> target_locals(const Layout& layout, int segment, int target) {
+  if constexpr (requires { K::kUavStride; }) {
+    return layout.team_target_locals<K>(segment, target);
+  } else {
+    return layout.target_locals(segment, target);
+  }
+}
+
 // Each modelled target's uncertainty at nodes 1..S made to satisfy its Hermite-Simpson defect
 // exactly, node by node from node 0, along the UAV states and inputs already in z. The rollout's
 // U is the RK4 flight's, and at b T of a few the collocation's U differs from it by more than
@@ -147,13 +182,12 @@ Eigen::VectorXd rollout_guess(const Scenario& scenario, const Layout& layout,
 // first iterations then spend themselves on feasibility. The defect is linear in U at node s+1,
 // so two evaluations of the generated kernel give its root. A root below 0 (at b T = 10, where a
 // segment enters a footprint and the collocation point overshoots) is clamped to the bound.
-void make_uncertainty_consistent(const Scenario& scenario, const Layout& layout,
+template <class UncertaintyDefect>
+void make_uncertainty_consistent(const KernelParameters& params, const Layout& layout,
                                  Eigen::VectorXd& z) {
-  using generated::UncertaintyDefect;
-  const KernelParameters params(scenario, layout);
   for (int s = 0; s < layout.num_segments(); ++s) {
     for (const int t : layout.segment_targets(s)) {
-      const Locals<UncertaintyDefect> where = layout.target_locals(s, t);
+      const Locals<UncertaintyDefect> where = target_locals<UncertaintyDefect>(layout, s, t);
       auto local = gather<UncertaintyDefect>(where, z.data());
       double at_zero = 0.0, at_one = 0.0;
       local[UncertaintyDefect::kLocalUncertainty1] = 0.0;
@@ -164,6 +198,19 @@ void make_uncertainty_consistent(const Scenario& scenario, const Layout& layout,
       if (slope == 0.0 || !std::isfinite(slope)) continue;
       z[where[UncertaintyDefect::kLocalUncertainty1]] = std::max(0.0, -at_zero / slope);
     }
+  }
+}
+
+void make_uncertainty_consistent(const Scenario& scenario, const Layout& layout,
+                                 Eigen::VectorXd& z) {
+  const KernelParameters params(scenario, layout);
+  switch (layout.num_uavs()) {
+    case 1:
+      return make_uncertainty_consistent<generated::UncertaintyDefect>(params, layout, z);
+    case 2:
+      return make_uncertainty_consistent<generated::UncertaintyDefect2Uavs>(params, layout, z);
+    default:
+      return make_uncertainty_consistent<generated::UncertaintyDefect3Uavs>(params, layout, z);
   }
 }
 
@@ -233,6 +280,19 @@ Eigen::VectorXd route_guess(const Scenario& scenario, const Layout& layout, cons
   return rollout_guess(scenario, layout, route::guided_inputs(scenario, route));
 }
 
+Eigen::VectorXd team_route_guess(const Scenario& scenario, const Layout& layout,
+                                 const std::vector<Route>& routes) {
+  std::vector<Eigen::MatrixXd> inputs;
+  for (int uav = 0; uav < layout.num_uavs(); ++uav) {
+    inputs.push_back(route::guided_inputs(uav_scenario(scenario, uav),
+                                          routes.at(static_cast<std::size_t>(uav))));
+  }
+  Eigen::VectorXd z = team_rollout_guess(scenario, layout, inputs);
+  move_nodes_out_of_zones(scenario, layout, z);
+  make_uncertainty_consistent(scenario, layout, z);
+  return z;
+}
+
 Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout, int start_index,
                               const Route* route) {
   if (!scenario.horizon.refined_node_times_s.empty() || !layout.full()) {
@@ -245,8 +305,10 @@ Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout, in
   if (start_index != 0) {
     z = turn_then_straight_guess(scenario, layout,
                                  alternative_start_heading_change_rad(start_index));
-  } else if (scenario.initial_guess == InitialGuessKind::kCollocation) {
+  } else if (scenario.initial_guess == InitialGuessKind::kCollocation && layout.num_uavs() == 1) {
     z = collocation_guess(scenario, layout);
+  } else if (scenario.initial_guess == InitialGuessKind::kRoute && layout.num_uavs() > 1) {
+    return team_route_guess(scenario, layout, plan_team_routes(scenario));
   } else if (scenario.initial_guess == InitialGuessKind::kRoute) {
     z = route_guess(scenario, layout, route != nullptr ? *route : plan_route(scenario));
   } else {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "iceplan/route.hpp"
 #include "iceplan/scenario.hpp"
@@ -41,5 +42,11 @@ Eigen::VectorXd initial_guess(const Scenario& scenario, const Layout& layout, in
 
 // The route flown by its guidance law (src/route/guidance.hpp) through the one rollout.
 Eigen::VectorXd route_guess(const Scenario& scenario, const Layout& layout, const Route& route);
+
+// A team's route start: each UAV flies its own tour (routes[u], plan_team_routes) by the guidance
+// law, the team's uncertainty along all of them (fly_team), nodes moved out of zones and the
+// uncertainties made consistent with their defects, as the one-UAV route start.
+Eigen::VectorXd team_route_guess(const Scenario& scenario, const Layout& layout,
+                                 const std::vector<Route>& routes);
 
 }  // namespace iceplan

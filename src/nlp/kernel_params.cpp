@@ -1,6 +1,7 @@
 #include "nlp/kernel_params.hpp"
 
 #include "iceplan/dynamics.hpp"
+#include "iceplan/team.hpp"
 #include "route/uncertainty_growth.hpp"
 
 #include <algorithm>
@@ -40,25 +41,6 @@ double effective_bank_weight(const Scenario& scenario) {
   return std::isfinite(floor) ? std::max(given, floor) : given;
 }
 
-double separation_radius_m(const Scenario& scenario, int a, int b, double t_s) {
-  const TeamUav& first = scenario.team.at(static_cast<std::size_t>(a));
-  const TeamUav& second = scenario.team.at(static_cast<std::size_t>(b));
-  const double start_distance = std::hypot(first.start.north_m - second.start.north_m,
-                                           first.start.east_m - second.start.east_m);
-  if (start_distance >= scenario.separation_m) return scenario.separation_m;
-  const double speed = std::min(first.start.speed_mps, second.start.speed_mps);
-  const auto tightest_bank = [](const UavBounds& bounds) {
-    return std::min(std::abs(bounds.bank_min_rad), std::abs(bounds.bank_max_rad));
-  };
-  const double bank = std::min(tightest_bank(first.bounds), tightest_bank(second.bounds));
-  const double turn_rate = kGravity_mps2 * std::tan(bank) / speed;
-  const double turn_radius = speed / turn_rate;
-  const double angle = turn_rate * t_s;
-  const double parting = angle <= M_PI ? turn_radius * (1.0 - std::cos(angle))
-                                       : 2.0 * turn_radius + speed * (t_s - M_PI / turn_rate);
-  return std::min(scenario.separation_m, start_distance + parting);
-}
-
 KernelParameters::KernelParameters(const Scenario& scenario, const Layout& layout)
     : num_segments_(layout.num_segments()),
       num_modelled_targets_(layout.num_modelled_targets()),
@@ -96,7 +78,9 @@ void KernelParameters::assign(const Scenario& scenario) {
       static_cast<int>(scenario.zones.size()) != num_zones_ ||
       (scenario.recovery.has_value() && scenario.vessel.has_value()) != has_recovery_ ||
       scenario.required_visits.size() != visit_nodes_.size() ||
-      (num_pairs_ > 0 && static_cast<int>(scenario.team.size()) * (static_cast<int>(scenario.team.size()) - 1) / 2 != num_pairs_)) {
+      (num_pairs_ > 0 &&
+       static_cast<int>(scenario.team.size()) * (static_cast<int>(scenario.team.size()) - 1) / 2 !=
+           num_pairs_)) {
     throw std::invalid_argument("KernelParameters::assign: the scenario changed shape");
   }
   using generated::ExponentialDistance;

@@ -28,12 +28,6 @@ int recovery_node(const Scenario& scenario);
 // It depends on the scenario alone, so every pass of a solve optimises the same objective.
 double effective_bank_weight(const Scenario& scenario);
 
-// The least distance the separation rows hold UAVs a and b of scenario.team to at plan time t:
-// separation_m, or for two that start closer (a shared launch point) their start distance grown
-// by half of what two UAVs part by when each turns away at the bank bound from the slower start
-// speed (R (1 - cos wt) for wt <= pi, then at that speed), up to separation_m.
-double separation_radius_m(const Scenario& scenario, int a, int b, double t_s);
-
 class KernelParameters {
  public:
   // Room for the widest distance-term parameter tuple: one stride serves every kind.

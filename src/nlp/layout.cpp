@@ -85,7 +85,8 @@ Eigen::MatrixXd Layout::inputs_of(const Eigen::VectorXd& z, int uav) const {
 
 Eigen::VectorXd Layout::point(const std::vector<Eigen::MatrixXd>& states,
                               const std::vector<Eigen::MatrixXd>& inputs) const {
-  if (static_cast<int>(states.size()) != num_uavs_ || static_cast<int>(inputs.size()) != num_uavs_) {
+  if (static_cast<int>(states.size()) != num_uavs_ ||
+      static_cast<int>(inputs.size()) != num_uavs_) {
     throw std::invalid_argument("Layout::point: expected states and inputs of every UAV");
   }
   Eigen::VectorXd z = Eigen::VectorXd::Zero(num_variables());
@@ -128,8 +129,7 @@ Layout::Size Layout::size_of(double num_segments, double num_modelled_targets, d
   const double states = num_uavs * kNumUavStates + num_modelled_targets;
   const double node = states + num_uavs * kNumInputs;
   const double pairs = num_uavs * (num_uavs - 1) / 2;
-  const double path_rows_per_segment =
-      num_uavs * (2 * num_zones + (recovery ? 1 : 0)) + 2 * pairs;
+  const double path_rows_per_segment = num_uavs * (2 * num_zones + (recovery ? 1 : 0)) + 2 * pairs;
   Size size;
   size.variables = (num_segments + 1) * node;
   size.constraints = num_segments * (states + path_rows_per_segment);
@@ -248,7 +248,7 @@ Locals<generated::SeparationAtNode> Layout::separation_locals(int node, int pair
 }
 
 Locals<generated::SeparationAtMidpoint> Layout::separation_midpoint_locals(int segment,
-                                                                          int pair) const {
+                                                                           int pair) const {
   using generated::SeparationAtMidpoint;
   const auto [a, b] = uav_pair(pair);
   Locals<SeparationAtMidpoint> locals{};

@@ -67,8 +67,8 @@ class Layout {
   // the node (1..S) of each visit row.
   // `num_uavs`: 1 .. kMaxTeamUavs; `separation`: rows for every pair of them.
   Layout(int num_segments, int num_modelled_targets, int num_zones = 0, bool recovery = false,
-         std::vector<NodeWindow> windows = {}, std::vector<int> visit_nodes = {},
-         int num_uavs = 1, bool separation = false);
+         std::vector<NodeWindow> windows = {}, std::vector<int> visit_nodes = {}, int num_uavs = 1,
+         bool separation = false);
 
   // The sizes of the NLP a scenario would give, in floating point so that a scenario too large
   // for int indices can be measured (and refused) before a Layout is made.
@@ -97,7 +97,9 @@ class Layout {
   const std::vector<NodeWindow>& windows() const { return windows_; }
   int node_states(int node) const { return node_size(node) - kNumInputs; }
   int node_size(int node) const { return node_begin(node + 1) - node_begin(node); }
-  int node_size() const { return num_states() + kNumInputs; }  // n + m, of a full layout
+  int node_size() const {  // n + m of each UAV, of a full layout
+    return num_uavs_ * (kNumUavStates + kNumInputs) + num_modelled_targets_;
+  }
   int num_variables() const { return node_begin_.back(); }
   int num_zones() const { return num_zones_; }
   bool has_recovery() const { return recovery_; }
@@ -257,9 +259,8 @@ Locals<K> Layout::team_target_locals(int segment, int target) const {
   for (int uav = 0; uav < K::kNumUavs; ++uav) {
     for (const UavLocal& entry : segment_uav_locals<K>()) {
       const int node = segment + entry.node;
-      locals[entry.local + uav * K::kUavStride] = entry.is_input
-                                                     ? uav_input(node, uav, entry.index)
-                                                     : uav_state(node, uav, entry.index);
+      locals[entry.local + uav * K::kUavStride] =
+          entry.is_input ? uav_input(node, uav, entry.index) : uav_state(node, uav, entry.index);
     }
   }
   locals[K::kLocalUncertainty0] = uncertainty(segment, target);

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "iceplan/dynamics.hpp"
+#include "iceplan/team.hpp"
 
 namespace iceplan {
 namespace {
@@ -30,6 +31,21 @@ double heading_difference(double a, double b) {
 
 std::vector<SegmentError> segment_errors(const Scenario& scenario, const Solution& plan,
                                          int substeps) {
+  if (!plan.team.empty()) {  // each segment's worst over the UAVs
+    std::vector<SegmentError> worst;
+    for (int uav = 0; uav < static_cast<int>(plan.team.size()); ++uav) {
+      const std::vector<SegmentError> own =
+          segment_errors(uav_scenario(scenario, uav), uav_solution(plan, uav), substeps);
+      if (worst.empty()) {
+        worst = own;
+        continue;
+      }
+      for (std::size_t s = 0; s < own.size(); ++s) {
+        if (own[s].contribution_m > worst[s].contribution_m) worst[s] = own[s];
+      }
+    }
+    return worst;
+  }
   const ContinuousModel model = uav_model(scenario);
   const FirstOrderHoldFlight flight(model, plan.inputs, plan.mesh, plan.mesh.duration_s(), 0.0,
                                     substeps);
@@ -52,6 +68,14 @@ std::vector<SegmentError> segment_errors(const Scenario& scenario, const Solutio
 }
 
 double flown_deviation_m(const Scenario& scenario, const Solution& plan) {
+  if (!plan.team.empty()) {
+    double worst = 0.0;
+    for (int uav = 0; uav < static_cast<int>(plan.team.size()); ++uav) {
+      worst =
+          std::max(worst, flown_deviation_m(uav_scenario(scenario, uav), uav_solution(plan, uav)));
+    }
+    return worst;
+  }
   const Trajectory flown =
       simulate_inputs(uav_model(scenario), uav_states(plan, 0), plan.inputs, plan.mesh);
   return max_position_deviation(flown, plan);

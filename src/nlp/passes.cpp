@@ -121,6 +121,10 @@ void carry_route(Solution& from, Solution& to) {
   to.route = std::move(from.route);
   to.route_start_inputs = std::move(from.route_start_inputs);
   to.route_start_mesh = from.route_start_mesh;
+  for (std::size_t uav = 0; uav < std::min(from.team.size(), to.team.size()); ++uav) {
+    to.team[uav].route = std::move(from.team[uav].route);
+    to.team[uav].route_start_inputs = std::move(from.team[uav].route_start_inputs);
+  }
 }
 
 // The states at the nodes of the RK4 flight of `plan` (planner's model), every modelled target's
@@ -259,8 +263,9 @@ Solution solve_windowed(const Scenario& scenario, const SolveOptions& options, S
 }
 
 bool uses_windows(const Scenario& scenario) {
+  // A team is modelled on every node: the windows come from one UAV's start.
   return scenario.solver.target_windows && scenario.num_modelled_targets() > 0 &&
-         !scenario.solver.coarse_to_fine;
+         !scenario.solver.coarse_to_fine && scenario.team.empty();
 }
 
 // Pass 3: mesh refinement and the windows' widening, from `plan` (pass 2's, solved on
@@ -418,7 +423,9 @@ Solution solve(const Scenario& asked, const SolveOptions& options, Planner* plan
   // Without windows the routed targets are observed by visit rows alone (their "window" is the
   // horizon), from the plan of the route start's solve.
   Scenario solved_on = scenario;
-  if (scenario.objective.observe_routed && plan.route && plan.summary.solved) {
+  // A team's visit rows would need the UAV that visits: not yet (docs/solver.md).
+  if (scenario.objective.observe_routed && plan.route && plan.summary.solved &&
+      scenario.team.empty()) {
     solved_on.observed_targets = visited_targets(*plan.route);
   }
   if (scenario.horizon.mesh != MeshKind::kRefined && solved_on.observed_targets.empty()) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "iceplan/dynamics.hpp"
+#include "iceplan/team.hpp"
 
 namespace iceplan {
 namespace {
@@ -29,15 +30,17 @@ MeshPosition position_on(const Mesh& from, const Mesh& to, int j) {
 
 }  // namespace
 
-Eigen::VectorXd interpolate_plan(const Scenario& from, const Solution& plan, const Scenario& to,
-                                 const Layout& to_layout) {
+namespace {
+
+// UAV `uav`'s states and inputs of `plan` (a one-UAV plan: uav 0) at the nodes of `to` in z.
+void interpolate_uav(const Scenario& from, const Solution& plan, const Scenario& to,
+                     const Layout& to_layout, int uav, Eigen::VectorXd& z) {
   const ContinuousModel model = planner_model(from);
   const Mesh from_mesh = from.horizon.node_mesh();
   const Mesh to_mesh = to.horizon.node_mesh();
   const auto input_at = [&](int node) {
     return Input{plan.inputs(node, Layout::kAccel), plan.inputs(node, Layout::kBank)};
   };
-  Eigen::VectorXd z(to_layout.num_variables());
   for (int j = 0; j <= to_layout.num_segments(); ++j) {
     const auto [k, tau] = position_on(from_mesh, to_mesh, j);
     const double T = from_mesh.length_s(k);
@@ -60,11 +63,24 @@ Eigen::VectorXd interpolate_plan(const Scenario& from, const Solution& plan, con
         : tau == 1.0
             ? Eigen::RowVectorXd(plan.inputs.row(k + 1))
             : Eigen::RowVectorXd((1 - tau) * plan.inputs.row(k) + tau * plan.inputs.row(k + 1));
-    to_layout.set_node_states(j, x, z);
-    for (int i = 0; i < Layout::kNumInputs; ++i) z[to_layout.input(j, i)] = u[i];
+    to_layout.set_node_states(j, x, z, uav);
+    for (int i = 0; i < Layout::kNumInputs; ++i) z[to_layout.uav_input(j, uav, i)] = u[i];
   }
   const Eigen::VectorXd x0 = start_state(to, to_layout.num_modelled_targets());
-  to_layout.set_node_states(0, x0, z);
+  to_layout.set_node_states(0, x0, z, uav);
+}
+
+}  // namespace
+
+Eigen::VectorXd interpolate_plan(const Scenario& from, const Solution& plan, const Scenario& to,
+                                 const Layout& to_layout) {
+  Eigen::VectorXd z(to_layout.num_variables());
+  // A team's later UAVs first: the uncertainties kept are the first's (its columns hold the
+  // team's U; its own rates interpolate them between nodes, an approximation for a start).
+  for (int uav = to_layout.num_uavs() - 1; uav >= 0; --uav) {
+    interpolate_uav(uav_scenario(from, uav), uav_solution(plan, uav), uav_scenario(to, uav),
+                    to_layout, uav, z);
+  }
   return z;
 }
 

@@ -198,14 +198,21 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
   // A cold start is made once: Ipopt's starting point, and the point reported when Ipopt stops
   // before it has one of its own.
   std::optional<Route> route;
+  std::vector<Route> team_routes;  // a team's, one per UAV
   Eigen::VectorXd cold_start;
   if (warm == nullptr) {
-    if (impl_->options.start_index == 0 && scenario.initial_guess == InitialGuessKind::kRoute) {
-      route = plan_route(scenario);
+    const bool routed =
+        impl_->options.start_index == 0 && scenario.initial_guess == InitialGuessKind::kRoute;
+    if (layout.num_uavs() > 1 && routed) {
+      team_routes = plan_team_routes(scenario);
+      cold_start = team_route_guess(scenario, layout, team_routes);
+    } else {
+      if (routed) route = plan_route(scenario);
+      cold_start =
+          initial_guess(scenario, layout, impl_->options.start_index, route ? &*route : nullptr);
     }
-    cold_start =
-        initial_guess(scenario, layout, impl_->options.start_index, route ? &*route : nullptr);
   }
+  const bool route_start = route.has_value() || !team_routes.empty();
   const Eigen::VectorXd& start_z = warm != nullptr ? warm->z : cold_start;
   if (warm != nullptr && warm->constraint_multipliers.size() > 0) {
     nlp.set_starting_point(warm->z, warm->constraint_multipliers, warm->lower_bound_multipliers,
@@ -215,7 +222,7 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
     nlp.set_starting_point(start_z);
     o.SetStringValue("warm_start_init_point", "no");
   }
-  if (route) {
+  if (route_start) {
     for (const RouteStartOption& option : kRouteStartOptions) {
       if (!scenario_sets(scenario, option.name)) o.SetStringValue(option.name, option.value);
     }
@@ -227,7 +234,7 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
   const Ipopt::ApplicationReturnStatus status = impl_->optimize(scenario);
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (route) {
+  if (route_start) {
     for (const RouteStartOption& option : kRouteStartOptions) {
       if (!scenario_sets(scenario, option.name))
         o.SetStringValue(option.name, option.ipopt_default);
@@ -290,6 +297,29 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
   }
   solution.states = full_states(scenario, layout, solution.z);
   solution.inputs = layout.inputs_of(solution.z);
+  if (layout.num_uavs() > 1) {
+    for (int uav = 0; uav < layout.num_uavs(); ++uav) {
+      UavPlan part;
+      part.name = scenario.team[static_cast<std::size_t>(uav)].name;
+      part.states = solution.states;
+      for (int j = 0; j < layout.num_nodes(); ++j) {
+        for (int i = 0; i < Layout::kNumUavStates; ++i) {
+          part.states(j, i) = solution.z[layout.uav_state(j, uav, i)];
+        }
+      }
+      part.inputs = layout.inputs_of(solution.z, uav);
+      if (!team_routes.empty()) {
+        part.route = team_routes[static_cast<std::size_t>(uav)];
+        part.route_start_inputs = layout.inputs_of(cold_start, uav);
+      }
+      solution.team.push_back(std::move(part));
+    }
+    if (!team_routes.empty()) {
+      solution.route = solution.team.front().route;
+      solution.route_start_inputs = solution.team.front().route_start_inputs;
+      solution.route_start_mesh = scenario.horizon.node_mesh();
+    }
+  }
   return solution;
 }
 

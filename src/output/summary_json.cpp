@@ -529,6 +529,67 @@ json to_json(const SummaryFile& summary) {
 
 std::string summary_text(const SummaryFile& summary) { return to_json(summary).dump(2) + "\n"; }
 
+std::string team_summary_text(const Scenario& scenario, const Solution& solution,
+                              const TeamReport& report) {
+  namespace k = team_key;
+  const auto names_of = [&](const std::vector<int>& uavs) {
+    json names = json::array();
+    for (const int uav : uavs) names.push_back(scenario.team[static_cast<std::size_t>(uav)].name);
+    return names;
+  };
+  json j;
+  j[k::kScenario] = scenario.name;
+  j[k::kStatus] = solution.summary.status;
+  j[k::kSolved] = solution.summary.solved;
+  j[k::kIterations] = solution.summary.iterations;
+  j[k::kObjectiveValue] = solution.summary.objective_value;
+  j[k::kWallTime_s] = solution.summary.wall_time_s;
+  j[k::kSeparation_m] = scenario.separation_m;
+  json uavs = json::array();
+  for (std::size_t uav = 0; uav < report.uavs.size(); ++uav) {
+    const PlanReport& own = report.uavs[uav];
+    json entry;
+    entry[k::kName] = scenario.team[uav].name;
+    entry[k::kDirectory] = scenario.team[uav].name;
+    entry[k::kObserved] = own.observed;
+    entry[k::kOverflown] = own.overflown;
+    entry[k::kPathLength_m] = own.path_length_m;
+    entry[k::kRk4MaxPositionDeviation_m] = own.rk4_max_position_deviation_m;
+    const std::optional<Route>& route = solution.team[uav].route;
+    entry[k::kRouteVisits] = route ? json(route->visits.size()) : json(nullptr);
+    uavs.push_back(std::move(entry));
+  }
+  j[k::kUavs] = std::move(uavs);
+  json team;
+  team[k::kObserved] = report.observed;
+  team[k::kOverflown] = report.overflown;
+  team[k::kTargets] = report.targets.size();
+  team[k::kUncertaintyIntegral] = report.uncertainty_integral;
+  team[k::kRouteStartUncertaintyIntegral] = or_null(report.route_start_uncertainty_integral);
+  team[k::kMinSeparation_m] = report.min_separation_m;
+  team[k::kMinSeparationTime_s] = report.min_separation_t_s;
+  team[k::kSeparationViolated] = report.separation_violated;
+  team[k::kRk4MaxPositionDeviation_m] = report.rk4_max_position_deviation_m;
+  j[k::kTeam] = std::move(team);
+  json targets = json::array();
+  for (const TeamTargetReport& t : report.targets) {
+    json entry;
+    entry[k::kName] = t.name;
+    entry[k::kObservedBy] = names_of(t.observed_by);
+    entry[k::kOverflownBy] = names_of(t.overflown_by);
+    json distances;
+    for (std::size_t uav = 0; uav < t.flown_min_distance_m.size(); ++uav) {
+      distances[scenario.team[uav].name] = t.flown_min_distance_m[uav];
+    }
+    entry[k::kFlownMinDistance_m] = std::move(distances);
+    entry[k::kUncertaintyIntegral] = t.uncertainty_integral;
+    entry[k::kUncertaintyFinal] = t.uncertainty_final;
+    targets.push_back(std::move(entry));
+  }
+  j[k::kTargets] = std::move(targets);
+  return j.dump(2) + "\n";
+}
+
 // ---- Reading it back -------------------------------------------------------------------------
 
 namespace {

@@ -14,6 +14,7 @@
 #include "iceplan/scenario.hpp"
 #include "iceplan/solution.hpp"
 #include "iceplan/summary.hpp"
+#include "iceplan/team.hpp"
 
 namespace iceplan {
 
@@ -336,6 +337,42 @@ SummaryFile solve_summary(const Scenario& scenario, const Solution& solution,
 // The record as JSON (what summary_text writes), and as the file's text.
 nlohmann::json to_json(const SummaryFile& summary);
 std::string summary_text(const SummaryFile& summary);
+
+// team_summary.json of `iceplan solve` with a team (uavs:): the team's yardstick beside each
+// UAV's own one-UAV file set in <out>/<name>/ (docs/outputs.md). Written only, never read back:
+// every UAV's summary.json is the one the exporters and figures read.
+inline constexpr const char* kTeamSummaryFileName = "team_summary.json";
+namespace team_key {
+inline constexpr const char* kScenario = "scenario";
+inline constexpr const char* kStatus = "status";
+inline constexpr const char* kSolved = "solved";
+inline constexpr const char* kIterations = "iterations";
+inline constexpr const char* kObjectiveValue = "objective_value";
+inline constexpr const char* kWallTime_s = "wall_time_s";
+inline constexpr const char* kSeparation_m = "separation_m";
+inline constexpr const char* kUavs = "uavs";  // entries: the members below
+inline constexpr const char* kName = "name";
+inline constexpr const char* kDirectory = "directory";  // of its file set, relative to the file
+inline constexpr const char* kObserved = "observed";    // targets: its own flight's, or the team's
+inline constexpr const char* kOverflown = "overflown";
+inline constexpr const char* kPathLength_m = "path_length_m";
+inline constexpr const char* kRk4MaxPositionDeviation_m = "rk4_max_position_deviation_m";
+inline constexpr const char* kRouteVisits = "route_visits";
+inline constexpr const char* kTeam = "team";  // an object of the members here and below
+inline constexpr const char* kTargets = "targets";
+inline constexpr const char* kUncertaintyIntegral = "uncertainty_integral";
+inline constexpr const char* kRouteStartUncertaintyIntegral = "route_start_uncertainty_integral";
+inline constexpr const char* kMinSeparation_m = "min_separation_m";
+inline constexpr const char* kMinSeparationTime_s = "min_separation_t_s";
+inline constexpr const char* kSeparationViolated = "separation_violated";
+// Entries of targets: kName, these, kUncertaintyIntegral and uncertainty_final.
+inline constexpr const char* kObservedBy = "observed_by";                   // UAV names
+inline constexpr const char* kOverflownBy = "overflown_by";                 // UAV names
+inline constexpr const char* kFlownMinDistance_m = "flown_min_distance_m";  // by UAV name
+inline constexpr const char* kUncertaintyFinal = "uncertainty_final";
+}  // namespace team_key
+std::string team_summary_text(const Scenario& scenario, const Solution& solution,
+                              const TeamReport& report);
 
 // `text`, a summary.json read from `path` (named in errors), as read_summary reads it: what
 // summary_text wrote reads back to a record that summary_text writes to the same text.

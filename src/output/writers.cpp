@@ -178,4 +178,16 @@ void write_solve_outputs(const std::string& directory, const Scenario& scenario,
   OutputDirectory(directory).write_files(solve_output_files(scenario, solution, report));
 }
 
+void write_team_outputs(const std::string& directory, const Scenario& scenario,
+                        const Solution& solution, const TeamReport& report) {
+  const OutputDirectory team(directory);
+  for (int uav = 0; uav < static_cast<int>(solution.team.size()); ++uav) {
+    const std::string& name = scenario.team[static_cast<std::size_t>(uav)].name;
+    OutputDirectory(directory + "/" + name)
+        .write_files(solve_output_files(uav_scenario(scenario, uav), uav_solution(solution, uav),
+                                        report.uavs[static_cast<std::size_t>(uav)]));
+  }
+  team.write_files({{kTeamSummaryFileName, team_summary_text(scenario, solution, report)}});
+}
+
 }  // namespace iceplan

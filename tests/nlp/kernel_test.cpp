@@ -325,7 +325,7 @@ TYPED_TEST(KernelTest, DerivativesMatchAtEdgeCases) {
         z[K::kLocalEast0];
     z[K::kLocalNorth1] = z[K::kLocalNorth0], z[K::kLocalEast1] = z[K::kLocalEast0];
   }
-  if constexpr (requires { K::kUavStride; }) {
+  if constexpr (kSegment && requires { K::kUavStride; }) {
     // Every UAV of a team kernel flies UAV 0's level segment: all of them over one target.
     for (int uav = 1; uav < K::kNumUavs; ++uav) {
       for (const UavLocal& entry : segment_uav_locals<K>()) {

@@ -27,6 +27,7 @@ struct Instance {
   int num_targets;
   bool refined = false;   // segments of 0.4, 1.1 and 1.5 s (horizon.mesh: refined's node times)
   bool windowed = false;  // target 0 on nodes 1 .. 3, target 1 on 0 .. 2 (solver.target_windows)
+  int num_uavs = 1;       // a team (uavs:) with separation rows for every pair
 };
 
 class AssembledNlpTest : public ::testing::TestWithParam<Instance> {
@@ -42,6 +43,7 @@ class AssembledNlpTest : public ::testing::TestWithParam<Instance> {
     for (Target& t : s.targets) t.drift_north_mps = 1.2, t.drift_east_mps = -0.8;
     if (instance.refined) s.horizon.refined_node_times_s = {0.0, 0.4, 1.5, 3.0};
     if (instance.windowed) s.uncertainty_windows_s = {{1.2, 3.0}, {0.0, 1.5}};
+    if (instance.num_uavs > 1) s = testing::with_team(s, instance.num_uavs, 45.0);
     return s;
   }
 
@@ -52,12 +54,14 @@ class AssembledNlpTest : public ::testing::TestWithParam<Instance> {
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
     const Layout& l = nlp.layout();
     for (int j = 0; j < l.num_nodes(); ++j) {
-      z[l.state(j, Layout::kNorth)] += 5 * unit(rng);
-      z[l.state(j, Layout::kEast)] += 5 * unit(rng);
-      z[l.state(j, Layout::kSpeed)] += 2 * unit(rng);
-      z[l.state(j, Layout::kHeading)] += 0.3 * unit(rng);
-      z[l.input(j, Layout::kAccel)] = 2 * unit(rng);
-      z[l.input(j, Layout::kBank)] = 0.4 * unit(rng);
+      for (int uav = 0; uav < l.num_uavs(); ++uav) {
+        z[l.uav_state(j, uav, Layout::kNorth)] += 5 * unit(rng);
+        z[l.uav_state(j, uav, Layout::kEast)] += 5 * unit(rng);
+        z[l.uav_state(j, uav, Layout::kSpeed)] += 2 * unit(rng);
+        z[l.uav_state(j, uav, Layout::kHeading)] += 0.3 * unit(rng);
+        z[l.uav_input(j, uav, Layout::kAccel)] = 2 * unit(rng);
+        z[l.uav_input(j, uav, Layout::kBank)] = 0.4 * unit(rng);
+      }
       for (int t = 0; t < l.num_modelled_targets(); ++t) {
         if (l.uncertainty(j, t) >= 0) z[l.uncertainty(j, t)] += 10 * unit(rng);
       }
@@ -128,8 +132,9 @@ TEST_P(AssembledNlpTest, HessianMatchesFiniteDifferencesOfLagrangianGradient) {
 }
 
 TEST_P(AssembledNlpTest, StructureIsLowerTriangularWithoutDuplicatesAndBlockDiagonal) {
-  const Scenario s =
+  Scenario s =
       testing::with_zones(testing::small_scenario(GetParam().kind, 4, GetParam().num_targets));
+  if (GetParam().num_uavs > 1) s = testing::with_team(s, GetParam().num_uavs, 45.0);
   const CollocationNlp nlp(s);
   const Layout& l = nlp.layout();
   const Sparsity& sp = nlp.sparsity();
@@ -139,7 +144,7 @@ TEST_P(AssembledNlpTest, StructureIsLowerTriangularWithoutDuplicatesAndBlockDiag
     EXPECT_TRUE(seen.insert({sp.hessian_rows[k], sp.hessian_cols[k]}).second) << "duplicate";
     // Hessian blocks of consecutive segments overlap only in a shared node: entries span
     // at most two nodes.
-    EXPECT_LE(sp.hessian_rows[k] / l.node_size() - sp.hessian_cols[k] / l.node_size(), 1);
+    EXPECT_LE(l.variable_stage(sp.hessian_rows[k]) - l.variable_stage(sp.hessian_cols[k]), 1);
   }
   seen.clear();
   for (std::size_t k = 0; k < sp.jacobian_rows.size(); ++k) {
@@ -147,27 +152,32 @@ TEST_P(AssembledNlpTest, StructureIsLowerTriangularWithoutDuplicatesAndBlockDiag
     // A row of stage j (defects of segment j - 1, path rows at node j or segment j - 1's
     // midpoint) touches only nodes j - 1 and j: the KKT matrix is block-tridiagonal by stage.
     const int stage = l.constraint_stage(sp.jacobian_rows[k]);
-    EXPECT_GE(sp.jacobian_cols[k], (stage - 1) * l.node_size());
-    EXPECT_LT(sp.jacobian_cols[k], (stage + 1) * l.node_size());
+    EXPECT_GE(sp.jacobian_cols[k], l.node_begin(stage - 1));
+    EXPECT_LT(sp.jacobian_cols[k], l.node_begin(stage + 1));
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(ObjectivesAndTargetCounts, AssembledNlpTest,
-                         ::testing::Values(Instance{ObjectiveKind::kQuadratic, 1},
-                                           Instance{ObjectiveKind::kNorm, 2},
-                                           Instance{ObjectiveKind::kExponential, 4},
-                                           Instance{ObjectiveKind::kUncertainty, 1},
-                                           Instance{ObjectiveKind::kUncertainty, 4},
-                                           Instance{ObjectiveKind::kQuadratic, 2, true},
-                                           Instance{ObjectiveKind::kUncertainty, 2, true},
-                                           Instance{ObjectiveKind::kUncertainty, 2, false, true},
-                                           Instance{ObjectiveKind::kUncertainty, 2, true, true}),
-                         [](const ::testing::TestParamInfo<Instance>& param_info) {
-                           return std::string(to_string(param_info.param.kind)) + "_K" +
-                                  std::to_string(param_info.param.num_targets) +
-                                  (param_info.param.refined ? "_refined_mesh" : "") +
-                                  (param_info.param.windowed ? "_windows" : "");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    ObjectivesAndTargetCounts, AssembledNlpTest,
+    ::testing::Values(Instance{ObjectiveKind::kQuadratic, 1}, Instance{ObjectiveKind::kNorm, 2},
+                      Instance{ObjectiveKind::kExponential, 4},
+                      Instance{ObjectiveKind::kUncertainty, 1},
+                      Instance{ObjectiveKind::kUncertainty, 4},
+                      Instance{ObjectiveKind::kQuadratic, 2, true},
+                      Instance{ObjectiveKind::kUncertainty, 2, true},
+                      Instance{ObjectiveKind::kUncertainty, 2, false, true},
+                      Instance{ObjectiveKind::kUncertainty, 2, true, true},
+                      Instance{ObjectiveKind::kUncertainty, 2, false, false, 2},
+                      Instance{ObjectiveKind::kUncertainty, 2, true, false, 3}),
+    [](const ::testing::TestParamInfo<Instance>& param_info) {
+      return std::string(to_string(param_info.param.kind)) + "_K" +
+             std::to_string(param_info.param.num_targets) +
+             (param_info.param.refined ? "_refined_mesh" : "") +
+             (param_info.param.windowed ? "_windows" : "") +
+             (param_info.param.num_uavs > 1
+                  ? "_" + std::to_string(param_info.param.num_uavs) + "_uavs"
+                  : "");
+    });
 
 TEST(Layout, NodeMajorIndicesAndSegmentRows) {
   const Layout l(5, 3);  // n = 7, m = 2
@@ -229,6 +239,14 @@ TEST(Blocks, TheTraversalUsesEveryGeneratedKernelAsItsKind) {
     const Scenario s = testing::with_zones(testing::small_scenario(kind, 2, 1));
     const Layout layout(s.horizon.segments, s.num_modelled_targets(),
                         static_cast<int>(s.zones.size()), true);
+    for_each_block(layout, KernelParameters(s, layout), seen);
+  }
+  for (int num_uavs : {2, 3}) {  // the team kernels and the separation rows
+    const Scenario s = testing::with_team(
+        testing::with_zones(testing::small_scenario(ObjectiveKind::kUncertainty, 2, 1)), num_uavs,
+        30.0);
+    const Layout layout(s.horizon.segments, s.num_modelled_targets(),
+                        static_cast<int>(s.zones.size()), true, {}, {}, num_uavs, true);
     for_each_block(layout, KernelParameters(s, layout), seen);
   }
   std::set<std::string> constraints = names_of(generated::DefectKernels{});

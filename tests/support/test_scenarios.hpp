@@ -66,6 +66,17 @@ inline Scenario with_zones(Scenario s) {
   return s;
 }
 
+// The scenario's UAV and one or two more as a team (uavs:), the others starting 30 m off and at
+// other speeds and headings; every pair held `separation_m` apart (closer than the starts: the
+// rows ramp up from the start distance).
+inline Scenario with_team(Scenario s, int num_uavs, double separation_m) {
+  const UavState starts[3] = {s.start, {-25.0, 15.0, 12.5, 0.7}, {15.0, -25.0, 13.5, 1.3}};
+  const char* names[3] = {"uav-a", "uav-b", "uav-c"};
+  for (int u = 0; u < num_uavs; ++u) s.team.push_back({names[u], starts[u], s.bounds, {}});
+  s.separation_m = separation_m;
+  return s;
+}
+
 // docs/formulation.md row B2: quadratic, T1, S = 30, T = 1, weights (10, 120, 5).
 inline Scenario row_b2() {
   Scenario s = small_scenario(ObjectiveKind::kQuadratic, 30, 0);
