@@ -172,8 +172,9 @@ enum class ExportFormat { kQgcPlan, kWaypointFile, kGeoJson, kKml };
 
 // "qgc", "wpl", "geojson", "kml"; InputError listing them otherwise.
 ExportFormat parse_export_format(const std::string& name);
-// mission.plan, mission.waypoints, mission.geojson, mission.kml
-const char* default_export_file_name(ExportFormat format);
+// mission.plan, mission.waypoints, mission.geojson, mission.kml; for UAV `uav` of a team,
+// mission_<uav>.plan etc.
+std::string default_export_file_name(ExportFormat format, const std::string& uav = "");
 
 // Whether the format carries MAVLink mission items (and so --max-items and --acceptance-m).
 bool carries_mission_items(ExportFormat format);
@@ -208,6 +209,9 @@ struct MissionFileDestination {
   std::string output;  // -o FILE; "" for plan_directory/mission.<ext>
   ExportFormat format = ExportFormat::kQgcPlan;
   bool force = false;  // --force: replace an existing file whoever wrote it
+  // A team's UAV (iceplan solve with uavs:): its mission is plan_directory/mission_<uav>.<ext>,
+  // its plan the one-UAV file set in plan_directory/<uav>/.
+  std::string uav;
 };
 
 // The path the mission file will have. Throws InputError, before anything is written, when the

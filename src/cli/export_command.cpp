@@ -3,15 +3,42 @@
 #include <fmt/format.h>
 
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "cli/command.hpp"
 #include "cli/positive_option.hpp"
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
 #include "iceplan/writers.hpp"
+#include "output/summary_json.hpp"
 #include "text.hpp"
 
 namespace iceplan::cli {
+
+namespace {
+
+// One mission file from one plan directory: the destination's own, or a team UAV's.
+void export_one(const MissionFileDestination& destination, const GeoOverride& override_geo,
+                const Thinning& thinning, const MissionOptions& options) {
+  const std::string plan_directory = destination.uav.empty()
+                                         ? destination.plan_directory
+                                         : destination.plan_directory + "/" + destination.uav;
+  const ExportPlan plan = read_plan_directory(plan_directory);
+  const GeoReference geo = resolve_geo_reference(plan, override_geo);
+  const GeoMission mission = make_geo_mission(plan, geo, thinning);
+  const std::string path =
+      write_mission_file(destination, export_text(mission, destination.format, options));
+  for (const std::string& warning : export_warnings(mission, destination.format, options)) {
+    fmt::print(stderr, "iceplan: warning: {}\n", warning);
+  }
+  fmt::print("iceplan: wrote {} ({} waypoints of {} nodes from {}; origin {}, {}, {} m above it)\n",
+             path, mission.waypoints.size(), mission.num_plan_nodes, plan.path_file,
+             format_number(geo.origin_lat_deg), format_number(geo.origin_lon_deg),
+             format_number(geo.altitude_m));
+}
+
+}  // namespace
 
 Command add_export_command(CLI::App& app) {
   struct Args {
@@ -100,24 +127,32 @@ Command add_export_command(CLI::App& app) {
             options.max_items = static_cast<std::size_t>(args->max_items);
             validate_mission_options(options);
 
-            const MissionFileDestination destination{args->directory, args->output, format,
-                                                     args->force};
-            checked_mission_path(destination);  // a file in the way is bad input before any work
             require_complete_output(args->directory);
-            const ExportPlan plan = read_plan_directory(args->directory);
-            const GeoReference geo = resolve_geo_reference(plan, override_geo);
-            const GeoMission mission = make_geo_mission(plan, geo, thinning);
-            const std::string path =
-                write_mission_file(destination, export_text(mission, format, options));
-            for (const std::string& warning : export_warnings(mission, format, options)) {
-              fmt::print(stderr, "iceplan: warning: {}\n", warning);
+            // A team plan (uavs:): one mission per UAV, each from its own file set.
+            const std::vector<std::string> uavs = team_directories(args->directory);
+            if (!uavs.empty() && !args->output.empty()) {
+              throw InputError("-o " + args->output + ": " + args->directory +
+                               " holds a team plan, one mission per UAV (" +
+                               default_export_file_name(format, uavs.front()) +
+                               ", ...); leave out -o, or export one UAV's directory (" +
+                               args->directory + "/" + uavs.front() + ") with -o");
             }
-            fmt::print(
-                "iceplan: wrote {} ({} waypoints of {} nodes from {}; origin {}, {}, "
-                "{} m above it)\n",
-                path, mission.waypoints.size(), mission.num_plan_nodes, plan.path_file,
-                format_number(geo.origin_lat_deg), format_number(geo.origin_lon_deg),
-                format_number(geo.altitude_m));
+            std::vector<MissionFileDestination> destinations;
+            for (const std::string& uav : uavs) {
+              destinations.push_back({args->directory, "", format, args->force, uav});
+            }
+            if (uavs.empty()) {
+              destinations.push_back({args->directory, args->output, format, args->force, ""});
+            }
+            for (const MissionFileDestination& destination : destinations) {
+              checked_mission_path(destination);  // a file in the way is bad input before any work
+              if (!destination.uav.empty()) {
+                require_complete_output(args->directory + "/" + destination.uav);
+              }
+            }
+            for (const MissionFileDestination& destination : destinations) {
+              export_one(destination, override_geo, thinning, options);
+            }
             return kExitSolved;
           }};
 }

@@ -505,11 +505,14 @@ ExportFormat parse_export_format(const std::string& name) {
       name + "'");
 }
 
-const char* default_export_file_name(ExportFormat format) {
+std::string default_export_file_name(ExportFormat format, const std::string& uav) {
+  std::string name = "mission";
   for (const ExportFormatSpelling& entry : kExportFormats) {
-    if (entry.value == format) return entry.file_name;
+    if (entry.value == format) name = entry.file_name;
   }
-  return "mission";
+  if (uav.empty()) return name;
+  const std::size_t dot = name.find('.');
+  return name.substr(0, dot) + "_" + uav + (dot == std::string::npos ? "" : name.substr(dot));
 }
 
 bool carries_mission_items(ExportFormat format) {

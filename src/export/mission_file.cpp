@@ -51,7 +51,7 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 std::string checked_mission_path(const MissionFileDestination& destination) {
   const fs::path directory(destination.plan_directory);
   const bool default_path = destination.output.empty();
-  const std::string name = default_export_file_name(destination.format);
+  const std::string name = default_export_file_name(destination.format, destination.uav);
   const std::string path = default_path ? (directory / name).string() : destination.output;
   require_replaceable(path);
   if (default_path) require_replaceable(directory / kExportRecordFile);
@@ -79,7 +79,7 @@ std::string write_mission_file(const MissionFileDestination& destination, const 
   if (destination.output.empty() && !directory_is_iceplans(directory)) {
     const fs::path record = directory / kExportRecordFile;
     std::vector<std::string> names = recorded_exports(record);
-    const std::string name = default_export_file_name(destination.format);
+    const std::string name = default_export_file_name(destination.format, destination.uav);
     if (!contains(names, name)) {
       names.push_back(name);
       std::string lines;

@@ -529,6 +529,32 @@ json to_json(const SummaryFile& summary) {
 
 std::string summary_text(const SummaryFile& summary) { return to_json(summary).dump(2) + "\n"; }
 
+std::vector<std::string> team_directories(const std::string& directory) {
+  const std::string path = directory + "/" + kTeamSummaryFileName;
+  std::error_code missing;
+  if (!std::filesystem::exists(path, missing)) return {};
+  const FileText file = read_regular_file(path, kMaxPlanFileBytes);
+  if (!file.ok()) throw InputError(path + ": " + file.problem);
+  const json j = json::parse(file.text, nullptr, false);
+  const auto bad = [&](const std::string& what) {
+    return InputError(path + ": expected " + what + " (iceplan solve writes it with uavs:)");
+  };
+  if (j.is_discarded() || !j.is_object()) throw bad("a JSON object");
+  const auto uavs = j.find(team_key::kUavs);
+  if (uavs == j.end() || !uavs->is_array() || uavs->empty()) throw bad("a non-empty uavs list");
+  std::vector<std::string> directories;
+  for (const json& entry : *uavs) {
+    const auto dir = entry.is_object() ? entry.find(team_key::kDirectory) : entry.end();
+    if (dir == entry.end() || !dir->is_string() || dir->get<std::string>().empty() ||
+        dir->get<std::string>().find('/') != std::string::npos ||
+        dir->get<std::string>().find("..") != std::string::npos) {
+      throw bad("every uavs entry's directory a name within the plan directory");
+    }
+    directories.push_back(dir->get<std::string>());
+  }
+  return directories;
+}
+
 std::string team_summary_text(const Scenario& scenario, const Solution& solution,
                               const TeamReport& report) {
   namespace k = team_key;

@@ -100,7 +100,9 @@ std::vector<Route> plan_team_routes(const Scenario& scenario) {
   while (std::next_permutation(uavs.begin(), uavs.end()));
   std::optional<Split> best;
   TourCache cache;
-  for (int rotation = 0; rotation < std::max(1, count); ++rotation) {
+    // Every assignment of sectors to UAVs is tried, so rotations by a whole sector repeat a cut.
+  const int rotations = std::max(1, (count + n - 1) / n);
+  for (int rotation = 0; rotation < rotations; ++rotation) {
     for (const std::vector<int>& assignment : permutations) {
       std::vector<std::vector<int>> targets(static_cast<std::size_t>(n));
       for (int i = 0; i < count; ++i) {

@@ -231,8 +231,12 @@ TEST(Formats, NamesAndDefaultFiles) {
   EXPECT_EQ(iceplan::parse_export_format("kml"), ExportFormat::kKml);
   expect_input_error([] { iceplan::parse_export_format("shapefile"); },
                      {"--format", "shapefile", "qgc", "wpl", "geojson", "kml"});
-  EXPECT_STREQ(iceplan::default_export_file_name(ExportFormat::kQgcPlan), "mission.plan");
-  EXPECT_STREQ(iceplan::default_export_file_name(ExportFormat::kWaypointFile), "mission.waypoints");
+  EXPECT_EQ(iceplan::default_export_file_name(ExportFormat::kQgcPlan), "mission.plan");
+  EXPECT_EQ(iceplan::default_export_file_name(ExportFormat::kWaypointFile), "mission.waypoints");
+  // A team UAV's mission (iceplan export of a team plan).
+  EXPECT_EQ(iceplan::default_export_file_name(ExportFormat::kQgcPlan, "alpha"),
+            "mission_alpha.plan");
+  EXPECT_EQ(iceplan::default_export_file_name(ExportFormat::kKml, "bravo"), "mission_bravo.kml");
 }
 
 TEST(Formats, FileIsWrittenAtomically) {
