@@ -180,6 +180,7 @@ struct RequiredVisit {
   int target = 0;  // index into scenario.targets
   double time_s = 0.0;
   double radius_m = 0.0;
+  int uav = 0;  // which UAV of a team (Scenario::team) makes the visit
 };
 
 struct Weights {

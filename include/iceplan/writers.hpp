@@ -61,4 +61,9 @@ void write_solve_outputs(const std::string& directory, const Scenario& scenario,
 void write_team_outputs(const std::string& directory, const Scenario& scenario,
                         const Solution& solution, const TeamReport& report);
 
+// The UAVs' file-set directories (relative to `directory`) of the team plan in `directory`, as
+// its team_summary.json lists them; empty when it holds none (a one-UAV plan). InputError naming
+// the file when it cannot be read as one.
+std::vector<std::string> team_directories(const std::string& directory);
+
 }  // namespace iceplan

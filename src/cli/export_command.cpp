@@ -11,7 +11,6 @@
 #include "iceplan/errors.hpp"
 #include "iceplan/export.hpp"
 #include "iceplan/writers.hpp"
-#include "output/summary_json.hpp"
 #include "text.hpp"
 
 namespace iceplan::cli {

@@ -511,8 +511,12 @@ std::string default_export_file_name(ExportFormat format, const std::string& uav
     if (entry.value == format) name = entry.file_name;
   }
   if (uav.empty()) return name;
+  // Built by append: GCC 12's -Wrestrict misfires on chained operator+ (PR 105329).
   const std::size_t dot = name.find('.');
-  return name.substr(0, dot) + "_" + uav + (dot == std::string::npos ? "" : name.substr(dot));
+  std::string named = name.substr(0, dot);
+  named.append("_").append(uav);
+  if (dot != std::string::npos) named.append(name, dot, std::string::npos);
+  return named;
 }
 
 bool carries_mission_items(ExportFormat format) {

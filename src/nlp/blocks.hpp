@@ -111,8 +111,9 @@ void for_each_constraint_block(const Layout& layout, const KernelParameters& par
   }
   for (int v = 0; v < layout.num_visits(); ++v) {
     visit_constraint<generated::ZoneAtNode>(
-        visit, layout.position_locals<generated::ZoneAtNode>(layout.visit_node(v)), params.visit(v),
-        layout.visit_row(v));
+                visit,
+        layout.position_locals<generated::ZoneAtNode>(layout.visit_node(v), layout.visit_uav(v)),
+        params.visit(v), layout.visit_row(v));
   }
   for (int p = 0; p < layout.num_uav_pairs(); ++p) {
     for (int j = 1; j < layout.num_nodes(); ++j) {

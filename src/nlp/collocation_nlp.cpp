@@ -133,6 +133,12 @@ std::vector<int> visit_nodes(const Scenario& scenario) {
   return nodes;
 }
 
+std::vector<int> visit_uavs(const Scenario& scenario) {
+  std::vector<int> uavs;
+  for (const RequiredVisit& visit : scenario.required_visits) uavs.push_back(visit.uav);
+  return uavs;
+}
+
 std::vector<ZoneKind> zone_kinds(const Scenario& scenario) {
   std::vector<ZoneKind> kinds;
   for (const Zone& zone : scenario.zones) kinds.push_back(zone.kind);
@@ -154,8 +160,8 @@ CollocationNlp::CollocationNlp(const Scenario& scenario)
     : zone_kinds_(zone_kinds(scenario)),
       layout_(scenario.horizon.segments, scenario.num_modelled_targets(),
               static_cast<int>(scenario.zones.size()), scenario.recovery.has_value(),
-              node_windows(scenario), visit_nodes(scenario), scenario.num_uavs(),
-              scenario.separation_m > 0.0),
+                            node_windows(scenario), visit_nodes(scenario), scenario.num_uavs(),
+              scenario.separation_m > 0.0, visit_uavs(scenario)),
       params_(scenario, layout_),
       sparsity_(build_sparsity(layout_, params_)),
       sizes_(quantity_sizes(scenario)),

@@ -6,8 +6,8 @@
 namespace iceplan {
 
 Layout::Layout(int num_segments, int num_modelled_targets, int num_zones, bool recovery,
-               std::vector<NodeWindow> windows, std::vector<int> visit_nodes, int num_uavs,
-               bool separation)
+                              std::vector<NodeWindow> windows, std::vector<int> visit_nodes, int num_uavs,
+               bool separation, std::vector<int> visit_uavs)
     : num_segments_(num_segments),
       num_modelled_targets_(num_modelled_targets),
       num_zones_(num_zones),
@@ -15,7 +15,8 @@ Layout::Layout(int num_segments, int num_modelled_targets, int num_zones, bool r
       num_uavs_(num_uavs),
       separation_(separation && num_uavs > 1),
       windows_(std::move(windows)),
-      visit_nodes_(std::move(visit_nodes)) {
+            visit_nodes_(std::move(visit_nodes)),
+      visit_uavs_(std::move(visit_uavs)) {
   if (num_segments <= 0) throw std::invalid_argument("Layout: num_segments must be > 0");
   if (num_modelled_targets < 0) throw std::invalid_argument("Layout: negative target count");
   if (num_zones < 0) throw std::invalid_argument("Layout: negative zone count");
@@ -23,8 +24,14 @@ Layout::Layout(int num_segments, int num_modelled_targets, int num_zones, bool r
     throw std::invalid_argument("Layout: a team of 1 .. kMaxTeamUavs UAVs");
   }
   const int S = num_segments, K = num_modelled_targets;
-  for (const int node : visit_nodes_) {
+    for (const int node : visit_nodes_) {
     if (node < 1 || node > S) throw std::invalid_argument("Layout: a visit beyond nodes 1..S");
+  }
+  if (!visit_uavs_.empty() && visit_uavs_.size() != visit_nodes_.size()) {
+    throw std::invalid_argument("Layout: expected the UAV of every visit");
+  }
+  for (const int uav : visit_uavs_) {
+    if (uav < 0 || uav >= num_uavs) throw std::invalid_argument("Layout: a visit by no UAV");
   }
   if (windows_.empty()) windows_.assign(static_cast<std::size_t>(K), NodeWindow{0, S});
   if (static_cast<int>(windows_.size()) != K) {

@@ -65,10 +65,11 @@ class Layout {
 
   // `windows`: one per modelled target, or empty for every target on every node. `visit_nodes`:
   // the node (1..S) of each visit row.
-  // `num_uavs`: 1 .. kMaxTeamUavs; `separation`: rows for every pair of them.
+    // `num_uavs`: 1 .. kMaxTeamUavs; `separation`: rows for every pair of them; `visit_uavs`: the
+  // UAV of each visit row (empty: the first UAV's, all of them).
   Layout(int num_segments, int num_modelled_targets, int num_zones = 0, bool recovery = false,
-         std::vector<NodeWindow> windows = {}, std::vector<int> visit_nodes = {}, int num_uavs = 1,
-         bool separation = false);
+         std::vector<NodeWindow> windows = {}, std::vector<int> visit_nodes = {},
+         int num_uavs = 1, bool separation = false, std::vector<int> visit_uavs = {});
 
   // The sizes of the NLP a scenario would give, in floating point so that a scenario too large
   // for int indices can be measured (and refused) before a Layout is made.
@@ -105,7 +106,10 @@ class Layout {
   bool has_recovery() const { return recovery_; }
   int num_defects() const { return segment_begin_.back(); }
   int num_visits() const { return static_cast<int>(visit_nodes_.size()); }
-  int visit_node(int visit) const { return visit_nodes_[static_cast<unsigned>(visit)]; }
+    int visit_node(int visit) const { return visit_nodes_[static_cast<unsigned>(visit)]; }
+  int visit_uav(int visit) const {
+    return visit_uavs_.empty() ? 0 : visit_uavs_[static_cast<unsigned>(visit)];
+  }
   int num_path_rows() const {
     return separation_row_begin() - num_defects() + 2 * num_segments_ * num_uav_pairs();
   }
@@ -242,7 +246,8 @@ class Layout {
   int num_uavs_;
   bool separation_;
   std::vector<NodeWindow> windows_;
-  std::vector<int> visit_nodes_;
+    std::vector<int> visit_nodes_;
+  std::vector<int> visit_uavs_;
   bool full_ = true;
   std::vector<int> node_begin_;     // S + 2 entries: node j's first index in z; the last, |z|
   std::vector<int> segment_begin_;  // S + 1 entries: segment s's first defect row; the last, all

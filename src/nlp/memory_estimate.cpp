@@ -31,18 +31,20 @@ MemoryEstimate windowed_estimate(const Scenario& scenario) {
     ++segment_change[static_cast<std::size_t>(w.first)];
     --segment_change[static_cast<std::size_t>(w.last)];
   }
+  const double uavs = scenario.num_uavs();
   const double path_rows =
-      2.0 * static_cast<double>(scenario.zones.size()) + (scenario.recovery ? 1.0 : 0.0);
+      uavs * (2.0 * static_cast<double>(scenario.zones.size()) + (scenario.recovery ? 1.0 : 0.0)) +
+      uavs * (uavs - 1.0) * (scenario.separation_m > 0.0 ? 1.0 : 0.0);
   MemoryEstimate estimate;
   double block_entries = 0.0;
   int held = 0, on_segment = 0;
   for (int j = 0; j < nodes; ++j) {
     held += node_change[static_cast<std::size_t>(j)];
-    const double node_size = Layout::kNumUavStates + held + Layout::kNumInputs;
+    const double node_size = uavs * (Layout::kNumUavStates + Layout::kNumInputs) + held;
     estimate.variables += node_size;
     double rows = node_size;
     if (j > 0) {  // the stage of node j holds the rows of the segment that ends at it
-      const double segment_rows = Layout::kNumUavStates + on_segment;
+      const double segment_rows = uavs * Layout::kNumUavStates + on_segment;
       estimate.constraints += segment_rows + path_rows;
       rows += segment_rows + path_rows;
     }

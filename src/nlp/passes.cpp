@@ -10,6 +10,7 @@
 #include "iceplan/dynamics.hpp"
 #include "iceplan/simulate.hpp"
 #include "iceplan/solve.hpp"
+#include "iceplan/team.hpp"
 #include "nlp/coarse_to_fine.hpp"
 #include "nlp/initial_guess.hpp"
 #include "nlp/layout.hpp"
@@ -128,14 +129,24 @@ void carry_route(Solution& from, Solution& to) {
 }
 
 // The states at the nodes of the RK4 flight of `plan` (planner's model), every modelled target's
-// uncertainty with its beta along the flight.
-Eigen::MatrixXd flown_nodes(const Scenario& scenario, const Solution& plan) {
-  const ContinuousModel model = planner_model(scenario);
-  const Eigen::VectorXd x0 = plan.states.row(0).transpose();
-  const Trajectory flown = simulate_inputs(model, x0, plan.inputs, plan.mesh);
-  Eigen::MatrixXd nodes(plan.num_nodes(), x0.size());
-  for (int j = 0; j < plan.num_nodes(); ++j)
-    nodes.row(j) = flown.states.row(j * kSimulationSubsteps);
+// uncertainty with its beta along the flight: one matrix per UAV (a team's flown by fly_team).
+std::vector<Eigen::MatrixXd> flown_nodes(const Scenario& scenario, const Solution& plan) {
+  std::vector<Trajectory> flights;
+  if (plan.team.empty()) {
+    flights.push_back(simulate_inputs(planner_model(scenario), plan.states.row(0).transpose(),
+                                      plan.inputs, plan.mesh));
+  } else {
+    std::vector<Eigen::MatrixXd> inputs;
+    for (const UavPlan& part : plan.team) inputs.push_back(part.inputs);
+    flights = fly_team(scenario, inputs, plan.mesh);
+  }
+  std::vector<Eigen::MatrixXd> nodes;
+  for (const Trajectory& flown : flights) {
+    Eigen::MatrixXd at_nodes(plan.num_nodes(), flown.states.cols());
+    for (int j = 0; j < plan.num_nodes(); ++j)
+      at_nodes.row(j) = flown.states.row(j * kSimulationSubsteps);
+    nodes.push_back(std::move(at_nodes));
+  }
   return nodes;
 }
 
@@ -150,20 +161,33 @@ Solution with_flown_uncertainty(const Solution& best, const Scenario& current,
                                 const WindowWidening& widening, const Eigen::MatrixXd& flown) {
   Solution start = best;
   const std::vector<NodeWindow> held = node_windows(current);
-  for (const int t : widening.targets) {
-    const int column = state::kNumUav + t;
-    for (int j = 0; j < best.num_nodes(); ++j) {
-      if (!held[static_cast<std::size_t>(t)].holds_node(j))
-        start.states(j, column) = flown(j, column);
+  const auto take_flown = [&](Eigen::MatrixXd& states) {
+    for (const int t : widening.targets) {
+      const int column = state::kNumUav + t;
+      for (int j = 0; j < best.num_nodes(); ++j) {
+        if (!held[static_cast<std::size_t>(t)].holds_node(j)) states(j, column) = flown(j, column);
+      }
     }
-  }
+  };
+  take_flown(start.states);
+  for (UavPlan& part : start.team) take_flown(part.states);  // a team's U is every UAV's
   return start;
 }
 
-// The targets the route visits, in its order: those objective.observe_routed holds.
-std::vector<int> visited_targets(const Route& route) {
+// The targets the route visits, in its order: those objective.observe_routed holds; a team's,
+// every UAV's tour's in team order.
+std::vector<int> visited_targets(const Solution& plan) {
   std::vector<int> targets;
-  for (const RouteVisit& visit : route.visits) targets.push_back(visit.target);
+  const auto add = [&](const Route& route) {
+    for (const RouteVisit& visit : route.visits) targets.push_back(visit.target);
+  };
+  if (plan.team.empty()) {
+    if (plan.route) add(*plan.route);
+  } else {
+    for (const UavPlan& part : plan.team) {
+      if (part.route) add(*part.route);
+    }
+  }
   return targets;
 }
 
@@ -182,6 +206,29 @@ ClosestNode closest_node(const TargetMotion& target, const Mesh& mesh,
     if (d < closest.distance_m) closest = {j, d};
   }
   return closest;
+}
+
+// The closest of every UAV's (one states matrix each), and which UAV's it is.
+struct ClosestUav {
+  int uav = 0;
+  ClosestNode closest;
+};
+ClosestUav closest_uav(const TargetMotion& target, const Mesh& mesh,
+                       const std::vector<Eigen::MatrixXd>& states) {
+  ClosestUav best;
+  for (std::size_t uav = 0; uav < states.size(); ++uav) {
+    const ClosestNode own = closest_node(target, mesh, states[uav]);
+    if (own.distance_m < best.closest.distance_m) best = {static_cast<int>(uav), own};
+  }
+  return best;
+}
+
+// Every UAV's states of a plan (the one UAV's alone).
+std::vector<Eigen::MatrixXd> uav_states(const Solution& plan) {
+  if (plan.team.empty()) return {plan.states};
+  std::vector<Eigen::MatrixXd> states;
+  for (const UavPlan& part : plan.team) states.push_back(part.states);
+  return states;
 }
 
 // The uncertainty bound goes to the routed targets the start passes within this many 1/k.
@@ -207,15 +254,17 @@ VisitRows visit_rows(const Scenario& scenario, const Solution& plan) {
     const auto has_visit = [t](const RequiredVisit& v) { return v.target == t; };
     if (std::any_of(scenario.required_visits.begin(), scenario.required_visits.end(), has_visit))
       continue;
-    const TargetMotion& target = beliefs[static_cast<std::size_t>(t)];
-    const auto [closest, closest_m] = closest_node(target, plan.mesh, plan.states);
+        const TargetMotion& target = beliefs[static_cast<std::size_t>(t)];
+    // A team's visit is the UAV's that comes closest.
+    const auto [uav, nearest] = closest_uav(target, plan.mesh, uav_states(plan));
+    const auto [closest, closest_m] = nearest;
     const double footprint_m = 1.0 / target.uncertainty.k;
     // Farther off, the closest node is no time to be there: a row would pull the plan across the
     // field (f10's start before the guidance's fix: rows at 200 m made the pass infeasible).
     if (closest_m > kMaxVisitReachFootprints * footprint_m) continue;
     visits.needed = visits.needed || closest_m > footprint_m - 0.5 * tolerance_m;
-    visits.rows.push_back(
-        {t, plan.mesh.time_s(closest), std::max(0.5 * footprint_m, footprint_m - tolerance_m)});
+        visits.rows.push_back({t, plan.mesh.time_s(closest),
+                           std::max(0.5 * footprint_m, footprint_m - tolerance_m), uav});
   }
   return visits;
 }
@@ -224,26 +273,37 @@ VisitRows visit_rows(const Scenario& scenario, const Solution& plan) {
 // full model, each target's window where that start brings the UAV near it, and the windowed NLP
 // solved from the start.
 Solution solve_windowed(const Scenario& scenario, const SolveOptions& options, Scenario& windowed) {
+  const int num_uavs = scenario.num_uavs();
   const Layout full(scenario.horizon.segments, scenario.num_modelled_targets(),
-                    static_cast<int>(scenario.zones.size()), scenario.recovery.has_value());
+                    static_cast<int>(scenario.zones.size()), scenario.recovery.has_value(), {}, {},
+                    num_uavs, scenario.separation_m > 0.0);
   std::optional<Route> route;
-  if (options.start_index == 0 && scenario.initial_guess == InitialGuessKind::kRoute) {
-    route = plan_route(scenario);
+  std::vector<Route> team_routes;  // a team's, one per UAV
+  const bool routed =
+      options.start_index == 0 && scenario.initial_guess == InitialGuessKind::kRoute;
+  Eigen::VectorXd guess;
+  if (num_uavs > 1 && routed) {
+    team_routes = plan_team_routes(scenario);
+    guess = team_route_guess(scenario, full, team_routes);
+  } else {
+    if (routed) route = plan_route(scenario);
+    guess = initial_guess(scenario, full, options.start_index, route ? &*route : nullptr);
   }
-  const Eigen::VectorXd guess =
-      initial_guess(scenario, full, options.start_index, route ? &*route : nullptr);
-  const Eigen::MatrixXd states = full_states(scenario, full, guess);
+  const std::vector<Eigen::MatrixXd> team_states = uav_full_states(scenario, full, guess);
   const Mesh mesh = scenario.horizon.node_mesh();
   windowed = scenario;
-  windowed.uncertainty_windows_s = spans_from_flight(scenario, mesh, states);
-  if (route && scenario.objective.observe_routed) {
+  windowed.uncertainty_windows_s = spans_from_flights(scenario, mesh, team_states);
+    if ((route || !team_routes.empty()) && scenario.objective.observe_routed) {
     // The bound asks the plan to observe what its start nearly does: a start that passes far
     // from a routed target could make the first pass infeasible with it.
     const std::vector<TargetMotion> beliefs = planner_targets(scenario);
-    windowed.observed_targets = visited_targets(*route);
+        Solution start;
+    start.route = route;
+    for (const Route& tour : team_routes) start.team.push_back({"", {}, {}, tour, {}});
+    windowed.observed_targets = visited_targets(start);
     for (const int t : windowed.observed_targets) {
       const TargetMotion& target = beliefs[static_cast<std::size_t>(t)];
-      if (closest_node(target, mesh, states).distance_m <=
+      if (closest_uav(target, mesh, team_states).closest.distance_m <=
           kBoundReachFootprints / target.uncertainty.k) {
         windowed.uncertainty_bounded_targets.push_back(t);
       }
@@ -251,21 +311,30 @@ Solution solve_windowed(const Scenario& scenario, const SolveOptions& options, S
   }
   Planner planner(windowed, options);
   WarmStart start;
-  const Eigen::MatrixXd inputs = full.inputs_of(guess);
-  start.z = planner.layout().point(states, inputs);
+  std::vector<Eigen::MatrixXd> team_inputs;
+  for (int uav = 0; uav < num_uavs; ++uav) team_inputs.push_back(full.inputs_of(guess, uav));
+  start.z = planner.layout().point(team_states, team_inputs);
   Solution plan = planner.solve(windowed, &start, refined_pass_options(scenario));
   if (route) {
     plan.route = std::move(route);
-    plan.route_start_inputs = inputs;
+    plan.route_start_inputs = team_inputs.front();
+    plan.route_start_mesh = mesh;
+  }
+  if (!team_routes.empty()) {
+    for (std::size_t uav = 0; uav < plan.team.size(); ++uav) {
+      plan.team[uav].route = team_routes[uav];
+      plan.team[uav].route_start_inputs = team_inputs[uav];
+    }
+    plan.route = team_routes.front();
+    plan.route_start_inputs = team_inputs.front();
     plan.route_start_mesh = mesh;
   }
   return plan;
 }
 
 bool uses_windows(const Scenario& scenario) {
-  // A team is modelled on every node: the windows come from one UAV's start.
   return scenario.solver.target_windows && scenario.num_modelled_targets() > 0 &&
-         !scenario.solver.coarse_to_fine && scenario.team.empty();
+         !scenario.solver.coarse_to_fine;
 }
 
 // Pass 3: mesh refinement and the windows' widening, from `plan` (pass 2's, solved on
@@ -297,7 +366,7 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     const bool within = last.max_deviation_m <= refinement.tolerance_m;
     const bool split = refining && !within && refined_passes < refinement.max_passes;
     WindowWidening widening;
-    Eigen::MatrixXd flown;
+    std::vector<Eigen::MatrixXd> flown;
     if (windows) {
       flown = flown_nodes(current, best);
       widening = widen_windows(current, best.mesh, flown);
@@ -322,7 +391,8 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
       refinement.stop_reason = "memory";
       break;
     }
-    const Solution start = widen ? with_flown_uncertainty(best, current, widening, flown) : best;
+    const Solution start =
+        widen ? with_flown_uncertainty(best, current, widening, flown.front()) : best;
     Solution solved = resolve(next, current, start, options);
     std::vector<SegmentError> errors = segment_errors(next, solved);
     refinement.passes.push_back(mesh_pass(next, solved, errors));
@@ -423,10 +493,8 @@ Solution solve(const Scenario& asked, const SolveOptions& options, Planner* plan
   // Without windows the routed targets are observed by visit rows alone (their "window" is the
   // horizon), from the plan of the route start's solve.
   Scenario solved_on = scenario;
-  // A team's visit rows would need the UAV that visits: not yet (docs/solver.md).
-  if (scenario.objective.observe_routed && plan.route && plan.summary.solved &&
-      scenario.team.empty()) {
-    solved_on.observed_targets = visited_targets(*plan.route);
+    if (scenario.objective.observe_routed && plan.route && plan.summary.solved) {
+    solved_on.observed_targets = visited_targets(plan);
   }
   if (scenario.horizon.mesh != MeshKind::kRefined && solved_on.observed_targets.empty()) {
     return plan;

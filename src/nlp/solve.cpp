@@ -298,15 +298,11 @@ Solution Planner::solve(const Scenario& scenario, const WarmStart* warm,
   solution.states = full_states(scenario, layout, solution.z);
   solution.inputs = layout.inputs_of(solution.z);
   if (layout.num_uavs() > 1) {
+    std::vector<Eigen::MatrixXd> states = uav_full_states(scenario, layout, solution.z);
     for (int uav = 0; uav < layout.num_uavs(); ++uav) {
       UavPlan part;
       part.name = scenario.team[static_cast<std::size_t>(uav)].name;
-      part.states = solution.states;
-      for (int j = 0; j < layout.num_nodes(); ++j) {
-        for (int i = 0; i < Layout::kNumUavStates; ++i) {
-          part.states(j, i) = solution.z[layout.uav_state(j, uav, i)];
-        }
-      }
+      part.states = std::move(states[static_cast<std::size_t>(uav)]);
       part.inputs = layout.inputs_of(solution.z, uav);
       if (!team_routes.empty()) {
         part.route = team_routes[static_cast<std::size_t>(uav)];

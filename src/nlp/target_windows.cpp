@@ -73,23 +73,38 @@ std::vector<NodeWindow> node_windows(const Scenario& scenario) {
 
 std::vector<TimeSpan> spans_from_flight(const Scenario& scenario, const Mesh& mesh,
                                         const Eigen::MatrixXd& states) {
+  return spans_from_flights(scenario, mesh, {states});
+}
+
+std::vector<TimeSpan> spans_from_flights(const Scenario& scenario, const Mesh& mesh,
+                                         const std::vector<Eigen::MatrixXd>& states) {
   const std::vector<TargetMotion> beliefs = planner_targets(scenario);
   std::vector<TimeSpan> spans(static_cast<std::size_t>(scenario.num_modelled_targets()));
   for (std::size_t t = 0; t < spans.size(); ++t) {
-    spans[t] = near_span(beliefs[t], mesh, states, NodeWindow{});
+    for (const Eigen::MatrixXd& flight : states) {
+      spans[t] = merged(spans[t], near_span(beliefs[t], mesh, flight, NodeWindow{}));
+    }
   }
   return spans;
 }
 
 WindowWidening widen_windows(const Scenario& scenario, const Mesh& mesh,
                              const Eigen::MatrixXd& states) {
+  return widen_windows(scenario, mesh, std::vector<Eigen::MatrixXd>{states});
+}
+
+WindowWidening widen_windows(const Scenario& scenario, const Mesh& mesh,
+                             const std::vector<Eigen::MatrixXd>& states) {
   WindowWidening widening;
   widening.spans = scenario.uncertainty_windows_s;
   if (widening.spans.empty()) return widening;
   const std::vector<NodeWindow> windows = node_windows(scenario);
   const std::vector<TargetMotion> beliefs = planner_targets(scenario);
   for (std::size_t t = 0; t < windows.size(); ++t) {
-    const TimeSpan outside = near_span(beliefs[t], mesh, states, windows[t]);
+    TimeSpan outside;
+    for (const Eigen::MatrixXd& flight : states) {
+      outside = merged(outside, near_span(beliefs[t], mesh, flight, windows[t]));
+    }
     if (outside.empty()) continue;
     widening.spans[t] = merged(widening.spans[t], outside);
     widening.targets.push_back(static_cast<int>(t));
@@ -133,6 +148,20 @@ Eigen::MatrixXd full_states(const Scenario& scenario, const Layout& layout,
       } else {
         states(j, column) = route::free_uncertainty(model, z[layout.uncertainty(w.last, t)],
                                                     mesh.time_s(j) - mesh.time_s(w.last));
+      }
+    }
+  }
+  return states;
+}
+
+std::vector<Eigen::MatrixXd> uav_full_states(const Scenario& scenario, const Layout& layout,
+                                             const Eigen::VectorXd& z) {
+  const Eigen::MatrixXd shared = full_states(scenario, layout, z);
+  std::vector<Eigen::MatrixXd> states(static_cast<std::size_t>(layout.num_uavs()), shared);
+  for (int uav = 1; uav < layout.num_uavs(); ++uav) {
+    for (int j = 0; j < layout.num_nodes(); ++j) {
+      for (int i = 0; i < Layout::kNumUavStates; ++i) {
+        states[static_cast<std::size_t>(uav)](j, i) = z[layout.uav_state(j, uav, i)];
       }
     }
   }

@@ -41,6 +41,9 @@ std::vector<NodeWindow> node_windows(const Scenario& scenario);
 // A target never near gets an empty span.
 std::vector<TimeSpan> spans_from_flight(const Scenario& scenario, const Mesh& mesh,
                                         const Eigen::MatrixXd& states);
+// A team's: near any of the UAVs' flights (one states matrix per UAV).
+std::vector<TimeSpan> spans_from_flights(const Scenario& scenario, const Mesh& mesh,
+                                         const std::vector<Eigen::MatrixXd>& states);
 
 // The targets whose beta exceeds the tolerance on a node outside their window, along `states`
 // (typically the RK4 flight of a plan at its nodes), and the span each then needs: its window
@@ -51,6 +54,9 @@ struct WindowWidening {
 };
 WindowWidening widen_windows(const Scenario& scenario, const Mesh& mesh,
                              const Eigen::MatrixXd& states);
+// A team's: near any of the UAVs' flights.
+WindowWidening widen_windows(const Scenario& scenario, const Mesh& mesh,
+                             const std::vector<Eigen::MatrixXd>& states);
 
 // The record of `scenario`'s windows (spans, targets modelled per node); widenings = 0.
 TargetWindowsRecord windows_record(const Scenario& scenario);
@@ -59,5 +65,8 @@ TargetWindowsRecord windows_record(const Scenario& scenario);
 // the uncertainties outside their windows from the closed form.
 Eigen::MatrixXd full_states(const Scenario& scenario, const Layout& layout,
                             const Eigen::VectorXd& z);
+// The same for every UAV of the layout: each UAV's N, E, V, psi with the shared U columns.
+std::vector<Eigen::MatrixXd> uav_full_states(const Scenario& scenario, const Layout& layout,
+                                             const Eigen::VectorXd& z);
 
 }  // namespace iceplan

@@ -373,10 +373,6 @@ inline constexpr const char* kUncertaintyFinal = "uncertainty_final";
 }  // namespace team_key
 std::string team_summary_text(const Scenario& scenario, const Solution& solution,
                               const TeamReport& report);
-// The UAVs' file-set directories (uavs[].directory, relative to `directory`) of the team plan in
-// `directory`; empty when it holds no team_summary.json (a one-UAV plan). InputError naming the
-// file when it cannot be read as one.
-std::vector<std::string> team_directories(const std::string& directory);
 
 // `text`, a summary.json read from `path` (named in errors), as read_summary reads it: what
 // summary_text wrote reads back to a record that summary_text writes to the same text.

@@ -169,13 +169,14 @@ Scenario two_clusters(int num_uavs) {
   Scenario s = testing::small_scenario(ObjectiveKind::kUncertainty, 120, 0, 1.0);
   for (int i = 0; i < 8; ++i) {
     const double side = i < 4 ? 1.0 : -1.0;
-    s.targets.push_back(testing::make_target("t" + std::to_string(i), 150.0 * (i % 4),
-                                             side * (500.0 + 60.0 * (i % 2))));
+    s.targets.push_back(testing::make_target(std::string(1, static_cast<char>('a' + i)),
+                                             150.0 * (i % 4), side * (500.0 + 60.0 * (i % 2))));
   }
   s.start = {0.0, 0.0, 15.0, 0.0};
   const UavState starts[3] = {s.start, {0.0, 40.0, 15.0, 0.0}, {0.0, -40.0, 15.0, 0.0}};
   for (int u = 0; u < num_uavs && num_uavs > 1; ++u) {
-    s.team.push_back({"uav" + std::to_string(u), starts[u], s.bounds, {}});
+    s.team.push_back(
+        {std::string("uav-").append(1, static_cast<char>('a' + u)), starts[u], s.bounds, {}});
   }
   s.initial_guess = InitialGuessKind::kRoute;
   return s;
