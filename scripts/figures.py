@@ -10,7 +10,9 @@
         Renders the chosen kinds for arbitrary output directories: <dir name>_<kind>.<format>.
         Default: every kind of the directory's command; for `solve` output all the offline
         kinds (`uncertainty` only where uncertainty.csv exists), for `mpc` output (flown.csv)
-        all the online kinds (`mpc_uncertainty` only for the uncertainty objective).
+        all the online kinds (`mpc_uncertainty` only for the uncertainty objective), for a
+        team plan (team_summary.json, one file set per UAV in its directory) the team kinds
+        (`team_separation` only for two UAVs or more); each UAV's directory is a one-UAV plan.
 
 Kinds, drawn as the thesis draws them (section 4.2: paths as east vs north, every other
 quantity as a zero-order-hold "stair" plot against time, a circle at every node):
@@ -39,6 +41,16 @@ continuous line it is, sampled every RK4 step):
     mpc_uncertainty  information uncertainty of each target along the flight (true model),
                      beside what the first plan expected
 
+Team kinds (output of `iceplan solve` on a scenario with `uavs:`, the directory holding
+team_summary.json; docs/outputs.md):
+    team_paths        every UAV's planned path (nodes) and flown path (simulation.csv) in its
+                      own colour; the targets filled where the team observed them, named with
+                      the UAVs that did; zones, vessel and recovery as for one UAV
+    team_uncertainty  the team's information uncertainty of each target (every UAV's
+                      uncertainty.csv holds it; the first one's is drawn)
+    team_separation   distance between each pair of UAVs against time, flown and at the
+                      planned nodes, with separation_m as a line
+
 Exit status: 0 all requested figures written; 2 a bad or partial output directory, manifest,
 scenario file or argument (each problem is printed, naming the file and the missing column
 or field; other entries are still rendered). Run with Debian's /usr/bin/python3 (numpy,
@@ -65,9 +77,49 @@ import yaml  # noqa: E402
 from summary_keys import FILE as SUMMARY_FILE  # noqa: E402
 from summary_keys import Mpc, Planner, Recovery, Summary, Target, Vessel, Wind, Zone  # noqa: E402
 
+# The keys of a team plan's team_summary.json read here (iceplan solve on a scenario with
+# `uavs:`; the UAVs' own files are in <OUT>/<directory>/), in summary_keys.py's style.
+TEAM_FILE = "team_summary.json"
+
+
+class TeamSummary:
+    PATH = ""
+    SCENARIO = "scenario"
+    SEPARATION_M = "separation_m"
+    UAVS = "uavs"
+    TEAM = "team"
+    TARGETS = "targets"
+
+
+class TeamUav:
+    PATH = "uavs[]"
+    NAME = "name"
+    DIRECTORY = "directory"
+    PATH_LENGTH_M = "path_length_m"
+
+
+class Team:
+    PATH = "team"
+    OBSERVED = "observed"
+    OVERFLOWN = "overflown"
+    TARGETS = "targets"
+    MIN_SEPARATION_M = "min_separation_m"
+    MIN_SEPARATION_T_S = "min_separation_t_s"
+    SEPARATION_VIOLATED = "separation_violated"
+
+
+class TeamTarget:
+    PATH = "targets[]"
+    NAME = "name"
+    OBSERVED_BY = "observed_by"
+
+
+TEAM_OBJECTS = (TeamSummary, TeamUav, Team, TeamTarget)
+
 SOLVE_KINDS = ("path", "path_vs_sim", "inputs", "states", "uncertainty", "distance", "field")
 MPC_KINDS = ("mpc_path", "mpc_distance", "mpc_solve", "mpc_uncertainty")
-KINDS = SOLVE_KINDS + MPC_KINDS
+TEAM_KINDS = ("team_paths", "team_uncertainty", "team_separation")
+KINDS = SOLVE_KINDS + MPC_KINDS + TEAM_KINDS
 FORMATS = ("png", "pdf", "svg")
 DPI = 150
 OVERFLIGHT_RADIUS_M = 5.0
@@ -108,6 +160,10 @@ KIND_FILES = {
     "mpc_distance": [SUMMARY_FILE, "flown.csv"],
     "mpc_solve": [SUMMARY_FILE, "mpc_log.csv"],
     "mpc_uncertainty": [SUMMARY_FILE, "flown.csv"],
+    # a team plan's: team_summary.json, then each UAV's files (TeamDir.validate)
+    "team_paths": [TEAM_FILE],
+    "team_uncertainty": [TEAM_FILE],
+    "team_separation": [TEAM_FILE],
 }
 TARGET_FIELDS = (Target.NAME, Target.NORTH_M, Target.EAST_M)
 ZONE_KINDS = ("keep_out", "keep_in")
@@ -125,6 +181,15 @@ VESSEL_FIELDS = ((Vessel.NORTH_M, "number", True), (Vessel.EAST_M, "number", Tru
 RECOVERY_FIELDS = ((Recovery.RADIUS_M, "number", True), (Recovery.NORTH_M, "number", True),
                    (Recovery.EAST_M, "number", True),
                    (Recovery.FINAL_DISTANCE_M, "number|null", False))
+# team_summary.json (TeamDir): its uavs[], team and targets[] entries, checked as above
+TEAM_UAV_FIELDS = ((TeamUav.NAME, "string", True), (TeamUav.DIRECTORY, "string", True))
+TEAM_FIELDS = ((Team.OBSERVED, "number", False), (Team.OVERFLOWN, "number", False),
+               (Team.TARGETS, "number", False), (Team.MIN_SEPARATION_M, "number|null", False),
+               (Team.MIN_SEPARATION_T_S, "number|null", False),
+               (Team.SEPARATION_VIOLATED, "bool", False))
+TEAM_TARGET_FIELDS = ((TeamTarget.NAME, "string", True), (TeamTarget.OBSERVED_BY, "strings", True))
+# Each UAV of a team in its own colour (not the targets' red nor the start's green).
+UAV_COLOURS = ("tab:blue", "tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:cyan")
 
 
 class InputError(Exception):
@@ -271,6 +336,8 @@ class OutputDir:
             for name in KIND_FILES[kind]:
                 if name == SUMMARY_FILE:
                     self.summary()
+                elif name == TEAM_FILE:  # a team kind: this is no team plan
+                    self._require(name)
                 elif name == "inputs.csv":
                     self.inputs()
                 else:
@@ -286,6 +353,8 @@ _TYPE_CHECKS = {
     "number|null": (lambda x: x is None or _is_number(x), "not a number or null"),
     "string": (lambda x: isinstance(x, str), "not a string"),
     "bool": (lambda x: isinstance(x, bool), "not true or false"),
+    "strings": (lambda x: isinstance(x, list) and all(isinstance(v, str) for v in x),
+                "not a list of strings"),
 }
 
 
@@ -320,6 +389,159 @@ def _check_zone_sections(path, data):
     for key, fields in ((Summary.VESSEL, VESSEL_FIELDS), (Summary.RECOVERY, RECOVERY_FIELDS)):
         if data.get(key) is not None:
             _check_object(path, data[key], key, fields)
+
+
+class TeamDir:
+    """The output directory of a team plan: team_summary.json, and each UAV's one-UAV file set
+    in the directory team_summary.json names (OutputDir each). Files are read and validated on
+    first use; targets, zones, vessel and recovery are the first UAV's summary.json's with the
+    team's observations (observed_by) and the team's worst zone clearance and recovery
+    distance, so that the one-UAV drawing functions take a TeamDir where they take an
+    OutputDir."""
+
+    def __init__(self, path):
+        self.path = path
+        self.label = os.path.basename(os.path.normpath(path)) or path
+        self._summary = None
+        self._members = None
+
+    @staticmethod
+    def is_team(path):
+        return os.path.isfile(os.path.join(path, TEAM_FILE))
+
+    def summary(self):
+        if self._summary is not None:
+            return self._summary
+        path = os.path.join(self.path, TEAM_FILE)
+        try:
+            with open(path, encoding="utf-8") as f:
+                data = json.load(f)
+        except (OSError, ValueError) as exc:
+            raise InputError(f"{path}: invalid JSON: {exc}") from None
+        if not isinstance(data, dict):
+            raise InputError(f"{path}: expected a JSON object")
+        for key in (TeamSummary.UAVS, TeamSummary.TARGETS):
+            if not isinstance(data.get(key), list) or not data[key]:
+                raise InputError(f"{path}: missing field {key} (a non-empty list)")
+        for key, fields in ((TeamSummary.UAVS, TEAM_UAV_FIELDS),
+                            (TeamSummary.TARGETS, TEAM_TARGET_FIELDS)):
+            for i, entry in enumerate(data[key]):
+                _check_object(path, entry, f"{key}[{i}]", fields)
+        if data.get(TeamSummary.TEAM) is not None:
+            _check_object(path, data[TeamSummary.TEAM], TeamSummary.TEAM, TEAM_FIELDS)
+        sep = data.get(TeamSummary.SEPARATION_M)
+        if sep is not None and not _is_number(sep):
+            raise InputError(f"{path}: {TeamSummary.SEPARATION_M}: not a number")
+        self._summary = data
+        return data
+
+    def scenario_name(self):
+        return str(self.summary().get(TeamSummary.SCENARIO) or self.label)
+
+    def members(self):
+        """[(UAV name, its OutputDir)] in team_summary.json's order."""
+        if self._members is None:
+            self._members = [(str(u[TeamUav.NAME]),
+                              OutputDir(os.path.join(self.path, u[TeamUav.DIRECTORY])))
+                             for u in self.summary()[TeamSummary.UAVS]]
+        return self._members
+
+    def first(self):
+        return self.members()[0][1]
+
+    def separation_m(self):
+        """separation_m when the team keeps one (> 0), else None."""
+        sep = self.summary().get(TeamSummary.SEPARATION_M)
+        return float(sep) if _is_number(sep) and sep > 0 else None
+
+    def team(self):
+        return self.summary().get(TeamSummary.TEAM) or {}
+
+    def observed_by(self):
+        """{target name: [names of the UAVs that observed it]} (team_summary.json)."""
+        return {str(t[TeamTarget.NAME]): list(t[TeamTarget.OBSERVED_BY])
+                for t in self.summary()[TeamSummary.TARGETS]}
+
+    def targets(self):
+        """The first UAV's summary.json targets (positions, drift, footprint); every target of
+        team_summary.json must be among them."""
+        targets = self.first().targets()
+        names = {str(t[Target.NAME]) for t in targets}
+        for name in self.observed_by():
+            if name not in names:
+                raise InputError(f"{os.path.join(self.path, TEAM_FILE)}: target {name} is not "
+                                 f"in {os.path.join(self.first().path, SUMMARY_FILE)}")
+        return targets
+
+    def zones(self):
+        """The zones with the least clearance of any UAV (violated by any)."""
+        zones = [dict(z) for z in self.first().zones()]
+        for _, member in self.members()[1:]:
+            theirs = {z[Zone.NAME]: z for z in member.zones()}
+            for z in zones:
+                other = theirs.get(z[Zone.NAME], {})
+                c, d = z.get(Zone.MIN_CLEARANCE_M), other.get(Zone.MIN_CLEARANCE_M)
+                if _is_number(d) and (not _is_number(c) or d < c):
+                    z[Zone.MIN_CLEARANCE_M] = d
+                if other.get(Zone.VIOLATED) is True:
+                    z[Zone.VIOLATED] = True
+        return zones
+
+    def vessel(self):
+        return self.first().vessel()
+
+    def recovery(self):
+        """The recovery, final_distance_m the farthest UAV's (null if any is not known)."""
+        recovery = self.first().recovery()
+        if recovery is None:
+            return None
+        recovery = dict(recovery)
+        finals = [(m.recovery() or {}).get(Recovery.FINAL_DISTANCE_M) for _, m in self.members()]
+        recovery[Recovery.FINAL_DISTANCE_M] = (max(finals) if all(_is_number(f) for f in finals)
+                                               else None)
+        return recovery
+
+    def uncertainty_dir(self):
+        """The first UAV's OutputDir with an uncertainty.csv (every UAV's holds the team's), or
+        None."""
+        return next((m for _, m in self.members() if m.has("uncertainty.csv")), None)
+
+    def default_kinds(self):
+        kinds = list(TEAM_KINDS)
+        if self.uncertainty_dir() is None:
+            kinds.remove("team_uncertainty")
+            print(f"{self.path}: no uncertainty.csv: team_uncertainty plot skipped")
+        if len(self.members()) < 2:
+            kinds.remove("team_separation")
+            print(f"{self.path}: one UAV: team_separation plot skipped")
+        return kinds
+
+    def validate(self, kinds):
+        """Reads every file the kinds need, so a broken directory fails before any drawing."""
+        self.summary()
+        for kind in kinds:
+            if kind not in TEAM_KINDS:
+                raise InputError(
+                    f"{self.path}: a team plan ({TEAM_FILE}): {kind} is drawn for one UAV, from "
+                    f"its directory ({', '.join(m.path for _, m in self.members())}); the team's "
+                    f"kinds are {', '.join(TEAM_KINDS)}")
+            if kind in ("team_paths", "team_separation"):  # summary, waypoints, simulation
+                for _, member in self.members():
+                    member.validate(["path_vs_sim"])
+            elif kind == "team_uncertainty":
+                if self.uncertainty_dir() is None:
+                    raise InputError(f"{self.path}: no UAV directory has uncertainty.csv "
+                                     f"({', '.join(m.path for _, m in self.members())})")
+                self.uncertainty_dir().validate(["uncertainty"])
+        if kinds:
+            self.targets()
+            self.zones()
+            self.recovery()
+
+
+def open_output_dir(path):
+    """A TeamDir where path holds team_summary.json, else an OutputDir."""
+    return TeamDir(path) if TeamDir.is_team(path) else OutputDir(path)
 
 
 def target_track(target, t):
@@ -360,8 +582,12 @@ def _title(fig, od, caption):
     fig.suptitle(f"{head}\nscenario: {od.scenario_name()}", fontsize=10)
 
 
-def _draw_targets(ax, od, t_end):
+def _draw_targets(ax, od, t_end, observed_by=None):
+    """Each target at t = 0 (x, named), a drifting one's track to t_end. With observed_by
+    ({name: [UAV names]}, a team plan): a dot instead, filled where observed, the observers
+    under the name, and the sensor footprint 1/k."""
     drift_labelled = False
+    legend = set()
     for i, tg in enumerate(od.targets()):
         name = str(tg[Target.NAME])
         n0, e0 = target_track(tg, 0.0)
@@ -374,10 +600,25 @@ def _draw_targets(ax, od, t_end):
                     label=None if drift_labelled else "target drift p0 + v t (+ at the end)")
             ax.plot(te[-1], tn[-1], "+", color="tab:red", ms=9, mew=1.5)
             drift_labelled = True
-        ax.plot(e0, n0, "x", color="tab:red", ms=10, mew=2.2, zorder=5,
-                label="targets" if i == 0 else None)
-        ax.annotate(name, (e0, n0), xytext=(6, 5), textcoords="offset points",
-                    color="tab:red", fontsize=8, zorder=6)
+        if observed_by is None:
+            ax.plot(e0, n0, "x", color="tab:red", ms=10, mew=2.2, zorder=5,
+                    label="targets" if i == 0 else None)
+            ax.annotate(name, (e0, n0), xytext=(6, 5), textcoords="offset points",
+                        color="tab:red", fontsize=8, zorder=6)
+            continue
+        by = observed_by.get(name, [])
+        what = "target observed (by: under its name)" if by else "target not observed"
+        ax.plot(e0, n0, "o", color="tab:red", mfc="tab:red" if by else "white", mew=1.8, ms=8,
+                ls="none", zorder=5, label=None if what in legend else what)
+        legend.add(what)
+        footprint = tg.get("sensor_footprint_m")
+        if _is_number(footprint) and footprint > 0:
+            ax.add_patch(matplotlib.patches.Circle(
+                (e0, n0), footprint, fill=False, ec="tab:red", lw=0.8, ls=":", zorder=2,
+                label=None if "footprint" in legend else "sensor footprint 1/k"))
+            legend.add("footprint")
+        ax.annotate(f"{name}\n{', '.join(by) if by else 'not observed'}", (e0, n0), xytext=(7, 5),
+                    textcoords="offset points", color="tab:red", fontsize=8, zorder=6)
 
 
 def _zone_centre(zone, t):
@@ -442,11 +683,12 @@ def _zone_circles(ax, zone, n, e, faded, labels, big):
     return patches if big else []
 
 
-def _draw_zones(ax, od, t_end):
+def _draw_zones(ax, od, t_end, ends="path ends"):
     """Every zone of summary.json (at t = 0, and faded at t_end with its centre's track when it
     moves), the vessel's track to t_end with a ship marker at its end, and the recovery point
     with its radius. Keep-in circles much larger than everything else drawn are left out of
-    the axis limits (the view stays on the path). Call after everything else is drawn."""
+    the axis limits (the view stays on the path). Call after everything else is drawn.
+    ends: who ends recovery.final_distance_m away, in the recovery's label."""
     zones, vessel, recovery = od.zones(), od.vessel(), od.recovery()
     if not zones and vessel is None and recovery is None:
         return
@@ -505,7 +747,7 @@ def _draw_zones(ax, od, t_end):
         final = recovery.get(Recovery.FINAL_DISTANCE_M)
         label = f"recovery point, radius {radius:g} m"
         if _is_number(final):
-            label += f" (path ends {final:.1f} m away)"
+            label += f" ({ends} {final:.1f} m away)"
         ax.add_patch(matplotlib.patches.Circle((re_, rn), radius, fill=False, ec="darkcyan",
                                                lw=1.2, ls="-.", zorder=2))
         ax.plot(re_, rn, "P", color="darkcyan", ms=8, mec="black", mew=0.5, ls="none",
@@ -518,9 +760,23 @@ def _draw_zones(ax, od, t_end):
             p.set_visible(True)
 
 
-def _draw_start(ax, wp):
-    ax.plot(wp["east_m"].iloc[0], wp["north_m"].iloc[0], marker="*", color="tab:green", ms=14,
-            mec="black", mew=0.6, ls="none", zorder=6, label="start")
+def _draw_start(ax, wp, color="tab:green", label="start"):
+    ax.plot(wp["east_m"].iloc[0], wp["north_m"].iloc[0], marker="*", color=color, ms=14,
+            mec="black", mew=0.6, ls="none", zorder=6, label=label)
+
+
+def _draw_planned(ax, wp, label, color="tab:blue", ms=4, lw=1.4):
+    """The planned path: a circle at every node."""
+    ax.plot(wp["east_m"], wp["north_m"], "-o", color=color, ms=ms, mfc="white", lw=lw,
+            label=label)
+
+
+def _draw_flown(ax, sim, label, color="tab:orange", **style):
+    """The RK4 re-simulation (simulation.csv), a square where it ends; style: the line's
+    (default dashed, 1.6 wide)."""
+    style = {"ls": "--", "lw": 1.6, **style}
+    ax.plot(sim["east_m"], sim["north_m"], color=color, label=label, **style)
+    ax.plot(sim["east_m"].iloc[-1], sim["north_m"].iloc[-1], "s", color=color, ms=5)
 
 
 def _path_axes(ax):
@@ -535,8 +791,7 @@ def _path_axes(ax):
 def plot_path(od, caption):
     wp = od.waypoints()
     fig, ax = plt.subplots(figsize=(6.4, 6.0))
-    ax.plot(wp["east_m"], wp["north_m"], "-o", color="tab:blue", ms=4, mfc="white", lw=1.4,
-            label=f"planned path ({len(wp)} nodes)")
+    _draw_planned(ax, wp, f"planned path ({len(wp)} nodes)")
     _draw_targets(ax, od, float(wp["t_s"].iloc[-1]))
     _draw_start(ax, wp)
     _draw_zones(ax, od, float(wp["t_s"].iloc[-1]))
@@ -548,11 +803,8 @@ def plot_path(od, caption):
 def plot_path_vs_sim(od, caption):
     wp, sim = od.waypoints(), od.simulation()
     fig, ax = plt.subplots(figsize=(6.4, 6.0))
-    ax.plot(wp["east_m"], wp["north_m"], "-o", color="tab:blue", ms=4, mfc="white", lw=1.4,
-            label="optimal path (nodes)")
-    ax.plot(sim["east_m"], sim["north_m"], "--", color="tab:orange", lw=1.6,
-            label="RK4 simulation, inputs of the optimal path")
-    ax.plot(sim["east_m"].iloc[-1], sim["north_m"].iloc[-1], "s", color="tab:orange", ms=5)
+    _draw_planned(ax, wp, "optimal path (nodes)")
+    _draw_flown(ax, sim, "RK4 simulation, inputs of the optimal path")
     _draw_targets(ax, od, float(wp["t_s"].iloc[-1]))
     _draw_start(ax, wp)
     _draw_zones(ax, od, float(wp["t_s"].iloc[-1]))
@@ -606,12 +858,13 @@ def _legend_below(ax, n, title=None):
               frameon=False, title=title, title_fontsize=8)
 
 
-def plot_uncertainty(od, caption):
+def plot_uncertainty(od, caption, labels=None):
+    """labels: {target name: its legend entry}, default the name."""
     unc = od.uncertainty()
     cols = [c for c in unc.columns if c.startswith("U_")]
     fig, ax = plt.subplots(figsize=(7.0, 4.6))
     for c in cols:
-        _stairs(ax, unc["t_s"], unc[c], label=c[2:])
+        _stairs(ax, unc["t_s"], unc[c], label=(labels or {}).get(c[2:], c[2:]))
     ax.set_xlabel("time (s)")
     ax.set_ylabel("information uncertainty U (-)")
     ax.grid(True, alpha=0.3)
@@ -928,6 +1181,139 @@ def plot_field(od, caption):
     return fig
 
 
+# --------------------------------------------------------------------------------------------
+# A team plan (TeamDir: team_summary.json and one file set per UAV)
+
+def _uav_colours(team):
+    return {name: UAV_COLOURS[i % len(UAV_COLOURS)] for i, (name, _) in enumerate(team.members())}
+
+
+def _team_note(team, observed=True):
+    """'2 of 3 targets observed ...' (unless not observed) and the closest approach of two
+    UAVs, from team_summary.json's team (lines left out where it lacks the keys)."""
+    s, lines = team.team(), []
+    if observed and _is_number(s.get(Team.OBSERVED)) and _is_number(s.get(Team.TARGETS)):
+        line = f"{s[Team.OBSERVED]:g} of {s[Team.TARGETS]:g} targets observed (within 1/k)"
+        if _is_number(s.get(Team.OVERFLOWN)):
+            line += f", {s[Team.OVERFLOWN]:g} overflown"
+        lines.append(line)
+    if _is_number(s.get(Team.MIN_SEPARATION_M)):
+        line = f"closest two UAVs: {s[Team.MIN_SEPARATION_M]:.2f} m"
+        if _is_number(s.get(Team.MIN_SEPARATION_T_S)):
+            line += f" at {s[Team.MIN_SEPARATION_T_S]:g} s"
+        if team.separation_m() is not None:
+            line += f" (separation_m {team.separation_m():g})"
+        if s.get(Team.SEPARATION_VIOLATED) is True:
+            line += ": VIOLATED"
+        lines.append(line)
+    return lines
+
+
+def plot_team_paths(team, caption):
+    """Every UAV's planned path (nodes) and flown path (RK4, the wide pale line beneath) in its
+    own colour; the targets filled where the team observed them, named with the observers."""
+    fig, ax = plt.subplots(figsize=(7.0, 6.6))
+    colours = _uav_colours(team)
+    lengths = {u[TeamUav.NAME]: u.get(TeamUav.PATH_LENGTH_M)
+               for u in team.summary()[TeamSummary.UAVS]}
+    t_end, deviation = 0.0, 0.0
+    for name, od in team.members():
+        wp, sim, c = od.waypoints(), od.simulation(), colours[name]
+        flown = f"{name}: flown (RK4)"
+        if _is_number(lengths.get(name)):
+            flown += f", {lengths[name]:.0f} m"
+        _draw_flown(ax, sim, flown, color=c, ls="-", lw=4.5, alpha=0.3)
+        _draw_planned(ax, wp, f"{name}: planned ({len(wp)} nodes)", color=c, ms=2.5, lw=1.1)
+        _draw_start(ax, wp, color=c, label=None)
+        t_end = max(t_end, float(wp["t_s"].iloc[-1]))
+        deviation = max(deviation, rk4_deviation_m(od))
+    ax.plot([], [], marker="*", color="white", mec="black", mew=0.6, ms=14, ls="none",
+            label="start (in the UAV's colour)")
+    _draw_targets(ax, team, t_end, observed_by=team.observed_by())
+    _draw_zones(ax, team, t_end, ends="farthest UAV ends")
+    _path_axes(ax)
+    notes = _team_note(team) + [f"max RK4 position deviation {deviation:.2f} m; "
+                                "squares: where the flown paths end"]
+    ax.get_legend().set_title("\n".join(notes), prop={"size": 8})  # below: the starts stay clear
+    _title(fig, team, caption or "Team plan: every UAV's planned and flown path")
+    return fig
+
+
+def plot_team_uncertainty(team, caption):
+    """The team's uncertainty of each target (every UAV's uncertainty.csv holds it)."""
+    labels = {name: f"{name} ({'observed by ' + ', '.join(by) if by else 'not observed'})"
+              for name, by in team.observed_by().items()}
+    return plot_uncertainty(team.uncertainty_dir(), caption or (
+        f"Team ({len(team.members())} UAVs): information uncertainty of each target "
+        "(zero-order hold)"), labels)
+
+
+def _pair_distances(team):
+    """[(UAV a, UAV b, flown t, flown distance, node t, planned node distance)] of each pair:
+    flown from the simulation.csv files (on the union of their times), planned at a's nodes."""
+    members, pairs = team.members(), []
+    for i in range(len(members)):
+        for j in range(i + 1, len(members)):
+            (a, oa), (b, ob) = members[i], members[j]
+            sa, sb = oa.simulation(), ob.simulation()
+            t = np.union1d(sa["t_s"], sb["t_s"])
+            t = t[(t >= max(sa["t_s"].iloc[0], sb["t_s"].iloc[0]))
+                  & (t <= min(sa["t_s"].iloc[-1], sb["t_s"].iloc[-1]))]
+            d = np.hypot(
+                np.interp(t, sa["t_s"], sa["north_m"]) - np.interp(t, sb["t_s"], sb["north_m"]),
+                np.interp(t, sa["t_s"], sa["east_m"]) - np.interp(t, sb["t_s"], sb["east_m"]))
+            wa, wb = oa.waypoints(), ob.waypoints()
+            tn = wa["t_s"].to_numpy()
+            dn = np.hypot(wa["north_m"].to_numpy() - np.interp(tn, wb["t_s"], wb["north_m"]),
+                          wa["east_m"].to_numpy() - np.interp(tn, wb["t_s"], wb["east_m"]))
+            pairs.append((a, b, t, d, tn, dn))
+    return pairs
+
+
+def plot_team_separation(team, caption):
+    """Distance between each pair of UAVs against time: flown (RK4, the closest marked) and at
+    the planned nodes, with separation_m as a line; where the UAVs part far beyond
+    separation_m, a second panel shows the range up to 3 separation_m."""
+    pairs = _pair_distances(team)
+    sep = team.separation_m()
+    top = max(float(np.max(p[3])) for p in pairs)
+    zoom = sep is not None and top > 6.0 * sep
+    fig, axes = plt.subplots(2 if zoom else 1, 1, figsize=(7.0, 6.6 if zoom else 4.6),
+                             sharex=True, squeeze=False, gridspec_kw={"height_ratios": [3, 2]}
+                             if zoom else None)
+    axes = list(axes[:, 0])
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    for n_ax, ax in enumerate(axes):
+        for k, (a, b, t, d, tn, dn) in enumerate(pairs):
+            c, m, first = colours[k % len(colours)], int(np.argmin(d)), n_ax == 0
+            ax.plot(t, d, "-", color=c, lw=1.6,
+                    label=f"{a} - {b}, flown (min {d[m]:.2f} m at {t[m]:g} s)" if first else None)
+            ax.plot(t[m], d[m], "o", color=c, ms=6, mec="black", mew=0.6, zorder=5)
+            ax.plot(tn, dn, "o", color=c, ms=2.5, mfc="white", ls="none", alpha=0.8,
+                    label=f"{a} - {b}, planned nodes" if first else None)
+        if sep is not None:
+            ax.axhline(sep, color="black", ls=":", lw=1.0,
+                       label=f"separation_m {sep:g} m" if n_ax == 0 else None)
+        ax.set_ylabel("distance between the UAVs (m)")
+        ax.set_ylim(bottom=0.0)
+        ax.grid(True, alpha=0.3)
+    if zoom:
+        axes[1].set_ylim(0.0, 3.0 * sep)
+        axes[1].set_ylabel("close range (m)")
+    axes[-1].set_xlabel("time (s)")
+    notes = _team_note(team, observed=False)
+    if notes:
+        axes[0].text(0.02, 0.97, "\n".join(notes), transform=axes[0].transAxes, fontsize=8,
+                     va="top", bbox=dict(boxstyle="round", fc="white", alpha=0.8), zorder=8)
+    handles, labels = axes[0].get_legend_handles_labels()
+    axes[-1].legend(handles, labels, loc="upper center",
+                    bbox_to_anchor=(0.5, -0.2 if zoom else -0.14),
+                    ncol=1 if len(labels) <= 3 else 2, fontsize=8, frameon=False)
+    _title(fig, team, caption or "Distance between the UAVs")
+    fig.tight_layout()
+    return fig
+
+
 PLOTTERS = {
     "field": plot_field,
     "path": plot_path,
@@ -940,6 +1326,9 @@ PLOTTERS = {
     "mpc_distance": plot_mpc_distance,
     "mpc_solve": plot_mpc_solve,
     "mpc_uncertainty": plot_mpc_uncertainty,
+    "team_paths": plot_team_paths,
+    "team_uncertainty": plot_team_uncertainty,
+    "team_separation": plot_team_separation,
 }
 
 
@@ -1067,7 +1456,7 @@ def run_manifest(args):
             if not os.path.isdir(out_dir):
                 skipped.append(f"{e['id']}: {os.path.relpath(out_dir)} does not exist (not solved yet)")
                 continue
-            od = OutputDir(os.path.relpath(out_dir))
+            od = open_output_dir(os.path.relpath(out_dir))
             caption = f"{e.get('source', e['id'])}: {e.get('caption', '')}".rstrip(": ")
             written += render(od, kinds, args.out, e["id"], args.format, caption)
         except InputError as exc:
@@ -1102,13 +1491,19 @@ def run_dirs(args):
         stems.append(label)
     errors = []
     for d, stem in zip(args.outdirs, stems):
-        od = OutputDir(d)
+        od = open_output_dir(d)
         if not os.path.isdir(d):
             errors.append(f"{d}: not a directory")
             continue
         these = list(kinds)
         if not explicit:
-            if is_mpc_dir(od):
+            if isinstance(od, TeamDir):
+                try:
+                    these = od.default_kinds()
+                except InputError as exc:
+                    errors.append(str(exc))
+                    continue
+            elif is_mpc_dir(od):
                 these = list(MPC_KINDS)
                 try:
                     objective = od.summary().get(Summary.OBJECTIVE)

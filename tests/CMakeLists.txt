@@ -174,6 +174,16 @@ add_test(NAME figures_from_mpc_output
          COMMAND ${CMAKE_SOURCE_DIR}/tests/figures/test_figures_mpc.sh ${CMAKE_BINARY_DIR}/test-out/mpc_small)
 set_tests_properties(figures_from_mpc_output PROPERTIES FIXTURES_REQUIRED flown_mpc_small
                      ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
+# The team kinds on a small two-UAV plan (fixture: team_summary.json and one file set per UAV).
+add_test(NAME solve_team_small_for_figures
+         COMMAND $<TARGET_FILE:iceplan> solve ${CMAKE_SOURCE_DIR}/tests/figures/team_small.yaml
+                 --quiet --out ${CMAKE_BINARY_DIR}/test-out/team_small)
+set_tests_properties(solve_team_small_for_figures PROPERTIES FIXTURES_SETUP solved_team_small)
+add_test(NAME figures_from_team_plan
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/figures/test_figures_team.sh
+                 ${CMAKE_BINARY_DIR}/test-out/team_small)
+set_tests_properties(figures_from_team_plan PROPERTIES FIXTURES_REQUIRED solved_team_small
+                     ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
 # The summary.json keys the scripts read (scripts/summary_keys.py) are ones iceplan writes.
 add_test(NAME summary_keys_are_written
          COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/tests/output/check_summary_keys.py
