@@ -41,6 +41,13 @@ std::vector<Trajectory> fly_team(const Scenario& scenario, const ContinuousModel
 // speed (R (1 - cos wt) for wt <= pi, then at that speed), up to separation_m.
 double separation_radius_m(const Scenario& scenario, int a, int b, double t_s);
 
+// The separation rows hold the plan this much further apart: each UAV's flight may leave its
+// plan by horizon.max_deviation_m, so a pair's distance by twice that.
+inline constexpr double kSeparationMarginDeviations = 2.0;
+// What the rows hold: separation_radius_m plus that margin, but never more than the two can have
+// parted since the start (so that a shared launch stays feasible).
+double planned_separation_radius_m(const Scenario& scenario, int a, int b, double t_s);
+
 // A flight keeps the separation when no pair comes closer than separation_radius_m less this (a
 // cm, as a zone's kZoneViolationTolerance_m: the rows hold at the nodes and collocation points).
 inline constexpr double kSeparationTolerance_m = 0.01;

@@ -144,12 +144,18 @@ std::vector<Trajectory> fly_team(const Scenario& scenario, const ContinuousModel
   return flights;
 }
 
-double separation_radius_m(const Scenario& scenario, int a, int b, double t_s) {
+namespace {
+
+struct Parting {
+  double start_distance_m;
+  double half_parting_m;  // half of what the two part by at most since the start
+};
+
+Parting parting(const Scenario& scenario, int a, int b, double t_s) {
   const TeamUav& first = scenario.team.at(static_cast<std::size_t>(a));
   const TeamUav& second = scenario.team.at(static_cast<std::size_t>(b));
   const double start_distance = std::hypot(first.start.north_m - second.start.north_m,
                                            first.start.east_m - second.start.east_m);
-  if (start_distance >= scenario.separation_m) return scenario.separation_m;
   const double speed = std::min(first.start.speed_mps, second.start.speed_mps);
   const auto tightest_bank = [](const UavBounds& bounds) {
     return std::min(std::abs(bounds.bank_min_rad), std::abs(bounds.bank_max_rad));
@@ -158,9 +164,24 @@ double separation_radius_m(const Scenario& scenario, int a, int b, double t_s) {
   const double turn_rate = kGravity_mps2 * std::tan(bank) / speed;
   const double turn_radius = speed / turn_rate;
   const double angle = turn_rate * t_s;
-  const double parting = angle <= M_PI ? turn_radius * (1.0 - std::cos(angle))
-                                       : 2.0 * turn_radius + speed * (t_s - M_PI / turn_rate);
-  return std::min(scenario.separation_m, start_distance + parting);
+  const double half = angle <= M_PI ? turn_radius * (1.0 - std::cos(angle))
+                                    : 2.0 * turn_radius + speed * (t_s - M_PI / turn_rate);
+  return {start_distance, half};
+}
+
+}  // namespace
+
+double separation_radius_m(const Scenario& scenario, int a, int b, double t_s) {
+  const Parting p = parting(scenario, a, b, t_s);
+  if (p.start_distance_m >= scenario.separation_m) return scenario.separation_m;
+  return std::min(scenario.separation_m, p.start_distance_m + p.half_parting_m);
+}
+
+double planned_separation_radius_m(const Scenario& scenario, int a, int b, double t_s) {
+  const Parting p = parting(scenario, a, b, t_s);
+  const double margin = kSeparationMarginDeviations * scenario.horizon.max_deviation_m;
+  return std::min(separation_radius_m(scenario, a, b, t_s) + margin,
+                  p.start_distance_m + 2.0 * p.half_parting_m);
 }
 
 TeamReport evaluate_team_plan(const Scenario& scenario, const Solution& solution,

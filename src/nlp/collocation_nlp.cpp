@@ -147,20 +147,23 @@ std::vector<ZoneKind> zone_kinds(const Scenario& scenario) {
 
 }  // namespace
 
-std::optional<CollocationNlp::ApproachHeading> CollocationNlp::approach_heading(
+std::vector<CollocationNlp::ApproachHeading> CollocationNlp::approach_headings(
     const Scenario& scenario, const Layout& layout) {
-  if (!scenario.recovery || !scenario.recovery->heading_rad || !layout.has_recovery()) {
-    return std::nullopt;
+  if (!scenario.recovery || !scenario.recovery->heading_rad || !layout.has_recovery()) return {};
+  std::vector<ApproachHeading> approaches;
+  for (int uav = 0; uav < layout.num_uavs(); ++uav) {
+    approaches.push_back({layout.uav_state(recovery_node(scenario), uav, Layout::kHeading),
+                          *scenario.recovery->heading_rad,
+                          scenario.recovery->heading_tolerance_rad});
   }
-  return ApproachHeading{layout.state(recovery_node(scenario), Layout::kHeading),
-                         *scenario.recovery->heading_rad, scenario.recovery->heading_tolerance_rad};
+  return approaches;
 }
 
 CollocationNlp::CollocationNlp(const Scenario& scenario)
     : zone_kinds_(zone_kinds(scenario)),
       layout_(scenario.horizon.segments, scenario.num_modelled_targets(),
               static_cast<int>(scenario.zones.size()), scenario.recovery.has_value(),
-                            node_windows(scenario), visit_nodes(scenario), scenario.num_uavs(),
+              node_windows(scenario), visit_nodes(scenario), scenario.num_uavs(),
               scenario.separation_m > 0.0, visit_uavs(scenario)),
       params_(scenario, layout_),
       sparsity_(build_sparsity(layout_, params_)),
@@ -168,7 +171,7 @@ CollocationNlp::CollocationNlp(const Scenario& scenario)
       z_lower_(layout_.num_variables()),
       z_upper_(layout_.num_variables()),
       hessian_scratch_(static_cast<std::size_t>(largest_hessian(generated::AllKernels{}))) {
-  approach_ = approach_heading(scenario, layout_);
+  approaches_ = approach_headings(scenario, layout_);
   variable_bounds(scenario, z_lower_, z_upper_);
   constraint_bounds(g_lower_, g_upper_);
 }
@@ -185,7 +188,7 @@ void CollocationNlp::update(const Scenario& scenario) {
   }
   params_.assign(scenario);
   sizes_ = quantity_sizes(scenario);
-  approach_ = approach_heading(scenario, layout_);
+  approaches_ = approach_headings(scenario, layout_);
   variable_bounds(scenario, z_lower_, z_upper_);
 }
 
@@ -295,10 +298,13 @@ void CollocationNlp::variable_bounds(const Scenario& scenario, Eigen::VectorXd& 
     upper[layout_.uncertainty(window.last, t)] = observation_bound(
         model, mesh.time_s(window.first), mesh.time_s(window.last), scenario.bounds.speed_max_mps);
   }
-  if (const std::optional<ApproachHeading> approach = approach_heading(scenario, layout_)) {
-    bound_heading_near(*approach,
-                       reference ? (*reference)[approach->variable] : scenario.start.heading_rad,
-                       lower, upper);
+  const std::vector<ApproachHeading> approaches = approach_headings(scenario, layout_);
+  for (std::size_t uav = 0; uav < approaches.size(); ++uav) {
+    const double start_heading =
+        scenario.team.empty() ? scenario.start.heading_rad : scenario.team[uav].start.heading_rad;
+    bound_heading_near(approaches[uav],
+                       reference ? (*reference)[approaches[uav].variable] : start_heading, lower,
+                       upper);
   }
 }
 
@@ -329,8 +335,10 @@ void CollocationNlp::set_starting_point(const Eigen::VectorXd& z,
                                         const Eigen::VectorXd& lower_mult,
                                         const Eigen::VectorXd& upper_mult) {
   start_z_ = z;
-  if (approach_ && z.size() == layout_.num_variables()) {
-    bound_heading_near(*approach_, z[approach_->variable], z_lower_, z_upper_);
+  if (z.size() == layout_.num_variables()) {
+    for (const ApproachHeading& approach : approaches_) {
+      bound_heading_near(approach, z[approach.variable], z_lower_, z_upper_);
+    }
   }
   start_constraint_mult_ = constraint_mult;
   start_lower_mult_ = lower_mult;

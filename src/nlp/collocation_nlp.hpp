@@ -109,9 +109,10 @@ class CollocationNlp : public Ipopt::TNLP {
     double heading_rad = 0.0;
     double tolerance_rad = 0.0;
   };
-  static std::optional<ApproachHeading> approach_heading(const Scenario& scenario,
-                                                         const Layout& layout);
-  std::optional<ApproachHeading> approach_;
+  // One per UAV (every UAV of a team lines up with the approach), none without a heading.
+  static std::vector<ApproachHeading> approach_headings(const Scenario& scenario,
+                                                        const Layout& layout);
+  std::vector<ApproachHeading> approaches_;
   Eigen::VectorXd z_lower_, z_upper_;
   Eigen::VectorXd g_lower_, g_upper_;
   Eigen::VectorXd start_z_, start_constraint_mult_, start_lower_mult_, start_upper_mult_;

@@ -442,6 +442,20 @@ void validate(const Scenario& scenario, const SiteOf& site_of) {
   if (scenario.recovery && scenario.vessel) {
     check_recovery_reachable(check, scenario, scenario.mpc ? scenario.mpc->duration_s : horizon_s);
   }
+  if (scenario.recovery && scenario.team.size() >= 2 && scenario.separation_m > 0.0) {
+    // Every UAV ends inside the recovery circle, each pair separation_m apart: two fit at most 2 r
+    // apart, three at most sqrt(3) r (an equilateral triangle on the circle).
+    const double r = scenario.recovery->radius_m;
+    const double widest = scenario.team.size() == 2 ? 2.0 * r : std::sqrt(3.0) * r;
+    if (scenario.separation_m > widest) {
+      check.fail("separation_m",
+                 "expected at most " + format_number(widest) +
+                     " m: " + std::to_string(scenario.team.size()) +
+                     " UAVs cannot all end inside the recovery circle (recovery.radius_m " +
+                     format_number(r) + ") that far apart, got " +
+                     format_number(scenario.separation_m));
+    }
+  }
 }
 
 void validate(const Scenario& scenario) {

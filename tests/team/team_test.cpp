@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "iceplan/dynamics.hpp"
+#include "iceplan/errors.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/route.hpp"
 #include "iceplan/simulate.hpp"
@@ -230,6 +231,52 @@ TEST(TeamSolve, TwoUavsFromTheSameStartKeepTheSeparationAlongTheirFlights) {
       << "closest " << report.min_separation_m << " m at " << report.min_separation_t_s << " s";
   EXPECT_EQ(report.observed, 3);
   EXPECT_LT(report.rk4_max_position_deviation_m, 1.0);
+}
+
+// Both UAVs of a team end inside the recovery circle, apart, each on the approach heading.
+TEST(TeamSolve, EveryUavIsRecoveredOnTheApproachHeadingAndKeptApart) {
+  Scenario s = testing::small_scenario(ObjectiveKind::kUncertainty, 50, 0, 1.0);
+  s.targets.push_back(testing::make_target("east", 150.0, 150.0));
+  s.targets.push_back(testing::make_target("west", 150.0, -150.0));
+  s.start = {0.0, 0.0, 14.0, 0.0};
+  s.team = {{"a", {0.0, 0.0, 14.0, 0.0}, s.bounds, {}},
+            {"b", {0.0, 40.0, 14.0, 0.0}, s.bounds, {}}};
+  s.separation_m = 20.0;
+  s.vessel = Vessel{-50.0, 0.0, 2.0, 0.0};
+  s.recovery = Recovery{};
+  s.recovery->radius_m = 40.0;
+  s.recovery->heading_rad = M_PI;  // back south, towards the vessel
+  s.initial_guess = InitialGuessKind::kRoute;
+  s.objective.min_bank_share = kFieldMinBankShare;
+  validate(s);
+  SolveOptions options;
+  options.print_log = false;
+  const Solution plan = solve(s, options);
+  ASSERT_TRUE(plan.summary.solved) << plan.summary.status;
+  const int last = plan.num_nodes() - 1;
+  for (const UavPlan& part : plan.team) {
+    const double t = plan.time_s(last);
+    EXPECT_LE(std::hypot(part.states(last, 0) - s.vessel->north_at(t),
+                         part.states(last, 1) - s.vessel->east_at(t)),
+              40.0 + 1e-6)
+        << part.name;
+    EXPECT_LE(std::abs(std::remainder(part.states(last, 3) - M_PI, 2.0 * M_PI)),
+              s.recovery->heading_tolerance_rad + 1e-6)
+        << part.name;
+  }
+  EXPECT_GE(std::hypot(plan.team[0].states(last, 0) - plan.team[1].states(last, 0),
+                       plan.team[0].states(last, 1) - plan.team[1].states(last, 1)),
+            20.0 - 1e-6);
+  EXPECT_FALSE(evaluate_team_plan(s, plan).separation_violated);
+  // Two cannot end inside a 40 m circle more than 80 m apart.
+  s.separation_m = 85.0;
+  try {
+    validate(s);
+    ADD_FAILURE() << "separation_m 85 with a 40 m recovery circle was accepted";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("separation_m"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at most 80 m"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TeamOutputs, EachUavHasItsOneUavFileSetAndTheTeamItsSummary) {
