@@ -44,6 +44,9 @@ struct AxisValue {
   std::string label;                // in the folder name and the summary's axis column
   std::vector<Override> overrides;  // what the value means, as --set overrides
   bool gives_weights = false;       // objective.kind axis: the entry sets objective.weights
+  // `uavs` axis (1 .. kMaxTeamUavs): the base's `uav:` launched this many times from its start,
+  // as a team (uav-1, uav-2, ...; the sweep's `separation_m`); 0 on any other axis.
+  int team_size = 0;
   SweepLocation where;
 };
 
@@ -54,6 +57,7 @@ struct Axis {
   SweepLocation where;
 
   bool is_objective_kind() const { return key_path == "objective.kind"; }
+  bool is_team_size() const { return key_path == "uavs"; }
 };
 
 struct SweepSetting {
@@ -68,7 +72,8 @@ struct Sweep {
   std::vector<SweepSetting> settings;  // `set:`: every run, before the axes
   std::vector<Axis> axes;              // file order
   double overflight_radius_m = kDefaultOverflightRadius_m;
-  std::string sort_metric;  // "" = by run
+  std::string sort_metric;    // "" = by run
+  double separation_m = 0.0;  // `separation_m`: the teams of a `uavs` axis
 };
 
 // True when the file's top level has a `base:` or `axes:` key (a sweep), false otherwise.

@@ -310,4 +310,10 @@ struct SummaryRead {
 };
 SummaryRead read_summary_if_present(const std::string& path);
 
+// A team plan's record for a batch row (its directory holds team_summary.json): the first UAV's
+// summary.json with the team's status, counts and times, its yardstick the team's (targets
+// observed and overflown once each, the team's int U dt, the UAVs' paths summed, the worst
+// flown deviation). Absent (both empty) when the directory holds no team plan.
+SummaryRead read_team_run_summary(const std::string& directory);
+
 }  // namespace iceplan

@@ -35,17 +35,18 @@ std::vector<Trajectory> fly_team(const Scenario& scenario, const ContinuousModel
                                  const std::vector<Eigen::MatrixXd>& inputs, const Mesh& mesh,
                                  int substeps = kSimulationSubsteps);
 
-// The least distance the separation rows hold UAVs a and b of scenario.team to at plan time t:
+// The least distance UAVs a and b of scenario.team are to keep at plan time t (the yardstick's):
 // separation_m, or for two that start closer (a shared launch point) their start distance grown
-// by half of what two UAVs part by when each turns away at the bank bound from the slower start
-// speed (R (1 - cos wt) for wt <= pi, then at that speed), up to separation_m.
+// by half of what two part by when one turns away at the bank bound from the slower start speed
+// and the other flies straight on (R (1 - cos wt) for wt <= pi, then V more each second), up to
+// separation_m. Three from one point can all part that fast: left, straight and right.
 double separation_radius_m(const Scenario& scenario, int a, int b, double t_s);
 
 // The separation rows hold the plan this much further apart: each UAV's flight may leave its
 // plan by horizon.max_deviation_m, so a pair's distance by twice that.
 inline constexpr double kSeparationMarginDeviations = 2.0;
-// What the rows hold: separation_radius_m plus that margin, but never more than the two can have
-// parted since the start (so that a shared launch stays feasible).
+// What the rows hold: separation_radius_m plus that margin, but never more than three quarters
+// of what the two can have parted since the start (so that a shared launch stays feasible).
 double planned_separation_radius_m(const Scenario& scenario, int a, int b, double t_s);
 
 // A flight keeps the separation when no pair comes closer than separation_radius_m less this (a

@@ -144,7 +144,10 @@ LoadedRun load_run(const fs::path& run_dir) {
   if (std::optional<json> record = read_object(run_dir / kRunRecordFile)) {
     run.record = std::move(*record);
   }
-  SummaryRead summary = read_summary_if_present((run_dir / kSummaryFileName).string());
+  SummaryRead summary = read_team_run_summary(run_dir.string());
+  if (!summary.summary && summary.problem.empty()) {
+    summary = read_summary_if_present((run_dir / kSummaryFileName).string());
+  }
   if (!summary.problem.empty()) {
     throw InputError("merge: " + summary.problem +
                      ": the shard directory is damaged; run it again");
@@ -318,7 +321,11 @@ BatchResult run_batch(const Sweep& sweep, const std::vector<SweepRun>& runs,
     record.start_error = process.start_error;
     record.wall_ms = process.wall_s * 1000.0;
     record.stderr_tail = read_file_tail((run_dir / "stderr.txt").string(), kStderrTailBytes);
-    SummaryRead summary_file = read_summary_if_present((run_dir / kSummaryFileName).string());
+    // A team run (a `uavs` axis) writes its record in team_summary.json.
+    SummaryRead summary_file = read_team_run_summary(run_dir.string());
+    if (!summary_file.summary && summary_file.problem.empty()) {
+      summary_file = read_summary_if_present((run_dir / kSummaryFileName).string());
+    }
     std::optional<SummaryFile>& summary = summary_file.summary;
     const RunOutcome outcome =
         classify(record, summary, options.stop_requested && options.stop_requested());

@@ -139,7 +139,9 @@ std::map<std::string, std::string> row_cells(const LoadedRun& run) {
       uncertainties = false;
     }
   }
-  cells[column::kTargetsOverflown] = std::to_string(overflown);
+  // A team's record counts the team's (each target once); one UAV's field says the same.
+  cells[column::kTargetsOverflown] =
+      std::to_string(s.field && s.field->overflown ? *s.field->overflown : overflown);
   // The field yardstick (summary.json `field`): observed within 1/k, and the route's visits.
   const SummaryFieldCounts field_counts = s.field.value_or(SummaryFieldCounts{});
   cells[column::kTargetsObserved] = integer_cell(field_counts.observed);

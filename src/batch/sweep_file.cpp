@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -31,8 +32,8 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kObjectiveKindPath = "objective.kind";
-constexpr std::array<std::string_view, 6> kSweepKeys = {
-    "base", "output", "set", "axes", "overflight_radius_m", "sort"};
+constexpr std::array<std::string_view, 7> kSweepKeys = {
+    "base", "output", "set", "axes", "overflight_radius_m", "sort", "separation_m"};
 constexpr std::array<std::string_view, 4> kKindEntryKeys = {"kind", "weights", "exponential_k",
                                                             "label"};
 constexpr const char* kKeyPathsToValues = "a map of scenario key paths to values";
@@ -108,6 +109,17 @@ AxisValue read_list_value(const Axis& axis, const Value& item) {
   AxisValue value;
   value.where = value_location(item);
   const YAML::Node& node = item.node();
+  if (axis.is_team_size()) {
+    // A count, not a list of UAVs: each run's team is made from the base's UAV (sweep_runs.cpp).
+    const double count = item.number(closed(1.0, static_cast<double>(kMaxTeamUavs)));
+    if (count != std::floor(count)) {
+      item.fail("expected a whole number of UAVs (1 to " + std::to_string(kMaxTeamUavs) +
+                "), got " + item.got());
+    }
+    value.team_size = static_cast<int>(count);
+    value.label = std::to_string(value.team_size);
+    return value;
+  }
   if (node.IsScalar() || node.IsNull()) {
     value.label = node.IsNull() ? "null" : node.Scalar();
     value.overrides.push_back({axis.key_path, to_flow(node)});
@@ -153,7 +165,7 @@ Axis read_axis(const std::string& key_path, const Value& values) {
   const YAML::Node& node = values.node();
   if (node.IsSequence() && node.size() > 0) {
     for (const Value& item : values.list(what)) axis.values.push_back(read_list_value(axis, item));
-  } else if (node.IsMap() && node.size() > 0 && !axis.is_objective_kind()) {
+  } else if (node.IsMap() && node.size() > 0 && !axis.is_objective_kind() && !axis.is_team_size()) {
     const Map alternatives = values.free_map(what);
     for (const auto& [name, alternative] : alternatives.entries()) {
       AxisValue value;
@@ -216,6 +228,7 @@ Sweep load_sweep(const std::string& path) {
   sweep.sort_metric = top["sort"].text_or("", "a summary column name");
   sweep.overflight_radius_m =
       top["overflight_radius_m"].number_or(sweep.overflight_radius_m, kPositive);
+  sweep.separation_m = top["separation_m"].number_or(sweep.separation_m, closed(0.0, 1000.0));
 
   const Map settings = top["set"].free_map(kKeyPathsToValues);
   for (const auto& [key_path, value] : settings.entries()) {

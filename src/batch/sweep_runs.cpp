@@ -136,6 +136,33 @@ void fail_at(const std::string& file, const SweepLocation& where, const std::str
   throw ScenarioError(file, where.line, where.column, where.key, message, kind);
 }
 
+// A `uavs` axis's team: the scenario's one UAV (as loaded) launched `size` times from its start,
+// named uav-1, uav-2, ..., kept the sweep's separation_m apart.
+std::vector<Override> team_overrides(const Sweep& sweep, const Scenario& scenario, int size) {
+  const UavState& s = scenario.start;
+  const UavBounds& b = scenario.bounds;
+  const auto degrees = [](double rad) { return format_number(rad * 180.0 / M_PI); };
+  // Built by append: GCC 12's -Wrestrict misfires on chained operator+ (PR 105329).
+  std::string uav;
+  uav.append("start: {north_m: ").append(format_number(s.north_m));
+  uav.append(", east_m: ").append(format_number(s.east_m));
+  uav.append(", speed_mps: ").append(format_number(s.speed_mps));
+  uav.append(", heading_rad: ").append(format_number(s.heading_rad));
+  uav.append("}, bounds: {speed_mps: [").append(format_number(b.speed_min_mps));
+  uav.append(", ").append(format_number(b.speed_max_mps));
+  uav.append("], accel_mps2: [").append(format_number(b.accel_min_mps2));
+  uav.append(", ").append(format_number(b.accel_max_mps2));
+  uav.append("], bank_deg: [").append(degrees(b.bank_min_rad));
+  uav.append(", ").append(degrees(b.bank_max_rad)).append("]}");
+  std::string team = "[";
+  for (int i = 1; i <= size; ++i) {
+    team.append(i > 1 ? ", " : "").append("{name: uav-").append(std::to_string(i));
+    team.append(", ").append(uav).append("}");
+  }
+  team.append("]");
+  return {{"uav", "null"}, {"uavs", team}, {"separation_m", format_number(sweep.separation_m)}};
+}
+
 std::vector<SweepRun> expand_sweep(const Sweep& sweep, const std::vector<Override>& extra) {
   // Read once: every run is the same file under other overrides (up to kMaxRuns of them).
   const std::string base_text = read_scenario_file(sweep.base);
@@ -170,11 +197,13 @@ std::vector<SweepRun> expand_sweep(const Sweep& sweep, const std::vector<Overrid
     run.index = static_cast<int>(r);
     std::vector<SourcedOverride> axis_overrides;
     const AxisValue* kind_value = nullptr;
+    const AxisValue* team_value = nullptr;
     for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
       const Axis& axis = sweep.axes[a];
       const AxisValue& value = axis.values[digit[a]];
       run.labels.push_back(value.label);
       if (axis.is_objective_kind()) kind_value = &value;
+      if (axis.is_team_size()) team_value = &value;
       for (const Override& o : value.overrides) {
         axis_overrides.push_back({o, &axis.where, &value.where});
       }
@@ -193,6 +222,14 @@ std::vector<SweepRun> expand_sweep(const Sweep& sweep, const std::vector<Overrid
       const SourcedOverride derived{
           {"objective.weights", weights_flow(weights)}, &kind_value->where, &kind_value->where};
       overrides.insert(overrides.begin() + static_cast<std::ptrdiff_t>(shared.size()), derived);
+      scenario = load_checked(sweep, base_text, overrides, context);
+    }
+    if (team_value != nullptr && team_value->team_size > 1) {
+      // After the axes (the team is the UAV they made), before the command line's own --set.
+      auto at = overrides.end() - static_cast<std::ptrdiff_t>(command_line.size());
+      for (const Override& o : team_overrides(sweep, scenario, team_value->team_size)) {
+        at = overrides.insert(at, SourcedOverride{o, &team_value->where, &team_value->where}) + 1;
+      }
       scenario = load_checked(sweep, base_text, overrides, context);
     }
 

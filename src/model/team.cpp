@@ -146,9 +146,12 @@ std::vector<Trajectory> fly_team(const Scenario& scenario, const ContinuousModel
 
 namespace {
 
+// How far two UAVs can have parted since the start: one turning away at the bank bound from the
+// slower start speed, the other flying straight on (so that a third can turn the other way):
+// R (1 - cos wt) until the half turn, then at least V more each second.
 struct Parting {
   double start_distance_m;
-  double half_parting_m;  // half of what the two part by at most since the start
+  double parted_m;
 };
 
 Parting parting(const Scenario& scenario, int a, int b, double t_s) {
@@ -164,24 +167,28 @@ Parting parting(const Scenario& scenario, int a, int b, double t_s) {
   const double turn_rate = kGravity_mps2 * std::tan(bank) / speed;
   const double turn_radius = speed / turn_rate;
   const double angle = turn_rate * t_s;
-  const double half = angle <= M_PI ? turn_radius * (1.0 - std::cos(angle))
-                                    : 2.0 * turn_radius + speed * (t_s - M_PI / turn_rate);
-  return {start_distance, half};
+    const double parted = angle <= M_PI ? turn_radius * (1.0 - std::cos(angle))
+                                      : 2.0 * turn_radius + speed * (t_s - M_PI / turn_rate);
+  return {start_distance, parted};
 }
+
+// The yardstick asks for half of that parting, the plan for three quarters (and the margin).
+constexpr double kYardstickParting = 0.5;
+constexpr double kPlannedParting = 0.75;
 
 }  // namespace
 
 double separation_radius_m(const Scenario& scenario, int a, int b, double t_s) {
   const Parting p = parting(scenario, a, b, t_s);
   if (p.start_distance_m >= scenario.separation_m) return scenario.separation_m;
-  return std::min(scenario.separation_m, p.start_distance_m + p.half_parting_m);
+    return std::min(scenario.separation_m, p.start_distance_m + kYardstickParting * p.parted_m);
 }
 
 double planned_separation_radius_m(const Scenario& scenario, int a, int b, double t_s) {
   const Parting p = parting(scenario, a, b, t_s);
   const double margin = kSeparationMarginDeviations * scenario.horizon.max_deviation_m;
-  return std::min(separation_radius_m(scenario, a, b, t_s) + margin,
-                  p.start_distance_m + 2.0 * p.half_parting_m);
+    return std::min(separation_radius_m(scenario, a, b, t_s) + margin,
+                  p.start_distance_m + kPlannedParting * p.parted_m);
 }
 
 TeamReport evaluate_team_plan(const Scenario& scenario, const Solution& solution,

@@ -529,20 +529,33 @@ json to_json(const SummaryFile& summary) {
 
 std::string summary_text(const SummaryFile& summary) { return to_json(summary).dump(2) + "\n"; }
 
-std::vector<std::string> team_directories(const std::string& directory) {
+namespace {
+
+// team_summary.json of `directory`, checked for what its readers rely on; nullopt when absent.
+std::optional<json> read_team_json(const std::string& directory) {
   const std::string path = directory + "/" + kTeamSummaryFileName;
   std::error_code missing;
-  if (!std::filesystem::exists(path, missing)) return {};
+  if (!std::filesystem::exists(path, missing)) return std::nullopt;
   const FileText file = read_regular_file(path, kMaxPlanFileBytes);
   if (!file.ok()) throw InputError(path + ": " + file.problem);
-  const json j = json::parse(file.text, nullptr, false);
+  json j = json::parse(file.text, nullptr, false);
   const auto bad = [&](const std::string& what) {
     return InputError(path + ": expected " + what + " (iceplan solve writes it with uavs:)");
   };
   if (j.is_discarded() || !j.is_object()) throw bad("a JSON object");
+  const auto team = j.find(team_key::kTeam);
+  if (team == j.end() || !team->is_object()) throw bad("a team object");
+  for (const char* key : {team_key::kObserved, team_key::kOverflown, team_key::kTargets}) {
+    if (!team->contains(key) || !(*team)[key].is_number_integer()) {
+      throw bad(std::string("team.") + key + " a whole number");
+    }
+  }
+  if (!team->contains(team_key::kUncertaintyIntegral) ||
+      !(*team)[team_key::kUncertaintyIntegral].is_number()) {
+    throw bad("team.uncertainty_integral a number");
+  }
   const auto uavs = j.find(team_key::kUavs);
   if (uavs == j.end() || !uavs->is_array() || uavs->empty()) throw bad("a non-empty uavs list");
-  std::vector<std::string> directories;
   for (const json& entry : *uavs) {
     const auto dir = entry.is_object() ? entry.find(team_key::kDirectory) : entry.end();
     if (dir == entry.end() || !dir->is_string() || dir->get<std::string>().empty() ||
@@ -550,9 +563,75 @@ std::vector<std::string> team_directories(const std::string& directory) {
         dir->get<std::string>().find("..") != std::string::npos) {
       throw bad("every uavs entry's directory a name within the plan directory");
     }
-    directories.push_back(dir->get<std::string>());
+  }
+  return j;
+}
+
+}  // namespace
+
+std::vector<std::string> team_directories(const std::string& directory) {
+  const std::optional<json> j = read_team_json(directory);
+  std::vector<std::string> directories;
+  if (!j) return directories;
+  for (const json& entry : (*j)[team_key::kUavs]) {
+    directories.push_back(entry[team_key::kDirectory].get<std::string>());
   }
   return directories;
+}
+
+SummaryRead read_team_run_summary(const std::string& directory) {
+  SummaryRead read;
+  std::optional<json> j;
+  try {
+    j = read_team_json(directory);
+  } catch (const InputError& e) {
+    read.problem = e.what();
+    return read;
+  }
+  if (!j) return read;
+  const std::string first = (*j)[team_key::kUavs].front()[team_key::kDirectory];
+  read = read_summary_if_present(directory + "/" + first + "/" + kSummaryFileName);
+  if (!read.summary) {
+    if (read.problem.empty()) read.problem = directory + "/" + first + ": no " + kSummaryFileName;
+    return read;
+  }
+  SummaryFile& s = *read.summary;
+  const json& team = (*j)[team_key::kTeam];
+  const auto number = [](const json& value) -> std::optional<double> {
+    return value.is_number() ? std::optional<double>(value.get<double>()) : std::nullopt;
+  };
+  if ((*j)[team_key::kStatus].is_string()) s.status = (*j)[team_key::kStatus].get<std::string>();
+  if ((*j)[team_key::kSolved].is_boolean()) s.solved = (*j)[team_key::kSolved].get<bool>();
+  if ((*j)[team_key::kIterations].is_number_integer()) {
+    s.iterations = (*j)[team_key::kIterations].get<long long>();
+  }
+  s.wall_time_s = number((*j)[team_key::kWallTime_s]);
+  SummaryFieldCounts field = s.field.value_or(SummaryFieldCounts{});
+  field.observed = team[team_key::kObserved].get<long long>();
+  field.overflown = team[team_key::kOverflown].get<long long>();
+  field.targets = team[team_key::kTargets].get<long long>();
+  field.uncertainty_integral = team[team_key::kUncertaintyIntegral].get<double>();
+  field.route_start_uncertainty_integral =
+      team.contains(team_key::kRouteStartUncertaintyIntegral)
+          ? number(team[team_key::kRouteStartUncertaintyIntegral])
+          : std::nullopt;
+  long long visits = 0;
+  double path_m = 0.0;
+  for (const json& uav : (*j)[team_key::kUavs]) {
+    if (uav.contains(team_key::kRouteVisits) && uav[team_key::kRouteVisits].is_number_integer()) {
+      visits += uav[team_key::kRouteVisits].get<long long>();
+    }
+    if (uav.contains(team_key::kPathLength_m) && uav[team_key::kPathLength_m].is_number()) {
+      path_m += uav[team_key::kPathLength_m].get<double>();
+    }
+  }
+  field.route_visits = visits;
+  s.field = field;
+  s.path_length_m = path_m;
+  if (team.contains(team_key::kRk4MaxPositionDeviation_m)) {
+    s.rk4_max_position_deviation_m = number(team[team_key::kRk4MaxPositionDeviation_m]);
+  }
+  return read;
 }
 
 std::string team_summary_text(const Scenario& scenario, const Solution& solution,

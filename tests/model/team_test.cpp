@@ -105,14 +105,19 @@ TEST(TeamReport, ABergOverflownByBothCountsOnceForCoverageAndTwiceInTheInformati
   EXPECT_EQ(report.uavs[1].uncertainty_integral, report.uncertainty_integral);
 }
 
-TEST(SeparationRadius, ASharedLaunchRampsUpToTheSeparationAtHalfThePartingRate) {
+TEST(SeparationRadius, ASharedLaunchRampsUpToTheSeparation) {
   Scenario s = crossing_team(true);
   s.team[1].start = s.team[0].start;  // the same point
   s.separation_m = 30.0;
   EXPECT_EQ(separation_radius_m(s, 0, 1, 0.0), 0.0);
   const double speed = 15.0, bank = s.bounds.bank_max_rad;
   const double rate = kGravity_mps2 * std::tan(bank) / speed, radius = speed / rate;
-  EXPECT_NEAR(separation_radius_m(s, 0, 1, 1.0), radius * (1.0 - std::cos(rate)), 1e-12);
+  // Half of what one turning away from one flying straight on part by.
+  EXPECT_NEAR(separation_radius_m(s, 0, 1, 1.0), 0.5 * radius * (1.0 - std::cos(rate)), 1e-12);
+  // The plan holds three quarters of it, and the margin once that fits.
+  EXPECT_NEAR(planned_separation_radius_m(s, 0, 1, 1.0), 0.75 * radius * (1.0 - std::cos(rate)),
+              1e-12);
+  EXPECT_EQ(planned_separation_radius_m(s, 0, 1, 60.0), 30.0 + 2.0 * s.horizon.max_deviation_m);
   EXPECT_EQ(separation_radius_m(s, 0, 1, 60.0), 30.0);
   double previous = 0.0;
   for (double t = 0.0; t <= 20.0; t += 0.25) {  // never shrinks
