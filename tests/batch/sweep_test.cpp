@@ -183,6 +183,32 @@ axes:
   fs::remove_all(dir);
 }
 
+// A uavs axis: each run's team is the base's UAV launched that many times, the sweep's separation.
+TEST(Sweep, TeamSizeAxisMakesTeamsOfTheBasesUav) {
+  const Sweep sweep = load_sweep(kSweepDir + "/team_sizes.sweep.yaml");
+  EXPECT_EQ(sweep.separation_m, 25.0);
+  const std::vector<SweepRun> runs = expand_sweep(sweep);
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[0].name, "uavs=1");
+  const auto has = [](const SweepRun& run, const std::string& key) {
+    return std::any_of(run.overrides.begin(), run.overrides.end(),
+                       [&](const Override& o) { return o.key_path == key; });
+  };
+  EXPECT_FALSE(has(runs[0], "uavs"));  // one UAV: the base as it is
+  for (std::size_t r = 1; r < 3; ++r) {
+    const Scenario scenario = load_scenario(kBase, runs[r].overrides);
+    ASSERT_EQ(scenario.num_uavs(), static_cast<int>(r) + 1) << runs[r].name;
+    EXPECT_EQ(scenario.separation_m, 25.0);
+    const Scenario base = load_scenario(kBase);
+    for (const TeamUav& uav : scenario.team) {
+      EXPECT_EQ(uav.start.north_m, base.start.north_m);
+      EXPECT_EQ(uav.start.heading_rad, base.start.heading_rad);
+      EXPECT_EQ(uav.bounds.bank_max_rad, base.bounds.bank_max_rad);
+    }
+    EXPECT_EQ(scenario.team.back().name, "uav-" + std::to_string(r + 1));
+  }
+}
+
 // Every bad sweep file: exit 2 before any run, the file, line and key named.
 struct BadSweep {
   const char* file;
@@ -227,7 +253,8 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSweep{"bad_missing_base.sweep.yaml", 2, "base"},
                       BadSweep{"bad_base_not_found.sweep.yaml", 2, "base"},
                       BadSweep{"bad_duplicate_value.sweep.yaml", 4, "axes.uncertainty.k[2]"},
-                      BadSweep{"bad_kind_entry.sweep.yaml", 6, "axes.objective.kind[1].weight"}),
+                      BadSweep{"bad_kind_entry.sweep.yaml", 6, "axes.objective.kind[1].weight"},
+                      BadSweep{"bad_team_size.sweep.yaml", 4, "axes.uavs[1]"}),
     [](const ::testing::TestParamInfo<BadSweep>& param_info) {
       std::string name = param_info.param.file;
       name = name.substr(4, name.find('.') - 4);  // bad_NAME.sweep.yaml -> NAME
@@ -239,7 +266,7 @@ TEST(Sweep, EveryBadSweepFileIsInTheTable) {
   for (const auto& entry : fs::directory_iterator(kSweepDir)) {
     count += entry.path().filename().string().rfind("bad_", 0) == 0 ? 1 : 0;
   }
-  EXPECT_EQ(count, 12);
+  EXPECT_EQ(count, 13);
 }
 
 }  // namespace
