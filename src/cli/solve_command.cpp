@@ -149,11 +149,11 @@ void print_mesh_line(const Scenario& scenario, const Solution& solution) {
       fixed(returned.max_deviation_m, 3), format_number(m->tolerance_m), m->stop_reason);
 }
 
-void print_summary(const Scenario& scenario, const Solution& solution, const PlanReport& report,
-                   const std::string& out_dir) {
-  const SolveSummary& s = solution.summary;
+// The solve's own lines, the first of every report: the problem, its size, how Ipopt ended.
+void print_solve_lines(const Scenario& scenario, const SolveSummary& s) {
   fmt::print("\niceplan: {}\n", scenario.name);
-  fmt::print("  problem     {}\n", describe_problem(scenario));
+  fmt::print("  problem     {}{}\n", describe_problem(scenario),
+             scenario.team.empty() ? "" : fmt::format(", {} UAVs", scenario.team.size()));
   fmt::print("  size        {} variables, {} constraints, {} Jacobian / {} Hessian nonzeros\n",
              s.num_variables, s.num_constraints, s.jacobian_nonzeros, s.hessian_nonzeros);
   fmt::print("  status      {} ({}) after {} iterations\n", s.status_message, s.status,
@@ -168,6 +168,11 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
   }
   fmt::print("  time        {:.3f} s wall; Ipopt {:.3f} s CPU, function evaluations {:.3f} s CPU\n",
              s.wall_time_s, s.ipopt_cpu_time_s, s.function_evaluation_cpu_time_s);
+}
+
+void print_summary(const Scenario& scenario, const Solution& solution, const PlanReport& report,
+                   const std::string& out_dir) {
+  print_solve_lines(scenario, solution.summary);
   fmt::print("  RK4 check   max position deviation {} m\n",
              fixed(report.rk4_max_position_deviation_m, 3));
   print_mesh_line(scenario, solution);
@@ -187,17 +192,7 @@ void print_summary(const Scenario& scenario, const Solution& solution, const Pla
 // the team's yardstick with the separation its flights kept.
 void print_team_summary(const Scenario& scenario, const Solution& solution,
                         const TeamReport& report, const std::string& out_dir) {
-  const SolveSummary& s = solution.summary;
-  fmt::print("\niceplan: {}\n", scenario.name);
-  fmt::print("  problem     {}, {} UAVs\n", describe_problem(scenario), scenario.team.size());
-  fmt::print("  size        {} variables, {} constraints, {} Jacobian / {} Hessian nonzeros\n",
-             s.num_variables, s.num_constraints, s.jacobian_nonzeros, s.hessian_nonzeros);
-  fmt::print("  status      {} ({}) after {} iterations\n", s.status_message, s.status,
-             s.iterations);
-  fmt::print("  objective   {:.6g}    max constraint violation {:.2e}\n", s.objective_value,
-             s.max_constraint_violation);
-  fmt::print("  time        {:.3f} s wall; Ipopt {:.3f} s CPU, function evaluations {:.3f} s CPU\n",
-             s.wall_time_s, s.ipopt_cpu_time_s, s.function_evaluation_cpu_time_s);
+  print_solve_lines(scenario, solution.summary);
   fmt::print("  RK4 check   max position deviation {} m (the worst UAV's)\n",
              fixed(report.rk4_max_position_deviation_m, 3));
   print_mesh_line(scenario, solution);
@@ -218,6 +213,9 @@ void print_team_summary(const Scenario& scenario, const Solution& solution,
     fmt::print("  {:<11} {} observed, {} overflown, {} m flown; {}\n",
                name_of(static_cast<int>(uav)), own.observed, own.overflown,
                format_number(std::round(own.path_length_m)), order);
+    // Its zones and recovery, as a one-UAV plan's lines.
+    print_zone_lines(uav_scenario(scenario, static_cast<int>(uav)), own.zones,
+                     own.final_vessel_distance_m, own.final_heading_error_rad);
   }
   for (const TeamTargetReport& t : report.targets) {
     std::string by;
