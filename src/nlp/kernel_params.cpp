@@ -202,9 +202,9 @@ void KernelParameters::assign(const Scenario& scenario) {
   using generated::SeparationAtMidpoint;
   using generated::SeparationAtNode;
   for (int p = 0; p < num_pairs_; ++p) {
-    const auto [a, b] = pairs_[static_cast<std::size_t>(p)];
+    const std::pair<int, int> pair = pairs_[static_cast<std::size_t>(p)];
     const auto inverse_square = [&](double t_s) {
-      const double r = planned_separation_radius_m(scenario, a, b, t_s);
+      const double r = planned_separation_radius_m(scenario, pair.first, pair.second, t_s);
       return 1.0 / (r * r);
     };
     for (int j = 0; j <= num_segments_; ++j) {

@@ -284,8 +284,9 @@ void read_team_options(const Map& top, Scenario& scenario) {
   for (const TeamUav& uav : scenario.team) names.push_back(uav.name);
   const Map by_name = altitudes.free_map("a map of the names of uavs: to altitudes");
   for (const auto& [name, altitude] : by_name.entries()) {
+    const std::string& wanted = name;  // clang 14 captures no structured binding
     const auto uav = std::find_if(scenario.team.begin(), scenario.team.end(),
-                                  [&](const TeamUav& u) { return u.name == name; });
+                                  [&](const TeamUav& u) { return u.name == wanted; });
     if (uav == scenario.team.end()) {
       altitude.fail_at_key("expected the name of a UAV of uavs: (" + join(names, ", ") + "), got " +
                            quote(name));
