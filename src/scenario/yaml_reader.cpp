@@ -275,7 +275,8 @@ std::string Value::text(const std::string& what) const {
 }
 
 bool is_valid_name(std::string_view text) {
-  return !text.empty() && std::all_of(text.begin(), text.end(), is_name_character);
+  return !text.empty() && std::all_of(text.begin(), text.end(), is_name_character) &&
+         text.find_first_not_of('.') != std::string_view::npos;
 }
 
 std::string Value::name(bool allow_empty) const {

@@ -49,7 +49,9 @@ FilePosition position_of(const YAML::Mark& mark);
 std::string read_input_file(const std::string& path);
 // Target, zone and scenario names: letters, digits, '_', '.', '-' and not empty, since names end
 // up in file names and CSV headers.
-inline constexpr const char* kNameRule = "a name of letters, digits, '_', '.' and '-'";
+// Names name folders and files too (a team UAV's OUT/<name>/): "." and ".." would be others.
+inline constexpr const char* kNameRule =
+    "a name of letters, digits, '_', '.' and '-', not dots alone";
 bool is_valid_name(std::string_view text);
 
 // Every YAML document iceplan reads (scenario, sweep, a --set value) is bounded in nesting and

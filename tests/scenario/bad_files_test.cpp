@@ -98,7 +98,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad_grid_rows.yaml", 9, 13, "targets[0].grid.rows",
                 "expected an integer > 0, got 0"},
         BadFile{"bad_name.yaml", 1, 7, "name",
-                "expected a name of letters, digits, '_', '.' and '-', got 'my scenario'"}),
+                "expected a name of letters, digits, '_', '.' and '-', not dots alone, got 'my "
+                "scenario'"}),
     [](const ::testing::TestParamInfo<BadFile>& fixture) {
       const std::string file = fixture.param.file;
       return file.substr(0, file.find('.'));  // the test name is the fixture's name

@@ -452,7 +452,9 @@ INSTANTIATE_TEST_SUITE_P(
                    "expected a string property 'title' naming the target", 0},
         BadGeoJson{"NumericName", fixture("bad_number_name.geojson"), "", true,
                    fixture("bad_number_name.geojson"), "features[0].properties.name",
-                   "naming the target (a name of letters, digits, '_', '.' and '-'), got 11", 0},
+                   "naming the target (a name of letters, digits, '_', '.' and '-', not dots "
+                   "alone), got 11",
+                   0},
         BadGeoJson{"NameWithASpace",
                    "{file: " + fixture("bergs.geojson") + ", name_property: label}", "", true,
                    fixture("bergs.geojson"), "features[0].properties.label", "got 'Berg A 11'", 0},

@@ -334,11 +334,23 @@ TEST(TeamLoader, ANameIsAFileNameStem) {
   ASSERT_TRUE(error);
   EXPECT_EQ(error->key(), "uavs[1].name");
   EXPECT_EQ(message_of(error),
-            "--set: uavs[1].name: expected a name of letters, digits, '_', '.' and '-', got "
+            "--set: uavs[1].name: expected a name of letters, digits, '_', '.' and '-', not dots "
+            "alone, got "
             "'my uav'");
   const auto slash = text_error(kTwo, {"uavs[0].name=../alpha"});
   ASSERT_TRUE(slash);
   EXPECT_EQ(slash->key(), "uavs[0].name");
+  // Dots alone would name the team's folder or its parent: OUT/./, OUT/../.
+  for (const char* dots : {"uavs[1].name=.", "uavs[1].name=.."}) {
+    const auto error_dots = text_error(kTwo, {dots});
+    ASSERT_TRUE(error_dots) << dots;
+    EXPECT_EQ(error_dots->key(), "uavs[1].name");
+    EXPECT_NE(message_of(error_dots).find("not dots alone"), std::string::npos)
+        << message_of(error_dots);
+  }
+  // A dot among others is a name.
+  EXPECT_EQ(load_scenario_text(kTwo, "<test>", {Override{"uavs[1].name", "b.2"}}).team[1].name,
+            "b.2");
 }
 
 TEST(TeamLoader, NamesAreUnique) {
