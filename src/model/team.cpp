@@ -55,12 +55,11 @@ Eigen::VectorXd team_uncertainty_rates(const ContinuousModel& model, double t_s,
   for (Eigen::Index t = 0; t < uncertainty.size(); ++t) {
     const TargetMotion& target = model.targets[static_cast<std::size_t>(t)];
     const UncertaintyModel& c = target.uncertainty;
+    const double target_t_s = t_s + model.time_offset_s;
+    const double north = target.north_at(target_t_s), east = target.east_at(target_t_s);
     double beta = 0.0;
     for (const Position& p : uavs) {
-      const double target_t_s = t_s + model.time_offset_s;
-      beta +=
-          c.b * std::exp(-c.k * smoothed_distance(p.north_m, p.east_m, target.north_at(target_t_s),
-                                                  target.east_at(target_t_s)));
+      beta += c.b * std::exp(-c.k * smoothed_distance(p.north_m, p.east_m, north, east));
     }
     rates[t] = uncertainty[t] * (c.alpha - beta) + c.gamma;
   }
@@ -167,7 +166,7 @@ Parting parting(const Scenario& scenario, int a, int b, double t_s) {
   const double turn_rate = kGravity_mps2 * std::tan(bank) / speed;
   const double turn_radius = speed / turn_rate;
   const double angle = turn_rate * t_s;
-    const double parted = angle <= M_PI ? turn_radius * (1.0 - std::cos(angle))
+  const double parted = angle <= M_PI ? turn_radius * (1.0 - std::cos(angle))
                                       : 2.0 * turn_radius + speed * (t_s - M_PI / turn_rate);
   return {start_distance, parted};
 }
@@ -181,13 +180,13 @@ constexpr double kPlannedParting = 0.75;
 double separation_radius_m(const Scenario& scenario, int a, int b, double t_s) {
   const Parting p = parting(scenario, a, b, t_s);
   if (p.start_distance_m >= scenario.separation_m) return scenario.separation_m;
-    return std::min(scenario.separation_m, p.start_distance_m + kYardstickParting * p.parted_m);
+  return std::min(scenario.separation_m, p.start_distance_m + kYardstickParting * p.parted_m);
 }
 
 double planned_separation_radius_m(const Scenario& scenario, int a, int b, double t_s) {
   const Parting p = parting(scenario, a, b, t_s);
   const double margin = kSeparationMarginDeviations * scenario.horizon.max_deviation_m;
-    return std::min(separation_radius_m(scenario, a, b, t_s) + margin,
+  return std::min(separation_radius_m(scenario, a, b, t_s) + margin,
                   p.start_distance_m + kPlannedParting * p.parted_m);
 }
 

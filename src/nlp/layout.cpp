@@ -6,7 +6,7 @@
 namespace iceplan {
 
 Layout::Layout(int num_segments, int num_modelled_targets, int num_zones, bool recovery,
-                              std::vector<NodeWindow> windows, std::vector<int> visit_nodes, int num_uavs,
+               std::vector<NodeWindow> windows, std::vector<int> visit_nodes, int num_uavs,
                bool separation, std::vector<int> visit_uavs)
     : num_segments_(num_segments),
       num_modelled_targets_(num_modelled_targets),
@@ -15,7 +15,7 @@ Layout::Layout(int num_segments, int num_modelled_targets, int num_zones, bool r
       num_uavs_(num_uavs),
       separation_(separation && num_uavs > 1),
       windows_(std::move(windows)),
-            visit_nodes_(std::move(visit_nodes)),
+      visit_nodes_(std::move(visit_nodes)),
       visit_uavs_(std::move(visit_uavs)) {
   if (num_segments <= 0) throw std::invalid_argument("Layout: num_segments must be > 0");
   if (num_modelled_targets < 0) throw std::invalid_argument("Layout: negative target count");
@@ -24,7 +24,7 @@ Layout::Layout(int num_segments, int num_modelled_targets, int num_zones, bool r
     throw std::invalid_argument("Layout: a team of 1 .. kMaxTeamUavs UAVs");
   }
   const int S = num_segments, K = num_modelled_targets;
-    for (const int node : visit_nodes_) {
+  for (const int node : visit_nodes_) {
     if (node < 1 || node > S) throw std::invalid_argument("Layout: a visit beyond nodes 1..S");
   }
   if (!visit_uavs_.empty() && visit_uavs_.size() != visit_nodes_.size()) {
@@ -118,12 +118,7 @@ std::pair<int, int> Layout::uav_pair(int pair) const {
 }
 
 Eigen::VectorXd Layout::point(const Eigen::MatrixXd& states, const Eigen::MatrixXd& inputs) const {
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(num_variables());
-  for (int j = 0; j < num_nodes(); ++j) {
-    set_node_states(j, states.row(j).transpose(), z);
-    for (int i = 0; i < kNumInputs; ++i) z[input(j, i)] = inputs(j, i);
-  }
-  return z;
+  return point(std::vector<Eigen::MatrixXd>{states}, std::vector<Eigen::MatrixXd>{inputs});
 }
 
 int Layout::variable_stage(int z_index) const {
