@@ -115,6 +115,7 @@ iceplan_add_gtest(mpc_parts_test mpc/mpc_parts_test.cpp)
 iceplan_add_gtest(mpc_test mpc/flight_test.cpp mpc/fallbacks_test.cpp mpc/plans_test.cpp
                   mpc/mpc_output_test.cpp mpc/mpc_cli_test.cpp)
 iceplan_add_gtest(mpc_reroute_test mpc/reroute_test.cpp)
+iceplan_add_gtest(mpc_team_test mpc/team_mpc_test.cpp)
 target_link_libraries(mpc_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(mpc_test iceplan)
 iceplan_add_gtest(mpc_fault_campaign_test mpc/fault_campaign_test.cpp)

@@ -5,6 +5,13 @@
 // Re-solves are hot-started from the previous plan shifted in time. A solve that fails, is
 // infeasible or overruns its CPU budget never stops the flight: one cold retry if budget remains,
 // else the rest of the last good plan, else straight and level flight.
+//
+// A team (uavs:) is re-planned together, every UAV from its own measured state on the shared
+// uncertainty. Fallbacks are per UAV: each flies the rest of the plan it last received. A UAV
+// that misses the team's new plan (mpc.inject_uav_failures_at_steps: its uplink failed) flies
+// its previous one, and the others fly the new plan only if the two together keep the
+// separation in the planner's model; else they keep their previous plans too, which were made
+// together.
 #pragma once
 
 #include <Eigen/Core>
@@ -19,6 +26,7 @@
 #include "iceplan/simulate.hpp"
 #include "iceplan/solution.hpp"
 #include "iceplan/solve.hpp"
+#include "iceplan/team.hpp"
 
 namespace iceplan {
 
@@ -53,6 +61,13 @@ WarmStartRecipe default_warm_start_recipe(const Scenario& scenario);
 // MpcSummary's medians and p95s, and the hot-start benchmark's.
 double percentile(std::vector<double> values, double p);
 
+// What one UAV of a team flew at a step.
+struct MpcUavStep {
+  Fallback fallback = Fallback::kNone;
+  int flown_plan = -1;     // index into MpcResult::plans; -1: none
+  bool plan_lost = false;  // the step's plan did not reach it (inject_uav_failures_at_steps)
+};
+
 // One row of mpc_log.csv.
 struct MpcStep {
   int step = 0;
@@ -68,6 +83,9 @@ struct MpcStep {
   Fallback fallback = Fallback::kNone;
   int flown_plan = -1;  // index into MpcResult::plans of the plan flown; -1: none
   std::string event;    // what went wrong and what was done, "" when nothing did
+  // A team's: what each UAV flew. fallback and flown_plan above are then the team's: none when
+  // every UAV flew the step's plan, else the worst UAV's fallback; the first UAV's plan.
+  std::vector<MpcUavStep> uavs;
   // MpcOptions::compare_cold: the same solve from a cold start (not flown).
   std::string cold_status;
   int cold_iterations = -1;
@@ -118,12 +136,23 @@ struct MpcSummary {
 
 // The plant's flight sampled every RK4 step (T/10): time, state (N, E, V, psi, then U of every
 // target in the true model), the input applied from that time on, each target's true position.
+// With a team the solve counts of MpcSummary are the team's and its path, effort, targets and
+// zones the first UAV's; uav_result has each UAV's.
 struct MpcResult {
   Trajectory flown;
   Trajectory open_loop;  // the first step's inputs flown open loop over its whole horizon
   std::vector<MpcPlan> plans;
   std::vector<MpcStep> log;
   MpcSummary summary;
+  // A team's (Scenario::team): every UAV's flown and open-loop paths (columns as flown's, U the
+  // team's; the first UAV's also above) and the team's yardstick along the flights (who observed
+  // and overflew each target, the separation kept). Empty for one UAV.
+  struct UavFlight {
+    Trajectory flown;
+    Trajectory open_loop;
+  };
+  std::vector<UavFlight> team;
+  std::optional<TeamReport> team_report;
 };
 
 struct MpcOptions {
@@ -147,11 +176,21 @@ struct MpcOptions {
 // set-up problems (ScenarioError for a bad Ipopt option); solver failures are logged steps.
 MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options = {});
 
+// UAV `uav`'s flight of a team's result as a one-UAV result of uav_scenario(scenario, uav): its
+// paths, its part of every plan, the log with its own fallbacks, and its summary (the
+// uncertainty is the team's). A one-UAV result is its own view.
+MpcResult uav_result(const Scenario& scenario, const MpcResult& result, int uav);
+
 // The files of `iceplan mpc` (docs/outputs.md, "Online planning"; src/mpc/mpc_writers.cpp):
 // flown.csv, open_loop.csv, plans.csv, mpc_log.csv and summary.json, with round-trip numbers.
 // Columns of flown.csv and open_loop.csv: t_s,north_m,east_m,speed_mps,heading_rad,
 // accel_mps2,bank_rad, then per target <name>_north_m,<name>_east_m,U_<name>.
 std::vector<std::pair<std::string, std::string>> mpc_output_files(const Scenario& scenario,
                                                                   const MpcResult& result);
+
+// A team's flight: each UAV's one-UAV file set (mpc_output_files of its uav_result) into
+// <directory>/<name>/, then team_summary.json (docs/outputs.md) into <directory>, last.
+void write_team_mpc_outputs(const std::string& directory, const Scenario& scenario,
+                            const MpcResult& result);
 
 }  // namespace iceplan

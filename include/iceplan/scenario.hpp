@@ -283,6 +283,14 @@ struct MpcSettings {
   double max_cpu_time_s = 1.0;  // per re-solve (Ipopt max_cpu_time); the first plan, made
                                 // before take-off, has no budget
   std::vector<int> inject_failures_at_steps;  // fault injection for tests: these solves fail
+  // Fault injection for a team (uavs:): at these steps the team's new plan does not reach the
+  // UAV named (its uplink failed), which flies its previous plan on (iceplan/mpc.hpp).
+  struct UavFailures {
+    std::string uav;
+    std::vector<int> steps;
+  };
+  std::vector<UavFailures> inject_uav_failures_at_steps;
+
   std::vector<LateReport> reports;
   // Re-route when the beliefs change: a re-plan after a late report, or after a target moved
   // more than a few sensor footprints from where the last route had it, is solved cold from a

@@ -34,6 +34,23 @@ std::vector<Trajectory> fly_team(const Scenario& scenario,
 std::vector<Trajectory> fly_team(const Scenario& scenario, const ContinuousModel& model,
                                  const std::vector<Eigen::MatrixXd>& inputs, const Mesh& mesh,
                                  int substeps = kSimulationSubsteps);
+// The same from any state at any time: UAV u from starts[u] (its N, E, V, psi), the team's U from
+// `uncertainty` (one per target of `model`), node 0 at flight time start_time_s (a hot start's
+// rollout and tail, the online planner's checks).
+std::vector<Trajectory> fly_team_from(const ContinuousModel& model,
+                                      const std::vector<Eigen::VectorXd>& starts,
+                                      const Eigen::VectorXd& uncertainty,
+                                      const std::vector<Eigen::MatrixXd>& inputs, const Mesh& mesh,
+                                      int substeps = kSimulationSubsteps,
+                                      double start_time_s = 0.0);
+// The team's U along given kinematic flights (rows at the same times t_s, columns N, E, V, psi
+// first), from `initial` at row 0, as fly_team integrates it: one row per flight row, one column
+// per target of `model`. The online planner's plant flies its UAVs with it.
+Eigen::MatrixXd team_uncertainty_along(const ContinuousModel& model,
+                                       const std::vector<Trajectory>& flights,
+                                       const Eigen::VectorXd& initial);
+// `model` without its targets: what a UAV's kinematics alone are flown in.
+ContinuousModel kinematics_of(const ContinuousModel& model);
 
 // The least distance UAVs a and b of scenario.team are to keep at plan time t (the yardstick's):
 // separation_m, or for two that start closer (a shared launch point) their start distance grown
@@ -81,6 +98,16 @@ struct TeamReport {
   bool separation_violated = false;
   double rk4_max_position_deviation_m = 0.0;  // the worst UAV's
 };
+
+// The team's part of the yardstick along every UAV's sampled flight (rows at the same times,
+// columns as fly_team's: the U columns are the team's): per target who observed and who overflew
+// it and how close each came (with `targets`' true motion), the counts, the team's int U dt, and
+// the separation along the flights (from the second row on, against separation_radius_m of
+// `scenario`, whose flight time the rows' t_s are). Leaves uavs, route_start_uncertainty_integral
+// and rk4_max_position_deviation_m to the caller.
+TeamReport score_team_flights(const Scenario& scenario, const std::vector<Trajectory>& flights,
+                              const std::vector<TargetMotion>& targets,
+                              double overflight_radius_m = kDefaultOverflightRadius_m);
 
 // The yardstick of a team plan (solution.team non-empty): every UAV's report and the team's.
 TeamReport evaluate_team_plan(const Scenario& scenario, const Solution& solution,

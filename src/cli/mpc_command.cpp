@@ -27,13 +27,16 @@ void print_step(const MpcStep& s) {
   }
 }
 
-void print_summary(const Scenario& scenario, const MpcResult& result, const std::string& out) {
-  const MpcSummary& s = result.summary;
-  const MpcSettings& mpc = *scenario.mpc;
-  fmt::print("\niceplan mpc: {}\n", scenario.name);
+void print_flight_line(const MpcSummary& s, const MpcSettings& mpc) {
   fmt::print("  flight      {} s in {} steps, re-planned every {} s, targets heard every {} s\n",
              format_number(s.duration_s), s.steps, format_number(mpc.replan_every_s),
              format_number(mpc.target_update_every_s));
+}
+
+void print_summary(const Scenario& scenario, const MpcResult& result, const std::string& out) {
+  const MpcSummary& s = result.summary;
+  fmt::print("\niceplan mpc: {}\n", scenario.name);
+  print_flight_line(s, *scenario.mpc);
   fmt::print(
       "  solves      {} failed step(s), {} failed attempt(s), {} cold retr{}, "
       "fallbacks: {} previous plan, {} straight and level\n",
@@ -51,6 +54,39 @@ void print_summary(const Scenario& scenario, const MpcResult& result, const std:
   }
   print_zone_lines(scenario, s.zones, s.final_vessel_distance_m, s.final_heading_error_rad);
   fmt::print("  wrote       {}/\n", out);
+}
+
+void print_team_summary(const Scenario& scenario, const MpcResult& result, const std::string& out) {
+  const MpcSummary& s = result.summary;
+  const TeamReport& team = *result.team_report;
+  fmt::print("\niceplan mpc: {} ({} UAVs)\n", scenario.name, scenario.num_uavs());
+  print_flight_line(s, *scenario.mpc);
+  fmt::print(
+      "  solves      {} failed step(s), {} failed attempt(s), {} cold retr{}; median {:.1f} ms, "
+      "max {:.1f} ms, median {} iterations\n",
+      s.failed_steps, s.failed_attempts, s.retries, s.retries == 1 ? "y" : "ies", s.solve_ms_median,
+      s.solve_ms_max, format_number(s.iterations_median));
+  for (int uav = 0; uav < scenario.num_uavs(); ++uav) {
+    const MpcResult own = uav_result(scenario, result, uav);
+    const FieldCounts counts = field_counts(own.summary.targets);
+    fmt::print(
+        "  {:<11} {:.0f} m flown, {} observed, {} overflown; fallbacks: {} previous plan, {} "
+        "straight and level\n",
+        scenario.team[static_cast<std::size_t>(uav)].name, own.summary.path_length_m,
+        counts.observed, counts.overflown, own.summary.fallbacks_previous_plan,
+        own.summary.fallbacks_straight_level);
+    print_zone_lines(uav_scenario(scenario, uav), own.summary.zones,
+                     own.summary.final_vessel_distance_m, own.summary.final_heading_error_rad);
+  }
+  fmt::print(
+      "  team        {} of {} targets observed, {} overflown (each once); int U dt = {:.6g}\n",
+      team.observed, team.targets.size(), team.overflown, team.uncertainty_integral);
+  fmt::print("  separation  closest {} m at t = {} s (separation_m {}){}\n",
+             fixed(team.min_separation_m, 2), format_number(team.min_separation_t_s),
+             format_number(scenario.separation_m), team.separation_violated ? ": VIOLATED" : "");
+  std::vector<std::string> directories;
+  for (const TeamUav& uav : scenario.team) directories.push_back(uav.name + "/");
+  fmt::print("  wrote       {}/ ({} each, team_summary.json)\n", out, join(directories, ", "));
 }
 
 }  // namespace
@@ -102,8 +138,13 @@ Command add_mpc_command(CLI::App& app) {
             options.compare_cold = args->compare_cold;
             if (!args->quiet) options.on_step = print_step;
             const MpcResult result = run_mpc(scenario, options);
-            directory.write_files(mpc_output_files(scenario, result));
-            print_summary(scenario, result, out_dir);
+            if (scenario.team.empty()) {
+              directory.write_files(mpc_output_files(scenario, result));
+              print_summary(scenario, result, out_dir);
+            } else {
+              write_team_mpc_outputs(out_dir, scenario, result);
+              print_team_summary(scenario, result, out_dir);
+            }
             return kExitSolved;
           }};
 }

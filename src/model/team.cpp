@@ -86,12 +86,85 @@ Position hermite_midpoint(const Trajectory& flight, Eigen::Index row, double h_s
           0.5 * (p0.east_m + p1.east_m) + h_s / 8.0 * (v0.east_m - v1.east_m)};
 }
 
+Eigen::VectorXd kinematic_state(const UavState& start) {
+  Eigen::VectorXd x(state::kNumUav);
+  x << start.north_m, start.east_m, start.speed_mps, start.heading_rad;
+  return x;
+}
+
 }  // namespace
 
 std::vector<Trajectory> fly_team(const Scenario& scenario,
                                  const std::vector<Eigen::MatrixXd>& inputs, const Mesh& mesh,
                                  int substeps) {
   return fly_team(scenario, planner_model(scenario), inputs, mesh, substeps);
+}
+
+ContinuousModel kinematics_of(const ContinuousModel& model) {
+  ContinuousModel kinematics = model;
+  kinematics.targets.clear();
+  return kinematics;
+}
+
+Eigen::MatrixXd team_uncertainty_along(const ContinuousModel& model,
+                                       const std::vector<Trajectory>& flights,
+                                       const Eigen::VectorXd& initial) {
+  const auto n = flights.size();
+  const auto K = static_cast<Eigen::Index>(model.targets.size());
+  if (n == 0 || initial.size() != K) {
+    throw std::invalid_argument("team_uncertainty_along: expected flights and every target's U");
+  }
+  const Eigen::Index rows = flights.front().states.rows();
+  for (const Trajectory& flight : flights) {
+    if (flight.states.rows() != rows) {
+      throw std::invalid_argument("team_uncertainty_along: flights sampled at different times");
+    }
+  }
+  Eigen::MatrixXd uncertainty(rows, K);
+  if (rows == 0) return uncertainty;
+  uncertainty.row(0) = initial.transpose();
+  std::vector<Position> at_start(n), at_mid(n), at_end(n);
+
+  for (Eigen::Index row = 0; row + 1 < rows; ++row) {
+    const double t0 = flights.front().t_s[static_cast<std::size_t>(row)];
+    const double t1 = flights.front().t_s[static_cast<std::size_t>(row + 1)];
+    const double h = t1 - t0, tm = t0 + 0.5 * h;
+    for (std::size_t uav = 0; uav < n; ++uav) {
+      at_start[uav] = position_at(flights[uav], row);
+      at_mid[uav] = hermite_midpoint(flights[uav], row, h, model.wind);
+      at_end[uav] = position_at(flights[uav], row + 1);
+    }
+    const Eigen::VectorXd u = uncertainty.row(row).transpose();
+    const Eigen::VectorXd k1 = team_uncertainty_rates(model, t0, u, at_start);
+    const Eigen::VectorXd k2 = team_uncertainty_rates(model, tm, u + 0.5 * h * k1, at_mid);
+    const Eigen::VectorXd k3 = team_uncertainty_rates(model, tm, u + 0.5 * h * k2, at_mid);
+    const Eigen::VectorXd k4 = team_uncertainty_rates(model, t1, u + h * k3, at_end);
+    uncertainty.row(row + 1) = (u + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)).transpose();
+  }
+  return uncertainty;
+}
+
+std::vector<Trajectory> fly_team_from(const ContinuousModel& model,
+                                      const std::vector<Eigen::VectorXd>& starts,
+                                      const Eigen::VectorXd& uncertainty,
+                                      const std::vector<Eigen::MatrixXd>& inputs, const Mesh& mesh,
+                                      int substeps, double start_time_s) {
+  if (starts.size() != inputs.size() || starts.empty()) {
+    throw std::invalid_argument("fly_team: expected the start and the inputs of every UAV");
+  }
+  const ContinuousModel kinematics = kinematics_of(model);
+  std::vector<Trajectory> flights;
+  for (std::size_t uav = 0; uav < starts.size(); ++uav) {
+    flights.push_back(simulate_inputs(kinematics, starts[uav].head(state::kNumUav), inputs[uav],
+                                      mesh, substeps, start_time_s));
+  }
+  const Eigen::MatrixXd team_u = team_uncertainty_along(model, flights, uncertainty);
+  for (Trajectory& flight : flights) {
+    Eigen::MatrixXd states(team_u.rows(), state::kNumUav + team_u.cols());
+    states << flight.states, team_u;
+    flight.states = std::move(states);
+  }
+  return flights;
 }
 
 std::vector<Trajectory> fly_team(const Scenario& scenario, const ContinuousModel& model,
@@ -101,46 +174,14 @@ std::vector<Trajectory> fly_team(const Scenario& scenario, const ContinuousModel
   if (static_cast<int>(inputs.size()) != n) {
     throw std::invalid_argument("fly_team: expected the inputs of every UAV");
   }
-  ContinuousModel kinematics = model;
-  kinematics.targets.clear();
-  std::vector<Trajectory> flights;
-  for (int uav = 0; uav < n; ++uav) {
-    const Scenario alone = uav_scenario(scenario, uav);
-    const Eigen::VectorXd x0 = start_state(alone, 0);
-    flights.push_back(
-        simulate_inputs(kinematics, x0, inputs[static_cast<std::size_t>(uav)], mesh, substeps));
+  std::vector<Eigen::VectorXd> starts;
+  for (const TeamUav& member : scenario.team) starts.push_back(kinematic_state(member.start));
+
+  Eigen::VectorXd uncertainty(static_cast<Eigen::Index>(model.targets.size()));
+  for (Eigen::Index t = 0; t < uncertainty.size(); ++t) {
+    uncertainty[t] = model.targets[static_cast<std::size_t>(t)].uncertainty.initial;
   }
-  const auto K = static_cast<Eigen::Index>(model.targets.size());
-  const Eigen::Index rows = flights.front().states.rows();
-  Eigen::MatrixXd uncertainty(rows, K);
-  for (Eigen::Index t = 0; t < K; ++t) {
-    uncertainty(0, t) = model.targets[static_cast<std::size_t>(t)].uncertainty.initial;
-  }
-  std::vector<Position> at_start(static_cast<std::size_t>(n)), at_mid(at_start), at_end(at_start);
-  for (Eigen::Index row = 0; row + 1 < rows; ++row) {
-    const double t0 = flights.front().t_s[static_cast<std::size_t>(row)];
-    const double t1 = flights.front().t_s[static_cast<std::size_t>(row + 1)];
-    const double h = t1 - t0, tm = t0 + 0.5 * h;
-    for (int uav = 0; uav < n; ++uav) {
-      const Trajectory& flight = flights[static_cast<std::size_t>(uav)];
-      at_start[static_cast<std::size_t>(uav)] = position_at(flight, row);
-      at_mid[static_cast<std::size_t>(uav)] = hermite_midpoint(flight, row, h, model.wind);
-      at_end[static_cast<std::size_t>(uav)] = position_at(flight, row + 1);
-    }
-    const Eigen::VectorXd u = uncertainty.row(row).transpose();
-    const Eigen::VectorXd k1 = team_uncertainty_rates(model, t0, u, at_start);
-    const Eigen::VectorXd k2 = team_uncertainty_rates(model, tm, u + 0.5 * h * k1, at_mid);
-    const Eigen::VectorXd k3 = team_uncertainty_rates(model, tm, u + 0.5 * h * k2, at_mid);
-    const Eigen::VectorXd k4 = team_uncertainty_rates(model, t1, u + h * k3, at_end);
-    uncertainty.row(row + 1) = (u + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)).transpose();
-  }
-  for (Trajectory& flight : flights) {
-    Eigen::MatrixXd states(rows, state::kNumUav + K);
-    states.leftCols(state::kNumUav) = flight.states;
-    states.rightCols(K) = uncertainty;
-    flight.states = std::move(states);
-  }
-  return flights;
+  return fly_team_from(model, starts, uncertainty, inputs, mesh, substeps);
 }
 
 namespace {
@@ -196,45 +237,28 @@ TeamReport evaluate_team_plan(const Scenario& scenario, const Solution& solution
   if (n < 2 || n != scenario.num_uavs()) {
     throw std::invalid_argument("evaluate_team_plan: expected a team plan of the scenario's team");
   }
-  TeamReport report;
   // As evaluate_plan: the planner's wind, every target's true motion and uncertainty.
   ContinuousModel scoring = planner_model(scenario);
   scoring.targets = true_model(scenario).targets;
   std::vector<Eigen::MatrixXd> inputs;
   for (const UavPlan& part : solution.team) inputs.push_back(part.inputs);
   const std::vector<Trajectory> flights = fly_team(scenario, scoring, inputs, solution.mesh);
-  const Trajectory& first = flights.front();
-  const PathScore team_score =
-      score_sampled_path(first.t_s, first.states, scoring.targets, overflight_radius_m);
+  TeamReport report = score_team_flights(scenario, flights, scoring.targets, overflight_radius_m);
+
   for (int uav = 0; uav < n; ++uav) {
     PlanReport own = evaluate_plan(uav_scenario(scenario, uav), uav_solution(solution, uav),
                                    overflight_radius_m);
     for (std::size_t t = 0; t < own.targets.size(); ++t) {
-      own.targets[t].uncertainty_integral = team_score.targets[t].uncertainty_integral;
-      own.targets[t].uncertainty_final = team_score.targets[t].uncertainty_final;
+      own.targets[t].uncertainty_integral = report.targets[t].uncertainty_integral;
+      own.targets[t].uncertainty_final = report.targets[t].uncertainty_final;
     }
-    own.uncertainty_integral = field_counts(team_score.targets).uncertainty_integral;
+    own.uncertainty_integral = report.uncertainty_integral;
     own.route_start_uncertainty_integral.reset();
     report.rk4_max_position_deviation_m =
         std::max(report.rk4_max_position_deviation_m, own.rk4_max_position_deviation_m);
     report.uavs.push_back(std::move(own));
   }
-  for (std::size_t t = 0; t < scenario.targets.size(); ++t) {
-    TeamTargetReport target;
-    target.name = scenario.targets[t].name;
-    target.uncertainty_integral = team_score.targets[t].uncertainty_integral;
-    target.uncertainty_final = team_score.targets[t].uncertainty_final;
-    for (int uav = 0; uav < n; ++uav) {
-      const TargetReport& own = report.uavs[static_cast<std::size_t>(uav)].targets[t];
-      if (own.observed) target.observed_by.push_back(uav);
-      if (own.overflights > 0) target.overflown_by.push_back(uav);
-      target.flown_min_distance_m.push_back(own.flown_min_distance_m);
-    }
-    report.observed += target.observed_by.empty() ? 0 : 1;
-    report.overflown += target.overflown_by.empty() ? 0 : 1;
-    report.uncertainty_integral += target.uncertainty_integral;
-    report.targets.push_back(std::move(target));
-  }
+
   bool all_routed = true;
   std::vector<Eigen::MatrixXd> start_inputs;
   for (const UavPlan& part : solution.team) {
@@ -249,6 +273,38 @@ TeamReport evaluate_team_plan(const Scenario& scenario, const Solution& solution
                                         overflight_radius_m)
                          .targets)
             .uncertainty_integral;
+  }
+  return report;
+}
+
+TeamReport score_team_flights(const Scenario& scenario, const std::vector<Trajectory>& flights,
+                              const std::vector<TargetMotion>& targets,
+                              double overflight_radius_m) {
+  const int n = static_cast<int>(flights.size());
+  if (n != scenario.num_uavs()) {
+    throw std::invalid_argument("score_team_flights: expected the flight of every UAV");
+  }
+  TeamReport report;
+  // Each UAV's own approaches; the uncertainty along any of them is the team's.
+  std::vector<PathScore> own;
+  for (const Trajectory& flight : flights) {
+    own.push_back(score_sampled_path(flight.t_s, flight.states, targets, overflight_radius_m));
+  }
+  for (std::size_t t = 0; t < targets.size(); ++t) {
+    TeamTargetReport target;
+    target.name = scenario.targets[t].name;
+    target.uncertainty_integral = own.front().targets[t].uncertainty_integral;
+    target.uncertainty_final = own.front().targets[t].uncertainty_final;
+    for (int uav = 0; uav < n; ++uav) {
+      const TargetReport& approach = own[static_cast<std::size_t>(uav)].targets[t];
+      if (approach.observed) target.observed_by.push_back(uav);
+      if (approach.overflights > 0) target.overflown_by.push_back(uav);
+      target.flown_min_distance_m.push_back(approach.flown_min_distance_m);
+    }
+    report.observed += target.observed_by.empty() ? 0 : 1;
+    report.overflown += target.overflown_by.empty() ? 0 : 1;
+    report.uncertainty_integral += target.uncertainty_integral;
+    report.targets.push_back(std::move(target));
   }
   report.min_separation_m = std::numeric_limits<double>::infinity();
   for (int a = 0; a < n; ++a) {

@@ -8,12 +8,17 @@ namespace iceplan {
 
 const Scenario& Beliefs::at(double t_s, const Plant& plant) {
   const MpcSettings& mpc = *told_.mpc;
-  const Eigen::VectorXd& x = plant.state();
+  const Eigen::VectorXd& x = plant.state(0);
   const std::vector<TargetMotion>& truth = plant.truth().targets;
   const double heard_s = std::floor(t_s / mpc.target_update_every_s + kFlightTimeTolerance_s) *
                          mpc.target_update_every_s;
   const double report_age_s = told_.planner.targets_constant_velocity ? t_s - heard_s : 0.0;
   told_.start = {x[state::kNorth], x[state::kEast], x[state::kSpeed], x[state::kHeading]};
+  for (std::size_t uav = 0; uav < told_.team.size(); ++uav) {
+    const Eigen::VectorXd& own = plant.state(static_cast<int>(uav));
+    told_.team[uav].start = {own[state::kNorth], own[state::kEast], own[state::kSpeed],
+                             own[state::kHeading]};
+  }
   for (std::size_t i = 0; i < told_.targets.size(); ++i) {
     Target& target = told_.targets[i];
     target.north_m = truth[i].north_at(heard_s) + report_age_s * target.drift_north_mps;

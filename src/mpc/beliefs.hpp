@@ -1,8 +1,8 @@
-// What the planner is told (thesis 4.10): the plant's measured state, uncertainty included, and
-// where each target was last reported (every mpc.target_update_every_s). A planner that models
-// the drift (planner.targets: constant_velocity) extrapolates the report to the plan's time 0;
-// one that assumes stationary targets takes it as it is (the thesis). Zones and the vessel are
-// known exactly (the crew's own ship and charts).
+// What the planner is told (thesis 4.10): the plant's measured state (every UAV's), uncertainty
+// included, and where each target was last reported (every mpc.target_update_every_s). A planner
+// that models the drift (planner.targets: constant_velocity) extrapolates the report to the plan's
+// time 0; one that assumes stationary targets takes it as it is (the thesis). Zones and the vessel
+// are known exactly (the crew's own ship and charts).
 #pragma once
 
 #include "iceplan/scenario.hpp"

@@ -3,7 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
+
+#include "iceplan/dynamics.hpp"
+#include "iceplan/team.hpp"
 
 namespace iceplan {
 namespace {
@@ -104,21 +108,41 @@ void StepSolver::solve_cold_twin(const Scenario& next, MpcStep& step) {
   step.cold_solve_wall_ms = 1e3 * cold.summary.wall_time_s;
 }
 
-void fall_back(const std::vector<MpcPlan>& plans, int last_good, int elapsed_nodes,
-               Eigen::MatrixXd& sequence, MpcStep& step) {
+const Eigen::MatrixXd& planned_inputs(const Solution& plan, int uav) {
+  return plan.team.empty() ? plan.inputs : plan.team.at(static_cast<std::size_t>(uav)).inputs;
+}
+
+MpcUavStep fall_back(const std::vector<MpcPlan>& plans, int held, double t_s, double T, int uav,
+                     Eigen::MatrixXd& sequence, std::string& event, const std::string& who) {
   const auto S = static_cast<int>(sequence.rows()) - 1;
+  const std::string subject = who.empty() ? "" : who + ": ";
   sequence.setZero();
-  if (last_good < 0 || elapsed_nodes >= S) {
-    step.fallback = Fallback::kStraightLevel;
-    step.event += "; no plan left: straight and level flight";
-    return;
+  MpcUavStep flew;
+  const int elapsed_nodes =
+      held >= 0 ? static_cast<int>(
+                      std::lround((t_s - plans[static_cast<std::size_t>(held)].start_time_s) / T))
+                : S;
+  if (elapsed_nodes >= S) {
+    flew.fallback = Fallback::kStraightLevel;
+    event += "; " + subject + "no plan left: straight and level flight";
+    return flew;
   }
-  const MpcPlan& plan = plans[static_cast<std::size_t>(last_good)];
-  sequence.topRows(S + 1 - elapsed_nodes) = plan.solution.inputs.bottomRows(S + 1 - elapsed_nodes);
-  step.fallback = Fallback::kPreviousPlan;
-  step.flown_plan = last_good;
-  step.event += fmt::format("; flying the remaining inputs of the plan solved at t = {} s",
-                            plan.start_time_s);
+  const MpcPlan& plan = plans[static_cast<std::size_t>(held)];
+  sequence.topRows(S + 1 - elapsed_nodes) =
+      planned_inputs(plan.solution, uav).bottomRows(S + 1 - elapsed_nodes);
+  flew.fallback = Fallback::kPreviousPlan;
+  flew.flown_plan = held;
+  event += fmt::format("; {}flying the remaining inputs of the plan solved at t = {} s", subject,
+                       plan.start_time_s);
+  return flew;
+}
+
+bool keeps_separation(const Scenario& next, const std::vector<Eigen::MatrixXd>& sequences) {
+  if (next.separation_m <= 0.0 || sequences.size() < 2) return true;
+  const Mesh mesh = Mesh::uniform(next.horizon.segments, next.horizon.segment_length_s);
+  const ContinuousModel model = planner_model(next);
+  return !score_team_flights(next, fly_team(next, model, sequences, mesh), model.targets)
+              .separation_violated;
 }
 
 }  // namespace iceplan

@@ -42,11 +42,19 @@ class StepSolver {
   RecipeOptions options_;        // every re-solve's: the recipe's and MpcOptions' resolve options
 };
 
-// The inputs of a step whose solve gave no plan, into `sequence` (S + 1 nodes): plans[last_good]
-// from node elapsed_nodes on, zero past its end; straight and level when there is no plan
-// (last_good < 0) or none of it left. Sets the step's fallback and flown_plan and adds to its
-// event.
-void fall_back(const std::vector<MpcPlan>& plans, int last_good, int elapsed_nodes,
-               Eigen::MatrixXd& sequence, MpcStep& step);
+// UAV `uav`'s inputs in a plan (one row [a, phi] per node): a team plan's part, or the plan's.
+const Eigen::MatrixXd& planned_inputs(const Solution& plan, int uav);
+
+// The inputs UAV `uav` flies from flight time t_s when the step gave it no plan, into `sequence`
+// (S + 1 nodes of T): plans[held], the plan it holds, from the node reached by now on, zero past
+// its end; straight and level when it holds none (held < 0) or none of it is left. Returns what
+// it flew and adds why to `event`, the sentence prefixed by `who` (a team's UAV) when given.
+MpcUavStep fall_back(const std::vector<MpcPlan>& plans, int held, double t_s, double T, int uav,
+                     Eigen::MatrixXd& sequence, std::string& event, const std::string& who = "");
+
+// Whether the team flying `sequences` (each UAV's S + 1 nodes of next.horizon) from its start in
+// `next` keeps next's separation along the RK4 flights in the planner's model (always, without
+// separation_m). What decides whether a UAV that missed a plan can fly beside the others' new one.
+bool keeps_separation(const Scenario& next, const std::vector<Eigen::MatrixXd>& sequences);
 
 }  // namespace iceplan

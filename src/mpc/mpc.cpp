@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "iceplan/dynamics.hpp"
 #include "iceplan/errors.hpp"
@@ -16,6 +19,7 @@
 #include "mpc/reroute.hpp"
 #include "mpc/warm_start.hpp"
 #include "spelling.hpp"
+#include "text.hpp"
 
 namespace iceplan {
 namespace {
@@ -93,6 +97,107 @@ void drop_primal_dual(Solution& solution) {
   solution.upper_bound_multipliers.resize(0);
 }
 
+bool plan_lost(const Scenario& scenario, int uav, int step) {
+  if (scenario.team.empty()) return false;
+  const std::string& name = scenario.team[static_cast<std::size_t>(uav)].name;
+  for (const MpcSettings::UavFailures& failures : scenario.mpc->inject_uav_failures_at_steps) {
+    if (failures.uav == name &&
+        std::find(failures.steps.begin(), failures.steps.end(), step) != failures.steps.end()) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The team's outcome of a step from its UAVs': none when every UAV flew the step's plan, else
+// the worst fallback; the first UAV's plan.
+void summarize_team_step(MpcStep& step) {
+  step.fallback = Fallback::kNone;
+  for (const MpcUavStep& uav : step.uavs) {
+    if (uav.fallback == Fallback::kStraightLevel) step.fallback = Fallback::kStraightLevel;
+    if (uav.fallback == Fallback::kPreviousPlan && step.fallback == Fallback::kNone) {
+      step.fallback = Fallback::kPreviousPlan;
+    }
+  }
+  step.flown_plan = step.uavs.front().flown_plan;
+}
+
+// What every UAV flies at a step: the newest plan (`newest`, -1 when the step made none) where
+// it reached the UAV, else the plan the UAV holds (fall_back). Updates `held` and `sequences`,
+// and for a team the step's per-UAV record.
+class Dispatcher {
+ public:
+  explicit Dispatcher(const Scenario& scenario) : scenario_(scenario) {
+    const int n = scenario.num_uavs();
+    held_.assign(static_cast<std::size_t>(n), -1);
+    sequences_.assign(static_cast<std::size_t>(n),
+                      Eigen::MatrixXd::Zero(scenario.horizon.segments + 1, input::kCount));
+  }
+
+  const std::vector<Eigen::MatrixXd>& sequences() const { return sequences_; }
+
+  void dispatch(const std::vector<MpcPlan>& plans, int newest, const Scenario& next, double t_s,
+                MpcStep& step) {
+    const double T = scenario_.horizon.segment_length_s;
+    const int n = scenario_.num_uavs();
+    const std::vector<int> held_before = held_;
+    std::vector<MpcUavStep> flew(static_cast<std::size_t>(n));
+    std::vector<bool> delivered(static_cast<std::size_t>(n), false);
+    bool any_lost = false;
+    for (int uav = 0; uav < n; ++uav) {
+      const auto u = static_cast<std::size_t>(uav);
+      const bool lost = newest >= 0 && plan_lost(scenario_, uav, step.step);
+      any_lost = any_lost || lost;
+      if (newest >= 0 && !lost) {
+        sequences_[u] = planned_inputs(plans[static_cast<std::size_t>(newest)].solution, uav);
+        flew[u].flown_plan = newest;
+        delivered[u] = true;
+        continue;
+      }
+      if (lost) step.event += "; " + name(uav) + " missed the plan (injected)";
+      flew[u] = fall_back(plans, held_[u], t_s, T, uav, sequences_[u], step.event, name(uav));
+      flew[u].plan_lost = lost;
+    }
+    if (any_lost && !keeps_separation(next, sequences_)) {
+      // The new plan beside an old one: not planned together. The previous plans were.
+      std::vector<std::string> kept;
+      std::string event;
+      for (int uav = 0; uav < n; ++uav) {
+        const auto u = static_cast<std::size_t>(uav);
+        if (!delivered[u]) continue;
+        flew[u] = fall_back(plans, held_before[u], t_s, T, uav, sequences_[u], event, name(uav));
+        delivered[u] = false;
+        kept.push_back(name(uav));
+      }
+      step.event +=
+          "; the new plan beside a previous one would break the separation: " + join(kept, ", ") +
+          " kept the previous plan" + event;
+    }
+    for (int uav = 0; uav < n; ++uav) {
+      const auto u = static_cast<std::size_t>(uav);
+      held_[u] = delivered[u] ? newest : flew[u].flown_plan;
+    }
+    if (scenario_.team.empty()) {
+      step.fallback = flew.front().fallback;
+      step.flown_plan = flew.front().flown_plan;
+    } else {
+      step.uavs = std::move(flew);
+      summarize_team_step(step);
+    }
+    // A step that solved has no event of its own before a lost plan's.
+    if (step.event.rfind("; ", 0) == 0) step.event.erase(0, 2);
+  }
+
+ private:
+  std::string name(int uav) const {
+    return scenario_.team.empty() ? "" : scenario_.team[static_cast<std::size_t>(uav)].name;
+  }
+
+  const Scenario& scenario_;
+  std::vector<int> held_;  // per UAV, the plan it flies (index into MpcResult::plans); -1: none
+  std::vector<Eigen::MatrixXd> sequences_;  // per UAV, the inputs flown this step
+};
+
 }  // namespace
 
 MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
@@ -112,12 +217,13 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
   Beliefs beliefs(scenario);
   RerouteTrigger reroute(scenario);
   Plant plant(scenario, periods);
+  Dispatcher dispatcher(scenario);
   MpcResult result;
   result.log.reserve(static_cast<std::size_t>(periods.count));
   result.plans.reserve(static_cast<std::size_t>(periods.count));
-  Eigen::MatrixXd sequence = Eigen::MatrixXd::Zero(S + 1, 2);  // the inputs flown this step
-  int last_good = -1;                                          // index into result.plans
+  int last_good = -1;  // index into result.plans
 
+  std::vector<Trajectory> open_loop;
   for (int k = 0; k < periods.count; ++k) {
     const double t = periods.start_s(k);
     MpcStep step;
@@ -144,26 +250,56 @@ MpcResult run_mpc(const Scenario& scenario, const MpcOptions& options) {
       if (last_good >= 0) drop_primal_dual(result.plans[last_good].solution);
       result.plans.push_back({k, t, std::move(solution)});
       last_good = static_cast<int>(result.plans.size()) - 1;
-      sequence = result.plans[last_good].solution.inputs;
-      step.flown_plan = last_good;
-    } else {
-      fall_back(result.plans, last_good, elapsed_nodes, sequence, step);
     }
+    dispatcher.dispatch(result.plans, step.solved ? last_good : -1, next, t, step);
 
     if (options.compare_cold && step.warm_start && step.attempts > 0) {
       solver.solve_cold_twin(next, step);
     }
     if (k == 0) {
       // The first plan flown open loop through the true world, over its whole horizon.
-      result.open_loop = plant.fly_open_loop(sequence, t, S * T);
+      open_loop = plant.fly_open_loop(dispatcher.sequences(), t, S * T);
     }
-    plant.fly(sequence, t, periods.length_s(k), k == periods.count - 1);
+    plant.fly(dispatcher.sequences(), t, periods.length_s(k), k == periods.count - 1);
     result.log.push_back(step);
     if (options.on_step) options.on_step(result.log.back());
   }
-  result.flown = plant.take_flown();
+  std::vector<Trajectory> flown = plant.take_flown();
+  result.flown = flown.front();
+  result.open_loop = open_loop.front();
   result.summary = summarize(scenario, result);
+  if (!scenario.team.empty()) {
+    for (std::size_t uav = 0; uav < flown.size(); ++uav) {
+      result.team.push_back({std::move(flown[uav]), std::move(open_loop[uav])});
+    }
+    std::vector<Trajectory> flights;
+    for (const MpcResult::UavFlight& uav : result.team) flights.push_back(uav.flown);
+    result.team_report = score_team_flights(scenario, flights, true_model(scenario).targets,
+                                            result.summary.overflight_radius_m);
+  }
   return result;
+}
+
+MpcResult uav_result(const Scenario& scenario, const MpcResult& result, int uav) {
+  if (scenario.team.empty()) {
+    if (uav != 0) throw std::invalid_argument("uav_result: a one-UAV flight has UAV 0 only");
+    return result;
+  }
+  const auto u = static_cast<std::size_t>(uav);
+  MpcResult alone;
+  alone.flown = result.team.at(u).flown;
+  alone.open_loop = result.team.at(u).open_loop;
+  for (const MpcPlan& plan : result.plans) {
+    alone.plans.push_back({plan.step, plan.start_time_s, uav_solution(plan.solution, uav)});
+  }
+  alone.log = result.log;
+  for (MpcStep& step : alone.log) {
+    step.fallback = step.uavs.at(u).fallback;
+    step.flown_plan = step.uavs.at(u).flown_plan;
+    step.uavs.clear();
+  }
+  alone.summary = summarize(uav_scenario(scenario, uav), alone);
+  return alone;
 }
 
 }  // namespace iceplan

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "iceplan/team.hpp"
+#include "iceplan/writers.hpp"
 #include "output/csv.hpp"
 #include "output/csv_schema.hpp"
 #include "output/summary_json.hpp"
@@ -136,7 +138,65 @@ SummaryFile mpc_summary(const Scenario& scenario, const MpcResult& result) {
   return s;
 }
 
+std::string team_mpc_summary_text(const Scenario& scenario, const MpcResult& result,
+                                  const std::vector<MpcResult>& views) {
+  namespace k = team_key;
+  const MpcSummary& m = result.summary;
+  double solve_s = 0.0;
+  for (const MpcStep& step : result.log) solve_s += 1e-3 * step.solve_wall_ms;
+  nlohmann::json j;
+  j[k::kScenario] = scenario.name;
+  j[k::kCommand] = kSummaryCommandMpc;
+  j[k::kStatus] = "Flight_Completed";
+  j[k::kSolved] = m.failed_steps == 0;
+  j[k::kSteps] = m.steps;
+  j[k::kFailures] = m.failed_steps;
+  j[k::kIterations] = m.total_iterations;
+  j[k::kWallTime_s] = solve_s;
+  j[k::kSeparation_m] = scenario.separation_m;
+  nlohmann::json injected = nlohmann::json::object();
+  for (const MpcSettings::UavFailures& f : scenario.mpc->inject_uav_failures_at_steps) {
+    injected[f.uav] = f.steps;
+  }
+  j[k::kInjectUavFailuresAtSteps] = std::move(injected);
+  nlohmann::json uavs = nlohmann::json::array();
+  for (std::size_t uav = 0; uav < views.size(); ++uav) {
+    const MpcSummary& own = views[uav].summary;
+    const FieldCounts counts = field_counts(own.targets);
+    int lost = 0;
+    for (const MpcStep& step : result.log) lost += step.uavs.at(uav).plan_lost ? 1 : 0;
+    nlohmann::json entry;
+    entry[k::kName] = scenario.team[uav].name;
+    entry[k::kDirectory] = scenario.team[uav].name;
+    entry[k::kObserved] = counts.observed;
+    entry[k::kOverflown] = counts.overflown;
+    entry[k::kPathLength_m] = own.path_length_m;
+    entry[k::kFallbacksPreviousPlan] = own.fallbacks_previous_plan;
+    entry[k::kFallbacksStraightLevel] = own.fallbacks_straight_level;
+    entry[k::kPlansLost] = lost;
+    uavs.push_back(std::move(entry));
+  }
+  j[k::kUavs] = std::move(uavs);
+  put_team_yardstick(j, scenario, *result.team_report);
+  return j.dump(2) + "\n";
+}
+
 }  // namespace
+
+void write_team_mpc_outputs(const std::string& directory, const Scenario& scenario,
+                            const MpcResult& result) {
+  if (scenario.team.empty() || !result.team_report) {
+    throw std::invalid_argument("write_team_mpc_outputs: expected a team's flight");
+  }
+  const OutputDirectory team(directory);
+  std::vector<MpcResult> views;
+  for (int uav = 0; uav < scenario.num_uavs(); ++uav) {
+    views.push_back(uav_result(scenario, result, uav));
+    OutputDirectory(directory + "/" + scenario.team[static_cast<std::size_t>(uav)].name)
+        .write_files(mpc_output_files(uav_scenario(scenario, uav), views.back()));
+  }
+  team.write_files({{kTeamSummaryFileName, team_mpc_summary_text(scenario, result, views)}});
+}
 
 std::vector<std::pair<std::string, std::string>> mpc_output_files(const Scenario& scenario,
                                                                   const MpcResult& result) {

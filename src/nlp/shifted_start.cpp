@@ -6,6 +6,7 @@
 
 #include "iceplan/dynamics.hpp"
 #include "iceplan/simulate.hpp"
+#include "iceplan/team.hpp"
 
 namespace iceplan {
 namespace {
@@ -20,14 +21,51 @@ double clamp_inside(double v, double lower, double upper, double margin) {
   return std::clamp(v, lo, hi);
 }
 
-// The states of nodes first_node + 1 .. S of z: a flight's, started at node first_node, at its
-// node times.
-void set_flown_states(const Layout& layout, const Trajectory& flight, int first_node,
-                      Eigen::VectorXd& z) {
-  for (int r = 1; first_node + r < layout.num_nodes(); ++r) {
-    z.segment(layout.state(first_node + r, 0), layout.num_states()) =
-        flight.states.row(r * kSimulationSubsteps).transpose();
+// UAV `uav`'s model state at node j of z: its N, E, V, psi and the team's U.
+Eigen::VectorXd node_state(const Layout& layout, const Eigen::VectorXd& z, int node, int uav) {
+  Eigen::VectorXd x(layout.num_states());
+  for (int i = 0; i < layout.num_states(); ++i) {
+    x[i] = z[i < Layout::kNumUavStates ? layout.uav_state(node, uav, i) : layout.state(node, i)];
   }
+  return x;
+}
+
+// Every UAV flown from its model state starts[u] with inputs[u] (segments of T, node 0 at
+// start_time_s): one UAV by the one rollout, a team as fly_team flies it.
+std::vector<Trajectory> fly_from(const ContinuousModel& model,
+                                 const std::vector<Eigen::VectorXd>& starts,
+                                 const std::vector<Eigen::MatrixXd>& inputs, double T,
+                                 double start_time_s) {
+  if (starts.size() == 1) {
+    return {simulate_inputs(model, starts.front(), inputs.front(), T, kSimulationSubsteps,
+                            start_time_s)};
+  }
+  const Eigen::VectorXd uncertainty = starts.front().tail(starts.front().size() - state::kNumUav);
+  const Mesh mesh = Mesh::uniform(static_cast<int>(inputs.front().rows()) - 1, T);
+  return fly_team_from(model, starts, uncertainty, inputs, mesh, kSimulationSubsteps, start_time_s);
+}
+
+// The states of nodes first_node + 1 .. S of z: each UAV's flight, started at node first_node,
+// at its node times.
+void set_flown_states(const Layout& layout, const std::vector<Trajectory>& flights, int first_node,
+                      Eigen::VectorXd& z) {
+  for (int uav = 0; uav < layout.num_uavs(); ++uav) {
+    const Trajectory& flight = flights[static_cast<std::size_t>(uav)];
+    for (int r = 1; first_node + r < layout.num_nodes(); ++r) {
+      layout.set_node_states(first_node + r, flight.states.row(r * kSimulationSubsteps).transpose(),
+                             z, uav);
+    }
+  }
+}
+
+// UAV `uav`'s measured model state in `next`: its start and every target's U.
+Eigen::VectorXd measured_state(const Scenario& next, int num_targets, int uav) {
+  Eigen::VectorXd x = start_state(next, num_targets);
+  if (!next.team.empty()) {
+    const UavState& s = next.team[static_cast<std::size_t>(uav)].start;
+    x.head(state::kNumUav) << s.north_m, s.east_m, s.speed_mps, s.heading_rad;
+  }
+  return x;
 }
 
 }  // namespace
@@ -37,7 +75,8 @@ WarmStart shift_plan(const CollocationNlp& nlp, const Solution& previous, int el
   const Layout& layout = nlp.layout();
   const int S = layout.num_segments();
   const int e = elapsed_nodes;
-  if (next.horizon.segments != S || next.num_modelled_targets() != layout.num_modelled_targets()) {
+  if (next.horizon.segments != S || next.num_modelled_targets() != layout.num_modelled_targets() ||
+      next.num_uavs() != layout.num_uavs()) {
     throw std::invalid_argument("shifted_start: scenario of another shape than the Planner's");
   }
   if (previous.num_segments != S || previous.z.size() != layout.num_variables() || e < 0 || e > S) {
@@ -46,8 +85,9 @@ WarmStart shift_plan(const CollocationNlp& nlp, const Solution& previous, int el
   if (!layout.full()) {  // online plans model every target on every node
     throw std::invalid_argument("shifted_start: a windowed NLP cannot be shifted");
   }
-  const int n = layout.num_states();
+  const int uavs = layout.num_uavs();
   const int node_size = layout.node_size();
+  const int segment_rows = layout.segment_rows(0);  // every segment's, in a full layout
   // Node `from`'s block of one z-shaped vector into node `to`'s of another; likewise a
   // segment's block of a g-shaped one.
   const auto copy_node = [&](const Eigen::VectorXd& source, int from, Eigen::VectorXd& target,
@@ -57,7 +97,8 @@ WarmStart shift_plan(const CollocationNlp& nlp, const Solution& previous, int el
   };
   const auto copy_segment = [&](const Eigen::VectorXd& source, int from, Eigen::VectorXd& target,
                                 int to) {
-    target.segment(layout.segment_begin(to), n) = source.segment(layout.segment_begin(from), n);
+    target.segment(layout.segment_begin(to), segment_rows) =
+        source.segment(layout.segment_begin(from), segment_rows);
   };
 
   WarmStart warm;
@@ -66,37 +107,43 @@ WarmStart shift_plan(const CollocationNlp& nlp, const Solution& previous, int el
 
   const ContinuousModel model = planner_model(next);
   const double T = next.horizon.segment_length_s;
-  const Eigen::VectorXd x0 = start_state(next, layout.num_modelled_targets());
-  for (int j = S - e + 1; j <= S; ++j) {
-    warm.z[layout.input(j, Layout::kAccel)] = 0.0;
-    warm.z[layout.input(j, Layout::kBank)] = 0.0;
+  std::vector<Eigen::VectorXd> measured;
+  for (int uav = 0; uav < uavs; ++uav) {
+    measured.push_back(measured_state(next, layout.num_modelled_targets(), uav));
+    for (int j = S - e + 1; j <= S; ++j) {
+      warm.z[layout.uav_input(j, uav, Layout::kAccel)] = 0.0;
+      warm.z[layout.uav_input(j, uav, Layout::kBank)] = 0.0;
+    }
   }
   // Node 0: the measured state, exactly (lower = upper there).
-  warm.z.segment(layout.state(0, 0), n) = x0;
+  for (int uav = 0; uav < uavs; ++uav) {
+    layout.set_node_states(0, measured[static_cast<std::size_t>(uav)], warm.z, uav);
+  }
 
   if (settings.primal == ShiftGuess::kRollout) {
-    Eigen::MatrixXd inputs(S + 1, Layout::kNumInputs);
-    for (int j = 0; j <= S; ++j) {
-      inputs(j, 0) = warm.z[layout.input(j, Layout::kAccel)];
-      inputs(j, 1) = warm.z[layout.input(j, Layout::kBank)];
-    }
-    set_flown_states(layout, simulate_inputs(model, x0, inputs, T), 0, warm.z);
+    std::vector<Eigen::MatrixXd> inputs;
+    for (int uav = 0; uav < uavs; ++uav) inputs.push_back(layout.inputs_of(warm.z, uav));
+    set_flown_states(layout, fly_from(model, measured, inputs, T, 0.0), 0, warm.z);
   } else {
     if (settings.primal == ShiftGuess::kTranslate) {
-      const double dn = x0[Layout::kNorth] - previous.z[layout.state(e, Layout::kNorth)];
-      const double de = x0[Layout::kEast] - previous.z[layout.state(e, Layout::kEast)];
-      for (int j = 1; j <= S - e; ++j) {
-        warm.z[layout.state(j, Layout::kNorth)] += dn;
-        warm.z[layout.state(j, Layout::kEast)] += de;
+      for (int uav = 0; uav < uavs; ++uav) {
+        const Eigen::VectorXd& x0 = measured[static_cast<std::size_t>(uav)];
+        const double dn = x0[Layout::kNorth] - previous.z[layout.uav_state(e, uav, Layout::kNorth)];
+        const double de = x0[Layout::kEast] - previous.z[layout.uav_state(e, uav, Layout::kEast)];
+        for (int j = 1; j <= S - e; ++j) {
+          warm.z[layout.uav_state(j, uav, Layout::kNorth)] += dn;
+          warm.z[layout.uav_state(j, uav, Layout::kEast)] += de;
+        }
       }
     }
     // Tail: straight flight from the last shifted node (the new plan's time 0 is now, so node
     // j is at t = j T).
-    const Eigen::MatrixXd level = Eigen::MatrixXd::Zero(e + 1, Layout::kNumInputs);
-    set_flown_states(layout,
-                     simulate_inputs(model, warm.z.segment(layout.state(S - e, 0), n), level, T,
-                                     kSimulationSubsteps, (S - e) * T),
-                     S - e, warm.z);
+    std::vector<Eigen::VectorXd> last_shifted;
+    const std::vector<Eigen::MatrixXd> level(static_cast<std::size_t>(uavs),
+                                             Eigen::MatrixXd::Zero(e + 1, Layout::kNumInputs));
+    for (int uav = 0; uav < uavs; ++uav)
+      last_shifted.push_back(node_state(layout, warm.z, S - e, uav));
+    set_flown_states(layout, fly_from(model, last_shifted, level, T, (S - e) * T), S - e, warm.z);
   }
 
   Eigen::VectorXd lower, upper;
@@ -110,7 +157,7 @@ WarmStart shift_plan(const CollocationNlp& nlp, const Solution& previous, int el
       previous.upper_bound_multipliers.size() != layout.num_variables()) {
     return warm;
   }
-  warm.constraint_multipliers.resize(layout.num_constraints());
+  warm.constraint_multipliers = Eigen::VectorXd::Zero(layout.num_constraints());
   warm.lower_bound_multipliers.resize(layout.num_variables());
   warm.upper_bound_multipliers.resize(layout.num_variables());
   for (int s = 0; s < S; ++s) {
@@ -120,18 +167,31 @@ WarmStart shift_plan(const CollocationNlp& nlp, const Solution& previous, int el
   // Path rows move with their node or segment, as the defects do.
   const Eigen::VectorXd& before = previous.constraint_multipliers;
   Eigen::VectorXd& after = warm.constraint_multipliers;
-  for (int z = 0; z < layout.num_zones(); ++z) {
-    for (int j = 1; j <= S; ++j) {
-      after[layout.zone_node_row(j, z)] = before[layout.zone_node_row(std::min(j + e, S), z)];
+  for (int uav = 0; uav < uavs; ++uav) {
+    for (int z = 0; z < layout.num_zones(); ++z) {
+      for (int j = 1; j <= S; ++j) {
+        after[layout.zone_node_row(j, z, uav)] =
+            before[layout.zone_node_row(std::min(j + e, S), z, uav)];
+      }
+      for (int s = 0; s < S; ++s) {
+        after[layout.zone_midpoint_row(s, z, uav)] =
+            before[layout.zone_midpoint_row(std::min(s + e, S - 1), z, uav)];
+      }
     }
-    for (int s = 0; s < S; ++s) {
-      after[layout.zone_midpoint_row(s, z)] =
-          before[layout.zone_midpoint_row(std::min(s + e, S - 1), z)];
+    if (layout.has_recovery()) {
+      for (int j = 1; j <= S; ++j) {
+        after[layout.recovery_row(j, uav)] = before[layout.recovery_row(std::min(j + e, S), uav)];
+      }
     }
   }
-  if (layout.has_recovery()) {
+  for (int pair = 0; pair < layout.num_uav_pairs(); ++pair) {
     for (int j = 1; j <= S; ++j) {
-      after[layout.recovery_row(j)] = before[layout.recovery_row(std::min(j + e, S))];
+      after[layout.separation_node_row(j, pair)] =
+          before[layout.separation_node_row(std::min(j + e, S), pair)];
+    }
+    for (int s = 0; s < S; ++s) {
+      after[layout.separation_midpoint_row(s, pair)] =
+          before[layout.separation_midpoint_row(std::min(s + e, S - 1), pair)];
     }
   }
   for (int j = 0; j <= S; ++j) {

@@ -637,11 +637,6 @@ SummaryRead read_team_run_summary(const std::string& directory) {
 std::string team_summary_text(const Scenario& scenario, const Solution& solution,
                               const TeamReport& report) {
   namespace k = team_key;
-  const auto names_of = [&](const std::vector<int>& uavs) {
-    json names = json::array();
-    for (const int uav : uavs) names.push_back(scenario.team[static_cast<std::size_t>(uav)].name);
-    return names;
-  };
   json j;
   j[k::kScenario] = scenario.name;
   j[k::kStatus] = solution.summary.status;
@@ -665,6 +660,17 @@ std::string team_summary_text(const Scenario& scenario, const Solution& solution
     uavs.push_back(std::move(entry));
   }
   j[k::kUavs] = std::move(uavs);
+  put_team_yardstick(j, scenario, report);
+  return j.dump(2) + "\n";
+}
+
+void put_team_yardstick(nlohmann::json& j, const Scenario& scenario, const TeamReport& report) {
+  namespace k = team_key;
+  const auto names_of = [&](const std::vector<int>& uavs) {
+    json names = json::array();
+    for (const int uav : uavs) names.push_back(scenario.team[static_cast<std::size_t>(uav)].name);
+    return names;
+  };
   json team;
   team[k::kObserved] = report.observed;
   team[k::kOverflown] = report.overflown;
@@ -692,7 +698,6 @@ std::string team_summary_text(const Scenario& scenario, const Solution& solution
     targets.push_back(std::move(entry));
   }
   j[k::kTargets] = std::move(targets);
-  return j.dump(2) + "\n";
 }
 
 // ---- Reading it back -------------------------------------------------------------------------

@@ -370,9 +370,20 @@ inline constexpr const char* kObservedBy = "observed_by";                   // U
 inline constexpr const char* kOverflownBy = "overflown_by";                 // UAV names
 inline constexpr const char* kFlownMinDistance_m = "flown_min_distance_m";  // by UAV name
 inline constexpr const char* kUncertaintyFinal = "uncertainty_final";
+// iceplan mpc's (status Flight_Completed; solved: every step had its own plan): at the top,
+inline constexpr const char* kCommand = "command";  // "mpc"; absent for iceplan solve's
+inline constexpr const char* kSteps = "steps";
+inline constexpr const char* kFailures = "failures";  // steps whose solve gave no plan
+inline constexpr const char* kInjectUavFailuresAtSteps = "inject_uav_failures_at_steps";
+// and in each uavs entry, beside its observed, overflown and path_length_m:
+inline constexpr const char* kFallbacksPreviousPlan = "fallbacks_previous_plan";
+inline constexpr const char* kFallbacksStraightLevel = "fallbacks_straight_level";
+inline constexpr const char* kPlansLost = "plans_lost";
 }  // namespace team_key
 std::string team_summary_text(const Scenario& scenario, const Solution& solution,
                               const TeamReport& report);
+// Its team object and targets list (iceplan mpc's team_summary.json has the same).
+void put_team_yardstick(nlohmann::json& j, const Scenario& scenario, const TeamReport& report);
 
 // `text`, a summary.json read from `path` (named in errors), as read_summary reads it: what
 // summary_text wrote reads back to a record that summary_text writes to the same text.

@@ -133,10 +133,10 @@ constexpr std::array<std::string_view, 2> kWindKeys = {"north_mps", "east_mps"};
 constexpr std::array<std::string_view, 2> kPlannerKeys = {"targets", "wind"};
 constexpr std::array<std::string_view, 5> kGeoKeys = {
     "origin_lat_deg", "origin_lon_deg", "origin_alt_m", "altitude_m", "uav_altitudes_m"};
-constexpr std::array<std::string_view, 8> kMpcKeys = {
-    "duration_s", "replan_every_s", "target_update_every_s",
-    "warm_start", "max_cpu_time_s", "inject_failures_at_steps",
-    "reports",    "reroute"};
+constexpr std::array<std::string_view, 9> kMpcKeys = {
+    "duration_s",     "replan_every_s",           "target_update_every_s",        "warm_start",
+    "max_cpu_time_s", "inject_failures_at_steps", "inject_uav_failures_at_steps", "reports",
+    "reroute"};
 constexpr std::array<std::string_view, 2> kReportKeys = {"target", "at_s"};
 
 constexpr auto kZoneKeys = concat(
@@ -588,6 +588,17 @@ MpcSettings read_mpc(const Value& value) {
   mpc.max_cpu_time_s = map["max_cpu_time_s"].number_or(mpc.max_cpu_time_s);
   for (const Value& step : map["inject_failures_at_steps"].list("a list of solve indices >= 0")) {
     mpc.inject_failures_at_steps.push_back(step.integer(kAnyNumber));
+  }
+  const Value per_uav = map["inject_uav_failures_at_steps"];
+  if (per_uav.present()) {
+    const Map by_name = per_uav.free_map("a map of the names of uavs: to lists of solve indices");
+    for (const auto& [name, steps] : by_name.entries()) {
+      MpcSettings::UavFailures failures{name, {}};
+      for (const Value& step : steps.list("a list of solve indices >= 0")) {
+        failures.steps.push_back(step.integer(kAnyNumber));
+      }
+      mpc.inject_uav_failures_at_steps.push_back(std::move(failures));
+    }
   }
   for (const Value& entry : map["reports"].list("a list of {target, at_s}")) {
     const Map report = entry.required_map(kReportKeys);

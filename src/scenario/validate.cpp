@@ -331,6 +331,32 @@ void check_mpc(const Checker& check, const Horizon& horizon, const MpcSettings& 
   }
 }
 
+// mpc.inject_uav_failures_at_steps names UAVs of the team and steps of the flight.
+void check_uav_failures(const Checker& check, const Scenario& scenario) {
+  const MpcSettings& mpc = *scenario.mpc;
+  if (mpc.inject_uav_failures_at_steps.empty()) return;
+  if (scenario.team.empty()) {
+    check.fail("mpc.inject_uav_failures_at_steps",
+               "needs uavs: (a UAV of a team that misses a plan; with uav: use "
+               "mpc.inject_failures_at_steps)");
+  }
+  std::vector<std::string> names;
+  for (const TeamUav& uav : scenario.team) names.push_back(uav.name);
+  const int count = replan_schedule(scenario.horizon, mpc).count;
+  for (const MpcSettings::UavFailures& failures : mpc.inject_uav_failures_at_steps) {
+    const std::string key = "mpc.inject_uav_failures_at_steps." + failures.uav;
+    if (std::find(names.begin(), names.end(), failures.uav) == names.end()) {
+      check.fail(key, "expected the name of a UAV of uavs: (" + join(names, ", ") + ")");
+    }
+    for (std::size_t i = 0; i < failures.steps.size(); ++i) {
+      const int step = failures.steps[i];
+      if (step >= 0 && step < count) continue;
+      check.fail_got(index_key(key, i), step,
+                     "expected a step of this flight, 0 to " + std::to_string(count - 1));
+    }
+  }
+}
+
 void check_vessel(const Checker& check, const Vessel& vessel) {
   check.position("vessel", vessel.north_m, vessel.east_m);
   check.number("vessel.speed_mps", vessel.speed_mps, kVesselSpeed_mps);
@@ -419,10 +445,8 @@ void validate(const Scenario& scenario, const SiteOf& site_of) {
   check.number("wind.north_mps", scenario.wind.north_mps, kWind_mps);
   check.number("wind.east_mps", scenario.wind.east_mps, kWind_mps);
   if (scenario.mpc) {
-    if (!scenario.team.empty()) {
-      check.fail("mpc", "iceplan mpc flies one UAV; uavs: is planned offline (iceplan solve)");
-    }
     check_mpc(check, scenario.horizon, *scenario.mpc);
+    check_uav_failures(check, scenario);
     check_reports(check, scenario, *scenario.mpc);
   }
   if (scenario.vessel) check_vessel(check, *scenario.vessel);

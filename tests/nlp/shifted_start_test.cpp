@@ -11,6 +11,8 @@
 #include "iceplan/dynamics.hpp"
 #include "iceplan/simulate.hpp"
 #include "iceplan/solve.hpp"
+#include "iceplan/team.hpp"
+
 #include "nlp/collocation_nlp.hpp"
 #include "nlp/layout.hpp"
 #include "support/test_scenarios.hpp"
@@ -346,6 +348,70 @@ TEST_F(ShiftedWarmStart, RolloutHasNearZeroDefectsEverywhere) {
                   1e-5 * std::max(1.0, std::abs(flown.states(j * kSimulationSubsteps, i))))
           << "node " << j << " state " << i;
     }
+  }
+}
+
+// A team's hot start: every UAV at its measured state at node 0, its own later nodes and inputs
+// shifted, and the rollout the team's flight (fly_team) of the guess's inputs, so that every
+// defect, the shared uncertainty's included, is near zero.
+TEST(ShiftedTeamStart, EveryUavStartsWhereItIsAndTheRolloutIsTheTeamsFlight) {
+  const Scenario previous_team = testing::with_team(previous_scenario(), 2, 20.0);
+  const Solution plan = solve(previous_team, quiet());
+  ASSERT_TRUE(plan.summary.solved) << plan.summary.status;
+  ASSERT_EQ(plan.team.size(), 2u);
+  Scenario next = previous_team;
+  for (std::size_t uav = 0; uav < 2; ++uav) {
+    const Eigen::MatrixXd& x = plan.team[uav].states;
+    next.team[uav].start = {x(kElapsed, 0) + (uav == 0 ? 2.0 : -1.0), x(kElapsed, 1) - 1.0,
+                            x(kElapsed, 2), x(kElapsed, 3) + 0.02};
+  }
+  next.start = next.team[0].start;
+  for (int t = 0; t < 2; ++t) {
+    next.targets[t].uncertainty.initial = 1.02 * plan.states(kElapsed, 4 + t);
+  }
+  const Planner planner(next, quiet());
+  const Layout& layout = planner.layout();
+  const WarmStart copy = planner.shifted_start(plan, kElapsed, next);
+  const WarmStart rollout =
+      planner.shifted_start(plan, kElapsed, next, with_primal(ShiftGuess::kRollout));
+  for (int uav = 0; uav < 2; ++uav) {
+    const UavState& at = next.team[static_cast<std::size_t>(uav)].start;
+    for (const WarmStart* warm : {&copy, &rollout}) {
+      EXPECT_EQ(warm->z[layout.uav_state(0, uav, Layout::kNorth)], at.north_m);
+      EXPECT_EQ(warm->z[layout.uav_state(0, uav, Layout::kHeading)], at.heading_rad);
+    }
+    // kCopy: node j is the previous plan's node j + e, inputs included.
+    const Eigen::MatrixXd& x = plan.team[static_cast<std::size_t>(uav)].states;
+    const Eigen::MatrixXd& u = plan.team[static_cast<std::size_t>(uav)].inputs;
+    for (int j = 1; j + kElapsed <= kSegments; ++j) {
+      EXPECT_NEAR(copy.z[layout.uav_state(j, uav, Layout::kEast)], x(j + kElapsed, 1), 1e-6);
+      EXPECT_NEAR(copy.z[layout.uav_input(j, uav, Layout::kBank)], u(j + kElapsed, 1), 1e-6);
+    }
+    EXPECT_EQ(copy.z[layout.uav_input(kSegments, uav, Layout::kBank)], 0.0);  // the tail's
+  }
+  const CollocationNlp nlp(next);
+  Eigen::VectorXd g(layout.num_constraints());
+  ASSERT_TRUE(nlp.constraints(rollout.z.data(), g.data()));
+  for (int s = 0; s < kSegments; ++s) {
+    for (int uav = 0; uav < 2; ++uav) {
+      for (int i = 0; i < Layout::kNumUavStates; ++i) {
+                // Hermite-Simpson against RK4 on a 1 s segment: centimetres, as for one UAV.
+        EXPECT_LT(std::abs(g[layout.uav_rows(s, uav) + i]), 0.1)
+            << "segment " << s << " UAV " << uav << " row " << i;
+      }
+    }
+    for (int t = 0; t < 2; ++t) {
+      const double level = std::max(std::abs(rollout.z[layout.uncertainty(s, t)]),
+                                    std::abs(rollout.z[layout.uncertainty(s + 1, t)]));
+      EXPECT_LT(std::abs(g[layout.target_row(s, t)]), 0.1 * std::max(1.0, level))
+          << "segment " << s << " target " << t;
+    }
+  }
+  // The separation and zone multipliers move with their nodes as the defects' do.
+  ASSERT_EQ(copy.constraint_multipliers.size(), layout.num_constraints());
+  for (int j = 1; j + kElapsed <= kSegments; ++j) {
+    EXPECT_EQ(copy.constraint_multipliers[layout.separation_node_row(j, 0)],
+              plan.constraint_multipliers[layout.separation_node_row(j + kElapsed, 0)]);
   }
 }
 

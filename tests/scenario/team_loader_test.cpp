@@ -515,14 +515,40 @@ TEST_P(TeamRefusesDistanceObjective, AtObjectiveKind) {
 INSTANTIATE_TEST_SUITE_P(Kinds, TeamRefusesDistanceObjective,
                          ::testing::Values("quadratic", "norm", "exponential"));
 
-TEST(TeamLoader, MpcIsRefused) {
-  const auto error = text_error(std::string(kTwo) + "mpc: {duration_s: 10.0}\n");
-  ASSERT_TRUE(error);
-  EXPECT_EQ(error->key(), "mpc");
-  EXPECT_EQ(error->line(), 15);
-  EXPECT_EQ(message_of(error),
-            "inline.yaml:15:6: mpc: iceplan mpc flies one UAV; uavs: is planned offline "
-            "(iceplan solve)");
+TEST(TeamLoader, MpcFliesTheTeamAndNamesTheUavsThatMissAPlan) {
+  const Scenario team = load_scenario_text(
+      std::string(kTwo) +
+          "mpc: {duration_s: 10.0, inject_uav_failures_at_steps: {bravo: [1, 3]}}\n",
+      "team.yaml");
+  ASSERT_TRUE(team.mpc);
+  ASSERT_EQ(team.mpc->inject_uav_failures_at_steps.size(), 1u);
+  EXPECT_EQ(team.mpc->inject_uav_failures_at_steps[0].uav, "bravo");
+  EXPECT_EQ(team.mpc->inject_uav_failures_at_steps[0].steps, (std::vector<int>{1, 3}));
+}
+
+TEST(TeamLoader, UavFailuresNameAUavOfTheTeamAndStepsOfTheFlight) {
+  const auto unknown = text_error(std::string(kTwo) +
+                                  "mpc: {duration_s: 10.0, inject_uav_failures_at_steps: "
+                                  "{charlie: [1]}}\n");
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->key(), "mpc.inject_uav_failures_at_steps.charlie");
+  EXPECT_NE(message_of(unknown).find("expected the name of a UAV of uavs: (alpha, bravo)"),
+            std::string::npos)
+      << message_of(unknown);
+  // 10 s re-planned every 2 s: steps 0 to 4.
+  const auto late = text_error(std::string(kTwo) +
+                               "mpc: {duration_s: 10.0, inject_uav_failures_at_steps: "
+                               "{bravo: [2, 5]}}\n");
+  ASSERT_TRUE(late);
+  EXPECT_EQ(late->key(), "mpc.inject_uav_failures_at_steps.bravo[1]");
+  EXPECT_NE(message_of(late).find("expected a step of this flight, 0 to 4"), std::string::npos)
+      << message_of(late);
+  // One UAV has inject_failures_at_steps.
+  const auto alone = text_error(std::string(kOne) +
+                                "mpc: {duration_s: 10.0, inject_uav_failures_at_steps: "
+                                "{alpha: [1]}}\n");
+  ASSERT_TRUE(alone);
+  EXPECT_EQ(alone->key(), "mpc.inject_uav_failures_at_steps");
 }
 
 TEST(TeamLoader, MultiStartIsRefused) {
@@ -615,7 +641,7 @@ TEST(TeamValidate, SeparationWithoutATeam) {
   EXPECT_NE(message_of(error).find("separation_m needs uavs:"), std::string::npos);
 }
 
-TEST(TeamValidate, DistanceObjectiveMpcAndStarts) {
+TEST(TeamValidate, DistanceObjectiveAndStarts) {
   Scenario kind = built_team(2);
   kind.objective.kind = ObjectiveKind::kExponential;
   const auto objective = error_of([&] { validate(kind); });
@@ -624,9 +650,7 @@ TEST(TeamValidate, DistanceObjectiveMpcAndStarts) {
 
   Scenario mpc = built_team(2);
   mpc.mpc = MpcSettings{};
-  const auto online = error_of([&] { validate(mpc); });
-  ASSERT_TRUE(online);
-  EXPECT_EQ(online->key(), "mpc");
+    EXPECT_NO_THROW(validate(mpc));  // iceplan mpc flies the team
 
   Scenario starts = built_team(2);
   starts.solver.starts = 3;
