@@ -346,7 +346,8 @@ void check_uav_failures(const Checker& check, const Scenario& scenario) {
   for (const MpcSettings::UavFailures& failures : mpc.inject_uav_failures_at_steps) {
     const std::string key = "mpc.inject_uav_failures_at_steps." + failures.uav;
     if (std::find(names.begin(), names.end(), failures.uav) == names.end()) {
-      check.fail(key, "expected the name of a UAV of uavs: (" + join(names, ", ") + ")");
+      check.fail(key, "expected the name of a UAV of uavs: (" + join(names, ", ") + "), got " +
+                          quote(failures.uav));
     }
     for (std::size_t i = 0; i < failures.steps.size(); ++i) {
       const int step = failures.steps[i];
