@@ -12,7 +12,10 @@
         kinds (`uncertainty` only where uncertainty.csv exists), for `mpc` output (flown.csv)
         all the online kinds (`mpc_uncertainty` only for the uncertainty objective), for a
         team plan (team_summary.json, one file set per UAV in its directory) the team kinds
-        (`team_separation` only for two UAVs or more); each UAV's directory is a one-UAV plan.
+        (`team_separation` only for two UAVs or more), for a team's flight (team_summary.json
+        with "command": "mpc", or flown.csv in every UAV's directory) the team flight kinds
+        (`team_mpc_separation` only for two UAVs or more); each UAV's directory is a one-UAV
+        plan or flight.
 
 Kinds, drawn as the thesis draws them (section 4.2: paths as east vs north, every other
 quantity as a zero-order-hold "stair" plot against time, a circle at every node):
@@ -50,6 +53,19 @@ team_summary.json; docs/outputs.md):
                       uncertainty.csv holds it; the first one's is drawn)
     team_separation   distance between each pair of UAVs against time, flown and at the
                       planned nodes, with separation_m as a line
+
+Team flight kinds (output of `iceplan mpc` on a scenario with `uavs:`: team_summary.json with
+"command": "mpc", each UAV's online file set in its directory; docs/outputs.md):
+    team_mpc_paths        every UAV's flown path (flown.csv) in its own colour with its re-plan
+                          points, red rings where a step flew a fallback (mpc_log.csv's
+                          fallback; squares: the plan did not reach the UAV,
+                          inject_uav_failures_at_steps); the targets' true tracks (flown.csv),
+                          filled where the team observed them, named with the UAVs that did
+    team_mpc_separation   distance between each pair of UAVs along the flight (their flown.csv),
+                          separation_m as a line, the steps where a UAV flew a fallback marked
+    team_mpc_uncertainty  the team's information uncertainty of each target along the flight
+                          (flown.csv's U_<target>, the same in every UAV's file; the first one's),
+                          beside what the first team plan expected
 
 Exit status: 0 all requested figures written; 2 a bad or partial output directory, manifest,
 scenario file or argument (each problem is printed, naming the file and the missing column
@@ -116,10 +132,30 @@ class TeamTarget:
 
 TEAM_OBJECTS = (TeamSummary, TeamUav, Team, TeamTarget)
 
+
+# The keys a team's flight (`iceplan mpc` on a scenario with `uavs:`) adds to team_summary.json
+# and figures.py reads (docs/outputs.md "A team's flight"); each UAV's directory then holds a
+# one-UAV online file set (flown.csv, mpc_log.csv, ...).
+class TeamMpcSummary:
+    PATH = ""
+    COMMAND = "command"
+    INJECT_UAV_FAILURES_AT_STEPS = "inject_uav_failures_at_steps"
+
+
+class TeamMpcUav:
+    PATH = "uavs[]"
+    FALLBACKS_PREVIOUS_PLAN = "fallbacks_previous_plan"
+    FALLBACKS_STRAIGHT_LEVEL = "fallbacks_straight_level"
+    PLANS_LOST = "plans_lost"
+
+
+TEAM_MPC_OBJECTS = TEAM_OBJECTS + (TeamMpcSummary, TeamMpcUav)
+
 SOLVE_KINDS = ("path", "path_vs_sim", "inputs", "states", "uncertainty", "distance", "field")
 MPC_KINDS = ("mpc_path", "mpc_distance", "mpc_solve", "mpc_uncertainty")
 TEAM_KINDS = ("team_paths", "team_uncertainty", "team_separation")
-KINDS = SOLVE_KINDS + MPC_KINDS + TEAM_KINDS
+TEAM_MPC_KINDS = ("team_mpc_paths", "team_mpc_separation", "team_mpc_uncertainty")
+KINDS = SOLVE_KINDS + MPC_KINDS + TEAM_KINDS + TEAM_MPC_KINDS
 FORMATS = ("png", "pdf", "svg")
 DPI = 150
 OVERFLIGHT_RADIUS_M = 5.0
@@ -164,6 +200,10 @@ KIND_FILES = {
     "team_paths": [TEAM_FILE],
     "team_uncertainty": [TEAM_FILE],
     "team_separation": [TEAM_FILE],
+    # a team's flight's: team_summary.json, then each UAV's online files (TeamDir.validate)
+    "team_mpc_paths": [TEAM_FILE],
+    "team_mpc_separation": [TEAM_FILE],
+    "team_mpc_uncertainty": [TEAM_FILE],
 }
 TARGET_FIELDS = (Target.NAME, Target.NORTH_M, Target.EAST_M)
 ZONE_KINDS = ("keep_out", "keep_in")
@@ -188,6 +228,13 @@ TEAM_FIELDS = ((Team.OBSERVED, "number", False), (Team.OVERFLOWN, "number", Fals
                (Team.MIN_SEPARATION_T_S, "number|null", False),
                (Team.SEPARATION_VIOLATED, "bool", False))
 TEAM_TARGET_FIELDS = ((TeamTarget.NAME, "string", True), (TeamTarget.OBSERVED_BY, "strings", True))
+TEAM_MPC_UAV_FIELDS = ((TeamMpcUav.FALLBACKS_PREVIOUS_PLAN, "number", False),
+                       (TeamMpcUav.FALLBACKS_STRAIGHT_LEVEL, "number", False),
+                       (TeamMpcUav.PLANS_LOST, "number", False))
+# Each UAV's files of a team's flight, per team kind (the one-UAV kind whose files it reads)
+TEAM_MPC_MEMBER_FILES = {"team_mpc_paths": [SUMMARY_FILE, "flown.csv", "mpc_log.csv"],
+                         "team_mpc_separation": [SUMMARY_FILE, "flown.csv", "mpc_log.csv"],
+                         "team_mpc_uncertainty": [SUMMARY_FILE, "flown.csv"]}
 # Each UAV of a team in its own colour (not the targets' red nor the start's green).
 UAV_COLOURS = ("tab:blue", "tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:cyan")
 
@@ -355,6 +402,8 @@ _TYPE_CHECKS = {
     "bool": (lambda x: isinstance(x, bool), "not true or false"),
     "strings": (lambda x: isinstance(x, list) and all(isinstance(v, str) for v in x),
                 "not a list of strings"),
+    "numbers": (lambda x: isinstance(x, list) and all(_is_number(v) for v in x),
+                "not a list of numbers"),
 }
 
 
@@ -397,7 +446,8 @@ class TeamDir:
     first use; targets, zones, vessel and recovery are the first UAV's summary.json's with the
     team's observations (observed_by) and the team's worst zone clearance and recovery
     distance, so that the one-UAV drawing functions take a TeamDir where they take an
-    OutputDir."""
+    OutputDir. A team's flight (`iceplan mpc`: team_summary.json's command "mpc", or every
+    UAV's directory holding flown.csv) is one too, drawn with the TEAM_MPC_KINDS."""
 
     def __init__(self, path):
         self.path = path
@@ -432,8 +482,47 @@ class TeamDir:
         sep = data.get(TeamSummary.SEPARATION_M)
         if sep is not None and not _is_number(sep):
             raise InputError(f"{path}: {TeamSummary.SEPARATION_M}: not a number")
+        command = data.get(TeamMpcSummary.COMMAND)
+        if command is not None and not isinstance(command, str):
+            raise InputError(f"{path}: {TeamMpcSummary.COMMAND}: not a string")
+        if command == "mpc":  # a team's flight: its own keys, where given, well typed
+            for i, entry in enumerate(data[TeamSummary.UAVS]):
+                _check_object(path, entry, f"{TeamSummary.UAVS}[{i}]", TEAM_MPC_UAV_FIELDS)
+            key = TeamMpcSummary.INJECT_UAV_FAILURES_AT_STEPS
+            injected = data.get(key)
+            if injected is not None:
+                _check_object(path, injected, key,
+                              tuple((name, "numbers", False) for name in
+                                    (injected if isinstance(injected, dict) else {})))
         self._summary = data
         return data
+
+    def is_mpc(self):
+        """A team's flight (iceplan mpc): command "mpc", or flown.csv in every UAV's directory."""
+        return (self.summary().get(TeamMpcSummary.COMMAND) == "mpc"
+                or all(m.has("flown.csv") for _, m in self.members()))
+
+    def kinds(self):
+        """The team kinds of this directory: a team flight's, or a team plan's."""
+        return TEAM_MPC_KINDS if self.is_mpc() else TEAM_KINDS
+
+    def what(self):
+        return (f"a team's flight ({TEAM_FILE}, iceplan mpc)" if self.is_mpc()
+                else f"a team plan ({TEAM_FILE})")
+
+    def injected_steps(self, name):
+        """The steps whose plan was kept from UAV name (inject_uav_failures_at_steps), a set."""
+        injected = self.summary().get(TeamMpcSummary.INJECT_UAV_FAILURES_AT_STEPS) or {}
+        return {int(s) for s in injected.get(name, [])}
+
+    def fallback_steps(self, name, od):
+        """(mpc_log.csv rows where UAV name flew a fallback, a bool array over them: its plan was
+        lost, i.e. the team solved the step but the plan did not reach the UAV)."""
+        rows = _fallback_steps(od.csv("mpc_log.csv"))
+        lost = rows["step"].astype(int).isin(self.injected_steps(name)).to_numpy()
+        if "solved" in rows.columns:  # a step the team did not solve lost no plan
+            lost &= (rows["solved"] == 1).to_numpy()
+        return rows, lost
 
     def scenario_name(self):
         return str(self.summary().get(TeamSummary.SCENARIO) or self.label)
@@ -507,6 +596,12 @@ class TeamDir:
         return next((m for _, m in self.members() if m.has("uncertainty.csv")), None)
 
     def default_kinds(self):
+        if self.is_mpc():
+            kinds = list(TEAM_MPC_KINDS)
+            if len(self.members()) < 2:
+                kinds.remove("team_mpc_separation")
+                print(f"{self.path}: one UAV: team_mpc_separation plot skipped")
+            return kinds
         kinds = list(TEAM_KINDS)
         if self.uncertainty_dir() is None:
             kinds.remove("team_uncertainty")
@@ -519,13 +614,26 @@ class TeamDir:
     def validate(self, kinds):
         """Reads every file the kinds need, so a broken directory fails before any drawing."""
         self.summary()
+        own = self.kinds()
         for kind in kinds:
-            if kind not in TEAM_KINDS:
+            if kind in TEAM_KINDS + TEAM_MPC_KINDS and kind not in own:
+                other = "a team plan (iceplan solve)" if self.is_mpc() else "a team's flight (iceplan mpc)"
                 raise InputError(
-                    f"{self.path}: a team plan ({TEAM_FILE}): {kind} is drawn for one UAV, from "
+                    f"{self.path}: {self.what()}: {kind} is drawn for {other}; this team's "
+                    f"kinds are {', '.join(own)}")
+            if kind not in own:
+                raise InputError(
+                    f"{self.path}: {self.what()}: {kind} is drawn for one UAV, from "
                     f"its directory ({', '.join(m.path for _, m in self.members())}); the team's "
-                    f"kinds are {', '.join(TEAM_KINDS)}")
-            if kind in ("team_paths", "team_separation"):  # summary, waypoints, simulation
+                    f"kinds are {', '.join(own)}")
+            if kind in TEAM_MPC_MEMBER_FILES:  # each UAV's summary.json and online files
+                for _, member in self.members():
+                    for name in TEAM_MPC_MEMBER_FILES[kind]:
+                        if name == SUMMARY_FILE:
+                            member.summary()
+                        else:
+                            member.csv(name)
+            elif kind in ("team_paths", "team_separation"):  # summary, waypoints, simulation
                 for _, member in self.members():
                     member.validate(["path_vs_sim"])
             elif kind == "team_uncertainty":
@@ -582,17 +690,29 @@ def _title(fig, od, caption):
     fig.suptitle(f"{head}\nscenario: {od.scenario_name()}", fontsize=10)
 
 
-def _draw_targets(ax, od, t_end, observed_by=None):
+def _draw_targets(ax, od, t_end, observed_by=None, tracks=None):
     """Each target at t = 0 (x, named), a drifting one's track to t_end. With observed_by
     ({name: [UAV names]}, a team plan): a dot instead, filled where observed, the observers
-    under the name, and the sensor footprint 1/k."""
+    under the name, and the sensor footprint 1/k. With tracks ({name: (north, east)}, a
+    flight's true positions from flown.csv): those tracks, from their first sample, instead of
+    p0 + v t."""
     drift_labelled = False
     legend = set()
     for i, tg in enumerate(od.targets()):
         name = str(tg[Target.NAME])
-        n0, e0 = target_track(tg, 0.0)
-        drifting = ((tg.get(Target.DRIFT_NORTH_MPS) or 0.0) != 0.0
-                    or (tg.get(Target.DRIFT_EAST_MPS) or 0.0) != 0.0)
+        if tracks is not None:
+            tn, te = tracks[name]
+            n0, e0 = float(tn[0]), float(te[0])
+            if _is_drifting(tn, te):
+                ax.plot(te, tn, "-", color="tab:red", lw=1.2, alpha=0.8, zorder=3,
+                        label=None if drift_labelled else "target true track (+ at the end)")
+                ax.plot(te[-1], tn[-1], "+", color="tab:red", ms=11, mew=2.0, zorder=5)
+                drift_labelled = True
+            drifting = False
+        else:
+            n0, e0 = target_track(tg, 0.0)
+            drifting = ((tg.get(Target.DRIFT_NORTH_MPS) or 0.0) != 0.0
+                        or (tg.get(Target.DRIFT_EAST_MPS) or 0.0) != 0.0)
         if drifting:
             tt = np.linspace(0.0, t_end, 50)
             tn, te = target_track(tg, tt)
@@ -617,8 +737,24 @@ def _draw_targets(ax, od, t_end, observed_by=None):
                 (e0, n0), footprint, fill=False, ec="tab:red", lw=0.8, ls=":", zorder=2,
                 label=None if "footprint" in legend else "sensor footprint 1/k"))
             legend.add("footprint")
-        ax.annotate(f"{name}\n{', '.join(by) if by else 'not observed'}", (e0, n0), xytext=(7, 5),
-                    textcoords="offset points", color="tab:red", fontsize=8, zorder=6)
+        place = {"xytext": (7, 5)}
+        if tracks is not None:  # on the side away from the track
+            place = _away_from(*tracks[name])
+        ax.annotate(f"{name}\n{', '.join(by) if by else 'not observed'}", (e0, n0),
+                    textcoords="offset points", color="tab:red", fontsize=8, zorder=6, **place)
+
+
+def _away_from(north, east, points=8.0):
+    """annotate() placement (xytext, ha, va) of a label at a track's start, on the side away
+    from where the track goes (right and up where it does not move)."""
+    dn, de = float(north[-1] - north[0]), float(east[-1] - east[0])
+    norm = math.hypot(dn, de)
+    if norm < 1e-6:
+        return {"xytext": (7, 5)}
+    un, ue = dn / norm, de / norm
+    return {"xytext": (-points * ue, -points * un),
+            "ha": "right" if ue > 0.3 else "left" if ue < -0.3 else "center",
+            "va": "top" if un > 0.3 else "bottom" if un < -0.3 else "center"}
 
 
 def _zone_centre(zone, t):
@@ -1122,17 +1258,19 @@ def plot_mpc_solve(od, caption):
     return fig
 
 
-def plot_mpc_uncertainty(od, caption):
+def plot_mpc_uncertainty(od, caption, labels=None):
+    """labels: {target name: its legend entry}, default the name."""
     flown = od.csv("flown.csv")
     first = _first_plan(od) if od.has("plans.csv") else None
     fig, ax = plt.subplots(figsize=(7.0, 4.6))
     colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for i, tg in enumerate(od.targets()):
         name, c = str(tg[Target.NAME]), colours[i % len(colours)]
-        ax.plot(flown["t_s"], flown[f"U_{name}"], "-", color=c, lw=1.6, label=f"{name}, flown")
+        label = (labels or {}).get(name, name)
+        ax.plot(flown["t_s"], flown[f"U_{name}"], "-", color=c, lw=1.6, label=f"{label}, flown")
         if first is not None and f"U_{name}" in first.columns:
             ax.plot(first["t_s"], first[f"U_{name}"], "--o", color=c, lw=1.0, ms=3, mfc="white",
-                    alpha=0.8, label=f"{name}, first plan")
+                    alpha=0.8, label=f"{label}, first plan")
     ax.set_xlabel("time (s)")
     ax.set_ylabel("information uncertainty U (-)")
     ax.set_xlim(flown["t_s"].iloc[0], flown["t_s"].iloc[-1])
@@ -1248,20 +1386,31 @@ def plot_team_uncertainty(team, caption):
         "(zero-order hold)"), labels)
 
 
+def _flown_distance(sa, sb):
+    """(t, distance) between two flights (t_s, north_m, east_m each) on the union of their
+    times where both fly: row by row where they are sampled at the same times."""
+    t = np.union1d(sa["t_s"], sb["t_s"])
+    t = t[(t >= max(sa["t_s"].iloc[0], sb["t_s"].iloc[0]))
+          & (t <= min(sa["t_s"].iloc[-1], sb["t_s"].iloc[-1]))]
+    d = np.hypot(
+        np.interp(t, sa["t_s"], sa["north_m"]) - np.interp(t, sb["t_s"], sb["north_m"]),
+        np.interp(t, sa["t_s"], sa["east_m"]) - np.interp(t, sb["t_s"], sb["east_m"]))
+    return t, d
+
+
 def _pair_distances(team):
     """[(UAV a, UAV b, flown t, flown distance, node t, planned node distance)] of each pair:
-    flown from the simulation.csv files (on the union of their times), planned at a's nodes."""
+    flown from the simulation.csv files (on the union of their times), planned at a's nodes;
+    for a team's flight, from the flown.csv files, node t and distance None."""
     members, pairs = team.members(), []
     for i in range(len(members)):
         for j in range(i + 1, len(members)):
             (a, oa), (b, ob) = members[i], members[j]
-            sa, sb = oa.simulation(), ob.simulation()
-            t = np.union1d(sa["t_s"], sb["t_s"])
-            t = t[(t >= max(sa["t_s"].iloc[0], sb["t_s"].iloc[0]))
-                  & (t <= min(sa["t_s"].iloc[-1], sb["t_s"].iloc[-1]))]
-            d = np.hypot(
-                np.interp(t, sa["t_s"], sa["north_m"]) - np.interp(t, sb["t_s"], sb["north_m"]),
-                np.interp(t, sa["t_s"], sa["east_m"]) - np.interp(t, sb["t_s"], sb["east_m"]))
+            if team.is_mpc():
+                t, d = _flown_distance(oa.csv("flown.csv"), ob.csv("flown.csv"))
+                pairs.append((a, b, t, d, None, None))
+                continue
+            t, d = _flown_distance(oa.simulation(), ob.simulation())
             wa, wb = oa.waypoints(), ob.waypoints()
             tn = wa["t_s"].to_numpy()
             dn = np.hypot(wa["north_m"].to_numpy() - np.interp(tn, wb["t_s"], wb["north_m"]),
@@ -1270,10 +1419,11 @@ def _pair_distances(team):
     return pairs
 
 
-def plot_team_separation(team, caption):
+def plot_team_separation(team, caption, marks=()):
     """Distance between each pair of UAVs against time: flown (RK4, the closest marked) and at
-    the planned nodes, with separation_m as a line; where the UAVs part far beyond
-    separation_m, a second panel shows the range up to 3 separation_m."""
+    the planned nodes (a team plan's), with separation_m as a line; where the UAVs part far
+    beyond separation_m, a second panel shows the range up to 3 separation_m. marks: [(t,
+    text)] drawn as red vertical lines, named at the top (a team flight's fallback steps)."""
     pairs = _pair_distances(team)
     sep = team.separation_m()
     top = max(float(np.max(p[3])) for p in pairs)
@@ -1289,11 +1439,20 @@ def plot_team_separation(team, caption):
             ax.plot(t, d, "-", color=c, lw=1.6,
                     label=f"{a} - {b}, flown (min {d[m]:.2f} m at {t[m]:g} s)" if first else None)
             ax.plot(t[m], d[m], "o", color=c, ms=6, mec="black", mew=0.6, zorder=5)
-            ax.plot(tn, dn, "o", color=c, ms=2.5, mfc="white", ls="none", alpha=0.8,
-                    label=f"{a} - {b}, planned nodes" if first else None)
+            if tn is not None:
+                ax.plot(tn, dn, "o", color=c, ms=2.5, mfc="white", ls="none", alpha=0.8,
+                        label=f"{a} - {b}, planned nodes" if first else None)
         if sep is not None:
             ax.axhline(sep, color="black", ls=":", lw=1.0,
                        label=f"separation_m {sep:g} m" if n_ax == 0 else None)
+        for k, (tm, text) in enumerate(marks):
+            ax.axvline(tm, color="red", ls="--", lw=0.9, alpha=0.7, zorder=1,
+                       label="step start where a UAV flew a fallback" if n_ax == 0 and k == 0
+                       else None)
+            if n_ax == 0:  # up from the bottom: the notes are at the top left
+                ax.annotate(text, (tm, 0.0), xycoords=("data", "axes fraction"), xytext=(2, 3),
+                            textcoords="offset points", ha="left", va="bottom", fontsize=7,
+                            color="red", rotation=90, zorder=8)
         ax.set_ylabel("distance between the UAVs (m)")
         ax.set_ylim(bottom=0.0)
         ax.grid(True, alpha=0.3)
@@ -1314,6 +1473,110 @@ def plot_team_separation(team, caption):
     return fig
 
 
+# A team's flight (iceplan mpc on a scenario with `uavs:`; TeamDir.is_mpc)
+
+def _team_fallback_note(team):
+    """'bravo: 1 plan lost, 1 previous plan' per UAV that flew a fallback (team_summary.json's
+    uavs[]), [] where none did."""
+    lines = []
+    for u in team.summary()[TeamSummary.UAVS]:
+        parts = [(u.get(TeamMpcUav.FALLBACKS_PREVIOUS_PLAN), "previous plan"),
+                 (u.get(TeamMpcUav.FALLBACKS_STRAIGHT_LEVEL), "straight and level")]
+        said = [f"{what} at {n:g} step{'' if n == 1 else 's'}" for n, what in parts
+                if _is_number(n) and n > 0]
+        lost = u.get(TeamMpcUav.PLANS_LOST)
+        if _is_number(lost) and lost > 0:
+            said.append(f"{lost:g} plan{'' if lost == 1 else 's'} lost")
+        if said:
+            lines.append(f"{u[TeamUav.NAME]} flew {', '.join(said)}")
+    return ["fallbacks: " + "; ".join(lines)] if lines else []
+
+
+def plot_team_mpc_paths(team, caption):
+    """Every UAV's flown path (flown.csv) in its own colour with its re-plan points, red rings
+    where a step flew a fallback (squares: the plan did not reach the UAV); the targets' true
+    tracks (flown.csv), filled where the team observed them, named with the observers."""
+    fig, ax = plt.subplots(figsize=(7.0, 6.6))
+    colours = _uav_colours(team)
+    lengths = {u[TeamUav.NAME]: u.get(TeamUav.PATH_LENGTH_M)
+               for u in team.summary()[TeamSummary.UAVS]}
+    t_end, n_steps, n_fallback, n_lost = 0.0, 0, 0, 0
+    for name, od in team.members():
+        flown, log, c = od.csv("flown.csv"), od.csv("mpc_log.csv"), colours[name]
+        label = f"{name}: flown (re-planned)"
+        if _is_number(lengths.get(name)):
+            label += f", {lengths[name]:.0f} m"
+        _draw_flown(ax, flown, label, color=c, ls="-", lw=2.0, zorder=4)
+        _draw_start(ax, flown, color=c, label=None)
+        # where each re-plan started, and the steps this UAV flew no new plan
+        n = np.interp(log["t_s"], flown["t_s"], flown["north_m"])
+        e = np.interp(log["t_s"], flown["t_s"], flown["east_m"])
+        ax.plot(e, n, "o", color=c, ms=3.5, ls="none", zorder=5)
+        rows, lost = team.fallback_steps(name, od)
+        fn = np.interp(rows["t_s"], flown["t_s"], flown["north_m"])
+        fe = np.interp(rows["t_s"], flown["t_s"], flown["east_m"])
+        ax.plot(fe[~lost], fn[~lost], "o", mfc="none", mec="red", ms=9, mew=1.4, ls="none",
+                zorder=6)
+        ax.plot(fe[lost], fn[lost], "s", mfc="none", mec="red", ms=9, mew=1.4, ls="none",
+                zorder=6)
+        if len(rows) <= 12:  # the step of each
+            for step, n_f, e_f in zip(rows["step"], fn, fe):
+                ax.annotate(f"{name} step {int(step)}", (e_f, n_f), xytext=(6, -10),
+                            textcoords="offset points", color="red", fontsize=7, zorder=7)
+        t_end = max(t_end, float(flown["t_s"].iloc[-1]))
+        n_steps = max(n_steps, len(log))
+        n_fallback += int((~lost).sum())
+        n_lost += int(lost.sum())
+    ax.plot([], [], marker="*", color="white", mec="black", mew=0.6, ms=14, ls="none",
+            label="start (in the UAV's colour)")
+    ax.plot([], [], "o", color="0.4", ms=3.5, ls="none",
+            label=f"re-plan points ({n_steps} steps, in the UAV's colour)")
+    if n_fallback:
+        ax.plot([], [], "o", mfc="none", mec="red", ms=9, mew=1.4, ls="none",
+                label=f"step flew a fallback ({n_fallback})")
+    if n_lost:
+        ax.plot([], [], "s", mfc="none", mec="red", ms=9, mew=1.4, ls="none",
+                label=f"plan did not reach the UAV, flew its previous one ({n_lost})")
+    first = team.first()
+    flown0 = first.csv("flown.csv")
+    tracks = {str(tg[Target.NAME]): _flown_track(first, str(tg[Target.NAME]), flown0)
+              for tg in team.targets()}
+    _draw_targets(ax, team, t_end, observed_by=team.observed_by(), tracks=tracks)
+    _draw_zones(ax, team, t_end, ends="farthest UAV ends")
+    _path_axes(ax)
+    every = _mpc_settings(first).get(Mpc.REPLAN_EVERY_S)
+    flight = f"{t_end:g} s flight" + (f", re-planned every {every:g} s" if _is_number(every) else "")
+    wind = _wind_text(first.summary())
+    notes = (_team_note(team) + _team_fallback_note(team)
+             + [flight + (f"; {wind}" if wind else ""), "squares at the ends: where the flights end"])
+    ax.get_legend().set_title("\n".join(notes), prop={"size": 8})  # below: the starts stay clear
+    _title(fig, team, caption or "Team flight: every UAV's flown path, re-planned online")
+    return fig
+
+
+def plot_team_mpc_separation(team, caption):
+    """Distance between each pair of UAVs along the flight (flown.csv, row by row), separation_m
+    as a line, the steps where a UAV flew a fallback marked."""
+    marks = {}
+    for name, od in team.members():
+        rows, lost = team.fallback_steps(name, od)
+        for t, step, fallback, was_lost in zip(rows["t_s"], rows["step"], rows["fallback"], lost):
+            what = "plan lost" if was_lost else str(fallback).replace("_", " ")
+            marks.setdefault(float(t), []).append(f"{name} step {int(step)}: {what}")
+    return plot_team_separation(team, caption or "Distance between the UAVs along the flight",
+                                sorted((t, "; ".join(texts)) for t, texts in marks.items()))
+
+
+def plot_team_mpc_uncertainty(team, caption):
+    """The team's uncertainty of each target along the flight (every UAV's flown.csv holds it;
+    the first one's is drawn), beside what the first team plan expected."""
+    labels = {name: f"{name} ({'observed by ' + ', '.join(by) if by else 'not observed'})"
+              for name, by in team.observed_by().items()}
+    return plot_mpc_uncertainty(team.first(), caption or (
+        f"Team ({len(team.members())} UAVs): information uncertainty of each target along the "
+        "flight"), labels)
+
+
 PLOTTERS = {
     "field": plot_field,
     "path": plot_path,
@@ -1329,6 +1592,9 @@ PLOTTERS = {
     "team_paths": plot_team_paths,
     "team_uncertainty": plot_team_uncertainty,
     "team_separation": plot_team_separation,
+    "team_mpc_paths": plot_team_mpc_paths,
+    "team_mpc_separation": plot_team_mpc_separation,
+    "team_mpc_uncertainty": plot_team_mpc_uncertainty,
 }
 
 
