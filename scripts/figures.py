@@ -1476,8 +1476,8 @@ def plot_team_separation(team, caption, marks=()):
 # A team's flight (iceplan mpc on a scenario with `uavs:`; TeamDir.is_mpc)
 
 def _team_fallback_note(team):
-    """'bravo: 1 plan lost, 1 previous plan' per UAV that flew a fallback (team_summary.json's
-    uavs[]), [] where none did."""
+    """'bravo fell back: previous plan at 1 step, 1 plan lost', a line per UAV that flew a
+    fallback (team_summary.json's uavs[])."""
     lines = []
     for u in team.summary()[TeamSummary.UAVS]:
         parts = [(u.get(TeamMpcUav.FALLBACKS_PREVIOUS_PLAN), "previous plan"),
@@ -1488,8 +1488,8 @@ def _team_fallback_note(team):
         if _is_number(lost) and lost > 0:
             said.append(f"{lost:g} plan{'' if lost == 1 else 's'} lost")
         if said:
-            lines.append(f"{u[TeamUav.NAME]} flew {', '.join(said)}")
-    return ["fallbacks: " + "; ".join(lines)] if lines else []
+            lines.append(f"{u[TeamUav.NAME]} fell back: {', '.join(said)}")
+    return lines
 
 
 def plot_team_mpc_paths(team, caption):

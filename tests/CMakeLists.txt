@@ -187,6 +187,17 @@ add_test(NAME figures_from_team_plan
                  ${CMAKE_BINARY_DIR}/test-out/team_small)
 set_tests_properties(figures_from_team_plan PROPERTIES FIXTURES_REQUIRED solved_team_small
                      ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
+# The team flight kinds on a short two-UAV flight (fixture: team_summary.json with "command":
+# "mpc" and one online file set per UAV).
+add_test(NAME fly_team_mpc_for_figures
+         COMMAND $<TARGET_FILE:iceplan> mpc ${CMAKE_SOURCE_DIR}/tests/data/mpc/two_uavs.yaml
+                 --quiet --out ${CMAKE_BINARY_DIR}/test-out/team_mpc)
+set_tests_properties(fly_team_mpc_for_figures PROPERTIES FIXTURES_SETUP flown_team_mpc)
+add_test(NAME figures_from_team_flight
+         COMMAND ${CMAKE_SOURCE_DIR}/tests/figures/test_figures_team_mpc.sh
+                 ${CMAKE_BINARY_DIR}/test-out/team_mpc)
+set_tests_properties(figures_from_team_flight PROPERTIES FIXTURES_REQUIRED flown_team_mpc
+                     ENVIRONMENT "ICEPLAN_PYTHON=${ICEPLAN_PYTHON}")
 # The summary.json keys the scripts read (scripts/summary_keys.py) are ones iceplan writes.
 add_test(NAME summary_keys_are_written
          COMMAND ${ICEPLAN_PYTHON} ${CMAKE_SOURCE_DIR}/tests/output/check_summary_keys.py
