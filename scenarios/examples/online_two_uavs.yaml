@@ -8,7 +8,8 @@
 # team_summary.json say what each flew).
 #
 # Run:    iceplan mpc scenarios/examples/online_two_uavs.yaml
-# Draw:   /usr/bin/python3 scripts/figures.py out/examples/online_two_uavs/alpha --out figures
+# Draw:   /usr/bin/python3 scripts/figures.py out/examples/online_two_uavs --out figures
+#         (the team's flight; out/examples/online_two_uavs/alpha for one UAV's figures)
 # Export: iceplan export out/examples/online_two_uavs --format qgc   (mission_<name>.plan each)
 name: example-online-two-uavs
 horizon: {segments: 20, segment_length_s: 2.0}
