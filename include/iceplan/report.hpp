@@ -125,5 +125,15 @@ PathScore score_sampled_path(const std::vector<double>& t_s, const Eigen::Matrix
 // along the path the plan flies in the planner's model.
 PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
                          double overflight_radius_m = kDefaultOverflightRadius_m);
+// What it scores in: the planner's wind (the path the plan flies) with every target's true
+// motion and uncertainty (where the targets really are).
+ContinuousModel scoring_model(const Scenario& scenario);
+// evaluate_plan's yardstick along a given flight of the plan's inputs in scoring_model (rows at
+// its RK4 step boundaries, columns N, E, V, psi, then every target's U) instead of its own:
+// a team's UAV along the team's flight, whose U has every UAV's observations in it. Leaves
+// route_start_uncertainty_integral empty.
+PlanReport evaluate_plan_along(const Scenario& scenario, const Solution& solution,
+                               const Trajectory& flown,
+                               double overflight_radius_m = kDefaultOverflightRadius_m);
 
 }  // namespace iceplan

@@ -96,14 +96,34 @@ FieldCounts field_counts(const std::vector<TargetReport>& targets) {
 
 PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
                          double overflight_radius_m) {
-  PlanReport report;
-  report.overflight_radius_m = overflight_radius_m;
-  // The planner's wind with every target's true motion and uncertainty: the path is the one
-  // the plan flies; the uncertainty is scored against where the targets really are.
+  const ContinuousModel scoring = scoring_model(scenario);
+  const Eigen::VectorXd x0 = start_state(scenario, static_cast<int>(scoring.targets.size()));
+  PlanReport report = evaluate_plan_along(
+      scenario, solution, simulate_inputs(scoring, x0, solution.inputs, solution.mesh),
+      overflight_radius_m);
+  if (solution.route_start_inputs.size() > 0) {
+    const Trajectory start_flight =
+        simulate_inputs(scoring, x0, solution.route_start_inputs, solution.route_start_mesh);
+    report.route_start_uncertainty_integral =
+        field_counts(score_sampled_path(start_flight.t_s, start_flight.states, scoring.targets,
+                                        overflight_radius_m)
+                         .targets)
+            .uncertainty_integral;
+  }
+  return report;
+}
+
+ContinuousModel scoring_model(const Scenario& scenario) {
   ContinuousModel scoring = planner_model(scenario);
   scoring.targets = true_model(scenario).targets;
-  const Eigen::VectorXd x0 = start_state(scenario, static_cast<int>(scoring.targets.size()));
-  const Trajectory flown = simulate_inputs(scoring, x0, solution.inputs, solution.mesh);
+  return scoring;
+}
+
+PlanReport evaluate_plan_along(const Scenario& scenario, const Solution& solution,
+                               const Trajectory& flown, double overflight_radius_m) {
+  PlanReport report;
+  report.overflight_radius_m = overflight_radius_m;
+  const ContinuousModel scoring = scoring_model(scenario);
   report.simulation.t_s = flown.t_s;
   report.simulation.states = flown.states.leftCols(state::kNumUav);
   report.rk4_max_position_deviation_m = max_position_deviation(report.simulation, solution);
@@ -158,15 +178,7 @@ PlanReport evaluate_plan(const Scenario& scenario, const Solution& solution,
   report.observed = counts.observed;
   report.overflown = counts.overflown;
   report.uncertainty_integral = counts.uncertainty_integral;
-  if (solution.route_start_inputs.size() > 0) {
-    const Trajectory start_flight =
-        simulate_inputs(scoring, x0, solution.route_start_inputs, solution.route_start_mesh);
-    report.route_start_uncertainty_integral =
-        field_counts(score_sampled_path(start_flight.t_s, start_flight.states, scoring.targets,
-                                        overflight_radius_m)
-                         .targets)
-            .uncertainty_integral;
-  }
+
   // The closest approach is the planned nodes', not the re-simulation's: the plan is what is
   // flown, the re-simulation only checks it.
   for (std::size_t t = 0; t < scenario.targets.size(); ++t) {

@@ -237,23 +237,18 @@ TeamReport evaluate_team_plan(const Scenario& scenario, const Solution& solution
   if (n < 2 || n != scenario.num_uavs()) {
     throw std::invalid_argument("evaluate_team_plan: expected a team plan of the scenario's team");
   }
-  // As evaluate_plan: the planner's wind, every target's true motion and uncertainty.
-  ContinuousModel scoring = planner_model(scenario);
-  scoring.targets = true_model(scenario).targets;
+  const ContinuousModel scoring = scoring_model(scenario);
   std::vector<Eigen::MatrixXd> inputs;
   for (const UavPlan& part : solution.team) inputs.push_back(part.inputs);
   const std::vector<Trajectory> flights = fly_team(scenario, scoring, inputs, solution.mesh);
   TeamReport report = score_team_flights(scenario, flights, scoring.targets, overflight_radius_m);
 
   for (int uav = 0; uav < n; ++uav) {
-    PlanReport own = evaluate_plan(uav_scenario(scenario, uav), uav_solution(solution, uav),
-                                   overflight_radius_m);
-    for (std::size_t t = 0; t < own.targets.size(); ++t) {
-      own.targets[t].uncertainty_integral = report.targets[t].uncertainty_integral;
-      own.targets[t].uncertainty_final = report.targets[t].uncertainty_final;
-    }
-    own.uncertainty_integral = report.uncertainty_integral;
-    own.route_start_uncertainty_integral.reset();
+    // Along the team's flight: the UAV's kinematics are its own rollout's, the U the team's.
+    PlanReport own =
+        evaluate_plan_along(uav_scenario(scenario, uav), uav_solution(solution, uav),
+                            flights[static_cast<std::size_t>(uav)], overflight_radius_m);
+
     report.rk4_max_position_deviation_m =
         std::max(report.rk4_max_position_deviation_m, own.rk4_max_position_deviation_m);
     report.uavs.push_back(std::move(own));
