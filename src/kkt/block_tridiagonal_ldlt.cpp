@@ -117,6 +117,33 @@ ICEPLAN_KKT_VECTOR_CLONES double CopyLowerMaxAbs(const double* __restrict a, dou
   return max_abs_from_bits(largest);
 }
 
+// MaxAbs over the n x m coupling block b, which also lists its columns that are not all zero
+// (a NaN counts as nonzero) in `columns`, their number in `count`, and the rows [row_begin,
+// row_end) outside which those columns are zero. Only those rows and columns of B_s reach the
+// Schur update and the products: the rest adds exact zeros (stage s's constraint rows and stage
+// s+1's slacks, for instance, meet no variable of the other stage).
+ICEPLAN_KKT_VECTOR_CLONES double CouplingMaxAbs(const double* b, int n, int m, int* columns,
+                                                int& count, int& row_begin, int& row_end) {
+  AbsBits largest = 0;
+  count = 0;
+  row_begin = n;
+  row_end = 0;
+  for (int j = 0; j < m; ++j) {
+    const double* column = b + std::size_t(j) * n;
+    const AbsBits bits = column_max_bits<false>(column, nullptr, 0, n);
+    largest = std::max(largest, bits);
+    if (bits == 0) continue;
+    columns[count++] = j;
+    int first = 0;
+    while (abs_bits(column[first]) == 0) ++first;
+    int last = n - 1;
+    while (abs_bits(column[last]) == 0) --last;
+    row_begin = std::min(row_begin, first);
+    row_end = std::max(row_end, last + 1);
+  }
+  return max_abs_from_bits(largest);
+}
+
 // max(a, b) that keeps a NaN of either.
 double MaxKeepNaN(double a, double b) {
   return (std::isnan(a) || std::isnan(b)) ? a + b : std::max(a, b);
@@ -144,7 +171,7 @@ BlockTridiagonalLdlt::BlockTridiagonalLdlt(std::vector<int> stage_sizes)
   d_.assign(a_off_[S], 0.0);
   e_.assign(std::max(dim_, 1), 0.0);
   ipiv_.assign(std::max(dim_, 1), 0);
-  // Z_s^T and the scratch W_s^T, m x n with m padded (zero rows below).
+  // Z_s^T and the scratch W_s^T, c x n with c <= m padded (zero rows below): room for every column.
   zt_off_.assign(S + 1, 0);
   std::size_t max_coupling = 0;
   for (int s = 0; s < S; ++s) {
@@ -153,6 +180,10 @@ BlockTridiagonalLdlt::BlockTridiagonalLdlt(std::vector<int> stage_sizes)
     max_coupling = std::max(max_coupling, zt_off_[s + 1] - zt_off_[s]);
   }
   zt_.assign(zt_off_[S], 0.0);
+  coupled_columns_.assign(std::max(dim_, 1), 0);
+  coupled_count_.assign(S, 0);
+  coupled_row_begin_.assign(S, 0);
+  coupled_row_end_.assign(S, 0);
   wt_.assign(max_coupling, 0.0);
   row_order_.assign(
       sizes_.empty() ? 1 : std::size_t(*std::max_element(sizes_.begin(), sizes_.end())) + 1, 0);
@@ -335,7 +366,13 @@ bool BlockTridiagonalLdlt::factor() {
   growth_ = 0.0;
 
   // The factorization reads only the lower triangles of d_, so only those are copied.
-  scale_ = MaxAbs(b_.data(), b_.size());
+  scale_ = 0.0;
+  for (int s = 0; s + 1 < S; ++s) {
+    scale_ = MaxKeepNaN(scale_,
+                        CouplingMaxAbs(coupling_block(s), sizes_[s], sizes_[s + 1],
+                                       coupled_columns_.data() + offsets_[s + 1], coupled_count_[s],
+                                       coupled_row_begin_[s], coupled_row_end_[s]));
+  }
   for (int s = 0; s < S; ++s) {
     scale_ =
         MaxKeepNaN(scale_, CopyLowerMaxAbs(diagonal_block(s), d_.data() + a_off_[s], sizes_[s]));
@@ -361,10 +398,13 @@ bool BlockTridiagonalLdlt::factor() {
     }
 
     const int m = s + 1 < S ? sizes_[s + 1] : 0;
-    if (m == 0) continue;
-    // W_s = L_s^{-1} P_s^T B_s and Z_s = Delta_s^{-1} W_s, formed transposed (m x n, rows
-    // padded): the triangular solve and the Schur product then run along rows of length m.
-    const int mp = kernels::padded(m);
+    const int c = s + 1 < S ? coupled_count_[s] : 0;
+    if (c == 0) continue;
+    // W_s = L_s^{-1} P_s^T B_s and Z_s = Delta_s^{-1} W_s on B_s's c nonzero columns (a zero
+    // column of B_s gives a zero column of W_s and no update), formed transposed (c x n, rows
+    // padded): the triangular solve and the Schur product then run along rows of length c.
+    const int* columns = coupled_columns_.data() + offsets_[s + 1];
+    const int cp = kernels::padded(c);
     double* wt = wt_.data();
     double* zt = zt_.data() + zt_off_[s];
     // P_s^T B_s: the interchanges in formation order, applied to the row indices.
@@ -372,21 +412,21 @@ bool BlockTridiagonalLdlt::factor() {
     int* rows = row_order_.data();
     for (int k = 0; k < n; ++k) rows[k] = k;
     for (int k = 0; k < n; ++k) std::swap(rows[k], rows[std::abs(piv[k]) - 1]);
-    kernels::gather_rows_transposed(n, rows, m, b_.data() + b_off_[s], n, wt, mp);
+    kernels::gather_rows_transposed(n, rows, c, b_.data() + b_off_[s], n, wt, cp, columns);
     if (wide) {
-      kernels::unit_lower_solve_transposed(mp, n, d, n, wt, mp);
+      kernels::unit_lower_solve_transposed(cp, n, d, n, wt, cp);
     } else {
-      kernels::unit_lower_solve_transposed_scalar(mp, n, d, n, wt, mp);
+      kernels::unit_lower_solve_transposed_scalar(cp, n, d, n, wt, cp);
     }
-    std::copy(wt, wt + std::size_t(mp) * n, zt);
-    apply_delta_inverse_transposed(s, zt, mp);
+    std::copy(wt, wt + std::size_t(cp) * n, zt);
+    apply_delta_inverse_transposed(s, zt, cp);
     // D_{s+1} = A_{s+1} - W^T Z, lower triangle only: the stage LDL^T reads nothing else, so the
     // result is symmetric by construction.
     double* next = d_.data() + a_off_[s + 1];
     if (wide) {
-      kernels::schur_lower_update_transposed(m, n, wt, zt, mp, next, m);
+      kernels::schur_lower_update_transposed(c, n, wt, zt, cp, next, m, columns);
     } else {
-      kernels::schur_lower_update_transposed_scalar(m, n, wt, zt, mp, next, m);
+      kernels::schur_lower_update_transposed_scalar(c, n, wt, zt, cp, next, m, columns);
     }
   }
   factored_ = true;
@@ -406,26 +446,37 @@ void BlockTridiagonalLdlt::solve(double* rhs, int nrhs) const {
     const int n = sizes_[s];
     if (n == 0) continue;
     apply_lower_inverse(s, rhs + offsets_[s], ld, nrhs);
-    const int m = s + 1 < S ? sizes_[s + 1] : 0;
-    if (m == 0) continue;
-    kernels::gemm_tn_transposed(m, nrhs, n, -1.0, zt_.data() + zt_off_[s], kernels::padded(m),
-                                rhs + offsets_[s], ld, rhs + offsets_[s + 1], ld);
+    const int c = s + 1 < S ? coupled_count_[s] : 0;
+    if (c == 0) continue;
+    kernels::gemm_tn_transposed(c, nrhs, n, -1.0, zt_.data() + zt_off_[s], kernels::padded(c),
+                                rhs + offsets_[s], ld, rhs + offsets_[s + 1], ld,
+                                coupled_columns_.data() + offsets_[s + 1]);
   }
   for (int s = S - 1; s >= 0; --s) {
     const int n = sizes_[s];
     if (n == 0) continue;
     apply_delta_inverse(s, rhs + offsets_[s], ld, nrhs);
-    if (s + 1 < S) {
-      const int m = sizes_[s + 1];
-      kernels::gemm_nn_transposed(n, nrhs, m, -1.0, zt_.data() + zt_off_[s], kernels::padded(m),
-                                  rhs + offsets_[s + 1], ld, rhs + offsets_[s], ld);
+    if (s + 1 < S && coupled_count_[s] > 0) {
+      const int c = coupled_count_[s];
+      kernels::gemm_nn_transposed(n, nrhs, c, -1.0, zt_.data() + zt_off_[s], kernels::padded(c),
+                                  rhs + offsets_[s + 1], ld, rhs + offsets_[s], ld,
+                                  coupled_columns_.data() + offsets_[s + 1]);
     }
     apply_lower_transpose_inverse(s, rhs + offsets_[s], ld, nrhs);
   }
 }
 
 void BlockTridiagonalLdlt::multiply(const double* x, double* y, int nrhs) const {
+  product(x, y, nrhs, false);
+}
+
+void BlockTridiagonalLdlt::product(const double* x, double* y, int nrhs,
+                                   bool factored_pattern) const {
   if (dim_ == 0 || nrhs <= 0) return;
+  if (factored_pattern) {
+    product_factored_pattern(x, y, nrhs);
+    return;
+  }
   const int S = num_stages();
   const int ld = dim_;
   for (int s = 0; s < S; ++s) {
@@ -444,8 +495,47 @@ void BlockTridiagonalLdlt::multiply(const double* x, double* y, int nrhs) const 
   }
 }
 
+// The products of the coupling blocks on the nonzero rows and columns the last factor() found:
+// each y_ij gets the same nonzero terms in the same order as in the dense product.
+void BlockTridiagonalLdlt::product_factored_pattern(const double* x, double* y, int nrhs) const {
+  const int S = num_stages();
+  const int ld = dim_;
+  for (int s = 0; s < S; ++s) {
+    const int n = sizes_[s];
+    if (n == 0) continue;
+    kernels::symm_lower(n, nrhs, diagonal_block(s), n, x + offsets_[s], ld, y + offsets_[s], ld);
+    if (s + 1 < S) {
+      const int* columns = coupled_columns_.data() + offsets_[s + 1];
+      const int begin = coupled_row_begin_[s];
+      const int rows = coupled_row_end_[s] - begin;
+      for (int q = 0; q < coupled_count_[s]; ++q) {
+        const int p = columns[q];
+        kernels::gemm_nn(rows, nrhs, 1, 1.0, coupling_block(s) + std::size_t(p) * n + begin, n,
+                         x + offsets_[s + 1] + p, ld, y + offsets_[s] + begin, ld);
+      }
+    }
+    if (s > 0) {
+      const int* columns = coupled_columns_.data() + offsets_[s];
+      const int begin = coupled_row_begin_[s - 1];
+      const int rows = coupled_row_end_[s - 1] - begin;
+      const int previous = sizes_[s - 1];
+      for (int q = 0; q < coupled_count_[s - 1]; ++q) {
+        const int i = columns[q];
+        kernels::gemm_tn(1, nrhs, rows, 1.0,
+                         coupling_block(s - 1) + std::size_t(i) * previous + begin, previous,
+                         x + offsets_[s - 1] + begin, ld, y + offsets_[s] + i, ld);
+      }
+    }
+  }
+}
+
 double BlockTridiagonalLdlt::residual(const double* x, const double* b, double* r, int nrhs) const {
-  multiply(x, r, nrhs);
+  return residual(x, b, r, nrhs, false);
+}
+
+double BlockTridiagonalLdlt::residual(const double* x, const double* b, double* r, int nrhs,
+                                      bool factored_pattern) const {
+  product(x, r, nrhs, factored_pattern);
   const std::size_t total = std::size_t(dim_) * std::size_t(std::max(nrhs, 0));
   for (std::size_t i = 0; i < total; ++i) r[i] = b[i] - r[i];
   return MaxAbs(r, total);
@@ -458,7 +548,7 @@ double BlockTridiagonalLdlt::solve_refined(const double* b, double* x, double* w
   solve(x, nrhs);
   const double b_norm = MaxAbs(b, total);
   for (int step = 0;; ++step) {
-    const double r_norm = residual(x, b, work, nrhs);
+    const double r_norm = residual(x, b, work, nrhs, true);
     const double denom = scale_ * MaxAbs(x, total) + b_norm;
     // x = b = 0 gives 0 / 0: exact. A NaN numerator or denominator stays NaN (fails the test).
     const double rel = denom == 0.0 ? 0.0 : r_norm / denom;

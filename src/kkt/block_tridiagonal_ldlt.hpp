@@ -104,7 +104,8 @@ class BlockTridiagonalLdlt {
 
   // x = K^{-1} b followed by up to max_steps iterative-refinement steps, stopping once
   // max|b - K x| <= rel_tol * (scale() * max|x| + max|b|). `work` must hold dimension()*nrhs
-  // doubles. Returns that final relative residual. x and b must not alias.
+  // doubles. Returns that final relative residual. x and b must not alias. Requires a successful
+  // factor() of the blocks as they are now: the residuals skip what factor() found zero in B_s.
   double solve_refined(const double* b, double* x, double* work, int nrhs = 1, int max_steps = 3,
                        double rel_tol = 1e-14) const;
 
@@ -118,6 +119,12 @@ class BlockTridiagonalLdlt {
   // rhs := L_s^{-1} P_s^T rhs  and its transpose-inverse  rhs := P_s L_s^{-T} rhs.
   void apply_lower_inverse(int s, double* rhs, int ld, int nrhs) const;
   void apply_lower_transpose_inverse(int s, double* rhs, int ld, int nrhs) const;
+  // y = K x; with factored_pattern, only on the nonzero rows and columns of the B_s that the last
+  // factor() listed (the same result while the blocks are those it factored).
+  void product(const double* x, double* y, int nrhs, bool factored_pattern) const;
+  void product_factored_pattern(const double* x, double* y, int nrhs) const;
+  double residual(const double* x, const double* b, double* r, int nrhs,
+                  bool factored_pattern) const;
 
   std::vector<int> sizes_;
   std::vector<int> offsets_;        // row offset of stage s in K, size S+1
@@ -130,10 +137,17 @@ class BlockTridiagonalLdlt {
   std::vector<double> d_;   // factored Schur complements D_s (L and diag(Delta))
   std::vector<double> e_;   // off-diagonals of the 2x2 blocks of Delta; stage s at offsets_[s]
   std::vector<int> ipiv_;   // pivots; stage s starts at offsets_[s]
-  std::vector<double> zt_;  // Z_s^T = (Delta_s^{-1} L_s^{-1} P_s^T B_s)^T, m x n, m padded
+  std::vector<double> zt_;  // Z_s^T = (Delta_s^{-1} L_s^{-1} P_s^T B_s)^T, c x n, c padded
   std::vector<std::size_t> zt_off_;  // offset of Z_s^T in zt_
   std::vector<double> wt_;           // scratch for W_s^T = (L_s^{-1} P_s^T B_s)^T, padded
   std::vector<int> row_order_;       // scratch: the rows of B_s in the order of P_s^T B_s
+  // B_s's columns that the last factor() found not all zero: coupled_count_[s] of them, listed
+  // from coupled_columns_[offsets_[s + 1]] on, increasing; its nonzero rows lie in
+  // [coupled_row_begin_[s], coupled_row_end_[s]). Z_s^T holds only those columns' rows.
+  std::vector<int> coupled_columns_;
+  std::vector<int> coupled_count_;
+  std::vector<int> coupled_row_begin_;
+  std::vector<int> coupled_row_end_;
 
   double pivot_tolerance_ = 1e-14;
   double max_pivot_threshold_ = std::numeric_limits<double>::infinity();

@@ -21,6 +21,10 @@ namespace iceplan::kkt::kernels {
 constexpr int kRows = 4;
 inline int padded(int m) { return (m + kRows - 1) / kRows * kRows; }
 
+// Entry i of a compressed index set: `index` lists, in increasing order, the rows or columns a
+// kernel works on (a coupling block's nonzero columns, say); nullptr means all of them, in order.
+inline int at_index(const int* index, int i) { return index == nullptr ? i : index[i]; }
+
 // kRows doubles as one GCC vector: one AVX register, two SSE2 registers on baseline x86-64.
 // Element-wise arithmetic on it is the same IEEE arithmetic as on each double; it only stops
 // the compiler from vectorizing these kernels across the wrong index.
@@ -100,8 +104,9 @@ inline void unit_lower_solve_transposed(int mp, int n, const double* l, int ldl,
 // transposed and padded (Wt, Zt mp x n, mp = padded(m)). The Schur update of a block LDL^T,
 // in tiles of kRows x kRows entries accumulated over p = 0..n-1 in order (the dot products of
 // dgemm 'T','N'), so each tile's sums stay in registers. Writes nothing above the diagonal.
+// With `index`, row/column i of the product is row/column index[i] of C (see at_index).
 inline void schur_lower_update_transposed(int m, int n, const double* wt, const double* zt, int ldt,
-                                          double* c, int ldc) {
+                                          double* c, int ldc, const int* index = nullptr) {
   for (int i0 = 0; i0 < m; i0 += kRows) {
     const int rows = m - i0 < kRows ? m - i0 : kRows;
     for (int j0 = 0; j0 <= i0; j0 += kRows) {
@@ -113,9 +118,12 @@ inline void schur_lower_update_transposed(int m, int n, const double* wt, const 
         for (int col = 0; col < kRows; ++col) acc[col] += w * z[col];
       }
       for (int col = 0; col < kRows && j0 + col < m; ++col) {
-        double* cj = c + std::size_t(j0 + col) * ldc;
+        double* cj = c + std::size_t(at_index(index, j0 + col)) * ldc;
         for (int q = 0; q < rows; ++q) {
-          if (i0 + q >= j0 + col) cj[i0 + q] = -acc[col][q] + cj[i0 + q];
+          if (i0 + q >= j0 + col) {
+            double& entry = cj[at_index(index, i0 + q)];
+            entry = -acc[col][q] + entry;
+          }
         }
       }
     }
@@ -153,7 +161,8 @@ inline void unit_lower_solve_transposed_scalar(int mp, int n, const double* l, i
 // 0..n-1 in order (the dot products of dgemm 'T','N'), so each tile's 8 sums stay in registers.
 // Writes nothing above the diagonal.
 inline void schur_lower_update_transposed_scalar(int m, int n, const double* wt, const double* zt,
-                                                 int ldt, double* c, int ldc) {
+                                                 int ldt, double* c, int ldc,
+                                                 const int* index = nullptr) {
   for (int i0 = 0; i0 < m; i0 += kRows) {
     for (int j0 = 0; j0 < m && j0 < i0 + kRows; j0 += 2) {
       double acc0[kRows] = {};
@@ -168,14 +177,20 @@ inline void schur_lower_update_transposed_scalar(int m, int n, const double* wt,
         }
       }
       const int rows = m - i0 < kRows ? m - i0 : kRows;
-      double* c0 = c + std::size_t(j0) * ldc;
+      double* c0 = c + std::size_t(at_index(index, j0)) * ldc;
       for (int q = 0; q < rows; ++q) {
-        if (i0 + q >= j0) c0[i0 + q] = -acc0[q] + c0[i0 + q];
+        if (i0 + q >= j0) {
+          double& entry = c0[at_index(index, i0 + q)];
+          entry = -acc0[q] + entry;
+        }
       }
       if (j0 + 1 < m) {
-        double* c1 = c0 + ldc;
+        double* c1 = c + std::size_t(at_index(index, j0 + 1)) * ldc;
         for (int q = 0; q < rows; ++q) {
-          if (i0 + q >= j0 + 1) c1[i0 + q] = -acc1[q] + c1[i0 + q];
+          if (i0 + q >= j0 + 1) {
+            double& entry = c1[at_index(index, i0 + q)];
+            entry = -acc1[q] + entry;
+          }
         }
       }
     }
@@ -229,10 +244,11 @@ constexpr int kChunk = 128;
 
 // C := C + alpha * A^T * B with A given transposed: At is m x k (At = A^T, A k x m), B k x n,
 // alpha = +1 or -1 (dgemm 'T','N', beta = 1): each C(i,j) gets its dot product summed over
-// p = 0..k-1 in order, as reference BLAS does, but for kChunk rows i at a time.
+// p = 0..k-1 in order, as reference BLAS does, but for kChunk rows i at a time. With `index`,
+// row i of the product is row index[i] of C.
 inline void gemm_tn_transposed(int m, int n, int k, double alpha, const double* __restrict at,
                                int ldat, const double* __restrict b, int ldb, double* __restrict c,
-                               int ldc) {
+                               int ldc, const int* index = nullptr) {
   double temp[kChunk];
   for (int j = 0; j < n; ++j) {
     const double* bj = b + std::size_t(j) * ldb;
@@ -245,24 +261,28 @@ inline void gemm_tn_transposed(int m, int n, int k, double alpha, const double* 
         const double* atp = at + std::size_t(p) * ldat + i0;
         for (int i = 0; i < rows; ++i) temp[i] += atp[i] * bp;
       }
-      for (int i = 0; i < rows; ++i) cj[i0 + i] = alpha * temp[i] + cj[i0 + i];
+      for (int i = 0; i < rows; ++i) {
+        double& entry = cj[at_index(index, i0 + i)];
+        entry = alpha * temp[i] + entry;
+      }
     }
   }
 }
 
 // C := C + alpha * A * B with A given transposed: At is k x m (At = A^T, A m x k), B k x n,
 // alpha = +1 or -1 (dgemm 'N','N', beta = 1): each C(i,j) gets alpha * B(p,j) * A(i,p) added
-// for p = 0..k-1 in order, as reference BLAS does, running along column i of At.
+// for p = 0..k-1 in order, as reference BLAS does, running along column i of At. With `index`,
+// row p of the product's B is row index[p] of b.
 inline void gemm_nn_transposed(int m, int n, int k, double alpha, const double* __restrict at,
                                int ldat, const double* __restrict b, int ldb, double* __restrict c,
-                               int ldc) {
+                               int ldc, const int* index = nullptr) {
   double temp[kChunk];
   for (int j = 0; j < n; ++j) {
     const double* bj = b + std::size_t(j) * ldb;
     double* cj = c + std::size_t(j) * ldc;
     for (int p0 = 0; p0 < k; p0 += kChunk) {
       const int count = k - p0 < kChunk ? k - p0 : kChunk;
-      for (int p = 0; p < count; ++p) temp[p] = alpha * bj[p0 + p];
+      for (int p = 0; p < count; ++p) temp[p] = alpha * bj[at_index(index, p0 + p)];
       for (int i = 0; i < m; ++i) {
         const double* ati = at + std::size_t(i) * ldat + p0;
         double sum = cj[i];
@@ -311,13 +331,15 @@ inline void symm_lower(int n, int nrhs, const double* __restrict a, int lda,
 
 // At := (P A)^T, padded: column k of At (ldat >= m rows) is row rows[k] of A (m columns,
 // leading dimension lda), followed by ldat - m zeros; k = 0..count-1. A transpose and a row
-// permutation in one pass, writing along At's columns.
+// permutation in one pass, writing along At's columns. With `columns`, A's m columns are the
+// columns columns[0..m-1] of a.
 inline void gather_rows_transposed(int count, const int* rows, int m, const double* __restrict a,
-                                   int lda, double* __restrict at, int ldat) {
+                                   int lda, double* __restrict at, int ldat,
+                                   const int* columns = nullptr) {
   for (int k = 0; k < count; ++k) {
     const double* row = a + rows[k];
     double* column = at + std::size_t(k) * ldat;
-    for (int c = 0; c < m; ++c) column[c] = row[std::size_t(c) * lda];
+    for (int c = 0; c < m; ++c) column[c] = row[std::size_t(at_index(columns, c)) * lda];
     for (int c = m; c < ldat; ++c) column[c] = 0.0;
   }
 }

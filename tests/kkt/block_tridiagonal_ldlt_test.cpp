@@ -256,6 +256,51 @@ TEST(BlockTridiagonalLdlt, FactorDoesNotModifyBlocksAndCanBeRepeated) {
   EXPECT_EQ(ldlt.positive_eigenvalues(), pos);
 }
 
+// factor() skips the zero rows and columns of the coupling blocks (a KKT stage's constraint rows
+// meet no variable of the next stage): with rows and columns zeroed at the ends and inside, and
+// one coupling block zero, the solution and inertia still match Eigen, solve_refined's residual
+// is the dense one, and a refactorization after the zeros fill in uses the new pattern.
+TEST(BlockTridiagonalLdlt, CouplingBlocksWithZeroRowsAndColumns) {
+  const std::vector<int> sizes{6, 9, 7, 9, 5};
+  std::mt19937_64 rng(11);
+  const MatrixXd full = RandomBlockTridiagonal(sizes, rng);
+  MatrixXd k = full;
+  const auto zero_coupling = [&](int s, const std::vector<int>& rows,
+                                 const std::vector<int>& cols) {
+    BlockTridiagonalLdlt offsets(sizes);
+    const int o = offsets.stage_offset(s);
+    const int om = offsets.stage_offset(s + 1);
+    for (int i : rows) {
+      k.block(o + i, om, 1, sizes[s + 1]).setZero();
+      k.block(om, o + i, sizes[s + 1], 1).setZero();
+    }
+    for (int j : cols) {
+      k.block(o, om + j, sizes[s], 1).setZero();
+      k.block(om + j, o, 1, sizes[s]).setZero();
+    }
+  };
+  zero_coupling(0, {0, 4, 5}, {0, 3, 8});
+  zero_coupling(1, {0, 1, 2, 3, 4, 5, 6, 7, 8}, {});
+  zero_coupling(2, {2}, {1, 2, 7, 8});
+  BlockTridiagonalLdlt ldlt(sizes);
+  for (const MatrixXd* matrix : {static_cast<const MatrixXd*>(&k), &full}) {
+    FillFromDense(*matrix, &ldlt);
+    const Inertia expected = DenseInertia(*matrix);
+    ASSERT_EQ(expected.zero, 0);
+    ASSERT_TRUE(ldlt.factor());
+    EXPECT_EQ(ldlt.positive_eigenvalues(), expected.pos);
+    EXPECT_EQ(ldlt.negative_eigenvalues(), expected.neg);
+    const MatrixXd b = MatrixXd::Random(matrix->rows(), 2);
+    const MatrixXd ref = matrix->fullPivLu().solve(b);
+    MatrixXd x(b.rows(), 2), work(b.rows(), 2), r(b.rows(), 2);
+    const double refined = ldlt.solve_refined(b.data(), x.data(), work.data(), 2);
+    EXPECT_LT(RelErr(x, ref), 1e-9);
+    const double dense = ldlt.residual(x.data(), b.data(), r.data(), 2) /
+                         (ldlt.scale() * x.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff());
+    EXPECT_EQ(refined, dense);
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // KKT matrices of a direct-collocation-like NLP: states (4) and controls (2) per stage, initial
 // condition, defect x_{s+1} - A_s x_s - B_s u_s, one terminal constraint.
