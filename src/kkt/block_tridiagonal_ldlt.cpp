@@ -106,17 +106,6 @@ ICEPLAN_KKT_VECTOR_CLONES double MaxAbsLower(const double* a, int n) {
   return max_abs_from_bits(largest);
 }
 
-// MaxAbsLower(a, n) while copying that lower triangle into d: one pass over the block.
-ICEPLAN_KKT_VECTOR_CLONES double CopyLowerMaxAbs(const double* __restrict a, double* __restrict d,
-                                                 int n) {
-  AbsBits largest = 0;
-  for (int j = 0; j < n; ++j) {
-    const std::size_t column = std::size_t(j) * n;
-    largest = std::max(largest, column_max_bits<true>(a + column, d + column, j, n));
-  }
-  return max_abs_from_bits(largest);
-}
-
 // MaxAbs over the n x m coupling block b, which also lists its columns that are not all zero
 // (a NaN counts as nonzero) in `columns`, their number in `count`, and the rows [row_begin,
 // row_end) outside which those columns are zero. Only those rows and columns of B_s reach the
@@ -142,6 +131,53 @@ ICEPLAN_KKT_VECTOR_CLONES double CouplingMaxAbs(const double* b, int n, int m, i
     row_end = std::max(row_end, last + 1);
   }
   return max_abs_from_bits(largest);
+}
+
+// MaxAbsLower(a, n) while copying that lower triangle into d, one pass over the block, which
+// also packs the lower triangle's entries that are not zero (a NaN counts as nonzero), column by
+// column: column j's rows and values from start[j] to start[j + 1]. A stage block of a KKT
+// matrix is mostly zeros (with three UAVs on F06, 775 of 5671 entries).
+ICEPLAN_KKT_VECTOR_CLONES double CopyPackLowerMaxAbs(const double* __restrict a,
+                                                     double* __restrict d, int n, int* start,
+                                                     int* rows, double* values) {
+  AbsBits largest = 0;
+  int count = 0;
+  for (int j = 0; j < n; ++j) {
+    const std::size_t column = std::size_t(j) * n;
+    largest = std::max(largest, column_max_bits<true>(a + column, d + column, j, n));
+    start[j] = count;
+    for (int i = j; i < n; ++i) {
+      const double v = a[column + i];
+      rows[count] = i;
+      values[count] = v;
+      count += abs_bits(v) != 0;
+    }
+  }
+  start[n] = count;
+  return max_abs_from_bits(largest);
+}
+
+// y_j := A x_j for the symmetric A whose lower triangle is packed as above, with the operations
+// of kernels::symm_lower in its order, less the terms with a zero entry of A (exact zeros).
+void PackedSymmLower(int n, int nrhs, const int* start, const int* rows, const double* values,
+                     const double* __restrict x, int ldx, double* __restrict y, int ldy) {
+  for (int j = 0; j < nrhs; ++j) {
+    const double* xj = x + std::size_t(j) * ldx;
+    double* yj = y + std::size_t(j) * ldy;
+    for (int i = n - 1; i >= 0; --i) {
+      const double temp1 = xj[i];
+      double temp2 = 0.0;
+      int p = start[i];
+      const int end = start[i + 1];
+      const bool diagonal = p < end && rows[p] == i;
+      const double aii = diagonal ? values[p++] : 0.0;
+      for (; p < end; ++p) {
+        yj[rows[p]] += temp1 * values[p];
+        temp2 += xj[rows[p]] * values[p];
+      }
+      yj[i] = diagonal ? temp1 * aii + temp2 : temp2;
+    }
+  }
 }
 
 // max(a, b) that keeps a NaN of either.
@@ -184,6 +220,13 @@ BlockTridiagonalLdlt::BlockTridiagonalLdlt(std::vector<int> stage_sizes)
   coupled_count_.assign(S, 0);
   coupled_row_begin_.assign(S, 0);
   coupled_row_end_.assign(S, 0);
+  packed_off_.assign(S + 1, 0);
+  for (int s = 0; s < S; ++s) {
+    packed_off_[s + 1] = packed_off_[s] + std::size_t(sizes_[s]) * (sizes_[s] + 1) / 2;
+  }
+  packed_start_.assign(dim_ + S, 0);
+  packed_rows_.assign(packed_off_[S], 0);
+  packed_values_.assign(packed_off_[S], 0.0);
   wt_.assign(max_coupling, 0.0);
   row_order_.assign(
       sizes_.empty() ? 1 : std::size_t(*std::max_element(sizes_.begin(), sizes_.end())) + 1, 0);
@@ -375,7 +418,10 @@ bool BlockTridiagonalLdlt::factor() {
   }
   for (int s = 0; s < S; ++s) {
     scale_ =
-        MaxKeepNaN(scale_, CopyLowerMaxAbs(diagonal_block(s), d_.data() + a_off_[s], sizes_[s]));
+        MaxKeepNaN(scale_, CopyPackLowerMaxAbs(diagonal_block(s), d_.data() + a_off_[s], sizes_[s],
+                                               packed_start_.data() + offsets_[s] + s,
+                                               packed_rows_.data() + packed_off_[s],
+                                               packed_values_.data() + packed_off_[s]));
   }
   // std::min keeps a NaN product (a non-finite entry): every pivot then fails the test.
   threshold_ = std::min(pivot_tolerance_ * scale_, max_pivot_threshold_);
@@ -495,15 +541,18 @@ void BlockTridiagonalLdlt::product(const double* x, double* y, int nrhs,
   }
 }
 
-// The products of the coupling blocks on the nonzero rows and columns the last factor() found:
-// each y_ij gets the same nonzero terms in the same order as in the dense product.
+// The product on the nonzero entries of the A_s and the nonzero rows and columns of the B_s that
+// the last factor() found: each y_ij gets the same nonzero terms in the same order as in the
+// dense product.
 void BlockTridiagonalLdlt::product_factored_pattern(const double* x, double* y, int nrhs) const {
   const int S = num_stages();
   const int ld = dim_;
   for (int s = 0; s < S; ++s) {
     const int n = sizes_[s];
     if (n == 0) continue;
-    kernels::symm_lower(n, nrhs, diagonal_block(s), n, x + offsets_[s], ld, y + offsets_[s], ld);
+    PackedSymmLower(n, nrhs, packed_start_.data() + offsets_[s] + s,
+                    packed_rows_.data() + packed_off_[s], packed_values_.data() + packed_off_[s],
+                    x + offsets_[s], ld, y + offsets_[s], ld);
     if (s + 1 < S) {
       const int* columns = coupled_columns_.data() + offsets_[s + 1];
       const int begin = coupled_row_begin_[s];

@@ -119,8 +119,9 @@ class BlockTridiagonalLdlt {
   // rhs := L_s^{-1} P_s^T rhs  and its transpose-inverse  rhs := P_s L_s^{-T} rhs.
   void apply_lower_inverse(int s, double* rhs, int ld, int nrhs) const;
   void apply_lower_transpose_inverse(int s, double* rhs, int ld, int nrhs) const;
-  // y = K x; with factored_pattern, only on the nonzero rows and columns of the B_s that the last
-  // factor() listed (the same result while the blocks are those it factored).
+  // y = K x; with factored_pattern, only on the nonzero entries of the A_s and rows and columns
+  // of the B_s that the last factor() listed (the same result while the blocks are those it
+  // factored).
   void product(const double* x, double* y, int nrhs, bool factored_pattern) const;
   void product_factored_pattern(const double* x, double* y, int nrhs) const;
   double residual(const double* x, const double* b, double* r, int nrhs,
@@ -148,6 +149,13 @@ class BlockTridiagonalLdlt {
   std::vector<int> coupled_count_;
   std::vector<int> coupled_row_begin_;
   std::vector<int> coupled_row_end_;
+  // The nonzero entries of each A_s's lower triangle as the last factor() found them, packed by
+  // column (stage s's column starts from packed_start_[offsets_[s] + s] on, its rows and values
+  // from packed_off_[s] on): the refinement residual's product.
+  std::vector<std::size_t> packed_off_;
+  std::vector<int> packed_start_;
+  std::vector<int> packed_rows_;
+  std::vector<double> packed_values_;
 
   double pivot_tolerance_ = 1e-14;
   double max_pivot_threshold_ = std::numeric_limits<double>::infinity();
