@@ -37,8 +37,8 @@ void symmetric_rank1_lower(int count, double alpha, const double* __restrict x,
 }
 
 // Rows of a 2x2 pivot's update whose multipliers fit the stack buffer (larger blocks divide
-// per element, as dsytf2_rk does).
-constexpr int kQuotientRows = 64;
+// per element, as dsytf2_rk does). A stage of three UAVs on twenty targets has 106 rows.
+constexpr int kQuotientRows = 256;
 
 }  // namespace
 
@@ -152,8 +152,12 @@ int rook_ldlt_lower(int n, double* a, int lda, double* e, int* ipiv) {
           // quotient0(i) = A(i,k) / D21 and quotient1(i) = A(i,k+1) / D21 are the same for
           // every column j; rows i >= j of columns k, k+1 are still the originals when column j
           // is updated, so dividing once per row gives the same values as dividing per element.
+          // A column j with A(j,k) = A(j,k+1) = 0 gets wk = wkp1 = 0: it would subtract exact
+          // zeros (a KKT stage's slacks, say, meet neither pivot row), so it is left as it is.
+          const auto skipped = [&](int j) { return at(j, k) == 0.0 && at(j, k + 1) == 0.0; };
           const auto update = [&](const auto& quotient0, const auto& quotient1) {
             for (int j = k + 2; j < n; ++j) {
+              if (skipped(j)) continue;
               const double wk = t * (d11 * at(j, k) - at(j, k + 1));
               const double wkp1 = t * (d22 * at(j, k + 1) - at(j, k));
               double* aj = &at(0, j);
