@@ -180,6 +180,13 @@ void PackedSymmLower(int n, int nrhs, const int* start, const int* rows, const d
   }
 }
 
+// Whether the n doubles from v on are all zero (a NaN is not).
+inline bool AllZero(const double* v, int n) {
+  AbsBits any = 0;
+  for (int i = 0; i < n; ++i) any |= abs_bits(v[i]);
+  return any == 0;
+}
+
 // max(a, b) that keeps a NaN of either.
 double MaxKeepNaN(double a, double b) {
   return (std::isnan(a) || std::isnan(b)) ? a + b : std::max(a, b);
@@ -230,6 +237,7 @@ BlockTridiagonalLdlt::BlockTridiagonalLdlt(std::vector<int> stage_sizes)
   wt_.assign(max_coupling, 0.0);
   row_order_.assign(
       sizes_.empty() ? 1 : std::size_t(*std::max_element(sizes_.begin(), sizes_.end())) + 1, 0);
+  schur_terms_.assign(row_order_.size(), 0);
 }
 
 double* BlockTridiagonalLdlt::coupling_block(int s) {
@@ -466,13 +474,24 @@ bool BlockTridiagonalLdlt::factor() {
     }
     std::copy(wt, wt + std::size_t(cp) * n, zt);
     apply_delta_inverse_transposed(s, zt, cp);
+    // Rows of W_s or Z_s that are zero add nothing to the Schur update: a slack row of B_s is
+    // zero, and so is its row of W_s until a pivot mixes it in (with three UAVs on F06, a
+    // quarter of W_s's rows).
+    int* terms = schur_terms_.data();
+    int num_terms = 0;
+    for (int p = 0; p < n; ++p) {
+      if (!AllZero(wt + std::size_t(p) * cp, cp) && !AllZero(zt + std::size_t(p) * cp, cp)) {
+        terms[num_terms++] = p;
+      }
+    }
     // D_{s+1} = A_{s+1} - W^T Z, lower triangle only: the stage LDL^T reads nothing else, so the
     // result is symmetric by construction.
     double* next = d_.data() + a_off_[s + 1];
     if (wide) {
-      kernels::schur_lower_update_transposed(c, n, wt, zt, cp, next, m, columns);
+      kernels::schur_lower_update_transposed(c, num_terms, wt, zt, cp, next, m, columns, terms);
     } else {
-      kernels::schur_lower_update_transposed_scalar(c, n, wt, zt, cp, next, m, columns);
+      kernels::schur_lower_update_transposed_scalar(c, num_terms, wt, zt, cp, next, m, columns,
+                                                    terms);
     }
   }
   factored_ = true;

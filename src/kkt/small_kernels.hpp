@@ -105,13 +105,16 @@ inline void unit_lower_solve_transposed(int mp, int n, const double* l, int ldl,
 // in tiles of kRows x kRows entries accumulated over p = 0..n-1 in order (the dot products of
 // dgemm 'T','N'), so each tile's sums stay in registers. Writes nothing above the diagonal.
 // With `index`, row/column i of the product is row/column index[i] of C (see at_index).
+// With `terms`, p runs over terms[0..n-1] only (the rows of W and Z that are not zero).
 inline void schur_lower_update_transposed(int m, int n, const double* wt, const double* zt, int ldt,
-                                          double* c, int ldc, const int* index = nullptr) {
+                                          double* c, int ldc, const int* index = nullptr,
+                                          const int* terms = nullptr) {
   for (int i0 = 0; i0 < m; i0 += kRows) {
     const int rows = m - i0 < kRows ? m - i0 : kRows;
     for (int j0 = 0; j0 <= i0; j0 += kRows) {
       Vec acc[kRows] = {};  // acc[col]: rows i0.. of column j0 + col
-      for (int p = 0; p < n; ++p) {
+      for (int term = 0; term < n; ++term) {
+        const int p = at_index(terms, term);
         Vec w;
         load(w, wt + std::size_t(p) * ldt + i0);
         const double* z = zt + std::size_t(p) * ldt + j0;  // rows j0..j0+kRows-1 < ldt: padded
@@ -162,12 +165,14 @@ inline void unit_lower_solve_transposed_scalar(int mp, int n, const double* l, i
 // Writes nothing above the diagonal.
 inline void schur_lower_update_transposed_scalar(int m, int n, const double* wt, const double* zt,
                                                  int ldt, double* c, int ldc,
-                                                 const int* index = nullptr) {
+                                                 const int* index = nullptr,
+                                                 const int* terms = nullptr) {
   for (int i0 = 0; i0 < m; i0 += kRows) {
     for (int j0 = 0; j0 < m && j0 < i0 + kRows; j0 += 2) {
       double acc0[kRows] = {};
       double acc1[kRows] = {};
-      for (int p = 0; p < n; ++p) {
+      for (int term = 0; term < n; ++term) {
+        const int p = at_index(terms, term);
         const double* w = wt + std::size_t(p) * ldt + i0;
         const double z0 = zt[std::size_t(p) * ldt + j0];
         const double z1 = zt[std::size_t(p) * ldt + j0 + 1];  // row j0 + 1 < ldt: padded
