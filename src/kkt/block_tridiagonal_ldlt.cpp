@@ -237,7 +237,7 @@ BlockTridiagonalLdlt::BlockTridiagonalLdlt(std::vector<int> stage_sizes)
   wt_.assign(max_coupling, 0.0);
   row_order_.assign(
       sizes_.empty() ? 1 : std::size_t(*std::max_element(sizes_.begin(), sizes_.end())) + 1, 0);
-  schur_terms_.assign(row_order_.size(), 0);
+  row_scratch_.assign(row_order_.size(), 0);
 }
 
 double* BlockTridiagonalLdlt::coupling_block(int s) {
@@ -468,7 +468,7 @@ bool BlockTridiagonalLdlt::factor() {
     for (int k = 0; k < n; ++k) std::swap(rows[k], rows[std::abs(piv[k]) - 1]);
     kernels::gather_rows_transposed(n, rows, c, b_.data() + b_off_[s], n, wt, cp, columns);
     if (wide) {
-      kernels::unit_lower_solve_transposed(cp, n, d, n, wt, cp);
+      kernels::unit_lower_solve_transposed(cp, n, d, n, wt, cp, row_scratch_.data());
     } else {
       kernels::unit_lower_solve_transposed_scalar(cp, n, d, n, wt, cp);
     }
@@ -477,7 +477,7 @@ bool BlockTridiagonalLdlt::factor() {
     // Rows of W_s or Z_s that are zero add nothing to the Schur update: a slack row of B_s is
     // zero, and so is its row of W_s until a pivot mixes it in (with three UAVs on F06, a
     // quarter of W_s's rows).
-    int* terms = schur_terms_.data();
+    int* terms = row_scratch_.data();
     int num_terms = 0;
     for (int p = 0; p < n; ++p) {
       if (!AllZero(wt + std::size_t(p) * cp, cp) && !AllZero(zt + std::size_t(p) * cp, cp)) {

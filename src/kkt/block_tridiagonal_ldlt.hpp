@@ -142,7 +142,8 @@ class BlockTridiagonalLdlt {
   std::vector<std::size_t> zt_off_;  // offset of Z_s^T in zt_
   std::vector<double> wt_;           // scratch for W_s^T = (L_s^{-1} P_s^T B_s)^T, padded
   std::vector<int> row_order_;       // scratch: the rows of B_s in the order of P_s^T B_s
-  std::vector<int> schur_terms_;     // scratch: the rows p with W_p and Z_p both nonzero
+  std::vector<int> row_scratch_;     // scratch: the transposed solve's nonzero rows of W_s,
+                                     // then the rows p with W_p and Z_p both nonzero
   // B_s's columns that the last factor() found not all zero: coupled_count_[s] of them, listed
   // from coupled_columns_[offsets_[s + 1]] on, increasing; its nonzero rows lie in
   // [coupled_row_begin_[s], coupled_row_end_[s]). Z_s^T holds only those columns' rows.

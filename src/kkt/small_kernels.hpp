@@ -36,11 +36,25 @@ inline void load(Vec& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); }
 
 inline void store(double* p, const Vec& v) { __builtin_memcpy(p, &v, sizeof v); }
 
+// Whether every lane of the vectors is zero (a NaN is not).
+template <int groups>
+inline bool all_zero(const Vec (&v)[groups]) {
+  for (int g = 0; g < groups; ++g) {
+    for (int q = 0; q < kRows; ++q) {
+      if (v[g][q] != 0.0) return false;
+    }
+  }
+  return true;
+}
+
 // Rows r0..r0 + groups * kRows - 1 of X := X L^{-T} (see below), x pointing at X(r0, 0).
 // Left-looking and two columns at a time: column i of X is read and written once, and
-// 2 * groups independent accumulators hide the add latency.
+// 2 * groups independent accumulators hide the add latency. Column k takes part only once it
+// is known to be nonzero in these rows: `nonzero` (n entries of scratch) lists those columns.
 template <int groups>
-inline void unit_lower_solve_transposed_rows(int n, const double* l, int ldl, double* x, int ldx) {
+inline void unit_lower_solve_transposed_rows(int n, const double* l, int ldl, double* x, int ldx,
+                                             int* nonzero) {
+  int count = 0;
   int i = 0;
   for (; i + 1 < n; i += 2) {
     double* x0 = x + std::size_t(i) * ldx;
@@ -51,7 +65,8 @@ inline void unit_lower_solve_transposed_rows(int n, const double* l, int ldl, do
       load(acc0[g], x0 + g * kRows);
       load(acc1[g], x1 + g * kRows);
     }
-    for (int k = 0; k < i; ++k) {
+    for (int t = 0; t < count; ++t) {
+      const int k = nonzero[t];
       const double* xk = x + std::size_t(k) * ldx;
       const double l0 = l[i + std::size_t(k) * ldl];
       const double l1 = l[i + 1 + std::size_t(k) * ldl];
@@ -68,12 +83,15 @@ inline void unit_lower_solve_transposed_rows(int n, const double* l, int ldl, do
       acc1[g] -= l10 * acc0[g];
       store(x1 + g * kRows, acc1[g]);
     }
+    if (!all_zero(acc0)) nonzero[count++] = i;
+    if (!all_zero(acc1)) nonzero[count++] = i + 1;
   }
   if (i < n) {
     double* x0 = x + std::size_t(i) * ldx;
     Vec acc0[groups];
     for (int g = 0; g < groups; ++g) load(acc0[g], x0 + g * kRows);
-    for (int k = 0; k < i; ++k) {
+    for (int t = 0; t < count; ++t) {
+      const int k = nonzero[t];
       const double* xk = x + std::size_t(k) * ldx;
       const double l0 = l[i + std::size_t(k) * ldl];
       for (int g = 0; g < groups; ++g) {
@@ -89,15 +107,17 @@ inline void unit_lower_solve_transposed_rows(int n, const double* l, int ldl, do
 // X := X L^{-T}, i.e. (L^{-1} X^T)^T, X mp x n padded, L unit lower triangular n x n: each
 // element gets the subtractions x_i -= L(i,k) x_k for k = 0..i-1 in that order, as in
 // unit_lower_solve on X^T (dtrsm 'L','L','N','U'), but along rows of length mp instead of
-// columns of length n - k. Reference BLAS skips a zero X^T(k,j); this subtracts 0 * x_k
-// instead, which changes nothing for finite values.
-inline void unit_lower_solve_transposed(int mp, int n, const double* l, int ldl, double* x,
-                                        int ldx) {
+// columns of length n - k. Reference BLAS skips a zero X^T(k,j); this skips x_k where it is
+// zero in all kRows (or 2 kRows) rows of a group, and subtracts 0 * x_k where it is zero in
+// some, which changes nothing for finite values. In a KKT stage a quarter of the x_k are zero
+// (a slack's row of B_s, until a pivot mixes it in). `scratch` holds n ints.
+inline void unit_lower_solve_transposed(int mp, int n, const double* l, int ldl, double* x, int ldx,
+                                        int* scratch) {
   int r0 = 0;
   for (; r0 + 2 * kRows <= mp; r0 += 2 * kRows) {
-    unit_lower_solve_transposed_rows<2>(n, l, ldl, x + r0, ldx);
+    unit_lower_solve_transposed_rows<2>(n, l, ldl, x + r0, ldx, scratch);
   }
-  if (r0 < mp) unit_lower_solve_transposed_rows<1>(n, l, ldl, x + r0, ldx);
+  if (r0 < mp) unit_lower_solve_transposed_rows<1>(n, l, ldl, x + r0, ldx, scratch);
 }
 
 // The lower triangle (diagonal included) of C := C - W^T Z, W and Z n x m, both given

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -57,7 +58,9 @@ TEST(SmallKernels, TriangularSolvesInvertL) {
     for (int nrhs : {1, 3}) {
       SCOPED_TRACE(::testing::Message() << "n " << n << " nrhs " << nrhs);
       const Matrix l = unit_lower(n, rng);
-      const Matrix b = random_matrix(n, nrhs, rng);
+      Matrix b = random_matrix(n, nrhs, rng);
+      // Leading zero rows give zero rows of the solution, which the transposed form skips.
+      b.topRows(std::min(n, 2)).setZero();
       Matrix x = b;
       kernels::unit_lower_solve(n, nrhs, l.data(), n, x.data(), n);
       EXPECT_LT(rel(l * x, b), 1e-12);
@@ -66,8 +69,9 @@ TEST(SmallKernels, TriangularSolvesInvertL) {
       EXPECT_LT(rel(l.transpose() * y, b), 1e-12);
       // The transposed form: X^T := L^{-1} X^T on padded rows, identical to the column form.
       Matrix xt = padded_rows(b.transpose());
+      std::vector<int> scratch(static_cast<std::size_t>(n));
       kernels::unit_lower_solve_transposed(static_cast<int>(xt.rows()), n, l.data(), n, xt.data(),
-                                           static_cast<int>(xt.rows()));
+                                           static_cast<int>(xt.rows()), scratch.data());
       EXPECT_EQ(Matrix(xt.topRows(nrhs).transpose()), x);
       EXPECT_TRUE(xt.bottomRows(xt.rows() - nrhs).isZero(0.0));
     }
@@ -147,7 +151,9 @@ TEST(SmallKernels, ScalarFormsMatchTheVectorForms) {
       const int mp = static_cast<int>(xt0.rows());
       Matrix vector_form = xt0;
       Matrix scalar_form = xt0;
-      kernels::unit_lower_solve_transposed(mp, n, l.data(), n, vector_form.data(), mp);
+      std::vector<int> scratch(static_cast<std::size_t>(n));
+      kernels::unit_lower_solve_transposed(mp, n, l.data(), n, vector_form.data(), mp,
+                                           scratch.data());
       kernels::unit_lower_solve_transposed_scalar(mp, n, l.data(), n, scalar_form.data(), mp);
       EXPECT_EQ(vector_form, scalar_form);
 
