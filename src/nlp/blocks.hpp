@@ -51,15 +51,6 @@ static_assert(kSameTargetParameters<generated::UncertaintyDefect2Uavs>);
 static_assert(kSameTargetParameters<generated::UncertaintyDefect3Uavs>);
 static_assert(kMaxTeamUavs == generated::UncertaintyDefect3Uavs::kNumUavs);
 
-template <class TeamKernel, class Visitor>
-void visit_team_target_defects(Visitor& visit, const Layout& layout, const KernelParameters& params,
-                               int segment) {
-  for (const int t : layout.segment_targets(segment)) {
-    visit_constraint<TeamKernel>(visit, layout.team_target_locals<TeamKernel>(segment, t),
-                                 params.target(segment, t), layout.target_row(segment, t));
-  }
-}
-
 template <class Visitor>
 void for_each_constraint_block(const Layout& layout, const KernelParameters& params,
                                Visitor& visit) {
@@ -69,20 +60,13 @@ void for_each_constraint_block(const Layout& layout, const KernelParameters& par
       visit_constraint<generated::UavDefect>(visit, layout.uav_locals(s, uav), params.uav(s),
                                              layout.uav_rows(s, uav));
     }
-    switch (n) {
-      case 1:
-        for (const int t : layout.segment_targets(s)) {
-          visit_constraint<generated::UncertaintyDefect>(
-              visit, layout.target_locals(s, t), params.target(s, t), layout.target_row(s, t));
-        }
-        break;
-      case 2:
-        visit_team_target_defects<generated::UncertaintyDefect2Uavs>(visit, layout, params, s);
-        break;
-      default:
-        visit_team_target_defects<generated::UncertaintyDefect3Uavs>(visit, layout, params, s);
-        break;
-    }
+    with_uncertainty_kernel(n, [&](auto kernel) {
+      using K = typename decltype(kernel)::type;
+      for (const int t : layout.segment_targets(s)) {
+        visit_constraint<K>(visit, layout.uncertainty_defect_locals<K>(s, t), params.target(s, t),
+                            layout.target_row(s, t));
+      }
+    });
   }
   for (int z = 0; z < layout.num_zones(); ++z) {
     for (int j = 1; j < layout.num_nodes(); ++j) {
@@ -111,7 +95,7 @@ void for_each_constraint_block(const Layout& layout, const KernelParameters& par
   }
   for (int v = 0; v < layout.num_visits(); ++v) {
     visit_constraint<generated::ZoneAtNode>(
-                visit,
+        visit,
         layout.position_locals<generated::ZoneAtNode>(layout.visit_node(v), layout.visit_uav(v)),
         params.visit(v), layout.visit_row(v));
   }

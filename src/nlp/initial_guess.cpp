@@ -165,16 +165,6 @@ Eigen::VectorXd rollout_guess(const Scenario& scenario, const Layout& layout,
   return z;
 }
 
-// Segment s's uncertainty-defect locals of target t, the team's kernel for a team.
-template <class K>
-Locals<K> target_locals(const Layout& layout, int segment, int target) {
-  if constexpr (requires { K::kUavStride; }) {
-    return layout.team_target_locals<K>(segment, target);
-  } else {
-    return layout.target_locals(segment, target);
-  }
-}
-
 // Each modelled target's uncertainty at nodes 1..S made to satisfy its Hermite-Simpson defect
 // exactly, node by node from node 0, along the UAV states and inputs already in z. The rollout's
 // U is the RK4 flight's, and at b T of a few the collocation's U differs from it by more than
@@ -187,7 +177,8 @@ void make_uncertainty_consistent(const KernelParameters& params, const Layout& l
                                  Eigen::VectorXd& z) {
   for (int s = 0; s < layout.num_segments(); ++s) {
     for (const int t : layout.segment_targets(s)) {
-      const Locals<UncertaintyDefect> where = target_locals<UncertaintyDefect>(layout, s, t);
+      const Locals<UncertaintyDefect> where =
+          layout.uncertainty_defect_locals<UncertaintyDefect>(s, t);
       auto local = gather<UncertaintyDefect>(where, z.data());
       double at_zero = 0.0, at_one = 0.0;
       local[UncertaintyDefect::kLocalUncertainty1] = 0.0;
@@ -204,14 +195,9 @@ void make_uncertainty_consistent(const KernelParameters& params, const Layout& l
 void make_uncertainty_consistent(const Scenario& scenario, const Layout& layout,
                                  Eigen::VectorXd& z) {
   const KernelParameters params(scenario, layout);
-  switch (layout.num_uavs()) {
-    case 1:
-      return make_uncertainty_consistent<generated::UncertaintyDefect>(params, layout, z);
-    case 2:
-      return make_uncertainty_consistent<generated::UncertaintyDefect2Uavs>(params, layout, z);
-    default:
-      return make_uncertainty_consistent<generated::UncertaintyDefect3Uavs>(params, layout, z);
-  }
+  with_uncertainty_kernel(layout.num_uavs(), [&](auto kernel) {
+    make_uncertainty_consistent<typename decltype(kernel)::type>(params, layout, z);
+  });
 }
 
 }  // namespace

@@ -88,4 +88,26 @@ std::array<double, K::kNumVars> gather(const Locals<K>& locals, const double* z)
   return local;
 }
 
+// The uncertainty defect kernel of a team of num_uavs UAVs: UncertaintyDefect for one,
+// UncertaintyDefect2Uavs and UncertaintyDefect3Uavs for more (codegen/model.py). The one place
+// that maps a team size to its kernel: f is called with KernelOf<that kernel>.
+template <class K>
+struct KernelOf {
+  using type = K;
+};
+template <class F>
+void with_uncertainty_kernel(int num_uavs, F&& f) {
+  switch (num_uavs) {
+    case 1:
+      f(KernelOf<generated::UncertaintyDefect>{});
+      break;
+    case 2:
+      f(KernelOf<generated::UncertaintyDefect2Uavs>{});
+      break;
+    default:
+      f(KernelOf<generated::UncertaintyDefect3Uavs>{});
+      break;
+  }
+}
+
 }  // namespace iceplan

@@ -65,11 +65,11 @@ class Layout {
 
   // `windows`: one per modelled target, or empty for every target on every node. `visit_nodes`:
   // the node (1..S) of each visit row.
-    // `num_uavs`: 1 .. kMaxTeamUavs; `separation`: rows for every pair of them; `visit_uavs`: the
+  // `num_uavs`: 1 .. kMaxTeamUavs; `separation`: rows for every pair of them; `visit_uavs`: the
   // UAV of each visit row (empty: the first UAV's, all of them).
   Layout(int num_segments, int num_modelled_targets, int num_zones = 0, bool recovery = false,
-         std::vector<NodeWindow> windows = {}, std::vector<int> visit_nodes = {},
-         int num_uavs = 1, bool separation = false, std::vector<int> visit_uavs = {});
+         std::vector<NodeWindow> windows = {}, std::vector<int> visit_nodes = {}, int num_uavs = 1,
+         bool separation = false, std::vector<int> visit_uavs = {});
 
   // The sizes of the NLP a scenario would give, in floating point so that a scenario too large
   // for int indices can be measured (and refused) before a Layout is made.
@@ -106,7 +106,7 @@ class Layout {
   bool has_recovery() const { return recovery_; }
   int num_defects() const { return segment_begin_.back(); }
   int num_visits() const { return static_cast<int>(visit_nodes_.size()); }
-    int visit_node(int visit) const { return visit_nodes_[static_cast<unsigned>(visit)]; }
+  int visit_node(int visit) const { return visit_nodes_[static_cast<unsigned>(visit)]; }
   int visit_uav(int visit) const {
     return visit_uavs_.empty() ? 0 : visit_uavs_[static_cast<unsigned>(visit)];
   }
@@ -207,6 +207,15 @@ class Layout {
   // A team's: K is UncertaintyDefect<n>Uavs for n = num_uavs() (every UAV's segment locals).
   template <class K>
   Locals<K> team_target_locals(int segment, int target) const;
+  // Either: K is the kernel with_uncertainty_kernel (nlp/kernel.hpp) gives for num_uavs().
+  template <class K>
+  Locals<K> uncertainty_defect_locals(int segment, int target) const {
+    if constexpr (requires { K::kUavStride; }) {
+      return team_target_locals<K>(segment, target);
+    } else {
+      return target_locals(segment, target);
+    }
+  }
   Locals<generated::SeparationAtNode> separation_locals(int node, int pair) const;
   Locals<generated::SeparationAtMidpoint> separation_midpoint_locals(int segment, int pair) const;
 
@@ -246,7 +255,7 @@ class Layout {
   int num_uavs_;
   bool separation_;
   std::vector<NodeWindow> windows_;
-    std::vector<int> visit_nodes_;
+  std::vector<int> visit_nodes_;
   std::vector<int> visit_uavs_;
   bool full_ = true;
   std::vector<int> node_begin_;     // S + 2 entries: node j's first index in z; the last, |z|
