@@ -1,6 +1,6 @@
 # Sourced by the figure-script tests: paths, a scratch directory removed on exit, failure
-# counting and the PNG check. Defines here, repo, PY, FIG, TABLE, tmp, fail, pass, check_pngs
-# and finish (prints the verdict and exits 1 on any failure).
+# counting and the PNG check. Defines here, repo, PY, FIG, TABLE, tmp, fail, pass, check_pngs,
+# check_team_keys_written and finish (prints the verdict and exits 1 on any failure).
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 repo=$(cd "$here/../.." && pwd)
 PY=${ICEPLAN_PYTHON:-/usr/bin/python3}
@@ -15,6 +15,40 @@ pass() { echo "ok:   $*"; }
 
 # Non-empty and more than one colour; prints one line per bad file.
 check_pngs() { "$PY" "$here/check_pngs.py" "$@"; }
+
+# check_team_keys_written TEAM_SUMMARY OBJECTS: every key that figures.py's OBJECTS (a list of
+# key classes, TEAM_OBJECTS or TEAM_MPC_OBJECTS) reads is in the team_summary.json iceplan wrote.
+check_team_keys_written() {
+  local out
+  if out=$("$PY" - "$repo/scripts" "$1" "$2" <<'EOF' 2>&1
+import json, sys
+sys.path.insert(0, sys.argv[1])
+import figures
+
+def key_paths(value, path=""):
+    found = set()
+    if isinstance(value, dict):
+        for key, child in value.items():
+            found.add((path, key))
+            found |= key_paths(child, key if not path else path + "." + key)
+    elif isinstance(value, list):
+        for child in value:
+            found |= key_paths(child, path + "[]")
+    return found
+
+written = key_paths(json.load(open(sys.argv[2])))
+missing = [f"{obj.__name__}.{k} ({obj.PATH or 'top level'}: {v!r})"
+           for obj in getattr(figures, sys.argv[3])
+           for k, v in vars(obj).items() if k.isupper() and k != "PATH" and (obj.PATH, v) not in written]
+print("not written: " + ", ".join(missing) if missing else "all written")
+sys.exit(1 if missing else 0)
+EOF
+  ); then
+    pass "team_summary.json keys read by figures.py: $out"
+  else
+    fail "team_summary.json keys read by figures.py: $out"
+  fi
+}
 
 # finish WHAT: "all WHAT checks passed", or the count of failures and exit 1.
 finish() {

@@ -150,32 +150,6 @@ else
 fi
 
 # ---- 6. the team_summary.json keys figures.py reads ---------------------------------------------
-if out=$("$PY" - "$repo/scripts" "$tmp/run/team_summary.json" <<'EOF' 2>&1
-import json, sys
-sys.path.insert(0, sys.argv[1])
-import figures
-
-def key_paths(value, path=""):
-    found = set()
-    if isinstance(value, dict):
-        for key, child in value.items():
-            found.add((path, key))
-            found |= key_paths(child, key if not path else path + "." + key)
-    elif isinstance(value, list):
-        for child in value:
-            found |= key_paths(child, path + "[]")
-    return found
-
-written = key_paths(json.load(open(sys.argv[2])))
-missing = [f"{obj.__name__}.{k} ({obj.PATH or 'top level'}: {v!r})" for obj in figures.TEAM_OBJECTS
-           for k, v in vars(obj).items() if k.isupper() and k != "PATH" and (obj.PATH, v) not in written]
-print("not written: " + ", ".join(missing) if missing else "all written")
-sys.exit(1 if missing else 0)
-EOF
-); then
-  pass "team_summary.json keys read by figures.py: $out"
-else
-  fail "team_summary.json keys read by figures.py: $out"
-fi
+check_team_keys_written "$tmp/run/team_summary.json" TEAM_OBJECTS
 
 finish "team figure"
