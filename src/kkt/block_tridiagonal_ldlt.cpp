@@ -157,6 +157,62 @@ ICEPLAN_KKT_VECTOR_CLONES double CopyPackLowerMaxAbs(const double* __restrict a,
   return max_abs_from_bits(largest);
 }
 
+// CouplingMaxAbs when only the entries that `start` and `rows` list (by column, rows
+// increasing) can be nonzero: the same results from those entries alone.
+double PatternCouplingMaxAbs(const double* b, int n, int m, const int* start, const int* rows,
+                             int* columns, int& count, int& row_begin, int& row_end) {
+  AbsBits largest = 0;
+  count = 0;
+  row_begin = n;
+  row_end = 0;
+  for (int j = 0; j < m; ++j) {
+    const double* column = b + std::size_t(j) * n;
+    AbsBits bits = 0;
+    int first = -1;
+    int last = -1;
+    for (int p = start[j]; p < start[j + 1]; ++p) {
+      const AbsBits v = abs_bits(column[rows[p]]);
+      if (v == 0) continue;
+      if (first < 0) first = rows[p];
+      last = rows[p];
+      bits = std::max(bits, v);
+    }
+    largest = std::max(largest, bits);
+    if (bits == 0) continue;
+    columns[count++] = j;
+    row_begin = std::min(row_begin, first);
+    row_end = std::max(row_end, last + 1);
+  }
+  return max_abs_from_bits(largest);
+}
+
+// CopyPackLowerMaxAbs when only the listed entries of a's lower triangle can be nonzero: d's
+// lower triangle is zeroed and those entries copied, which reads a few cache lines of `a`
+// instead of all of them, and the packing keeps the same entries in the same order.
+double PatternCopyPackLowerMaxAbs(const double* __restrict a, double* __restrict d, int n,
+                                  const int* pattern_start, const int* pattern_rows, int* start,
+                                  int* rows, double* values) {
+  AbsBits largest = 0;
+  int count = 0;
+  for (int j = 0; j < n; ++j) {
+    const std::size_t column = std::size_t(j) * n;
+    std::fill(d + column + j, d + column + n, 0.0);
+    start[j] = count;
+    for (int p = pattern_start[j]; p < pattern_start[j + 1]; ++p) {
+      const int i = pattern_rows[p];
+      const double v = a[column + i];
+      d[column + i] = v;
+      const AbsBits bits = abs_bits(v);
+      largest = std::max(largest, bits);
+      rows[count] = i;
+      values[count] = v;
+      count += bits != 0;
+    }
+  }
+  start[n] = count;
+  return max_abs_from_bits(largest);
+}
+
 // y_j := A x_j for the symmetric A whose lower triangle is packed as above, with the operations
 // of kernels::symm_lower in its order, less the terms with a zero entry of A (exact zeros).
 void PackedSymmLower(int n, int nrhs, const int* start, const int* rows, const double* values,
@@ -251,6 +307,70 @@ const double* BlockTridiagonalLdlt::coupling_block(int s) const {
 void BlockTridiagonalLdlt::set_zero() {
   std::fill(a_.begin(), a_.end(), 0.0);
   std::fill(b_.begin(), b_.end(), 0.0);
+}
+
+void BlockTridiagonalLdlt::set_pattern(const std::vector<int>& rows,
+                                       const std::vector<int>& columns) {
+  if (rows.size() != columns.size()) {
+    throw std::invalid_argument("BlockTridiagonalLdlt::set_pattern: rows and columns differ");
+  }
+  const int S = num_stages();
+  const auto stage_of = [this](int index) {
+    if (index < 0 || index >= dim_) {
+      throw std::invalid_argument("BlockTridiagonalLdlt::set_pattern: index out of range");
+    }
+    return static_cast<int>(std::upper_bound(offsets_.begin(), offsets_.end(), index) -
+                            offsets_.begin()) -
+           1;
+  };
+  // Marks first, so that each column's rows come out increasing and once each.
+  std::vector<char> in_a(a_off_[S], 0), in_b(b_off_[S], 0);
+  for (std::size_t q = 0; q < rows.size(); ++q) {
+    int r = rows[q];
+    int c = columns[q];
+    int sr = stage_of(r);
+    int sc = stage_of(c);
+    if (sr > sc || (sr == sc && r < c)) {
+      std::swap(r, c);
+      std::swap(sr, sc);
+    }
+    const int i = r - offsets_[sr];
+    const int j = c - offsets_[sc];
+    if (sr == sc) {
+      in_a[a_off_[sr] + std::size_t(j) * sizes_[sr] + i] = 1;
+    } else if (sc == sr + 1) {
+      in_b[b_off_[sr] + std::size_t(j) * sizes_[sr] + i] = 1;
+    } else {
+      throw std::invalid_argument(
+          "BlockTridiagonalLdlt::set_pattern: entry outside the block-tridiagonal band");
+    }
+  }
+  pattern_a_start_.assign(dim_ + S, 0);
+  pattern_a_rows_.clear();
+  pattern_b_start_.assign(dim_ + S, 0);
+  pattern_b_rows_.clear();
+  for (int s = 0; s < S; ++s) {
+    const int n = sizes_[s];
+    int* start = pattern_a_start_.data() + offsets_[s] + s;
+    for (int j = 0; j < n; ++j) {
+      start[j] = static_cast<int>(pattern_a_rows_.size());
+      for (int i = j; i < n; ++i) {
+        if (in_a[a_off_[s] + std::size_t(j) * n + i]) pattern_a_rows_.push_back(i);
+      }
+    }
+    start[n] = static_cast<int>(pattern_a_rows_.size());
+    if (s + 1 == S) continue;
+    const int m = sizes_[s + 1];
+    int* b_start = pattern_b_start_.data() + offsets_[s + 1] + s;
+    for (int j = 0; j < m; ++j) {
+      b_start[j] = static_cast<int>(pattern_b_rows_.size());
+      for (int i = 0; i < n; ++i) {
+        if (in_b[b_off_[s] + std::size_t(j) * n + i]) pattern_b_rows_.push_back(i);
+      }
+    }
+    b_start[m] = static_cast<int>(pattern_b_rows_.size());
+  }
+  has_pattern_ = true;
 }
 
 bool BlockTridiagonalLdlt::increase_quality() {
@@ -419,17 +539,28 @@ bool BlockTridiagonalLdlt::factor() {
   // The factorization reads only the lower triangles of d_, so only those are copied.
   scale_ = 0.0;
   for (int s = 0; s + 1 < S; ++s) {
-    scale_ = MaxKeepNaN(scale_,
-                        CouplingMaxAbs(coupling_block(s), sizes_[s], sizes_[s + 1],
-                                       coupled_columns_.data() + offsets_[s + 1], coupled_count_[s],
-                                       coupled_row_begin_[s], coupled_row_end_[s]));
+    int* columns = coupled_columns_.data() + offsets_[s + 1];
+    const double largest =
+        has_pattern_
+            ? PatternCouplingMaxAbs(coupling_block(s), sizes_[s], sizes_[s + 1],
+                                    pattern_b_start_.data() + offsets_[s + 1] + s,
+                                    pattern_b_rows_.data(), columns, coupled_count_[s],
+                                    coupled_row_begin_[s], coupled_row_end_[s])
+            : CouplingMaxAbs(coupling_block(s), sizes_[s], sizes_[s + 1], columns,
+                             coupled_count_[s], coupled_row_begin_[s], coupled_row_end_[s]);
+    scale_ = MaxKeepNaN(scale_, largest);
   }
   for (int s = 0; s < S; ++s) {
-    scale_ =
-        MaxKeepNaN(scale_, CopyPackLowerMaxAbs(diagonal_block(s), d_.data() + a_off_[s], sizes_[s],
-                                               packed_start_.data() + offsets_[s] + s,
-                                               packed_rows_.data() + packed_off_[s],
-                                               packed_values_.data() + packed_off_[s]));
+    int* start = packed_start_.data() + offsets_[s] + s;
+    int* rows = packed_rows_.data() + packed_off_[s];
+    double* values = packed_values_.data() + packed_off_[s];
+    double* d = d_.data() + a_off_[s];
+    const double largest =
+        has_pattern_ ? PatternCopyPackLowerMaxAbs(diagonal_block(s), d, sizes_[s],
+                                                  pattern_a_start_.data() + offsets_[s] + s,
+                                                  pattern_a_rows_.data(), start, rows, values)
+                     : CopyPackLowerMaxAbs(diagonal_block(s), d, sizes_[s], start, rows, values);
+    scale_ = MaxKeepNaN(scale_, largest);
   }
   // std::min keeps a NaN product (a non-finite entry): every pivot then fails the test.
   threshold_ = std::min(pivot_tolerance_ * scale_, max_pivot_threshold_);

@@ -50,6 +50,15 @@ class BlockTridiagonalLdlt {
   // Zeroes all caller blocks. Does not invalidate a previous factorization.
   void set_zero();
 
+  // Declares the entries of K that can ever be nonzero: entry q is (rows[q], columns[q]) of K in
+  // stage order, in either triangle, repeats allowed. Every later factor() then reads only these
+  // entries of the caller blocks instead of scanning every block for its nonzeros, so the caller
+  // must keep all other entries zero (a KKT system's structure is fixed while its values change).
+  // The results are bit for bit those of factor() without a pattern. Throws
+  // std::invalid_argument for an entry outside the diagonal and coupling blocks.
+  void set_pattern(const std::vector<int>& rows, const std::vector<int>& columns);
+  bool has_pattern() const { return has_pattern_; }
+
   // Factors the matrix currently stored in the caller blocks; they are NOT modified (the
   // factorization lives in separate storage), so multiply()/residual() see the original matrix.
   // Returns false if some pivot is singular: an exact zero column, or a 1x1 pivot or an
@@ -158,6 +167,15 @@ class BlockTridiagonalLdlt {
   std::vector<int> packed_start_;
   std::vector<int> packed_rows_;
   std::vector<double> packed_values_;
+  // set_pattern()'s entries, by column with increasing rows: A_s's lower triangle (stage s's
+  // column j from pattern_a_start_[offsets_[s] + s + j] on) and B_s (its column j from
+  // pattern_b_start_[offsets_[s + 1] + s + j] on), as indices into pattern_a_rows_ and
+  // pattern_b_rows_.
+  std::vector<int> pattern_a_start_;
+  std::vector<int> pattern_a_rows_;
+  std::vector<int> pattern_b_start_;
+  std::vector<int> pattern_b_rows_;
+  bool has_pattern_ = false;
 
   double pivot_tolerance_ = 1e-14;
   double max_pivot_threshold_ = std::numeric_limits<double>::infinity();

@@ -181,6 +181,15 @@ bool KktSolver::learn_structure(const Ipopt::Index* ia, const Ipopt::Index* ja, 
       return false;
     }
   }
+  // Only the triplets' entries are ever written, so the factorizations need not look for
+  // nonzeros anywhere else.
+  std::vector<int> pattern_rows(static_cast<std::size_t>(nonzeros_));
+  std::vector<int> pattern_columns(static_cast<std::size_t>(nonzeros_));
+  for (int k = 0; k < nonzeros_; ++k) {
+    pattern_rows[k] = stage_position_[ia[k] - 1];
+    pattern_columns[k] = stage_position_[ja[k] - 1];
+  }
+  ldlt_->set_pattern(pattern_rows, pattern_columns);
   std::vector<int> by_destination(static_cast<std::size_t>(nonzeros_));
   for (int k = 0; k < nonzeros_; ++k) by_destination[k] = k;
   std::stable_sort(by_destination.begin(), by_destination.end(), [this](int a, int b) {

@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -299,6 +302,95 @@ TEST(BlockTridiagonalLdlt, CouplingBlocksWithZeroRowsAndColumns) {
                          (ldlt.scale() * x.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff());
     EXPECT_EQ(refined, dense);
   }
+}
+
+// A structurally nonzero entry can be numerically zero, of either sign, in one factorization and
+// not in the next (a whole coupling column among them); set_pattern() must not change a bit of
+// what factor(), solve() and solve_refined() give, since Ipopt's iterates would then differ.
+TEST(BlockTridiagonalLdlt, PatternGivesTheSameBits) {
+  const std::vector<int> sizes{6, 9, 7, 9, 5};
+  std::mt19937_64 rng(23);
+  BlockTridiagonalLdlt plain(sizes), patterned(sizes);
+  const int dim = plain.dimension();
+  const MatrixXd band = RandomBlockTridiagonal(sizes, rng);
+  std::bernoulli_distribution structural(0.4);
+  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> in_pattern =
+      Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>::Constant(dim, dim, false);
+  std::vector<int> rows, columns;
+  for (int j = 0; j < dim; ++j) {
+    for (int i = j; i < dim; ++i) {
+      if (band(i, j) == 0.0 || (i != j && !structural(rng))) continue;
+      in_pattern(i, j) = in_pattern(j, i) = true;
+      // Either triangle, and some entries twice.
+      rows.push_back(j % 2 ? i : j);
+      columns.push_back(j % 2 ? j : i);
+      if (i % 3 == 0) {
+        rows.push_back(i);
+        columns.push_back(j);
+      }
+    }
+  }
+  patterned.set_pattern(rows, columns);
+  EXPECT_TRUE(patterned.has_pattern());
+  EXPECT_FALSE(plain.has_pattern());
+
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  const int o1 = plain.stage_offset(1);
+  const int o2 = plain.stage_offset(2);
+  std::discrete_distribution<int> kind({6, 1, 1});  // value, +0.0, -0.0
+  for (int round = 0; round < 6; ++round) {
+    MatrixXd k = RandomBlockTridiagonal(sizes, rng);
+    for (int j = 0; j < dim; ++j) {
+      for (int i = j; i < dim; ++i) {
+        double v = k(i, j);
+        if (!in_pattern(i, j)) {
+          v = 0.0;
+        } else if (i != j) {
+          const int which = kind(rng);
+          v = which == 0 ? v : which == 1 ? 0.0 : -0.0;
+        }
+        k(i, j) = k(j, i) = v;
+      }
+    }
+    if (round % 2 == 1) {  // column 3 of B_1 numerically zero (-0.0) where structural
+      for (int i = o1; i < o2; ++i) {
+        if (in_pattern(i, o2 + 3)) k(i, o2 + 3) = k(o2 + 3, i) = -0.0;
+      }
+    }
+    FillFromDense(k, &plain);
+    FillFromDense(k, &patterned);
+    const bool ok = plain.factor();
+    ASSERT_EQ(patterned.factor(), ok) << "round " << round;
+    ASSERT_TRUE(ok) << "round " << round << " failed at stage " << plain.failed_stage();
+    EXPECT_EQ(patterned.positive_eigenvalues(), plain.positive_eigenvalues());
+    EXPECT_EQ(patterned.negative_eigenvalues(), plain.negative_eigenvalues());
+    EXPECT_EQ(bits(patterned.scale()), bits(plain.scale()));
+    EXPECT_EQ(bits(patterned.growth()), bits(plain.growth()));
+    const MatrixXd b = MatrixXd::Random(dim, 2);
+    MatrixXd x_plain = b, x_patterned = b;
+    plain.solve(x_plain.data(), 2);
+    patterned.solve(x_patterned.data(), 2);
+    MatrixXd r_plain(dim, 2), r_patterned(dim, 2), w_plain(dim, 2), w_patterned(dim, 2);
+    const double rel_plain = plain.solve_refined(b.data(), r_plain.data(), w_plain.data(), 2);
+    const double rel_patterned =
+        patterned.solve_refined(b.data(), r_patterned.data(), w_patterned.data(), 2);
+    EXPECT_EQ(bits(rel_patterned), bits(rel_plain)) << "round " << round;
+    for (int q = 0; q < 2 * dim; ++q) {
+      ASSERT_EQ(bits(x_patterned.data()[q]), bits(x_plain.data()[q])) << "round " << round;
+      ASSERT_EQ(bits(r_patterned.data()[q]), bits(r_plain.data()[q])) << "round " << round;
+      ASSERT_EQ(bits(w_patterned.data()[q]), bits(w_plain.data()[q])) << "round " << round;
+    }
+  }
+}
+
+TEST(BlockTridiagonalLdlt, PatternOutsideTheBandThrows) {
+  BlockTridiagonalLdlt ldlt({2, 3, 2});
+  EXPECT_THROW(ldlt.set_pattern({0}, {5}), std::invalid_argument);  // stages 0 and 2
+  EXPECT_THROW(ldlt.set_pattern({0}, {7}), std::invalid_argument);  // no row 7
+  EXPECT_THROW(ldlt.set_pattern({0, 1}, {1}), std::invalid_argument);
+  EXPECT_FALSE(ldlt.has_pattern());
+  ldlt.set_pattern({4, 0}, {1, 3});
+  EXPECT_TRUE(ldlt.has_pattern());
 }
 
 // ---------------------------------------------------------------------------------------------
