@@ -149,21 +149,64 @@ bool KktSolver::learn_structure(const Ipopt::Index* ia, const Ipopt::Index* ja, 
           " rows, not the NLP's (e.g. Ipopt's extended limited-memory system)";
     return false;
   }
+  // Ipopt's order is [x | s | y_c | y_d], so the slacks and their multipliers are the rows of
+  // the d block. They are taken out only if each slack row meets nothing but its own diagonal
+  // and its multiplier (the -I of the augmented system).
+  const int num_slacks = static_cast<int>(
+      std::count(stages_.constraint_equality.begin(), stages_.constraint_equality.end(), 0));
+  first_slack_ = dim_ - (static_cast<int>(stages_.constraint_equality.size()) + num_slacks);
+  const int first_multiplier = dim_ - num_slacks;
+  const auto is_slack = [this, num_slacks](int row) {
+    return row >= first_slack_ && row < first_slack_ + num_slacks;
+  };
+  bool eliminate = num_slacks > 0;
+  for (int k = 0; k < nonzeros_ && eliminate; ++k) {
+    int r = ia[k] - 1;
+    int c = ja[k] - 1;
+    if (!is_slack(r)) std::swap(r, c);
+    if (!is_slack(r)) continue;
+    eliminate = c == r || c == first_multiplier + (r - first_slack_);
+  }
+  const int eliminated = eliminate ? num_slacks : 0;
   std::vector<int> sizes(static_cast<std::size_t>(stages_.num_stages), 0);
-  stage_position_.resize(static_cast<std::size_t>(dim_));
-  std::vector<int> local(static_cast<std::size_t>(dim_));
-  for (int row = 0; row < dim_; ++row) local[row] = sizes[row_stage[row]]++;
+  stage_position_.assign(static_cast<std::size_t>(dim_), -1);
+  std::vector<int> local(static_cast<std::size_t>(dim_), -1);
+  for (int row = 0; row < dim_; ++row) {
+    if (eliminated == 0 || !is_slack(row)) local[row] = sizes[row_stage[row]]++;
+  }
   std::vector<int> offset(sizes.size() + 1, 0);
   for (std::size_t s = 0; s < sizes.size(); ++s) offset[s + 1] = offset[s] + sizes[s];
-  for (int row = 0; row < dim_; ++row) stage_position_[row] = offset[row_stage[row]] + local[row];
+  for (int row = 0; row < dim_; ++row) {
+    if (local[row] >= 0) stage_position_[row] = offset[row_stage[row]] + local[row];
+  }
 
   ldlt_ = std::make_unique<BlockTridiagonalLdlt>(sizes);
   ldlt_->set_pivot_tolerance(settings_.pivot_tolerance);
   ldlt_->set_max_pivot_threshold(max_pivot_threshold_);
   destination_.resize(static_cast<std::size_t>(nonzeros_));
+  slack_diagonal_.assign(static_cast<std::size_t>(eliminated), 0.0);
+  slack_coupling_.assign(static_cast<std::size_t>(eliminated), 0.0);
+  multiplier_position_.resize(static_cast<std::size_t>(eliminated));
+  multiplier_diagonal_.resize(static_cast<std::size_t>(eliminated));
+  multiplier_assigned_.assign(static_cast<std::size_t>(eliminated), 0);
+  for (int i = 0; i < eliminated; ++i) {
+    const int row = first_multiplier + i;
+    multiplier_position_[i] = stage_position_[row];
+    const int s = row_stage[row];
+    multiplier_diagonal_[i] =
+        ldlt_->diagonal_block(s) + static_cast<std::size_t>(local[row]) * (sizes[s] + 1);
+  }
   for (int k = 0; k < nonzeros_; ++k) {
     int r = ia[k] - 1;  // Ipopt's triplets are 1-based
     int c = ja[k] - 1;
+    if (eliminated > 0 && (is_slack(r) || is_slack(c))) {
+      const int slack = (is_slack(r) ? r : c) - first_slack_;
+      destination_[k] = r == c ? &slack_diagonal_[slack] : &slack_coupling_[slack];
+      continue;
+    }
+    if (r == c && r >= first_multiplier && eliminated > 0) {
+      multiplier_assigned_[r - first_multiplier] = 1;
+    }
     if (row_stage[r] > row_stage[c] || (row_stage[r] == row_stage[c] && local[r] < local[c])) {
       std::swap(r, c);
     }
@@ -183,11 +226,17 @@ bool KktSolver::learn_structure(const Ipopt::Index* ia, const Ipopt::Index* ja, 
   }
   // Only the triplets' entries are ever written, so the factorizations need not look for
   // nonzeros anywhere else.
-  std::vector<int> pattern_rows(static_cast<std::size_t>(nonzeros_));
-  std::vector<int> pattern_columns(static_cast<std::size_t>(nonzeros_));
+  std::vector<int> pattern_rows, pattern_columns;
   for (int k = 0; k < nonzeros_; ++k) {
-    pattern_rows[k] = stage_position_[ia[k] - 1];
-    pattern_columns[k] = stage_position_[ja[k] - 1];
+    const int r = stage_position_[ia[k] - 1];
+    const int c = stage_position_[ja[k] - 1];
+    if (r < 0 || c < 0) continue;  // a slack's entry: it reaches only its multiplier's diagonal
+    pattern_rows.push_back(r);
+    pattern_columns.push_back(c);
+  }
+  for (int position : multiplier_position_) {
+    pattern_rows.push_back(position);
+    pattern_columns.push_back(position);
   }
   ldlt_->set_pattern(pattern_rows, pattern_columns);
   std::vector<int> by_destination(static_cast<std::size_t>(nonzeros_));
@@ -224,7 +273,16 @@ bool KktSolver::factor_structured() {
   // The same sums as zeroing and adding every triplet in order: 0 + v1, then + v2, ...
   for (int k : assigned_triplets_) *destination_[k] = 0.0 + values_[k];
   for (int k : added_triplets_) *destination_[k] += values_[k];
-  const bool ok = ldlt_->factor();
+  record_.eliminated_slacks = static_cast<int>(slack_diagonal_.size());
+  bool slacks_positive = true;
+  for (std::size_t i = 0; i < slack_diagonal_.size(); ++i) {
+    const double d = slack_diagonal_[i];
+    const double c = slack_coupling_[i];
+    slacks_positive = slacks_positive && d > 0.0 && std::isfinite(d);
+    double& multiplier = *multiplier_diagonal_[i];
+    multiplier = (multiplier_assigned_[i] ? multiplier : 0.0) - c * (c / d);
+  }
+  const bool ok = ldlt_->factor() && slacks_positive;
   record_.factor_wall_s += seconds_since(start);
   ++record_.structured_factorizations;
   negative_eigenvalues_ = ldlt_->negative_eigenvalues();
@@ -257,16 +315,22 @@ Ipopt::ESymSolverStatus KktSolver::MultiSolve(bool new_matrix, const Ipopt::Inde
   }
 
   const auto start = Clock::now();
-  const std::size_t total = static_cast<std::size_t>(dim_) * static_cast<std::size_t>(nrhs);
+  const int reduced = ldlt_->dimension();
+  const std::size_t total = static_cast<std::size_t>(reduced) * static_cast<std::size_t>(nrhs);
   if (rhs_.size() < total) {
     rhs_.resize(total);
     solution_.resize(total);
     work_.resize(total);
   }
   for (Ipopt::Index j = 0; j < nrhs; ++j) {
-    const std::size_t column = static_cast<std::size_t>(j) * dim_;
+    const double* in = rhs_vals + static_cast<std::size_t>(j) * dim_;
+    double* out = rhs_.data() + static_cast<std::size_t>(j) * reduced;
     for (int row = 0; row < dim_; ++row) {
-      rhs_[column + stage_position_[row]] = rhs_vals[column + row];
+      if (stage_position_[row] >= 0) out[stage_position_[row]] = in[row];
+    }
+    for (std::size_t i = 0; i < slack_diagonal_.size(); ++i) {
+      out[multiplier_position_[i]] -=
+          slack_coupling_[i] / slack_diagonal_[i] * in[first_slack_ + i];
     }
   }
   const double residual = ldlt_->solve_refined(rhs_.data(), solution_.data(), work_.data(), nrhs,
@@ -278,11 +342,18 @@ Ipopt::ESymSolverStatus KktSolver::MultiSolve(bool new_matrix, const Ipopt::Inde
     return fall_back(std::string("relative residual ") + text + " after refinement", nrhs, rhs_vals,
                      check_NegEVals, numberOfNegEVals);
   }
-  if (Ipopt::IsValid(shadow_)) shadow_rhs_.assign(rhs_vals, rhs_vals + total);
+  if (Ipopt::IsValid(shadow_)) {
+    shadow_rhs_.assign(rhs_vals, rhs_vals + static_cast<std::size_t>(dim_) * nrhs);
+  }
   for (Ipopt::Index j = 0; j < nrhs; ++j) {
-    const std::size_t column = static_cast<std::size_t>(j) * dim_;
+    double* out = rhs_vals + static_cast<std::size_t>(j) * dim_;
+    const double* x = solution_.data() + static_cast<std::size_t>(j) * reduced;
+    for (std::size_t i = 0; i < slack_diagonal_.size(); ++i) {
+      double& slack = out[first_slack_ + i];
+      slack = (slack - slack_coupling_[i] * x[multiplier_position_[i]]) / slack_diagonal_[i];
+    }
     for (int row = 0; row < dim_; ++row) {
-      rhs_vals[column + row] = solution_[column + stage_position_[row]];
+      if (stage_position_[row] >= 0) out[row] = x[stage_position_[row]];
     }
   }
   if (Ipopt::IsValid(shadow_)) shadow_solve(shadow_rhs_.data(), rhs_vals, nrhs, residual);
@@ -334,6 +405,11 @@ void KktSolver::shadow_solve(const double* rhs_in, const double* structured_x, I
   for (std::size_t i = 0; i < total; ++i) {
     x_max = std::max(x_max, std::abs(mumps_x[i]));
     diff_max = std::max(diff_max, std::abs(mumps_x[i] - structured_x[i]));
+  }
+  if (!slack_diagonal_.empty()) {  // the stages hold the reduced system, not K
+    std::fprintf(shadow_file_, "S structured residual %.3g | relative difference %.3g\n",
+                 structured_residual, x_max > 0.0 ? diff_max / x_max : diff_max);
+    return;
   }
   for (Ipopt::Index j = 0; j < nrhs; ++j) {
     const std::size_t column = static_cast<std::size_t>(j) * dim_;

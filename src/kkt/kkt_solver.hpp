@@ -48,7 +48,8 @@ struct KktSolverSettings {
 struct KktSolverRecord {
   int structured_factorizations = 0;
   int mumps_factorizations = 0;
-  int singular_reports = 0;  // structured factorizations reported singular to Ipopt
+  int singular_reports = 0;   // structured factorizations reported singular to Ipopt
+  int eliminated_slacks = 0;  // slack rows the last structured factorization took out first
   double factor_wall_s = 0.0;
   double solve_wall_s = 0.0;
   bool fell_back = false;
@@ -107,7 +108,19 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
   StageMap learned_stages_;
   std::vector<Ipopt::Index> learned_ia_, learned_ja_;
   std::unique_ptr<BlockTridiagonalLdlt> ldlt_;
-  std::vector<int> stage_position_;   // row of the augmented system -> row in stage order
+  std::vector<int> stage_position_;  // row of the augmented system -> row in stage order
+                                     // (-1 for a slack row taken out of the stages)
+  // Ipopt's slack rows, eliminated before the stages are factored: slack i is row first_slack_ +
+  // i, with the diagonal slack_diagonal_[i] (D_s + delta_x > 0) and the entry slack_coupling_[i]
+  // (-1) in its multiplier's row, at multiplier_position_[i] in stage order. Each is a positive
+  // 1x1 pivot that only changes its multiplier's diagonal (multiplier_diagonal_[i], which
+  // multiplier_assigned_[i] says whether a triplet assigns), so the dense stages lose a row per
+  // inequality and the inertia gains exactly one positive eigenvalue per slack.
+  int first_slack_ = 0;
+  std::vector<double> slack_diagonal_, slack_coupling_;
+  std::vector<int> multiplier_position_;
+  std::vector<double*> multiplier_diagonal_;
+  std::vector<char> multiplier_assigned_;
   std::vector<double*> destination_;  // triplet -> the block entry it adds into
   // The triplets by destination: each entry's first triplet is assigned, the others added in
   // triplet order, so no factorization has to zero the blocks first (entries no triplet

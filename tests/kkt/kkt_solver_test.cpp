@@ -139,6 +139,97 @@ INSTANTIATE_TEST_SUITE_P(Shapes, RandomKkt,
                                   std::to_string(param_info.param.targets);
                          });
 
+// Inequalities bring slack rows that the solver eliminates before the stages (a positive 1x1
+// pivot each): the inertia must stay the full system's and the solution its, whether the slack's
+// diagonal (barrier term plus delta_x, two triplets as Ipopt may give them) is tiny or huge.
+TEST(KktSolver, EliminatedSlacksKeepInertiaAndSolution) {
+  constexpr int kStages = 4;
+  constexpr int kVars = 3;  // per stage
+  kkt::StageMap map;
+  map.num_stages = kStages;
+  for (int s = 0; s < kStages; ++s) {
+    for (int v = 0; v < kVars; ++v) {
+      map.variable_stage.push_back(s);
+      map.variable_fixed.push_back(0);
+    }
+  }
+  // NLP rows: per stage an inequality on its variables, then (from stage 1 on) an equality
+  // linking it to the previous stage, and a second inequality on stages 2 and 3.
+  struct Row {
+    int stage;
+    bool equality;
+  };
+  std::vector<Row> nlp_rows;
+  for (int s = 0; s < kStages; ++s) {
+    nlp_rows.push_back({s, false});
+    if (s > 0) nlp_rows.push_back({s, true});
+    if (s >= 2) nlp_rows.push_back({s, false});
+  }
+  for (const Row& row : nlp_rows) {
+    map.constraint_stage.push_back(row.stage);
+    map.constraint_equality.push_back(row.equality ? 1 : 0);
+  }
+  const int nx = kStages * kVars;
+  int num_eq = 0, num_ineq = 0;
+  for (const Row& row : nlp_rows) (row.equality ? num_eq : num_ineq) += 1;
+  const int first_slack = nx;
+  const int first_yc = nx + num_ineq;
+  const int first_yd = first_yc + num_eq;
+
+  std::mt19937 rng(77);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> log_barrier(-6.0, 6.0);
+  // With and without triplets on the multipliers' diagonal (delta_c): the eliminated slack's
+  // term is then added to or becomes that diagonal.
+  for (const bool multiplier_diagonal : {false, true}) {
+    SolverFixture fixture(map);
+    for (int trial = 0; trial < 6; ++trial) {
+      testing::AugmentedSystem system;
+      system.dim = nx + 2 * num_ineq + num_eq;
+      for (int s = 0; s < kStages; ++s) {
+        for (int j = 0; j < kVars; ++j) {
+          for (int i = j; i < kVars; ++i) {
+            const double v = g(rng);
+            system.add(s * kVars + i, s * kVars + j, i == j ? 2.0 + std::abs(v) : 0.3 * v);
+          }
+        }
+      }
+      int c = 0, d = 0;
+      for (const Row& row : nlp_rows) {
+        const int r = row.equality ? first_yc + c++ : first_yd + d;
+        for (int v = 0; v < kVars; ++v) system.add(r, row.stage * kVars + v, g(rng));
+        if (row.equality) {
+          for (int v = 0; v < kVars; ++v) system.add(r, (row.stage - 1) * kVars + v, g(rng));
+        } else {
+          system.add(first_slack + d, first_slack + d, std::pow(10.0, log_barrier(rng)));
+          system.add(first_slack + d, first_slack + d, trial % 2 ? 1e-4 : 0.0);
+          system.add(r, first_slack + d, -1.0);
+          ++d;
+        }
+        if (multiplier_diagonal) system.add(r, r, trial % 2 ? -1e-8 : 0.0);
+      }
+      const Eigen::MatrixXd dense = system.dense();
+      const Eigen::VectorXd eigenvalues =
+          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dense).eigenvalues();
+      const int negative = static_cast<int>((eigenvalues.array() < 0.0).count());
+      Eigen::VectorXd b(system.dim);
+      for (Eigen::Index i = 0; i < b.size(); ++i) b[i] = g(rng);
+      Eigen::VectorXd x = b;
+      ASSERT_EQ(fixture.factor_and_solve(system, x, negative), Ipopt::SYMSOLVER_SUCCESS)
+          << "trial " << trial;
+      EXPECT_EQ(fixture.solver().NumberOfNegEVals(), negative);
+      EXPECT_FALSE(fixture.solver().record().fell_back)
+          << fixture.solver().record().fallback_reason;
+      EXPECT_EQ(fixture.solver().record().eliminated_slacks, num_ineq);
+      const Eigen::VectorXd reference = dense.fullPivLu().solve(b);
+      EXPECT_LT((dense * x - b).cwiseAbs().maxCoeff(),
+                1e-9 * (dense.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + 1.0))
+          << "trial " << trial;
+      EXPECT_LT((x - reference).norm(), 1e-6 * (1.0 + reference.norm())) << "trial " << trial;
+    }
+  }
+}
+
 TEST(KktSolver, ZeroConstraintRowIsReportedSingular) {
   const Scenario scenario = testing::small_scenario(ObjectiveKind::kUncertainty, 4, 1);
   CollocationNlp nlp(scenario);
