@@ -21,6 +21,17 @@ double seconds_since(Clock::time_point start) {
 // (IpStdAugSystemSolver.cpp). Ipopt's x is the NLP's variables without the fixed ones when
 // they are made parameters (its default), or all of them (relax_bounds); c and d keep the
 // NLP's row order. Empty when `dim` fits neither.
+// max|v_i|, NaN if any v_i is: the residual tests must fail on a NaN, not skip it.
+double max_abs(const double* v, std::size_t n) {
+  double largest = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = std::abs(v[i]);
+    if (std::isnan(a)) return a;
+    largest = std::max(largest, a);
+  }
+  return largest;
+}
+
 std::vector<int> augmented_row_stages(const StageMap& map, int dim) {
   std::vector<int> equality_stages, inequality_stages;
   for (std::size_t row = 0; row < map.constraint_stage.size(); ++row) {
@@ -129,6 +140,8 @@ Ipopt::ESymSolverStatus KktSolver::InitializeStructure(Ipopt::Index dim, Ipopt::
     return Ipopt::SYMSOLVER_SUCCESS;
   }
   learned_stages_ = stages_;
+  learned_dim_ = dim;
+  learned_eliminate_slacks_ = settings_.eliminate_slacks;
   learned_ia_.assign(ia, ia + nonzeros);
   learned_ja_.assign(ja, ja + nonzeros);
   return Ipopt::SYMSOLVER_SUCCESS;
@@ -136,7 +149,8 @@ Ipopt::ESymSolverStatus KktSolver::InitializeStructure(Ipopt::Index dim, Ipopt::
 
 bool KktSolver::structure_unchanged(Ipopt::Index dim, Ipopt::Index nonzeros, const Ipopt::Index* ia,
                                     const Ipopt::Index* ja) const {
-  return ldlt_ != nullptr && dim == ldlt_->dimension() &&
+  return ldlt_ != nullptr && dim == learned_dim_ &&
+         settings_.eliminate_slacks == learned_eliminate_slacks_ &&
          static_cast<std::size_t>(nonzeros) == learned_ia_.size() && stages_ == learned_stages_ &&
          std::equal(learned_ia_.begin(), learned_ia_.end(), ia) &&
          std::equal(learned_ja_.begin(), learned_ja_.end(), ja);
@@ -159,7 +173,7 @@ bool KktSolver::learn_structure(const Ipopt::Index* ia, const Ipopt::Index* ja, 
   const auto is_slack = [this, num_slacks](int row) {
     return row >= first_slack_ && row < first_slack_ + num_slacks;
   };
-  bool eliminate = num_slacks > 0;
+  bool eliminate = settings_.eliminate_slacks && num_slacks > 0;
   for (int k = 0; k < nonzeros_ && eliminate; ++k) {
     int r = ia[k] - 1;
     int c = ja[k] - 1;
@@ -274,6 +288,7 @@ bool KktSolver::factor_structured() {
   for (int k : assigned_triplets_) *destination_[k] = 0.0 + values_[k];
   for (int k : added_triplets_) *destination_[k] += values_[k];
   record_.eliminated_slacks = static_cast<int>(slack_diagonal_.size());
+  augmented_scale_ = max_abs(values_.data(), values_.size());
   bool slacks_positive = true;
   for (std::size_t i = 0; i < slack_diagonal_.size(); ++i) {
     const double d = slack_diagonal_[i];
@@ -315,26 +330,8 @@ Ipopt::ESymSolverStatus KktSolver::MultiSolve(bool new_matrix, const Ipopt::Inde
   }
 
   const auto start = Clock::now();
-  const int reduced = ldlt_->dimension();
-  const std::size_t total = static_cast<std::size_t>(reduced) * static_cast<std::size_t>(nrhs);
-  if (rhs_.size() < total) {
-    rhs_.resize(total);
-    solution_.resize(total);
-    work_.resize(total);
-  }
-  for (Ipopt::Index j = 0; j < nrhs; ++j) {
-    const double* in = rhs_vals + static_cast<std::size_t>(j) * dim_;
-    double* out = rhs_.data() + static_cast<std::size_t>(j) * reduced;
-    for (int row = 0; row < dim_; ++row) {
-      if (stage_position_[row] >= 0) out[stage_position_[row]] = in[row];
-    }
-    for (std::size_t i = 0; i < slack_diagonal_.size(); ++i) {
-      out[multiplier_position_[i]] -=
-          slack_coupling_[i] / slack_diagonal_[i] * in[first_slack_ + i];
-    }
-  }
-  const double residual = ldlt_->solve_refined(rhs_.data(), solution_.data(), work_.data(), nrhs,
-                                               settings_.max_refinement_steps, 1e-14);
+  const double residual =
+      slack_diagonal_.empty() ? solve_in_stages(rhs_vals, nrhs) : solve_with_slacks(rhs_vals, nrhs);
   record_.solve_wall_s += seconds_since(start);
   if (!(residual <= settings_.residual_tolerance)) {
     char text[64];
@@ -345,19 +342,104 @@ Ipopt::ESymSolverStatus KktSolver::MultiSolve(bool new_matrix, const Ipopt::Inde
   if (Ipopt::IsValid(shadow_)) {
     shadow_rhs_.assign(rhs_vals, rhs_vals + static_cast<std::size_t>(dim_) * nrhs);
   }
-  for (Ipopt::Index j = 0; j < nrhs; ++j) {
-    double* out = rhs_vals + static_cast<std::size_t>(j) * dim_;
-    const double* x = solution_.data() + static_cast<std::size_t>(j) * reduced;
-    for (std::size_t i = 0; i < slack_diagonal_.size(); ++i) {
-      double& slack = out[first_slack_ + i];
-      slack = (slack - slack_coupling_[i] * x[multiplier_position_[i]]) / slack_diagonal_[i];
-    }
-    for (int row = 0; row < dim_; ++row) {
-      if (stage_position_[row] >= 0) out[row] = x[stage_position_[row]];
-    }
-  }
+  std::copy(full_solution_.begin(),
+            full_solution_.begin() + static_cast<std::ptrdiff_t>(dim_) * nrhs, rhs_vals);
   if (Ipopt::IsValid(shadow_)) shadow_solve(shadow_rhs_.data(), rhs_vals, nrhs, residual);
   return Ipopt::SYMSOLVER_SUCCESS;
+}
+
+void KktSolver::reserve_solve_buffers(int nrhs) {
+  const std::size_t reduced = static_cast<std::size_t>(ldlt_->dimension()) * nrhs;
+  const std::size_t full = static_cast<std::size_t>(dim_) * nrhs;
+  if (rhs_.size() < reduced) {
+    rhs_.resize(reduced);
+    solution_.resize(reduced);
+    work_.resize(reduced);
+  }
+  if (full_solution_.size() < full) {
+    full_solution_.resize(full);
+    full_residual_.resize(full);
+    full_correction_.resize(full);
+  }
+}
+
+double KktSolver::solve_in_stages(const double* b, int nrhs) {
+  reserve_solve_buffers(nrhs);
+  for (Ipopt::Index j = 0; j < nrhs; ++j) {
+    const std::size_t column = static_cast<std::size_t>(j) * dim_;
+    for (int row = 0; row < dim_; ++row) rhs_[column + stage_position_[row]] = b[column + row];
+  }
+  const double residual = ldlt_->solve_refined(rhs_.data(), solution_.data(), work_.data(), nrhs,
+                                               settings_.max_refinement_steps, 1e-14);
+  for (Ipopt::Index j = 0; j < nrhs; ++j) {
+    const std::size_t column = static_cast<std::size_t>(j) * dim_;
+    for (int row = 0; row < dim_; ++row) {
+      full_solution_[column + row] = solution_[column + stage_position_[row]];
+    }
+  }
+  return residual;
+}
+
+void KktSolver::solve_eliminated(const double* b, double* x, int nrhs) {
+  const int reduced = ldlt_->dimension();
+  for (Ipopt::Index j = 0; j < nrhs; ++j) {
+    const double* in = b + static_cast<std::size_t>(j) * dim_;
+    double* out = rhs_.data() + static_cast<std::size_t>(j) * reduced;
+    for (int row = 0; row < dim_; ++row) {
+      if (stage_position_[row] >= 0) out[stage_position_[row]] = in[row];
+    }
+    for (std::size_t i = 0; i < slack_diagonal_.size(); ++i) {
+      out[multiplier_position_[i]] -=
+          slack_coupling_[i] / slack_diagonal_[i] * in[first_slack_ + i];
+    }
+  }
+  ldlt_->solve(rhs_.data(), nrhs);
+  for (Ipopt::Index j = 0; j < nrhs; ++j) {
+    const double* in = b + static_cast<std::size_t>(j) * dim_;
+    double* out = x + static_cast<std::size_t>(j) * dim_;
+    const double* y = rhs_.data() + static_cast<std::size_t>(j) * reduced;
+    for (std::size_t i = 0; i < slack_diagonal_.size(); ++i) {
+      out[first_slack_ + i] =
+          (in[first_slack_ + i] - slack_coupling_[i] * y[multiplier_position_[i]]) /
+          slack_diagonal_[i];
+    }
+    for (int row = 0; row < dim_; ++row) {
+      if (stage_position_[row] >= 0) out[row] = y[stage_position_[row]];
+    }
+  }
+}
+
+double KktSolver::residual_of_augmented_system(const double* x, const double* b, double* r,
+                                               int nrhs) const {
+  double largest = 0.0;
+  for (Ipopt::Index j = 0; j < nrhs; ++j) {
+    const std::size_t column = static_cast<std::size_t>(j) * dim_;
+    std::copy(b + column, b + column + dim_, r + column);
+    for (int k = 0; k < nonzeros_; ++k) {
+      const int row = learned_ia_[k] - 1;
+      const int col = learned_ja_[k] - 1;
+      r[column + row] -= values_[k] * x[column + col];
+      if (row != col) r[column + col] -= values_[k] * x[column + row];
+    }
+    largest = std::max(largest, max_abs(r + column, static_cast<std::size_t>(dim_)));
+  }
+  return largest;
+}
+
+double KktSolver::solve_with_slacks(const double* b, int nrhs) {
+  reserve_solve_buffers(nrhs);
+  const std::size_t total = static_cast<std::size_t>(dim_) * nrhs;
+  double* x = full_solution_.data();
+  solve_eliminated(b, x, nrhs);
+  const double b_norm = max_abs(b, total);
+  for (int step = 0;; ++step) {
+    const double r_norm = residual_of_augmented_system(x, b, full_residual_.data(), nrhs);
+    const double denom = augmented_scale_ * max_abs(x, total) + b_norm;
+    const double rel = denom == 0.0 ? 0.0 : r_norm / denom;  // NaN stays NaN (fails the test)
+    if (rel <= 1e-14 || step >= settings_.max_refinement_steps) return rel;
+    solve_eliminated(full_residual_.data(), full_correction_.data(), nrhs);
+    for (std::size_t i = 0; i < total; ++i) x[i] += full_correction_[i];
+  }
 }
 
 void KktSolver::shadow_factor(bool structured_ok, bool check_NegEVals,
@@ -406,9 +488,13 @@ void KktSolver::shadow_solve(const double* rhs_in, const double* structured_x, I
     x_max = std::max(x_max, std::abs(mumps_x[i]));
     diff_max = std::max(diff_max, std::abs(mumps_x[i] - structured_x[i]));
   }
-  if (!slack_diagonal_.empty()) {  // the stages hold the reduced system, not K
-    std::fprintf(shadow_file_, "S structured residual %.3g | relative difference %.3g\n",
-                 structured_residual, x_max > 0.0 ? diff_max / x_max : diff_max);
+  if (!slack_diagonal_.empty()) {  // the stages hold the reduced system: measure on K itself
+    const double r_max = residual_of_augmented_system(mumps_x.data(), rhs_in, r.data(), nrhs);
+    const double denom = augmented_scale_ * x_max + max_abs(rhs_in, total);
+    std::fprintf(shadow_file_,
+                 "S structured residual %.3g | mumps residual %.3g | relative difference %.3g\n",
+                 structured_residual, denom > 0.0 ? r_max / denom : 0.0,
+                 x_max > 0.0 ? diff_max / x_max : diff_max);
     return;
   }
   for (Ipopt::Index j = 0; j < nrhs; ++j) {

@@ -40,6 +40,12 @@ struct KktSolverSettings {
   // solve to MUMPS (Ipopt's own refinement expects residual ratios of about 1e-10).
   double residual_tolerance = 1e-10;
   int max_refinement_steps = 3;
+  // Take Ipopt's slack rows out of the stages before they are factored (each a positive 1x1
+  // pivot onto its multiplier's diagonal): the stages lose a row per inequality, 18 of 106 for
+  // three UAVs with separation, 4 of 58 for one. Exact, but it changes the rounding of every
+  // solve, and Ipopt's path on the long field rows follows the rounding: see solve.cpp for
+  // when it is on, docs/benchmarks/2026-12-24-team-iteration-cost.md for the measurements.
+  bool eliminate_slacks = false;
   // Tests only: treat the structured factorization number N (1-based) as inaccurate.
   int fail_at_factorization = 0;
 };
@@ -106,6 +112,8 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
   // What learn_structure() last learned from: a solve whose system has the same stages and
   // triplet pattern (every re-solve of an mpc flight) keeps ldlt_ and destination_.
   StageMap learned_stages_;
+  int learned_dim_ = 0;
+  bool learned_eliminate_slacks_ = false;
   std::vector<Ipopt::Index> learned_ia_, learned_ja_;
   std::unique_ptr<BlockTridiagonalLdlt> ldlt_;
   std::vector<int> stage_position_;  // row of the augmented system -> row in stage order
@@ -126,12 +134,30 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
   // triplet order, so no factorization has to zero the blocks first (entries no triplet
   // reaches stay zero from learn_structure()).
   std::vector<int> assigned_triplets_, added_triplets_;
-  std::vector<double> rhs_, solution_, work_;
+  std::vector<double> rhs_, solution_, work_;  // in stage order
+  // Ipopt's order: the solution, and the residual and its correction of the refinement with
+  // eliminated slacks.
+  std::vector<double> full_solution_, full_residual_, full_correction_;
+  // Max abs triplet value of the last factorization: the residual test's scale of K with the
+  // slacks (a diagonal split over two triplets counts each part, within a factor 2 of K's).
+  double augmented_scale_ = 0.0;
   bool refactor_pending_ = false;  // IncreaseQuality() asks for a stricter factorization
   // The singularity threshold's ceiling (BlockTridiagonalLdlt::set_max_pivot_threshold): a tenth
   // of the smallest delta_c Ipopt regularises a singular system with, read from its options.
   double max_pivot_threshold_ = std::numeric_limits<double>::infinity();  // until InitializeImpl
   int negative_eigenvalues_ = 0;
+
+  // Solve K x = b into full_solution_ and return the relative residual after refinement, in
+  // Ipopt's row order. Without eliminated slacks the stages hold K itself; with them, they hold
+  // the reduced system, whose max|K| has the -c^2/d terms (up to 1/delta_x) and would make its
+  // relative residual look small, so the refinement measures and corrects K's own residual.
+  double solve_in_stages(const double* b, int nrhs);
+  double solve_with_slacks(const double* b, int nrhs);
+  void reserve_solve_buffers(int nrhs);
+  // One solve with the eliminated slacks: reduce b, solve the stages, recover the slacks.
+  void solve_eliminated(const double* b, double* x, int nrhs);
+  // r = b - K x over Ipopt's triplets (symmetric, one triangle); returns max|r|.
+  double residual_of_augmented_system(const double* x, const double* b, double* r, int nrhs) const;
 
   // Reads MUMPS's options once per solve, when the solve first needs MUMPS.
   bool initialize_mumps();

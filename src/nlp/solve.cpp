@@ -103,6 +103,12 @@ kkt::KktSolverSettings kkt_settings(const Scenario& scenario, const SolveOptions
                                ? kkt::Factorization::kStructured
                                : kkt::Factorization::kMumps;
   settings.fail_at_factorization = options.fail_structured_factorization_at;
+  // A team's stages carry three times one UAV's inequality rows (each UAV's, and the pairs'
+  // separation), and their elimination cuts three UAVs' time per iteration by 27 %. One UAV
+  // gains 9-14 % per iteration but its solves take another path through Ipopt's iterations;
+  // measured on the field rows, F09 (zones) took 31-88 % more iterations in three of three
+  // variants, so one UAV keeps the factorization its rows were validated with.
+  settings.eliminate_slacks = scenario.num_uavs() > 1;
   return settings;
 }
 

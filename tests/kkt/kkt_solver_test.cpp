@@ -139,9 +139,10 @@ INSTANTIATE_TEST_SUITE_P(Shapes, RandomKkt,
                                   std::to_string(param_info.param.targets);
                          });
 
-// Inequalities bring slack rows that the solver eliminates before the stages (a positive 1x1
+// Inequalities bring slack rows that the solver may eliminate before the stages (a positive 1x1
 // pivot each): the inertia must stay the full system's and the solution its, whether the slack's
-// diagonal (barrier term plus delta_x, two triplets as Ipopt may give them) is tiny or huge.
+// diagonal (barrier term plus delta_x, two triplets as Ipopt may give them) is tiny or huge, and
+// whether the slacks are eliminated or factored in their stages.
 TEST(KktSolver, EliminatedSlacksKeepInertiaAndSolution) {
   constexpr int kStages = 4;
   constexpr int kVars = 3;  // per stage
@@ -181,51 +182,61 @@ TEST(KktSolver, EliminatedSlacksKeepInertiaAndSolution) {
   std::uniform_real_distribution<double> log_barrier(-6.0, 6.0);
   // With and without triplets on the multipliers' diagonal (delta_c): the eliminated slack's
   // term is then added to or becomes that diagonal.
-  for (const bool multiplier_diagonal : {false, true}) {
-    SolverFixture fixture(map);
-    for (int trial = 0; trial < 6; ++trial) {
-      testing::AugmentedSystem system;
-      system.dim = nx + 2 * num_ineq + num_eq;
-      for (int s = 0; s < kStages; ++s) {
-        for (int j = 0; j < kVars; ++j) {
-          for (int i = j; i < kVars; ++i) {
-            const double v = g(rng);
-            system.add(s * kVars + i, s * kVars + j, i == j ? 2.0 + std::abs(v) : 0.3 * v);
+  for (const bool eliminate : {false, true}) {
+    for (const bool multiplier_diagonal : {false, true}) {
+      kkt::KktSolverSettings settings;
+      settings.eliminate_slacks = eliminate;
+      SolverFixture fixture(map, settings);
+      for (int trial = 0; trial < 6; ++trial) {
+        testing::AugmentedSystem system;
+        system.dim = nx + 2 * num_ineq + num_eq;
+        for (int s = 0; s < kStages; ++s) {
+          for (int j = 0; j < kVars; ++j) {
+            for (int i = j; i < kVars; ++i) {
+              const double v = g(rng);
+              system.add(s * kVars + i, s * kVars + j, i == j ? 2.0 + std::abs(v) : 0.3 * v);
+            }
           }
         }
-      }
-      int c = 0, d = 0;
-      for (const Row& row : nlp_rows) {
-        const int r = row.equality ? first_yc + c++ : first_yd + d;
-        for (int v = 0; v < kVars; ++v) system.add(r, row.stage * kVars + v, g(rng));
-        if (row.equality) {
-          for (int v = 0; v < kVars; ++v) system.add(r, (row.stage - 1) * kVars + v, g(rng));
-        } else {
-          system.add(first_slack + d, first_slack + d, std::pow(10.0, log_barrier(rng)));
-          system.add(first_slack + d, first_slack + d, trial % 2 ? 1e-4 : 0.0);
-          system.add(r, first_slack + d, -1.0);
-          ++d;
+        int c = 0, d = 0;
+        for (const Row& row : nlp_rows) {
+          const int r = row.equality ? first_yc + c++ : first_yd + d;
+          for (int v = 0; v < kVars; ++v) system.add(r, row.stage * kVars + v, g(rng));
+          if (row.equality) {
+            for (int v = 0; v < kVars; ++v) system.add(r, (row.stage - 1) * kVars + v, g(rng));
+          } else {
+            system.add(first_slack + d, first_slack + d, std::pow(10.0, log_barrier(rng)));
+            system.add(first_slack + d, first_slack + d, trial % 2 ? 1e-4 : 0.0);
+            system.add(r, first_slack + d, -1.0);
+            ++d;
+          }
+          if (multiplier_diagonal) system.add(r, r, trial % 2 ? -1e-8 : 0.0);
         }
-        if (multiplier_diagonal) system.add(r, r, trial % 2 ? -1e-8 : 0.0);
+        const Eigen::MatrixXd dense = system.dense();
+        const Eigen::VectorXd eigenvalues =
+            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dense).eigenvalues();
+        const int negative = static_cast<int>((eigenvalues.array() < 0.0).count());
+        Eigen::VectorXd b(system.dim);
+        for (Eigen::Index i = 0; i < b.size(); ++i) b[i] = g(rng);
+        Eigen::VectorXd x = b;
+        ASSERT_EQ(fixture.factor_and_solve(system, x, negative), Ipopt::SYMSOLVER_SUCCESS)
+            << "trial " << trial;
+        EXPECT_EQ(fixture.solver().NumberOfNegEVals(), negative);
+        EXPECT_FALSE(fixture.solver().record().fell_back)
+            << fixture.solver().record().fallback_reason;
+        EXPECT_EQ(fixture.solver().record().eliminated_slacks, eliminate ? num_ineq : 0);
+        const Eigen::VectorXd reference = dense.fullPivLu().solve(b);
+        EXPECT_LT((dense * x - b).cwiseAbs().maxCoeff(),
+                  1e-9 * (dense.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + 1.0))
+            << "trial " << trial;
+        EXPECT_LT((x - reference).norm(), 1e-6 * (1.0 + reference.norm())) << "trial " << trial;
+        if (trial == 5) {  // the next solve of the same pattern (an mpc re-plan) solves it alike
+          fixture.next_solve(map, settings);
+          Eigen::VectorXd again = b;
+          ASSERT_EQ(fixture.factor_and_solve(system, again, negative), Ipopt::SYMSOLVER_SUCCESS);
+          EXPECT_EQ(again, x);
+        }
       }
-      const Eigen::MatrixXd dense = system.dense();
-      const Eigen::VectorXd eigenvalues =
-          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(dense).eigenvalues();
-      const int negative = static_cast<int>((eigenvalues.array() < 0.0).count());
-      Eigen::VectorXd b(system.dim);
-      for (Eigen::Index i = 0; i < b.size(); ++i) b[i] = g(rng);
-      Eigen::VectorXd x = b;
-      ASSERT_EQ(fixture.factor_and_solve(system, x, negative), Ipopt::SYMSOLVER_SUCCESS)
-          << "trial " << trial;
-      EXPECT_EQ(fixture.solver().NumberOfNegEVals(), negative);
-      EXPECT_FALSE(fixture.solver().record().fell_back)
-          << fixture.solver().record().fallback_reason;
-      EXPECT_EQ(fixture.solver().record().eliminated_slacks, num_ineq);
-      const Eigen::VectorXd reference = dense.fullPivLu().solve(b);
-      EXPECT_LT((dense * x - b).cwiseAbs().maxCoeff(),
-                1e-9 * (dense.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + 1.0))
-          << "trial " << trial;
-      EXPECT_LT((x - reference).norm(), 1e-6 * (1.0 + reference.norm())) << "trial " << trial;
     }
   }
 }
