@@ -70,6 +70,12 @@ double planned_separation_radius_m(const Scenario& scenario, int a, int b, doubl
 // cm, as a zone's kZoneViolationTolerance_m: the rows hold at the nodes and collocation points).
 inline constexpr double kSeparationTolerance_m = 0.01;
 
+// The rows of a team's flights (sampled at the same times, scenario's flight time; from the second
+// row on) at which some pair comes closer than separation_radius_m less kSeparationTolerance_m:
+// the yardstick's separation test, and where the mesh refinement splits.
+std::vector<int> rows_below_separation(const Scenario& scenario,
+                                       const std::vector<Trajectory>& flights);
+
 // The team's yardstick for one target: which UAVs' flights observed it (within 1/k) and passed
 // over it, and when each came closest; its uncertainty is the team's.
 struct TeamTargetReport {

@@ -314,14 +314,34 @@ TeamReport score_team_flights(const Scenario& scenario, const std::vector<Trajec
           report.min_separation_m = d;
           report.min_separation_t_s = t_s;
         }
-        if (scenario.separation_m > 0.0 && row > 0 &&
-            d < separation_radius_m(scenario, a, b, t_s) - kSeparationTolerance_m) {
-          report.separation_violated = true;
-        }
       }
     }
   }
+  report.separation_violated = !rows_below_separation(scenario, flights).empty();
   return report;
+}
+
+std::vector<int> rows_below_separation(const Scenario& scenario,
+                                       const std::vector<Trajectory>& flights) {
+  std::vector<int> rows;
+  if (!(scenario.separation_m > 0.0)) return rows;
+  const int n = static_cast<int>(flights.size());
+  const Eigen::Index num_rows = n == 0 ? 0 : flights.front().states.rows();
+  for (Eigen::Index row = 1; row < num_rows; ++row) {
+    const double t_s = flights.front().t_s[static_cast<std::size_t>(row)];
+    bool below = false;
+    for (int a = 0; a < n && !below; ++a) {
+      for (int b = a + 1; b < n && !below; ++b) {
+        const Eigen::MatrixXd& sa = flights[static_cast<std::size_t>(a)].states;
+        const Eigen::MatrixXd& sb = flights[static_cast<std::size_t>(b)].states;
+        const double d = std::hypot(sa(row, state::kNorth) - sb(row, state::kNorth),
+                                    sa(row, state::kEast) - sb(row, state::kEast));
+        below = d < separation_radius_m(scenario, a, b, t_s) - kSeparationTolerance_m;
+      }
+    }
+    if (below) rows.push_back(static_cast<int>(row));
+  }
+  return rows;
 }
 
 }  // namespace iceplan

@@ -81,6 +81,20 @@ double flown_deviation_m(const Scenario& scenario, const Solution& plan) {
   return max_position_deviation(flown, plan);
 }
 
+std::vector<int> segments_below_separation(const Scenario& scenario, const Solution& plan,
+                                           int substeps) {
+  std::vector<int> segments;
+  if (plan.team.size() < 2 || !(scenario.separation_m > 0.0)) return segments;
+  std::vector<Eigen::MatrixXd> inputs;
+  for (const UavPlan& part : plan.team) inputs.push_back(part.inputs);
+  const std::vector<Trajectory> flights = fly_team(scenario, inputs, plan.mesh, substeps);
+  for (int row : rows_below_separation(scenario, flights)) {
+    const int segment = std::min((row - 1) / substeps, plan.num_segments - 1);
+    if (segments.empty() || segments.back() != segment) segments.push_back(segment);
+  }
+  return segments;
+}
+
 std::vector<int> refinement_pieces(const std::vector<SegmentError>& errors,
                                    double flown_deviation_m, double tolerance_m, int max_pieces) {
   std::vector<int> pieces(errors.size(), 1);

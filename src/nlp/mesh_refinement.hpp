@@ -47,6 +47,13 @@ std::vector<SegmentError> segment_errors(const Scenario& scenario, const Solutio
 // rk4_max_position_deviation_m (which flies the targets' truth; the UAV's path is the same).
 double flown_deviation_m(const Scenario& scenario, const Solution& plan);
 
+// The segments of a team plan in which two UAVs' RK4 flights (the planner's model) come closer
+// than the separation (rows_below_separation, iceplan/team.hpp): its rows hold at the nodes and
+// midpoints only, and two UAVs passing each other can dip below it between them. Splitting such a
+// segment puts rows where the dip was. Empty for one UAV or no separation_m.
+std::vector<int> segments_below_separation(const Scenario& scenario, const Solution& plan,
+                                           int substeps = kSimulationSubsteps);
+
 // How many pieces each segment is split into, for a plan whose flight deviates by
 // flown_deviation_m, to come within kRefinementTarget * tolerance_m: the estimated total
 // (the sum of contributions), scaled down by the reduction the flight needs, is equidistributed

@@ -254,7 +254,7 @@ VisitRows visit_rows(const Scenario& scenario, const Solution& plan) {
     const auto has_visit = [t](const RequiredVisit& v) { return v.target == t; };
     if (std::any_of(scenario.required_visits.begin(), scenario.required_visits.end(), has_visit))
       continue;
-        const TargetMotion& target = beliefs[static_cast<std::size_t>(t)];
+    const TargetMotion& target = beliefs[static_cast<std::size_t>(t)];
     // A team's visit is the UAV's that comes closest.
     const auto [uav, nearest] = closest_uav(target, plan.mesh, uav_states(plan));
     const auto [closest, closest_m] = nearest;
@@ -263,7 +263,7 @@ VisitRows visit_rows(const Scenario& scenario, const Solution& plan) {
     // field (f10's start before the guidance's fix: rows at 200 m made the pass infeasible).
     if (closest_m > kMaxVisitReachFootprints * footprint_m) continue;
     visits.needed = visits.needed || closest_m > footprint_m - 0.5 * tolerance_m;
-        visits.rows.push_back({t, plan.mesh.time_s(closest),
+    visits.rows.push_back({t, plan.mesh.time_s(closest),
                            std::max(0.5 * footprint_m, footprint_m - tolerance_m), uav});
   }
   return visits;
@@ -293,11 +293,11 @@ Solution solve_windowed(const Scenario& scenario, const SolveOptions& options, S
   const Mesh mesh = scenario.horizon.node_mesh();
   windowed = scenario;
   windowed.uncertainty_windows_s = spans_from_flights(scenario, mesh, team_states);
-    if ((route || !team_routes.empty()) && scenario.objective.observe_routed) {
+  if ((route || !team_routes.empty()) && scenario.objective.observe_routed) {
     // The bound asks the plan to observe what its start nearly does: a start that passes far
     // from a routed target could make the first pass infeasible with it.
     const std::vector<TargetMotion> beliefs = planner_targets(scenario);
-        Solution start;
+    Solution start;
     start.route = route;
     for (const Route& tour : team_routes) start.team.push_back({"", {}, {}, tour, {}});
     windowed.observed_targets = visited_targets(start);
@@ -364,7 +364,9 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
       break;
     }
     const bool within = last.max_deviation_m <= refinement.tolerance_m;
-    const bool split = refining && !within && refined_passes < refinement.max_passes;
+    const std::vector<int> crowded = segments_below_separation(current, best);
+    const bool split =
+        refining && (!within || !crowded.empty()) && refined_passes < refinement.max_passes;
     WindowWidening widening;
     std::vector<Eigen::MatrixXd> flown;
     if (windows) {
@@ -377,15 +379,20 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
     const bool visit =
         visits.needed && (split || widen || window_only_passes < kMaxWindowOnlyPasses);
     if (!split && !widen && !visit) {
-      refinement.stop_reason = within ? "within_tolerance" : "max_passes";
+      refinement.stop_reason = within && crowded.empty() ? "within_tolerance" : "max_passes";
       break;
     }
     Scenario next = current;
     if (widen) next.uncertainty_windows_s = widening.spans;
     next.required_visits.insert(next.required_visits.end(), visits.rows.begin(), visits.rows.end());
     if (split) {
-      next = on_mesh(next, best.mesh.split(refinement_pieces(best_errors, last.max_deviation_m,
-                                                             refinement.tolerance_m, max_pieces)));
+      std::vector<int> pieces =
+          refinement_pieces(best_errors, last.max_deviation_m, refinement.tolerance_m, max_pieces);
+      for (int s : crowded) {
+        int& p = pieces[static_cast<std::size_t>(s)];
+        p = std::max(p, 2);
+      }
+      next = on_mesh(next, best.mesh.split(pieces));
     }
     if (!memory_within_limit(next)) {
       refinement.stop_reason = "memory";
@@ -493,7 +500,7 @@ Solution solve(const Scenario& asked, const SolveOptions& options, Planner* plan
   // Without windows the routed targets are observed by visit rows alone (their "window" is the
   // horizon), from the plan of the route start's solve.
   Scenario solved_on = scenario;
-    if (scenario.objective.observe_routed && plan.route && plan.summary.solved) {
+  if (scenario.objective.observe_routed && plan.route && plan.summary.solved) {
     solved_on.observed_targets = visited_targets(plan);
   }
   if (scenario.horizon.mesh != MeshKind::kRefined && solved_on.observed_targets.empty()) {

@@ -19,6 +19,7 @@
 #include "iceplan/team.hpp"
 #include "iceplan/writers.hpp"
 #include "nlp/layout.hpp"
+#include "support/team_plans.hpp"
 #include "support/test_scenarios.hpp"
 
 namespace iceplan {
@@ -34,29 +35,6 @@ Scenario crossing_team(bool both_over_target) {
   s.team.push_back({"b", {-300.0, both_over_target ? 0.0 : 5000.0, 15.0, 0.0}, s.bounds, {}});
   s.start = s.team[0].start;
   return s;
-}
-
-// A team plan of straight, level flights from each UAV's start (inputs 0), states by fly_team.
-Solution straight_team_plan(const Scenario& s) {
-  Solution plan;
-  plan.num_segments = s.horizon.segments;
-  plan.mesh = s.horizon.node_mesh();
-  std::vector<Eigen::MatrixXd> inputs(s.team.size(),
-                                      Eigen::MatrixXd::Zero(s.horizon.segments + 1, 2));
-  const std::vector<Trajectory> flights = fly_team(s, inputs, plan.mesh);
-  for (std::size_t u = 0; u < s.team.size(); ++u) {
-    UavPlan part;
-    part.name = s.team[u].name;
-    part.inputs = inputs[u];
-    part.states.resize(plan.num_nodes(), flights[u].states.cols());
-    for (int j = 0; j < plan.num_nodes(); ++j) {
-      part.states.row(j) = flights[u].states.row(j * kSimulationSubsteps);
-    }
-    plan.team.push_back(std::move(part));
-  }
-  plan.states = plan.team[0].states;
-  plan.inputs = plan.team[0].inputs;
-  return plan;
 }
 
 TEST(FlyTeam, AFarUavLeavesTheUncertaintyOfTheOneUavModel) {
@@ -86,7 +64,7 @@ TEST(FlyTeam, AFarUavLeavesTheUncertaintyOfTheOneUavModel) {
 
 TEST(TeamReport, ABergOverflownByBothCountsOnceForCoverageAndTwiceInTheInformation) {
   const Scenario both = crossing_team(true);
-  const TeamReport report = evaluate_team_plan(both, straight_team_plan(both));
+  const TeamReport report = evaluate_team_plan(both, testing::straight_team_plan(both));
   ASSERT_EQ(report.targets.size(), 1u);
   EXPECT_EQ(report.targets[0].observed_by, (std::vector<int>{0, 1}));
   EXPECT_EQ(report.targets[0].overflown_by, (std::vector<int>{0, 1}));
@@ -97,7 +75,7 @@ TEST(TeamReport, ABergOverflownByBothCountsOnceForCoverageAndTwiceInTheInformati
   EXPECT_EQ(report.uavs[1].observed, 1);
   // The information has both passes: less uncertainty than after either UAV's pass alone.
   const Scenario one = crossing_team(false);
-  const TeamReport single_pass = evaluate_team_plan(one, straight_team_plan(one));
+  const TeamReport single_pass = evaluate_team_plan(one, testing::straight_team_plan(one));
   EXPECT_EQ(single_pass.targets[0].observed_by, (std::vector<int>{0}));
   EXPECT_LT(report.uncertainty_integral, single_pass.uncertainty_integral - 100.0);
   EXPECT_LT(report.targets[0].uncertainty_final, 0.5 * single_pass.targets[0].uncertainty_final);
@@ -130,7 +108,7 @@ TEST(SeparationRadius, ASharedLaunchRampsUpToTheSeparation) {
 
 TEST(TeamOutputs, EachUavHasItsOneUavFileSetAndTheTeamItsSummary) {
   const Scenario s = crossing_team(true);
-  const Solution plan = straight_team_plan(s);
+  const Solution plan = testing::straight_team_plan(s);
   const TeamReport report = evaluate_team_plan(s, plan);
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / "iceplan_team_outputs_test";

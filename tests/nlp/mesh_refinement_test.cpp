@@ -7,12 +7,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
+#include <vector>
 
 #include "iceplan/dynamics.hpp"
 #include "iceplan/report.hpp"
 #include "iceplan/solve.hpp"
 #include "nlp/layout.hpp"
 #include "nlp/plan_interpolation.hpp"
+#include "support/team_plans.hpp"
 #include "support/test_scenarios.hpp"
 
 namespace iceplan {
@@ -61,6 +64,24 @@ TEST(SegmentErrors, AgreeWithABruteForceRk4) {
   // own position error.
   EXPECT_DOUBLE_EQ(errors.back().contribution_m, errors.back().position_m);
   EXPECT_GE(errors.front().contribution_m, errors.front().position_m);
+}
+
+// Two UAVs meeting head on, 25 m apart abeam, each at 15 m/s: they are closer than 30 m only
+// while they pass, |100 - 30 t| < sqrt(30^2 - 25^2) = 16.58 m for t in (2.78, 3.89) s, which
+// are segments 2 and 3 of 1 s; the separation rows, at the nodes and midpoints, see 3.0, 3.5
+// and 4.0 s, and the refinement must split where the flights are, not where the rows are.
+TEST(SegmentsBelowSeparation, AreTheSegmentsInWhichAPairPasses) {
+  Scenario s = testing::small_scenario(ObjectiveKind::kUncertainty, 10, 1, 1.0);
+  s.team.push_back({"a", {0.0, 0.0, 15.0, 0.0}, s.bounds, {}});
+  s.team.push_back({"b", {100.0, 25.0, 15.0, std::numbers::pi}, s.bounds, {}});
+  s.start = s.team[0].start;
+  s.separation_m = 30.0;
+  const Solution plan = testing::straight_team_plan(s);
+  EXPECT_EQ(segments_below_separation(s, plan), (std::vector<int>{2, 3}));
+  s.separation_m = 24.0;  // never closer than 25 m
+  EXPECT_TRUE(segments_below_separation(s, plan).empty());
+  s.separation_m = 0.0;
+  EXPECT_TRUE(segments_below_separation(s, plan).empty());
 }
 
 TEST(RefinementPieces, SplitWhereTheShareOfTheDeviationIs) {
