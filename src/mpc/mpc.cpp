@@ -140,7 +140,6 @@ class Dispatcher {
                 MpcStep& step) {
     const double T = scenario_.horizon.segment_length_s;
     const int n = scenario_.num_uavs();
-    const std::vector<int> held_before = held_;
     std::vector<MpcUavStep> flew(static_cast<std::size_t>(n));
     std::vector<bool> delivered(static_cast<std::size_t>(n), false);
     bool any_lost = false;
@@ -165,7 +164,7 @@ class Dispatcher {
       for (int uav = 0; uav < n; ++uav) {
         const auto u = static_cast<std::size_t>(uav);
         if (!delivered[u]) continue;
-        flew[u] = fall_back(plans, held_before[u], t_s, T, uav, sequences_[u], event, name(uav));
+        flew[u] = fall_back(plans, held_[u], t_s, T, uav, sequences_[u], event, name(uav));
         delivered[u] = false;
         kept.push_back(name(uav));
       }
@@ -173,6 +172,8 @@ class Dispatcher {
           "; the new plan beside a previous one would break the separation: " + join(kept, ", ") +
           " kept the previous plan" + event;
     }
+    // Only now, once every UAV has been decided: a UAV sent back above falls back on the plan it
+    // held before this step.
     for (int uav = 0; uav < n; ++uav) {
       const auto u = static_cast<std::size_t>(uav);
       held_[u] = delivered[u] ? newest : flew[u].flown_plan;
