@@ -1,10 +1,13 @@
 // The retry/fallback policy of a step of the online planner (thesis 4.11): a solve that fails,
 // is infeasible or overruns its CPU budget never stops the flight. A failed hot-started attempt
 // is retried cold once if the step's budget has room for it; a step left without a plan flies
-// the rest of the last good plan (zero past its end), else straight and level.
+// the rest of the last good plan (zero past its end), else straight and level. A team's UAV that
+// a plan did not reach does the same, and the others fly the new plan beside it only while the
+// separation holds.
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "iceplan/mpc.hpp"
@@ -56,5 +59,28 @@ MpcUavStep fall_back(const std::vector<MpcPlan>& plans, int held, double t_s, do
 // `next` keeps next's separation along the RK4 flights in the planner's model (always, without
 // separation_m). What decides whether a UAV that missed a plan can fly beside the others' new one.
 bool keeps_separation(const Scenario& next, const std::vector<Eigen::MatrixXd>& sequences);
+
+// What every UAV flies at a step: the newest plan where it reached the UAV, else the plan the UAV
+// holds (fall_back). It remembers each UAV's plan across steps, as a UAV that misses one keeps
+// flying the last it received.
+class Dispatcher {
+ public:
+  explicit Dispatcher(const Scenario& scenario);
+
+  // Each UAV's inputs for the step last dispatched (S + 1 nodes of T), what the plant flies.
+  const std::vector<Eigen::MatrixXd>& sequences() const { return sequences_; }
+
+  // Step `step` at flight time t_s, planned for `next`: plans[newest] is the step's plan, -1
+  // when it made none. Fills the step's fallback, flown_plan and event, and a team's uavs.
+  void dispatch(const std::vector<MpcPlan>& plans, int newest, const Scenario& next, double t_s,
+                MpcStep& step);
+
+ private:
+  std::string name(int uav) const;
+
+  const Scenario& scenario_;
+  std::vector<int> held_;  // per UAV, the plan it flies (index into MpcResult::plans); -1: none
+  std::vector<Eigen::MatrixXd> sequences_;  // per UAV, the inputs flown this step
+};
 
 }  // namespace iceplan

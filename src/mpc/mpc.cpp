@@ -19,7 +19,6 @@
 #include "mpc/reroute.hpp"
 #include "mpc/warm_start.hpp"
 #include "spelling.hpp"
-#include "text.hpp"
 
 namespace iceplan {
 namespace {
@@ -96,108 +95,6 @@ void drop_primal_dual(Solution& solution) {
   solution.lower_bound_multipliers.resize(0);
   solution.upper_bound_multipliers.resize(0);
 }
-
-bool plan_lost(const Scenario& scenario, int uav, int step) {
-  if (scenario.team.empty()) return false;
-  const std::string& name = scenario.team[static_cast<std::size_t>(uav)].name;
-  for (const MpcSettings::UavFailures& failures : scenario.mpc->inject_uav_failures_at_steps) {
-    if (failures.uav == name &&
-        std::find(failures.steps.begin(), failures.steps.end(), step) != failures.steps.end()) {
-      return true;
-    }
-  }
-  return false;
-}
-
-// The team's outcome of a step from its UAVs': none when every UAV flew the step's plan, else
-// the worst fallback; the first UAV's plan.
-void summarize_team_step(MpcStep& step) {
-  step.fallback = Fallback::kNone;
-  for (const MpcUavStep& uav : step.uavs) {
-    if (uav.fallback == Fallback::kStraightLevel) step.fallback = Fallback::kStraightLevel;
-    if (uav.fallback == Fallback::kPreviousPlan && step.fallback == Fallback::kNone) {
-      step.fallback = Fallback::kPreviousPlan;
-    }
-  }
-  step.flown_plan = step.uavs.front().flown_plan;
-}
-
-// What every UAV flies at a step: the newest plan (`newest`, -1 when the step made none) where
-// it reached the UAV, else the plan the UAV holds (fall_back). Updates `held` and `sequences`,
-// and for a team the step's per-UAV record.
-class Dispatcher {
- public:
-  explicit Dispatcher(const Scenario& scenario) : scenario_(scenario) {
-    const int n = scenario.num_uavs();
-    held_.assign(static_cast<std::size_t>(n), -1);
-    sequences_.assign(static_cast<std::size_t>(n),
-                      Eigen::MatrixXd::Zero(scenario.horizon.segments + 1, input::kCount));
-  }
-
-  const std::vector<Eigen::MatrixXd>& sequences() const { return sequences_; }
-
-  void dispatch(const std::vector<MpcPlan>& plans, int newest, const Scenario& next, double t_s,
-                MpcStep& step) {
-    const double T = scenario_.horizon.segment_length_s;
-    const int n = scenario_.num_uavs();
-    std::vector<MpcUavStep> flew(static_cast<std::size_t>(n));
-    std::vector<bool> delivered(static_cast<std::size_t>(n), false);
-    bool any_lost = false;
-    for (int uav = 0; uav < n; ++uav) {
-      const auto u = static_cast<std::size_t>(uav);
-      const bool lost = newest >= 0 && plan_lost(scenario_, uav, step.step);
-      any_lost = any_lost || lost;
-      if (newest >= 0 && !lost) {
-        sequences_[u] = planned_inputs(plans[static_cast<std::size_t>(newest)].solution, uav);
-        flew[u].flown_plan = newest;
-        delivered[u] = true;
-        continue;
-      }
-      if (lost) step.event += "; " + name(uav) + " missed the plan (injected)";
-      flew[u] = fall_back(plans, held_[u], t_s, T, uav, sequences_[u], step.event, name(uav));
-      flew[u].plan_lost = lost;
-    }
-    if (any_lost && !keeps_separation(next, sequences_)) {
-      // The new plan beside an old one: not planned together. The previous plans were.
-      std::vector<std::string> kept;
-      std::string event;
-      for (int uav = 0; uav < n; ++uav) {
-        const auto u = static_cast<std::size_t>(uav);
-        if (!delivered[u]) continue;
-        flew[u] = fall_back(plans, held_[u], t_s, T, uav, sequences_[u], event, name(uav));
-        delivered[u] = false;
-        kept.push_back(name(uav));
-      }
-      step.event +=
-          "; the new plan beside a previous one would break the separation: " + join(kept, ", ") +
-          " kept the previous plan" + event;
-    }
-    // Only now, once every UAV has been decided: a UAV sent back above falls back on the plan it
-    // held before this step.
-    for (int uav = 0; uav < n; ++uav) {
-      const auto u = static_cast<std::size_t>(uav);
-      held_[u] = delivered[u] ? newest : flew[u].flown_plan;
-    }
-    if (scenario_.team.empty()) {
-      step.fallback = flew.front().fallback;
-      step.flown_plan = flew.front().flown_plan;
-    } else {
-      step.uavs = std::move(flew);
-      summarize_team_step(step);
-    }
-    // A step that solved has no event of its own before a lost plan's.
-    if (step.event.rfind("; ", 0) == 0) step.event.erase(0, 2);
-  }
-
- private:
-  std::string name(int uav) const {
-    return scenario_.team.empty() ? "" : scenario_.team[static_cast<std::size_t>(uav)].name;
-  }
-
-  const Scenario& scenario_;
-  std::vector<int> held_;  // per UAV, the plan it flies (index into MpcResult::plans); -1: none
-  std::vector<Eigen::MatrixXd> sequences_;  // per UAV, the inputs flown this step
-};
 
 }  // namespace
 
