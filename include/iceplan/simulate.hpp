@@ -85,6 +85,11 @@ Trajectory simulate_inputs(const ContinuousModel& model, const Eigen::VectorXd& 
                            const Eigen::MatrixXd& inputs, double segment_length_s,
                            int substeps = kSimulationSubsteps, double start_time_s = 0.0);
 
+// The states of a flight flown from node 0 at its nodes 0 .. num_nodes - 1 (row j * substeps),
+// one row per node as Solution::states: what a rollout gives a guess or a pass to start from.
+Eigen::MatrixXd states_at_nodes(const Trajectory& flight, int num_nodes,
+                                int substeps = kSimulationSubsteps);
+
 // Largest horizontal distance between the simulated and the planned position at the nodes.
 double max_position_deviation(const Trajectory& simulated, const Solution& plan,
                               int substeps = kSimulationSubsteps);

@@ -142,6 +142,12 @@ Trajectory simulate_inputs(const ContinuousModel& model, const Eigen::VectorXd& 
   return fly(x0, flight);
 }
 
+Eigen::MatrixXd states_at_nodes(const Trajectory& flight, int num_nodes, int substeps) {
+  Eigen::MatrixXd nodes(num_nodes, flight.states.cols());
+  for (int j = 0; j < num_nodes; ++j) nodes.row(j) = flight.states.row(j * substeps);
+  return nodes;
+}
+
 double max_position_deviation(const Trajectory& simulated, const Solution& plan, int substeps) {
   double worst = 0.0;
   for (int j = 0; j < plan.num_nodes(); ++j) {

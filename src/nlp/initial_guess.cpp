@@ -136,11 +136,7 @@ Eigen::VectorXd team_rollout_guess(const Scenario& scenario, const Layout& layou
   const std::vector<Trajectory> flights = fly_team(scenario, inputs, scenario.horizon.node_mesh());
   std::vector<Eigen::MatrixXd> states;
   for (const Trajectory& flight : flights) {
-    Eigen::MatrixXd nodes(layout.num_nodes(), flight.states.cols());
-    for (int j = 0; j < layout.num_nodes(); ++j) {
-      nodes.row(j) = flight.states.row(j * kSimulationSubsteps);
-    }
-    states.push_back(std::move(nodes));
+    states.push_back(states_at_nodes(flight, layout.num_nodes()));
   }
   return layout.point(states, inputs);
 }
@@ -157,12 +153,7 @@ Eigen::VectorXd rollout_guess(const Scenario& scenario, const Layout& layout,
   const Trajectory flown =
       simulate_inputs(planner_model(scenario), start_state(scenario, layout.num_modelled_targets()),
                       inputs, scenario.horizon.node_mesh());
-  Eigen::VectorXd z = Eigen::VectorXd::Zero(layout.num_variables());
-  for (int j = 0; j < layout.num_nodes(); ++j) {
-    set_node_states(layout, j, flown.states.row(j * kSimulationSubsteps).transpose(), z);
-    for (int i = 0; i < Layout::kNumInputs; ++i) z[layout.input(j, i)] = inputs(j, i);
-  }
-  return z;
+  return layout.point(states_at_nodes(flown, layout.num_nodes()), inputs);
 }
 
 // Each modelled target's uncertainty at nodes 1..S made to satisfy its Hermite-Simpson defect

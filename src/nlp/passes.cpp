@@ -141,12 +141,7 @@ std::vector<Eigen::MatrixXd> flown_nodes(const Scenario& scenario, const Solutio
     flights = fly_team(scenario, inputs, plan.mesh);
   }
   std::vector<Eigen::MatrixXd> nodes;
-  for (const Trajectory& flown : flights) {
-    Eigen::MatrixXd at_nodes(plan.num_nodes(), flown.states.cols());
-    for (int j = 0; j < plan.num_nodes(); ++j)
-      at_nodes.row(j) = flown.states.row(j * kSimulationSubsteps);
-    nodes.push_back(std::move(at_nodes));
-  }
+  for (const Trajectory& flown : flights) nodes.push_back(states_at_nodes(flown, plan.num_nodes()));
   return nodes;
 }
 
@@ -254,7 +249,7 @@ VisitRows visit_rows(const Scenario& scenario, const Solution& plan) {
     const auto has_visit = [t](const RequiredVisit& v) { return v.target == t; };
     if (std::any_of(scenario.required_visits.begin(), scenario.required_visits.end(), has_visit))
       continue;
-        const TargetMotion& target = beliefs[static_cast<std::size_t>(t)];
+    const TargetMotion& target = beliefs[static_cast<std::size_t>(t)];
     // A team's visit is the UAV's that comes closest.
     const auto [uav, nearest] = closest_uav(target, plan.mesh, uav_states(plan));
     const auto [closest, closest_m] = nearest;
@@ -263,7 +258,7 @@ VisitRows visit_rows(const Scenario& scenario, const Solution& plan) {
     // field (f10's start before the guidance's fix: rows at 200 m made the pass infeasible).
     if (closest_m > kMaxVisitReachFootprints * footprint_m) continue;
     visits.needed = visits.needed || closest_m > footprint_m - 0.5 * tolerance_m;
-        visits.rows.push_back({t, plan.mesh.time_s(closest),
+    visits.rows.push_back({t, plan.mesh.time_s(closest),
                            std::max(0.5 * footprint_m, footprint_m - tolerance_m), uav});
   }
   return visits;
@@ -293,11 +288,11 @@ Solution solve_windowed(const Scenario& scenario, const SolveOptions& options, S
   const Mesh mesh = scenario.horizon.node_mesh();
   windowed = scenario;
   windowed.uncertainty_windows_s = spans_from_flights(scenario, mesh, team_states);
-    if ((route || !team_routes.empty()) && scenario.objective.observe_routed) {
+  if ((route || !team_routes.empty()) && scenario.objective.observe_routed) {
     // The bound asks the plan to observe what its start nearly does: a start that passes far
     // from a routed target could make the first pass infeasible with it.
     const std::vector<TargetMotion> beliefs = planner_targets(scenario);
-        Solution start;
+    Solution start;
     start.route = route;
     for (const Route& tour : team_routes) start.team.push_back({"", {}, {}, tour, {}});
     windowed.observed_targets = visited_targets(start);
@@ -493,7 +488,7 @@ Solution solve(const Scenario& asked, const SolveOptions& options, Planner* plan
   // Without windows the routed targets are observed by visit rows alone (their "window" is the
   // horizon), from the plan of the route start's solve.
   Scenario solved_on = scenario;
-    if (scenario.objective.observe_routed && plan.route && plan.summary.solved) {
+  if (scenario.objective.observe_routed && plan.route && plan.summary.solved) {
     solved_on.observed_targets = visited_targets(plan);
   }
   if (scenario.horizon.mesh != MeshKind::kRefined && solved_on.observed_targets.empty()) {
