@@ -165,16 +165,10 @@ std::string team_mpc_summary_text(const Scenario& scenario, const MpcResult& res
     const FieldCounts counts = field_counts(own.targets);
     int lost = 0;
     for (const MpcStep& step : result.log) lost += step.uavs.at(uav).plan_lost ? 1 : 0;
-    nlohmann::json entry;
-    entry[k::kName] = scenario.team[uav].name;
-    entry[k::kDirectory] = scenario.team[uav].name;
-    entry[k::kObserved] = counts.observed;
-    entry[k::kOverflown] = counts.overflown;
-    entry[k::kPathLength_m] = own.path_length_m;
-    entry[k::kFallbacksPreviousPlan] = own.fallbacks_previous_plan;
-    entry[k::kFallbacksStraightLevel] = own.fallbacks_straight_level;
-    entry[k::kPlansLost] = lost;
-    uavs.push_back(std::move(entry));
+    const TeamUavEntry::Flight flight{own.fallbacks_previous_plan, own.fallbacks_straight_level,
+                                      lost};
+    uavs.push_back(team_uav_entry({scenario.team[uav].name, counts.observed, counts.overflown,
+                                   own.path_length_m, std::nullopt, flight}));
   }
   j[k::kUavs] = std::move(uavs);
   put_team_yardstick(j, scenario, *result.team_report);

@@ -634,6 +634,26 @@ SummaryRead read_team_run_summary(const std::string& directory) {
   return read;
 }
 
+json team_uav_entry(const TeamUavEntry& uav) {
+  namespace k = team_key;
+  json entry;
+  entry[k::kName] = uav.name;
+  entry[k::kDirectory] = uav.name;
+  entry[k::kObserved] = uav.observed;
+  entry[k::kOverflown] = uav.overflown;
+  entry[k::kPathLength_m] = uav.path_length_m;
+  if (uav.plan) {
+    entry[k::kRk4MaxPositionDeviation_m] = uav.plan->rk4_max_position_deviation_m;
+    entry[k::kRouteVisits] = or_null(uav.plan->route_visits);
+  }
+  if (uav.flight) {
+    entry[k::kFallbacksPreviousPlan] = uav.flight->fallbacks_previous_plan;
+    entry[k::kFallbacksStraightLevel] = uav.flight->fallbacks_straight_level;
+    entry[k::kPlansLost] = uav.flight->plans_lost;
+  }
+  return entry;
+}
+
 std::string team_summary_text(const Scenario& scenario, const Solution& solution,
                               const TeamReport& report) {
   namespace k = team_key;
@@ -648,16 +668,11 @@ std::string team_summary_text(const Scenario& scenario, const Solution& solution
   json uavs = json::array();
   for (std::size_t uav = 0; uav < report.uavs.size(); ++uav) {
     const PlanReport& own = report.uavs[uav];
-    json entry;
-    entry[k::kName] = scenario.team[uav].name;
-    entry[k::kDirectory] = scenario.team[uav].name;
-    entry[k::kObserved] = own.observed;
-    entry[k::kOverflown] = own.overflown;
-    entry[k::kPathLength_m] = own.path_length_m;
-    entry[k::kRk4MaxPositionDeviation_m] = own.rk4_max_position_deviation_m;
     const std::optional<Route>& route = solution.team[uav].route;
-    entry[k::kRouteVisits] = route ? json(route->visits.size()) : json(nullptr);
-    uavs.push_back(std::move(entry));
+    const TeamUavEntry::Plan plan{own.rk4_max_position_deviation_m,
+                                  route ? std::optional(route->visits.size()) : std::nullopt};
+    uavs.push_back(team_uav_entry({scenario.team[uav].name, own.observed, own.overflown,
+                                   own.path_length_m, plan, std::nullopt}));
   }
   j[k::kUavs] = std::move(uavs);
   put_team_yardstick(j, scenario, report);

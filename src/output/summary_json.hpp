@@ -5,6 +5,7 @@
 // (mpc/mpc_writers.cpp) is filled into the same record; no code outside src/output/ spells a key.
 #pragma once
 
+#include <cstddef>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -380,6 +381,28 @@ inline constexpr const char* kFallbacksPreviousPlan = "fallbacks_previous_plan";
 inline constexpr const char* kFallbacksStraightLevel = "fallbacks_straight_level";
 inline constexpr const char* kPlansLost = "plans_lost";
 }  // namespace team_key
+
+// A UAV's entry of uavs, as either command writes it: a member absent from one command's file is
+// one the other fills.
+struct TeamUavEntry {
+  std::string name;  // also the directory of its file set
+  int observed = 0;  // by its own flight
+  int overflown = 0;
+  double path_length_m = 0.0;
+  struct Plan {  // iceplan solve's
+    double rk4_max_position_deviation_m = 0.0;
+    std::optional<std::size_t> route_visits;  // null without a route
+  };
+  std::optional<Plan> plan;
+  struct Flight {  // iceplan mpc's
+    int fallbacks_previous_plan = 0;
+    int fallbacks_straight_level = 0;
+    int plans_lost = 0;
+  };
+  std::optional<Flight> flight;
+};
+nlohmann::json team_uav_entry(const TeamUavEntry& uav);
+
 std::string team_summary_text(const Scenario& scenario, const Solution& solution,
                               const TeamReport& report);
 // Its team object and targets list (iceplan mpc's team_summary.json has the same).
