@@ -141,12 +141,7 @@ std::vector<Eigen::MatrixXd> flown_nodes(const Scenario& scenario, const Solutio
     flights = fly_team(scenario, inputs, plan.mesh);
   }
   std::vector<Eigen::MatrixXd> nodes;
-  for (const Trajectory& flown : flights) {
-    Eigen::MatrixXd at_nodes(plan.num_nodes(), flown.states.cols());
-    for (int j = 0; j < plan.num_nodes(); ++j)
-      at_nodes.row(j) = flown.states.row(j * kSimulationSubsteps);
-    nodes.push_back(std::move(at_nodes));
-  }
+  for (const Trajectory& flown : flights) nodes.push_back(states_at_nodes(flown, plan.num_nodes()));
   return nodes;
 }
 
