@@ -45,7 +45,7 @@ const Scenario& Beliefs::at(double t_s, const Plant& plant) {
   told_.flight_left_s = mpc.duration_s - t_s;
   if (told_.recovery) {
     const double remaining_s = mpc.duration_s - t_s;
-    const double horizon_s = told_.horizon.segments * told_.horizon.segment_length_s;
+    const double horizon_s = told_.horizon.duration_s();
     told_.recovery->within_s =
         remaining_s < horizon_s ? std::optional<double>(remaining_s) : std::nullopt;
   }

@@ -28,7 +28,9 @@ double effective_bank_weight(const Scenario& scenario) {
   if (objective.kind != ObjectiveKind::kUncertainty || objective.min_bank_share <= 0.0) {
     return given;
   }
-  const double horizon_s = scenario.horizon.segments * scenario.horizon.segment_length_s;
+  // The flight's duration, not segments * segment_length_s: a refined pass has more segments
+  // of the same nominal length, and its floor must be the first pass's (the same objective).
+  const double horizon_s = scenario.horizon.duration_s();
   double mean_uncertainty = 0.0;
   for (const TargetMotion& target : planner_targets(scenario)) {
     const UncertaintyModel& m = target.uncertainty;

@@ -235,7 +235,7 @@ class Guide {
   // With recovery: the time left is only just enough to fly home at the cruise speed.
   bool must_head_home(const Eigen::VectorXd& x, double t_s) const {
     if (!recovering()) return false;
-    const double horizon_s = scenario_.horizon.segments * scenario_.horizon.segment_length_s;
+    const double horizon_s = scenario_.horizon.duration_s();
     const Vessel& v = *scenario_.vessel;
     const double d =
         std::hypot(v.north_at(t_s) - x[state::kNorth], v.east_at(t_s) - x[state::kEast]);

@@ -91,7 +91,7 @@ Route plan_route(const Scenario& scenario) {
   const auto started = std::chrono::steady_clock::now();
   const Wind wind = planner_model(scenario).wind;
   const std::vector<TargetMotion> beliefs = planner_targets(scenario);
-  const double horizon_s = scenario.horizon.segments * scenario.horizon.segment_length_s;
+  const double horizon_s = scenario.horizon.duration_s();
   const double route_end_s = std::min(horizon_s, scenario.flight_left_s.value_or(horizon_s));
   // A visit is worth the uncertainty it removes, and that is U at the visit: a target seen
   // moments ago (its believed U far below the field's largest, as in a re-route mid-flight) is

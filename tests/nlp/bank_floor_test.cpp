@@ -40,6 +40,19 @@ TEST(BankFloor, RaisesTheBankWeightToTheShareOfTheUnobservedTargetTerm) {
   EXPECT_NEAR(effective_bank_weight(s), expected / 4.0, 1e-9 * expected);
 }
 
+// A refined pass solves the same objective on more segments: 200 of them over the same 100 s
+// (segment_length_s stays the first pass's nominal 1 s) must keep the first pass's floor, not
+// double its horizon.
+TEST(BankFloor, ARefinedMeshKeepsTheFirstPassFloor) {
+  Scenario s = two_targets_over_100_s();
+  s.objective.min_bank_share = 0.01;
+  const double first_pass = effective_bank_weight(s);
+  s.horizon.segments = 200;
+  s.horizon.refined_node_times_s.clear();
+  for (int j = 0; j <= 200; ++j) s.horizon.refined_node_times_s.push_back(0.5 * j);
+  EXPECT_NEAR(effective_bank_weight(s), first_pass, 1e-12 * first_pass);
+}
+
 TEST(BankFloor, KeepsTheGivenWeightWhenLargerOrOff) {
   Scenario s = two_targets_over_100_s();
   s.objective.min_bank_share = 0.01;
