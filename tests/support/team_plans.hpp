@@ -24,10 +24,7 @@ inline Solution straight_team_plan(const Scenario& s) {
     UavPlan part;
     part.name = s.team[u].name;
     part.inputs = inputs[u];
-    part.states.resize(plan.num_nodes(), flights[u].states.cols());
-    for (int j = 0; j < plan.num_nodes(); ++j) {
-      part.states.row(j) = flights[u].states.row(j * kSimulationSubsteps);
-    }
+    part.states = states_at_nodes(flights[u], plan.num_nodes());
     plan.team.push_back(std::move(part));
   }
   plan.states = plan.team[0].states;
