@@ -17,10 +17,6 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// The stage of every row of the augmented system, in Ipopt's order [x | s | y_c | y_d]
-// (IpStdAugSystemSolver.cpp). Ipopt's x is the NLP's variables without the fixed ones when
-// they are made parameters (its default), or all of them (relax_bounds); c and d keep the
-// NLP's row order. Empty when `dim` fits neither.
 // max|v_i|, NaN if any v_i is: the residual tests must fail on a NaN, not skip it.
 double max_abs(const double* v, std::size_t n) {
   double largest = 0.0;
@@ -31,6 +27,11 @@ double max_abs(const double* v, std::size_t n) {
   }
   return largest;
 }
+
+// The stage of every row of the augmented system, in Ipopt's order [x | s | y_c | y_d]
+// (IpStdAugSystemSolver.cpp). Ipopt's x is the NLP's variables without the fixed ones when
+// they are made parameters (its default), or all of them (relax_bounds); c and d keep the
+// NLP's row order. Empty when `dim` fits neither.
 
 std::vector<int> augmented_row_stages(const StageMap& map, int dim) {
   std::vector<int> equality_stages, inequality_stages;
@@ -288,7 +289,7 @@ bool KktSolver::factor_structured() {
   for (int k : assigned_triplets_) *destination_[k] = 0.0 + values_[k];
   for (int k : added_triplets_) *destination_[k] += values_[k];
   record_.eliminated_slacks = static_cast<int>(slack_diagonal_.size());
-  augmented_scale_ = max_abs(values_.data(), values_.size());
+  if (!slack_diagonal_.empty()) augmented_scale_ = max_abs(values_.data(), values_.size());
   bool slacks_positive = true;
   for (std::size_t i = 0; i < slack_diagonal_.size(); ++i) {
     const double d = slack_diagonal_[i];
@@ -342,8 +343,7 @@ Ipopt::ESymSolverStatus KktSolver::MultiSolve(bool new_matrix, const Ipopt::Inde
   if (Ipopt::IsValid(shadow_)) {
     shadow_rhs_.assign(rhs_vals, rhs_vals + static_cast<std::size_t>(dim_) * nrhs);
   }
-  std::copy(full_solution_.begin(),
-            full_solution_.begin() + static_cast<std::ptrdiff_t>(dim_) * nrhs, rhs_vals);
+  write_solution(rhs_vals, nrhs);
   if (Ipopt::IsValid(shadow_)) shadow_solve(shadow_rhs_.data(), rhs_vals, nrhs, residual);
   return Ipopt::SYMSOLVER_SUCCESS;
 }
@@ -356,7 +356,7 @@ void KktSolver::reserve_solve_buffers(int nrhs) {
     solution_.resize(reduced);
     work_.resize(reduced);
   }
-  if (full_solution_.size() < full) {
+  if (!slack_diagonal_.empty() && full_solution_.size() < full) {
     full_solution_.resize(full);
     full_residual_.resize(full);
     full_correction_.resize(full);
@@ -369,15 +369,20 @@ double KktSolver::solve_in_stages(const double* b, int nrhs) {
     const std::size_t column = static_cast<std::size_t>(j) * dim_;
     for (int row = 0; row < dim_; ++row) rhs_[column + stage_position_[row]] = b[column + row];
   }
-  const double residual = ldlt_->solve_refined(rhs_.data(), solution_.data(), work_.data(), nrhs,
-                                               settings_.max_refinement_steps, 1e-14);
+  return ldlt_->solve_refined(rhs_.data(), solution_.data(), work_.data(), nrhs,
+                              settings_.max_refinement_steps, 1e-14);
+}
+
+void KktSolver::write_solution(double* x, int nrhs) const {
+  if (!slack_diagonal_.empty()) {
+    std::copy(full_solution_.begin(),
+              full_solution_.begin() + static_cast<std::ptrdiff_t>(dim_) * nrhs, x);
+    return;
+  }
   for (Ipopt::Index j = 0; j < nrhs; ++j) {
     const std::size_t column = static_cast<std::size_t>(j) * dim_;
-    for (int row = 0; row < dim_; ++row) {
-      full_solution_[column + row] = solution_[column + stage_position_[row]];
-    }
+    for (int row = 0; row < dim_; ++row) x[column + row] = solution_[column + stage_position_[row]];
   }
-  return residual;
 }
 
 void KktSolver::solve_eliminated(const double* b, double* x, int nrhs) {
@@ -488,26 +493,24 @@ void KktSolver::shadow_solve(const double* rhs_in, const double* structured_x, I
     x_max = std::max(x_max, std::abs(mumps_x[i]));
     diff_max = std::max(diff_max, std::abs(mumps_x[i] - structured_x[i]));
   }
-  if (!slack_diagonal_.empty()) {  // the stages hold the reduced system: measure on K itself
-    const double r_max = residual_of_augmented_system(mumps_x.data(), rhs_in, r.data(), nrhs);
-    const double denom = augmented_scale_ * x_max + max_abs(rhs_in, total);
-    std::fprintf(shadow_file_,
-                 "S structured residual %.3g | mumps residual %.3g | relative difference %.3g\n",
-                 structured_residual, denom > 0.0 ? r_max / denom : 0.0,
-                 x_max > 0.0 ? diff_max / x_max : diff_max);
-    return;
-  }
-  for (Ipopt::Index j = 0; j < nrhs; ++j) {
-    const std::size_t column = static_cast<std::size_t>(j) * dim_;
-    for (int row = 0; row < dim_; ++row) {
-      b[column + stage_position_[row]] = rhs_in[column + row];
-      x[column + stage_position_[row]] = mumps_x[column + row];
+  double r_max = 0.0;
+  double denom = 0.0;
+  if (slack_diagonal_.empty()) {
+    for (Ipopt::Index j = 0; j < nrhs; ++j) {
+      const std::size_t column = static_cast<std::size_t>(j) * dim_;
+      for (int row = 0; row < dim_; ++row) {
+        b[column + stage_position_[row]] = rhs_in[column + row];
+        x[column + stage_position_[row]] = mumps_x[column + row];
+      }
     }
+    r_max = ldlt_->residual(x.data(), b.data(), r.data(), nrhs);
+    double b_max = 0.0;
+    for (double v : b) b_max = std::max(b_max, std::abs(v));
+    denom = ldlt_->scale() * x_max + b_max;
+  } else {  // the stages hold the reduced system: measure on K itself
+    r_max = residual_of_augmented_system(mumps_x.data(), rhs_in, r.data(), nrhs);
+    denom = augmented_scale_ * x_max + max_abs(rhs_in, total);
   }
-  const double r_max = ldlt_->residual(x.data(), b.data(), r.data(), nrhs);
-  double b_max = 0.0;
-  for (double v : b) b_max = std::max(b_max, std::abs(v));
-  const double denom = ldlt_->scale() * x_max + b_max;
   std::fprintf(shadow_file_,
                "S structured residual %.3g | mumps residual %.3g | relative difference %.3g\n",
                structured_residual, denom > 0.0 ? r_max / denom : 0.0,

@@ -135,8 +135,8 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
   // reaches stay zero from learn_structure()).
   std::vector<int> assigned_triplets_, added_triplets_;
   std::vector<double> rhs_, solution_, work_;  // in stage order
-  // Ipopt's order: the solution, and the residual and its correction of the refinement with
-  // eliminated slacks.
+  // With eliminated slacks, in Ipopt's order: the solution, and the refinement's residual and
+  // correction.
   std::vector<double> full_solution_, full_residual_, full_correction_;
   // Max abs triplet value of the last factorization: the residual test's scale of K with the
   // slacks (a diagonal split over two triplets counts each part, within a factor 2 of K's).
@@ -147,12 +147,14 @@ class KktSolver : public Ipopt::SparseSymLinearSolverInterface {
   double max_pivot_threshold_ = std::numeric_limits<double>::infinity();  // until InitializeImpl
   int negative_eigenvalues_ = 0;
 
-  // Solve K x = b into full_solution_ and return the relative residual after refinement, in
-  // Ipopt's row order. Without eliminated slacks the stages hold K itself; with them, they hold
-  // the reduced system, whose max|K| has the -c^2/d terms (up to 1/delta_x) and would make its
-  // relative residual look small, so the refinement measures and corrects K's own residual.
+  // Solve K x = b and return the relative residual after refinement; write_solution then puts x
+  // into Ipopt's row order. Without eliminated slacks the stages hold K itself (x is solution_,
+  // in stage order); with them, they hold the reduced system, whose max|K| has the -c^2/d terms
+  // (up to 1/delta_x) and would make its relative residual look small, so the refinement
+  // measures and corrects K's own residual (x is full_solution_).
   double solve_in_stages(const double* b, int nrhs);
   double solve_with_slacks(const double* b, int nrhs);
+  void write_solution(double* x, int nrhs) const;
   void reserve_solve_buffers(int nrhs);
   // One solve with the eliminated slacks: reduce b, solve the stages, recover the slacks.
   void solve_eliminated(const double* b, double* x, int nrhs);

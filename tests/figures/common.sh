@@ -20,21 +20,12 @@ check_pngs() { "$PY" "$here/check_pngs.py" "$@"; }
 # key classes, TEAM_OBJECTS or TEAM_MPC_OBJECTS) reads is in the team_summary.json iceplan wrote.
 check_team_keys_written() {
   local out
-  if out=$("$PY" - "$repo/scripts" "$1" "$2" <<'EOF' 2>&1
+  if out=$("$PY" - "$repo/scripts" "$1" "$2" "$repo/tests/output" <<'EOF' 2>&1
 import json, sys
 sys.path.insert(0, sys.argv[1])
+sys.path.insert(0, sys.argv[4])
 import figures
-
-def key_paths(value, path=""):
-    found = set()
-    if isinstance(value, dict):
-        for key, child in value.items():
-            found.add((path, key))
-            found |= key_paths(child, key if not path else path + "." + key)
-    elif isinstance(value, list):
-        for child in value:
-            found |= key_paths(child, path + "[]")
-    return found
+from check_summary_keys import key_paths  # one reading of a JSON file's key paths
 
 written = key_paths(json.load(open(sys.argv[2])))
 missing = [f"{obj.__name__}.{k} ({obj.PATH or 'top level'}: {v!r})"
