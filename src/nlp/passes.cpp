@@ -359,7 +359,9 @@ Solution refine(const Scenario& scenario, const Scenario& solved_on, const Solve
       break;
     }
     const bool within = last.max_deviation_m <= refinement.tolerance_m;
-    const std::vector<int> crowded = segments_below_separation(current, best);
+    // A uniform mesh is never split, so its flights need not be flown for the separation.
+    const std::vector<int> crowded =
+        refining ? segments_below_separation(current, best) : std::vector<int>{};
     const bool split =
         refining && (!within || !crowded.empty()) && refined_passes < refinement.max_passes;
     WindowWidening widening;
