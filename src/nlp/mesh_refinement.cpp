@@ -87,9 +87,7 @@ std::vector<int> segments_below_separation(const Scenario& scenario, const Solut
   if (plan.team.size() < 2 || !(scenario.separation_m > 0.0)) return segments;
   std::vector<Eigen::MatrixXd> inputs;
   for (const UavPlan& part : plan.team) inputs.push_back(part.inputs);
-  // Positions only: the targets' uncertainty is not flown.
-  const std::vector<Trajectory> flights =
-      fly_team(scenario, kinematics_of(planner_model(scenario)), inputs, plan.mesh, substeps);
+  const std::vector<Trajectory> flights = fly_team(scenario, inputs, plan.mesh, substeps);
   for (int row : rows_below_separation(scenario, flights)) {
     const int segment = std::min((row - 1) / substeps, plan.num_segments - 1);
     if (segments.empty() || segments.back() != segment) segments.push_back(segment);
